@@ -25,6 +25,10 @@ pub enum Error {
         /// What is wrong (names the key when one is to blame).
         message: String,
     },
+    /// A computation whose result would not be a finite number (an overflowing matrix
+    /// exponential, a NaN in a series): reported instead of a wrong value.
+    #[error("cannot compute a result: {0}")]
+    Numerical(String),
 }
 
 impl Error {
@@ -34,6 +38,13 @@ impl Error {
             field: field.into(),
             message: message.into(),
         }
+    }
+}
+
+impl Error {
+    /// A computation that did not give a finite result.
+    pub fn numerical(message: impl Into<String>) -> Self {
+        Error::Numerical(message.into())
     }
 }
 
@@ -47,7 +58,7 @@ pub(crate) fn require_finite(field: &str, value: f64) -> Result<f64> {
     } else {
         Err(Error::input(
             field,
-            format!("{value} is not a finite number"),
+            format!("{} is not a finite number", num(value)),
         ))
     }
 }
@@ -60,7 +71,122 @@ pub(crate) fn require_positive(field: &str, value: f64, unit: &str) -> Result<f6
     } else {
         Err(Error::input(
             field,
-            format!("{value} {unit} is not allowed; it must be greater than 0 {unit}"),
+            format!(
+                "{} {unit} is not allowed; it must be greater than 0 {unit}",
+                num(value)
+            ),
         ))
+    }
+}
+
+/// `min ≤ value ≤ max` (both ends included, see [`at_most`]) and finite; the message names the
+/// field, the value and the range in `unit`.
+pub(crate) fn require_range(
+    field: &str,
+    value: f64,
+    unit: &str,
+    min: f64,
+    max: f64,
+) -> Result<f64> {
+    require_finite(field, value)?;
+    if at_least(value, min) && at_most(value, max) {
+        Ok(value)
+    } else {
+        Err(Error::input(
+            field,
+            format!(
+                "{} {unit} is not allowed; it must be from {} {unit} to {} {unit}",
+                num(value),
+                num(min),
+                num(max)
+            ),
+        ))
+    }
+}
+
+/// A number for a message: at most six significant digits, no trailing zeros, and scientific
+/// notation outside 0.001–10⁷ (`30`, `0.0625`, `1e-50`, `2.5e+20`), so that a message never
+/// prints 300 digits or `30.000000000000004`.
+pub fn num(value: f64) -> String {
+    if !value.is_finite() {
+        return format!("{value}");
+    }
+    if value == 0.0 {
+        return "0".to_string();
+    }
+    let magnitude = value.abs();
+    if (1e-3..1e7).contains(&magnitude) {
+        // Six significant digits: the decimals left after the integer digits.
+        let integer_digits = magnitude.log10().floor() as i32 + 1;
+        let decimals = (6 - integer_digits).clamp(0, 9) as usize;
+        let text = format!("{value:.decimals$}");
+        let text = if text.contains('.') {
+            text.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            &text
+        };
+        if text == "-0" {
+            "0".into()
+        } else {
+            text.into()
+        }
+    } else {
+        let text = format!("{value:.5e}");
+        let (mantissa, exponent) = text
+            .split_once('e')
+            .expect("`e` formatting has an exponent");
+        let mantissa = if mantissa.contains('.') {
+            mantissa.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            mantissa
+        };
+        let exponent: i32 = exponent
+            .parse()
+            .expect("`e` formatting has an integer exponent");
+        if exponent > 0 {
+            format!("{mantissa}e+{exponent}")
+        } else {
+            format!("{mantissa}e{exponent}")
+        }
+    }
+}
+
+/// `value ≤ limit`, allowing for the last-digit rounding of a unit conversion, so that a bound
+/// is inclusive in the unit the user typed (300 km/h → m/s → km/h is 300.00000000000006).
+pub fn at_most(value: f64, limit: f64) -> bool {
+    value <= limit + limit.abs() * 1e-12
+}
+
+/// `value ≥ limit`, with the same allowance as [`at_most`].
+pub fn at_least(value: f64, limit: f64) -> bool {
+    value >= limit - limit.abs() * 1e-12
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        assert_eq!(num(30.000000000000004), "30");
+        assert_eq!(num(0.0625), "0.0625");
+        assert_eq!(num(1e-50), "1e-50");
+        assert_eq!(num(-2.5e20), "-2.5e+20");
+        assert_eq!(num(1e300), "1e+300");
+        assert_eq!(num(0.108), "0.108");
+        assert_eq!(num(123456.7), "123457");
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(4.9e-324), "4.94066e-324");
+        assert_eq!(num(f64::INFINITY), "inf");
+    }
+
+    #[test]
+    fn bounds_are_inclusive_through_a_unit_conversion() {
+        let kmh = 300.0 * (1.0 / 3.6) * 3.6;
+        assert!(kmh > 300.0);
+        assert!(at_most(kmh, 300.0));
+        assert!(!at_most(300.001, 300.0));
+        assert!(at_least(0.1 * 3.0, 0.3));
+        assert!(!at_least(0.29, 0.3));
     }
 }

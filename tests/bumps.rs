@@ -142,7 +142,7 @@ fn a_user_bump_file_is_read_and_its_errors_name_the_line_and_key() {
         (
             TABLE.replace("plateau_length_m = 3.0", "plateau_length_m = -3.0"),
             "plateau_length_m",
-            vec!["key `plateau_length_m`", "0 m or more"],
+            vec!["key `plateau_length_m`", "from 0 m to 200 m"],
         ),
         (
             TABLE.replace("\"cosine\"", "\"wavy\""),

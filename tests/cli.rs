@@ -264,9 +264,18 @@ fn the_paper_profile_is_selectable() {
 #[test]
 fn bad_input_is_one_line_naming_the_field_and_exit_status_2() {
     assert_rejected(&["run", "--height", "2.5"], &["height", "length/2"]);
-    assert_rejected(&["run", "--height", "0"], &["height", "greater than 0"]);
-    assert_rejected(&["run", "--height", "-1cm"], &["height", "greater than 0"]);
-    assert_rejected(&["run", "--length", "0"], &["length", "greater than 0"]);
+    assert_rejected(
+        &["run", "--height", "0"],
+        &["height", "from 0.001 m to 1 m"],
+    );
+    assert_rejected(
+        &["run", "--height", "-1cm"],
+        &["height", "from 0.001 m to 1 m"],
+    );
+    assert_rejected(
+        &["run", "--length", "0"],
+        &["length", "from 0.05 m to 200 m"],
+    );
     assert_rejected(&["run", "--length", "-4"], &["length"]);
     assert_rejected(&["run", "--speed", "0"], &["speed", "greater than 0"]);
     assert_rejected(&["run", "--speed", "-30"], &["speed"]);
@@ -290,7 +299,7 @@ fn bad_input_is_one_line_naming_the_field_and_exit_status_2() {
     );
     assert_rejected(
         &["run", "--set", "front.damping_ns_per_m=-3"],
-        &["front.damping_ns_per_m", "0 N·s/m or more"],
+        &["front.damping_ns_per_m", "from 0 N·s/m to 1000000 N·s/m"],
     );
     assert_rejected(
         &["run", "--set", "front_weight_fraction=x"],

@@ -216,7 +216,7 @@ fn bad_bump_options_are_one_line_naming_the_field() {
     );
     assert_rejected(
         &["run", "--shape", "flat-top", "--plateau-length", "-1"],
-        &["plateau length", "0 m or more"],
+        &["plateau length", "from 0 m to 200 m"],
     );
     assert_rejected(
         &["run", "--shape", "cosine", "--height", "3", "--length", "4"],
@@ -236,11 +236,11 @@ fn bad_bump_options_are_one_line_naming_the_field() {
     );
     assert_rejected(
         &["run", "--enveloping", "--set", "tyre_radius_m=2"],
-        &["tyre_radius_m", "at most 1 m"],
+        &["tyre_radius_m", "from 0.1 m to 1 m"],
     );
     assert_rejected(
         &["run", "--set", "tyre_radius_m=0"],
-        &["tyre_radius_m", "greater than 0"],
+        &["tyre_radius_m", "from 0.1 m to 1 m"],
     );
 }
 

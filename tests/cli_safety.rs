@@ -180,7 +180,7 @@ fn a_shorter_travel_on_the_command_line_strikes_the_stop() {
     assert!(v["safety"]["rear_bump_stop"]["first_hit_s"].is_f64());
     let (code, _, stderr) = output(&["run", "--set", "front.rebound_travel_m=0"]);
     assert_eq!(code, Some(2));
-    assert!(stderr.contains("front.rebound_travel_m") && stderr.contains("greater than 0"));
+    assert!(stderr.contains("front.rebound_travel_m") && stderr.contains("from 0.001 m to 1 m"));
 }
 
 #[test]

@@ -208,11 +208,11 @@ fn paper_profile_is_symmetric_and_reaches_h() {
 #[test]
 fn invalid_bumps_name_the_field_and_the_range() {
     let cases = [
-        (4.0, 2.5, "height", "length/2"),
-        (4.0, 0.0, "height", "greater than 0"),
-        (4.0, -0.1, "height", "greater than 0"),
-        (0.0, 0.06, "length", "greater than 0"),
-        (-1.0, 0.06, "length", "greater than 0"),
+        (1.0, 0.6, "height", "length/2"),
+        (4.0, 0.0, "height", "from 0.001 m to 1 m"),
+        (4.0, -0.1, "height", "from 0.001 m to 1 m"),
+        (0.0, 0.06, "length", "from 0.05 m to 200 m"),
+        (-1.0, 0.06, "length", "from 0.05 m to 200 m"),
         (f64::NAN, 0.06, "length", "finite"),
         (4.0, f64::INFINITY, "height", "finite"),
     ];

@@ -445,7 +445,7 @@ fn a_vehicle_file_without_travel_keys_loads_with_the_defaults() {
         .unwrap_err()
         .to_string();
     assert!(
-        err.contains("front.bump_travel_m") && err.contains("greater than 0"),
+        err.contains("front.bump_travel_m") && err.contains("from 0.001 m to 1 m"),
         "{err}"
     );
 }

@@ -242,7 +242,7 @@ fn invalid_shapes_name_the_field_and_the_range() {
                 height_m: 0.06,
             },
             "length",
-            "greater than 0",
+            "from 0.05 m to 200 m",
         ),
         (
             Bump::Cosine {
@@ -260,7 +260,7 @@ fn invalid_shapes_name_the_field_and_the_range() {
                 ramp_shape: RampShape::Straight,
             },
             "ramp length",
-            "greater than 0",
+            "from 0.01 m to 100 m",
         ),
         (
             Bump::FlatTop {
@@ -270,12 +270,12 @@ fn invalid_shapes_name_the_field_and_the_range() {
                 ramp_shape: RampShape::Straight,
             },
             "plateau length",
-            "0 m or more",
+            "from 0 m to 200 m",
         ),
         (
             Bump::FlatTop {
-                height_m: 1.5,
-                ramp_length_m: 1.0,
+                height_m: 0.8,
+                ramp_length_m: 0.5,
                 plateau_length_m: 1.0,
                 ramp_shape: RampShape::Circular,
             },
@@ -290,7 +290,7 @@ fn invalid_shapes_name_the_field_and_the_range() {
                 ramp_shape: RampShape::Straight,
             },
             "height",
-            "greater than 0",
+            "from 0.001 m to 1 m",
         ),
     ];
     for (bump, field, range) in cases {

@@ -136,7 +136,7 @@ fn rk4_at_a_small_step_agrees_with_the_exact_discretization() {
 #[test]
 fn no_road_input_means_no_motion() {
     let vehicle = presets::vehicle("C").unwrap();
-    let d = Discretization::new(&HalfCar::new(&vehicle), 1e-3);
+    let d = Discretization::new(&HalfCar::new(&vehicle), 1e-3).unwrap();
     let zeros = vec![0.0; 5000];
     for series in d.run(State::zeros(), &zeros, &zeros) {
         assert!(series.iter().all(|&v| v == 0.0));
@@ -162,7 +162,7 @@ fn a_constant_road_lift_settles_to_the_static_solution() {
     for name in ["A", "C", "D", "E"] {
         let vehicle = presets::vehicle(name).unwrap();
         let halfcar = HalfCar::new(&vehicle);
-        let d = Discretization::new(&halfcar, 1e-3);
+        let d = Discretization::new(&halfcar, 1e-3).unwrap();
         let (hf, hr) = (0.05, 0.02);
         let (front, rear) = lift(hf, hr, 30_000);
         // Run the state itself to the end: the outputs alone cannot show z_uf and z_ur.
@@ -315,7 +315,7 @@ fn an_undamped_car_conserves_energy() {
     v.front.damping_ns_per_m = 0.0;
     v.rear.damping_ns_per_m = 0.0;
     let h = HalfCar::new(&v);
-    let d = Discretization::new(&h, 1e-3);
+    let d = Discretization::new(&h, 1e-3).unwrap();
     let energy = |x: &State| {
         let q = x.fixed_rows::<4>(0);
         let qd = x.fixed_rows::<4>(4);
@@ -328,7 +328,7 @@ fn an_undamped_car_conserves_energy() {
     }
     assert!(rel(energy(&x), e0) < 1e-9, "{} vs {e0}", energy(&x));
     // With damping the energy only goes down.
-    let damped = Discretization::new(&HalfCar::new(&presets::vehicle("D").unwrap()), 1e-3);
+    let damped = Discretization::new(&HalfCar::new(&presets::vehicle("D").unwrap()), 1e-3).unwrap();
     let mut x = State::from_column_slice(&[0.01, 0.002, -0.005, 0.004, 0.1, -0.05, 0.3, 0.0]);
     let mut previous = energy(&x);
     for _ in 0..2000 {
@@ -390,9 +390,13 @@ fn front_input_on_a_car_mirrors_rear_input_on_its_mirror_image() {
         .collect();
     let zeros = vec![0.0; n];
     let dt = 1e-3;
-    let original = Discretization::new(&HalfCar::new(&v), dt).run(State::zeros(), &bump, &zeros);
-    let mirror =
-        Discretization::new(&HalfCar::new(&mirrored(&v)), dt).run(State::zeros(), &zeros, &bump);
+    let original =
+        Discretization::new(&HalfCar::new(&v), dt)
+            .unwrap()
+            .run(State::zeros(), &bump, &zeros);
+    let mirror = Discretization::new(&HalfCar::new(&mirrored(&v)), dt)
+        .unwrap()
+        .run(State::zeros(), &zeros, &bump);
     // Equal up to rounding: the two matrix exponentials see permuted matrices.
     let scale: Vec<f64> = original.iter().map(|s| abs_max(s)).collect();
     for k in 0..n {
@@ -484,9 +488,58 @@ fn a_too_coarse_or_too_fine_time_step_is_refused() {
     );
     s.time_step_s = Some(1e-7);
     let message = simulate(&s).unwrap_err().to_string();
+    assert!(message.contains("at least 0.001 ms"), "{message}");
+    // 1 µs is accepted as a step, but the run would need 4.1 M samples: the advice names a
+    // step that fits and is fine enough (from 2.06 µs to the 1.44 ms the bump allows).
+    s.time_step_s = Some(1e-6);
+    let message = simulate(&s).err().expect("refused").to_string();
     assert!(message.contains("limit"), "{message}");
+    assert!(
+        message.contains("a time step from 0.00176892 ms to 1.44 ms fits"),
+        "{message}"
+    );
     s.time_step_s = Some(-1.0);
     assert!(simulate(&s).is_err());
+}
+
+#[test]
+fn advice_for_a_run_over_the_sample_limit_names_speeds_that_fit() {
+    // Flat-top ramps of 1 cm at 300 km/h need a step of 0.5 µs: 6 M samples, over the limit.
+    // The message names the speeds the tool accepts for this bump, and they are accepted.
+    let mut s = default_scenario("C");
+    s.bump = Bump::FlatTop {
+        height_m: 0.01,
+        ramp_length_m: 0.01,
+        plateau_length_m: 1.0,
+        ramp_shape: bumpsim::RampShape::Straight,
+    };
+    s.speed_mps = 300.0 / 3.6;
+    let message = simulate(&s).err().expect("refused").to_string();
+    assert!(message.contains("more than the limit"), "{message}");
+    let advice = message.split("; ").last().unwrap();
+    let prefix = "with the automatic time step, speeds from ";
+    assert!(advice.starts_with(prefix), "{message}");
+    let (low, high) = advice[prefix.len()..]
+        .trim_end_matches(" km/h fit")
+        .split_once(" km/h to ")
+        .unwrap();
+    let (low, high): (f64, f64) = (low.parse().unwrap(), high.parse().unwrap());
+    assert!(low == 1.0 && high > 10.0 && high < 300.0, "{message}");
+    for kmh in [low, (low + high) / 2.0, high] {
+        s.speed_mps = kmh / 3.6;
+        assert!(simulate(&s).is_ok(), "{kmh} km/h");
+    }
+    s.speed_mps = (high + 1.0) / 3.6;
+    assert!(simulate(&s).is_err());
+    // Never inf, NaN or a 300-digit number in a message.
+    assert!(
+        !message.contains("inf") && !message.contains("NaN"),
+        "{message}"
+    );
+    assert!(
+        message.split_whitespace().all(|w| w.len() < 40),
+        "{message}"
+    );
 }
 
 #[test]
@@ -511,13 +564,19 @@ fn bad_speeds_and_vehicles_are_errors_not_panics() {
 fn a_simulator_computes_each_discretization_once() {
     let mut simulator = Simulator::new();
     let v = presets::vehicle("C").unwrap();
-    let a = simulator.discretization(&v, 1e-3);
-    let b = simulator.discretization(&v, 1e-3);
+    let a = simulator.discretization(&v, 1e-3).unwrap();
+    let b = simulator.discretization(&v, 1e-3).unwrap();
     assert!(Arc::ptr_eq(&a, &b));
     let mut other = v.clone();
     other.front.damping_ns_per_m += 1.0;
-    assert!(!Arc::ptr_eq(&a, &simulator.discretization(&other, 1e-3)));
-    assert!(!Arc::ptr_eq(&a, &simulator.discretization(&v, 5e-4)));
+    assert!(!Arc::ptr_eq(
+        &a,
+        &simulator.discretization(&other, 1e-3).unwrap()
+    ));
+    assert!(!Arc::ptr_eq(
+        &a,
+        &simulator.discretization(&v, 5e-4).unwrap()
+    ));
     // The cached run equals a fresh one.
     let s = default_scenario("C");
     assert_eq!(
@@ -555,7 +614,7 @@ fn discretization_matrices_are_consistent_for_a_constant_input() {
     let v = presets::vehicle("C").unwrap();
     let h = HalfCar::new(&v);
     let (a, b) = h.state_space();
-    let d = Discretization::new(&h, 1e-3);
+    let d = Discretization::new(&h, 1e-3).unwrap();
     let gamma = d.gamma0 + d.gamma1;
     let lhs = a * gamma;
     let rhs = (d.phi - SMatrix::<f64, STATES, STATES>::identity()) * b;
@@ -567,7 +626,7 @@ fn the_blocked_free_response_equals_single_steps() {
     // Discretization::run advances free motion in blocks; stepping x ← Φx + Γ₀u + Γ₁u' one
     // sample at a time must give the same series, from rest and from a moving start.
     let v = presets::vehicle("E").unwrap();
-    let d = Discretization::new(&HalfCar::new(&v), 5e-4);
+    let d = Discretization::new(&HalfCar::new(&v), 5e-4).unwrap();
     let g = CircularSegment::new(0.6, 0.07).unwrap();
     let n = 1237; // not a multiple of the block length
     let front: Vec<f64> = (0..n)

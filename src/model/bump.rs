@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use serde::Serialize;
 
-use crate::error::{Error, Result, require_positive};
+use crate::error::{Error, Result, at_most, num, require_range};
 use crate::model::shapes::{
     CosineHump, FlatTop, InputKind, InputValue, Parabola, ProfileTable, RampShape, Shape,
 };
@@ -162,14 +162,28 @@ impl Geometry {
         }
     }
 
-    /// The steepest slope of the profile.
+    /// The steepest slope of the profile (rise over run) as reported: at most
+    /// [`VERTICAL_SLOPE`], which stands for a vertical edge (a semicircle's, a circular
+    /// ramp's of height equal to its length) or anything steeper than 1000:1.
     pub fn max_slope(&self) -> f64 {
-        match self {
+        let slope = match self {
             Geometry::Circular(g) => g.max_slope(),
             Geometry::Parabolic(g) => g.max_slope(),
             Geometry::Cosine(g) => g.max_slope(),
             Geometry::FlatTop(g) => g.max_slope(),
             Geometry::Profile(g) => g.max_slope(),
+        };
+        // `min` also maps a NaN (0/0 at a semicircle's edge) to the vertical.
+        slope.min(VERTICAL_SLOPE)
+    }
+
+    /// [`Geometry::max_slope`] in words: `12.0 %`, or `vertical` at [`VERTICAL_SLOPE`].
+    pub fn max_slope_text(&self) -> String {
+        let slope = self.max_slope();
+        if slope >= VERTICAL_SLOPE {
+            "vertical".to_string()
+        } else {
+            format!("{:.1} %", slope * 100.0)
         }
     }
 
@@ -477,20 +491,58 @@ pub struct CircularSegment {
     pub radius_m: f64,
 }
 
+/// The steepest slope reported (rise over run): 1000, 89.94°. A semicircle's edges and a
+/// profile's steps are vertical, an infinite slope, which is reported as this.
+pub const VERTICAL_SLOPE: f64 = 1000.0;
+
+/// Lowest bump accepted (m): below a millimetre the road's own texture is larger.
+pub const MIN_BUMP_HEIGHT_M: f64 = 0.001;
+/// Highest bump accepted (m): far above any traffic-calming device (they stay under 0.2 m), and
+/// still an obstacle a wheel can meet.
+pub const MAX_BUMP_HEIGHT_M: f64 = 1.0;
+/// Shortest bump accepted along the road (m): a 5 cm cable protector or rumble strip.
+pub const MIN_BUMP_LENGTH_M: f64 = 0.05;
+/// Longest bump accepted along the road (m), a flat-top's ramps and plateau together or a
+/// measured profile's whole extent.
+pub const MAX_BUMP_LENGTH_M: f64 = 200.0;
+
+/// Checks a hump's length and height against the bounds above and `H ≤ L/2` (both ends
+/// included); `family` names the shape in the message.
+pub(crate) fn check_hump(family: &str, length_m: f64, height_m: f64) -> Result<()> {
+    require_range(
+        "length",
+        length_m,
+        "m",
+        MIN_BUMP_LENGTH_M,
+        MAX_BUMP_LENGTH_M,
+    )?;
+    require_range(
+        "height",
+        height_m,
+        "m",
+        MIN_BUMP_HEIGHT_M,
+        MAX_BUMP_HEIGHT_M,
+    )?;
+    if !at_most(height_m, length_m / 2.0) {
+        return Err(Error::input(
+            "height",
+            format!(
+                "{} m is more than half the length ({} m); a {family} bump is at most half as high as it is long, so height ≤ length/2",
+                num(height_m),
+                num(length_m / 2.0)
+            ),
+        ));
+    }
+    Ok(())
+}
+
 impl CircularSegment {
-    /// Builds the segment; `0 < H ≤ L/2` (at most a semicircle) and `L > 0`.
+    /// Builds the segment; `H ≤ L/2` (at most a semicircle), and both within the bump bounds
+    /// ([`MIN_BUMP_HEIGHT_M`] …).
     pub fn new(length_m: f64, height_m: f64) -> Result<Self> {
-        require_positive("length", length_m, "m")?;
-        require_positive("height", height_m, "m")?;
-        if height_m > length_m / 2.0 {
-            return Err(Error::input(
-                "height",
-                format!(
-                    "{height_m} m is more than half the length ({} m); a circular bump is at most a semicircle, so 0 < height ≤ length/2",
-                    length_m / 2.0
-                ),
-            ));
-        }
+        check_hump("circular", length_m, height_m)?;
+        // A height a rounding step above L/2 is the semicircle.
+        let height_m = height_m.min(length_m / 2.0);
         let cos_alpha = Self::cos_alpha_root(length_m, height_m);
         // α itself from the half-angle identity tan(α/2) = H / (L/2): the same angle as
         // acos(cos_alpha), without acos's loss of precision near α = 0.
@@ -547,7 +599,8 @@ impl CircularSegment {
         (self.height_m - d * d / (r + root)).max(0.0)
     }
 
-    /// Steepest slope, at the edges: `tan α = (L/2)/(R − H)` (infinite for a semicircle).
+    /// Steepest slope, at the edges: `tan α = (L/2)/(R − H)` (infinite for a semicircle; the
+    /// reports show it as [`VERTICAL_SLOPE`], see [`Geometry::max_slope`]).
     pub fn max_slope(&self) -> f64 {
         self.length_m / 2.0 / (self.radius_m - self.height_m)
     }

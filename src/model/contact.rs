@@ -19,7 +19,9 @@
 use nalgebra::{SMatrix, SVector};
 use serde::Serialize;
 
+use crate::error::Result;
 use crate::model::halfcar::{DOF, HalfCar, STATES, State, StateMatrix, TRACKED, TrackedMatrix};
+use crate::model::simulate::{check_exponent, check_exponential};
 use crate::model::tyre::StaticLoads;
 use crate::model::vehicle::Vehicle;
 
@@ -157,6 +159,20 @@ impl FohStep {
         }
     }
 
+    /// [`FohStep::new`] for a full step, with the exponent and the result checked.
+    fn checked(a: &StateMatrix, b: &ModeInputMatrix, h: f64) -> Result<Self> {
+        let mut m = SMatrix::<f64, MODE_AUGMENTED, MODE_AUGMENTED>::zeros();
+        m.fixed_view_mut::<STATES, STATES>(0, 0).copy_from(&(a * h));
+        m.fixed_view_mut::<STATES, MODE_INPUTS>(0, STATES)
+            .copy_from(&(b * h));
+        check_exponent(m.as_slice(), MODE_AUGMENTED, h)?;
+        let step = FohStep::new(a, b, h);
+        check_exponential(step.phi.as_slice())?;
+        check_exponential(step.gamma0.as_slice())?;
+        check_exponential(step.gamma1.as_slice())?;
+        Ok(step)
+    }
+
     fn apply(&self, x: &State, u0: &ModeInput, u1: &ModeInput) -> State {
         self.phi * x + self.gamma0 * u0 + self.gamma1 * u1
     }
@@ -185,7 +201,11 @@ type Road = [f64; 2];
 
 impl Unilateral {
     /// Builds the four contact states of a (valid) vehicle for a time step.
-    pub fn new(vehicle: &Vehicle, time_step_s: f64) -> Self {
+    ///
+    /// Each state's exponent is checked before its exponential is taken (see
+    /// [`crate::model::simulate::MAX_EXPONENT_NORM`]); the partial steps taken to locate a
+    /// switch are shorter, so their exponents are smaller still.
+    pub fn new(vehicle: &Vehicle, time_step_s: f64) -> Result<Self> {
         let base = HalfCar::new(vehicle);
         let loads = StaticLoads::of(vehicle);
         let static_load_n = [loads.front_n, loads.rear_n];
@@ -196,7 +216,8 @@ impl Unilateral {
         let (a_linear, _) = base.state_space();
         // The body's rows do not involve the tyres, so one output matrix serves every state.
         let output = base.tracked_matrix(&a_linear);
-        let modes = std::array::from_fn(|mode| {
+        let mut modes = Vec::with_capacity(MODES);
+        for mode in 0..MODES {
             let mut halfcar = base.clone();
             let mut constant_force = [0.0; DOF];
             for wheel in Wheel::BOTH {
@@ -214,16 +235,18 @@ impl Unilateral {
             for (c, force) in constant_force.iter().enumerate() {
                 b[(DOF + c, 2)] = force / halfcar.mass[(c, c)];
             }
-            let step = FohStep::new(&a, &b, time_step_s);
-            Mode { a, b, step }
-        });
-        Unilateral {
+            let step = FohStep::checked(&a, &b, time_step_s)?;
+            modes.push(Mode { a, b, step });
+        }
+        Ok(Unilateral {
             time_step_s,
-            modes,
+            modes: modes
+                .try_into()
+                .unwrap_or_else(|_| unreachable!("one mode per contact state")),
             output,
             static_load_n,
             tyre_stiffness_n_per_m,
-        }
+        })
     }
 
     /// The time step this model was discretized for (s).
@@ -547,8 +570,9 @@ mod tests {
     fn every_contact_state_is_an_exact_discretization_of_its_own_matrices() {
         // Over a step, Φ of the state with both wheels on the road equals the linear model's.
         let vehicle = crate::presets::vehicle("D").unwrap();
-        let unilateral = Unilateral::new(&vehicle, 1e-3);
-        let linear = crate::model::simulate::Discretization::new(&HalfCar::new(&vehicle), 1e-3);
+        let unilateral = Unilateral::new(&vehicle, 1e-3).unwrap();
+        let linear =
+            crate::model::simulate::Discretization::new(&HalfCar::new(&vehicle), 1e-3).unwrap();
         let both_on = &unilateral.modes[0].step;
         assert!((both_on.phi - linear.phi).abs().max() < 1e-12);
         assert!(

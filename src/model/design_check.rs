@@ -10,12 +10,12 @@
 
 use serde::Serialize;
 
-use crate::error::{Error, Result, require_positive};
+use crate::error::{Error, Result, at_least, num, require_positive};
 use crate::model::bump::{Bump, ProfileMode};
 use crate::model::comfort::ComfortBand;
 use crate::model::contact::{TyreContact, Wheel};
 use crate::model::safety::WarningKind;
-use crate::model::simulate::{MAX_SPEED_KMH, Scenario, Simulator};
+use crate::model::simulate::{MAX_SPEED_KMH, Scenario, Simulator, check_speed_kmh};
 use crate::model::vehicle::{GRAVITY_MPS2, Vehicle};
 
 /// Discomfort limit on the peak vertical acceleration, in g (BRRC).
@@ -56,26 +56,15 @@ impl DesignCriteria {
 
     /// Checks every value; the first problem is returned, naming the option.
     pub fn validate(&self) -> Result<()> {
-        let speed = |field: &str, kmh: f64| -> Result<()> {
-            require_positive(field, kmh, "km/h")?;
-            if kmh > MAX_SPEED_KMH {
-                return Err(Error::input(
-                    field,
-                    format!(
-                        "{kmh} km/h is not allowed; it must be above 0 and at most {MAX_SPEED_KMH} km/h"
-                    ),
-                ));
-            }
-            Ok(())
-        };
-        speed("design-speed", self.design_speed_kmh)?;
-        speed("legal-speed", self.legal_speed_kmh)?;
-        if self.legal_speed_kmh < self.design_speed_kmh {
+        check_speed_kmh("design-speed", self.design_speed_kmh)?;
+        check_speed_kmh("legal-speed", self.legal_speed_kmh)?;
+        if !at_least(self.legal_speed_kmh, self.design_speed_kmh) {
             return Err(Error::input(
                 "legal-speed",
                 format!(
                     "{} km/h is below the design speed; it must be at least {} km/h and at most {MAX_SPEED_KMH} km/h",
-                    self.legal_speed_kmh, self.design_speed_kmh
+                    num(self.legal_speed_kmh),
+                    num(self.design_speed_kmh)
                 ),
             ));
         }

@@ -9,24 +9,11 @@ use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result, require_finite, require_positive};
-use crate::model::bump::{Bump, CircularSegment, Polyline, RoadProfile};
-
-/// Checks `0 < H ≤ L/2` and `L > 0` for a hump of the given family (`"parabolic"`, …).
-fn check_hump(family: &str, length_m: f64, height_m: f64) -> Result<()> {
-    require_positive("length", length_m, "m")?;
-    require_positive("height", height_m, "m")?;
-    if height_m > length_m / 2.0 {
-        return Err(Error::input(
-            "height",
-            format!(
-                "{height_m} m is more than half the length ({} m); a {family} bump is at most half as high as it is long, so 0 < height ≤ length/2",
-                length_m / 2.0
-            ),
-        ));
-    }
-    Ok(())
-}
+use crate::error::{Error, Result, at_least, at_most, num, require_finite, require_range};
+use crate::model::bump::{
+    Bump, CircularSegment, MAX_BUMP_HEIGHT_M, MAX_BUMP_LENGTH_M, MIN_BUMP_HEIGHT_M,
+    MIN_BUMP_LENGTH_M, Polyline, RoadProfile, check_hump,
+};
 
 /// A parabolic hump `z = 4H·x(L − x)/L²` for `0 ≤ x ≤ L` (the US 12 ft speed hump's profile).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -190,6 +177,9 @@ impl RampShape {
     }
 }
 
+/// Shortest flat-top ramp accepted (m).
+pub const MIN_RAMP_LENGTH_M: f64 = 0.01;
+
 /// A flat-top bump: a ramp up, a plateau at height H, a ramp down, each ramp of length
 /// `ramp_length_m` (a speed table or raised pedestrian crossing).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -214,20 +204,46 @@ impl FlatTop {
         plateau_length_m: f64,
         ramp_shape: RampShape,
     ) -> Result<Self> {
-        require_positive("height", height_m, "m")?;
-        require_positive("ramp length", ramp_length_m, "m")?;
-        require_finite("plateau length", plateau_length_m)?;
-        if plateau_length_m < 0.0 {
-            return Err(Error::input(
-                "plateau length",
-                format!("{plateau_length_m} m is not allowed; it must be 0 m or more"),
-            ));
-        }
-        if height_m > ramp_length_m {
+        require_range(
+            "height",
+            height_m,
+            "m",
+            MIN_BUMP_HEIGHT_M,
+            MAX_BUMP_HEIGHT_M,
+        )?;
+        require_range(
+            "ramp length",
+            ramp_length_m,
+            "m",
+            MIN_RAMP_LENGTH_M,
+            MAX_BUMP_LENGTH_M / 2.0,
+        )?;
+        require_range(
+            "plateau length",
+            plateau_length_m,
+            "m",
+            0.0,
+            MAX_BUMP_LENGTH_M,
+        )?;
+        if !at_most(height_m, ramp_length_m) {
             return Err(Error::input(
                 "height",
                 format!(
-                    "{height_m} m is more than the ramp length ({ramp_length_m} m); a flat-top's ramps rise at most as much as they are long, so 0 < height ≤ ramp length"
+                    "{} m is more than the ramp length ({} m); a flat-top's ramps rise at most as much as they are long, so height ≤ ramp length",
+                    num(height_m),
+                    num(ramp_length_m)
+                ),
+            ));
+        }
+        let height_m = height_m.min(ramp_length_m);
+        let total_m = 2.0 * ramp_length_m + plateau_length_m;
+        if !at_most(total_m, MAX_BUMP_LENGTH_M) {
+            return Err(Error::input(
+                "plateau length",
+                format!(
+                    "the flat-top is {} m long (two ramps and the plateau), more than the {} m allowed",
+                    num(total_m),
+                    num(MAX_BUMP_LENGTH_M)
                 ),
             ));
         }
@@ -448,6 +464,42 @@ impl ProfileTable {
                 message: "every height is 0: there is no bump".to_string(),
             });
         }
+        if let Some(i) = points
+            .iter()
+            .position(|&(_, h)| !at_most(h.abs(), MAX_BUMP_HEIGHT_M))
+        {
+            return Err(PointError::at(
+                i,
+                format!(
+                    "height = {} m; a profile's heights must be from -{max} m to {max} m",
+                    num(points[i].1),
+                    max = num(MAX_BUMP_HEIGHT_M)
+                ),
+            ));
+        }
+        let rise = points.iter().fold(0.0_f64, |m, &(_, h)| m.max(h.abs()));
+        if !at_least(rise, MIN_BUMP_HEIGHT_M) {
+            return Err(PointError {
+                index: None,
+                message: format!(
+                    "the profile rises at most {} m from the road; a bump must rise at least {} m",
+                    num(rise),
+                    num(MIN_BUMP_HEIGHT_M)
+                ),
+            });
+        }
+        let extent = points[last].0 - points[0].0;
+        if !(at_least(extent, MIN_BUMP_LENGTH_M) && at_most(extent, MAX_BUMP_LENGTH_M)) {
+            return Err(PointError {
+                index: None,
+                message: format!(
+                    "the profile is {} m long (first to last x); it must be from {} m to {} m",
+                    num(extent),
+                    num(MIN_BUMP_LENGTH_M),
+                    num(MAX_BUMP_LENGTH_M)
+                ),
+            });
+        }
         let x0 = points[0].0;
         let polyline = Polyline {
             distance_m: points.iter().map(|&(x, _)| x - x0).collect(),
@@ -582,26 +634,17 @@ impl ShapeInput {
     /// fields are checked by [`Bump::validate`]).
     pub fn check_length(&self, value_m: f64) -> Result<f64> {
         require_finite(self.field, value_m)?;
-        if let InputKind::Length {
-            min_m,
-            min_inclusive,
-            max_m,
-            ..
-        } = self.kind
+        if let InputKind::Length { min_m, max_m, .. } = self.kind
+            && !(at_least(value_m, min_m) && at_most(value_m, max_m))
         {
-            // Worded as the shapes' own checks word them.
-            let allowed = if min_inclusive {
-                (value_m < min_m).then(|| format!("it must be {min_m} m or more"))
-            } else {
-                (value_m <= min_m).then(|| format!("it must be greater than {min_m} m"))
-            }
-            .or_else(|| (value_m > max_m).then(|| format!("it must be {}", self.range)));
-            if let Some(allowed) = allowed {
-                return Err(Error::input(
-                    self.field,
-                    format!("{value_m} m is not allowed; {allowed}"),
-                ));
-            }
+            return Err(Error::input(
+                self.field,
+                format!(
+                    "{} m is not allowed; it must be {}",
+                    num(value_m),
+                    self.range
+                ),
+            ));
         }
         Ok(value_m)
     }
@@ -623,7 +666,7 @@ const fn length_input(
     field: &'static str,
     flag: &'static str,
     default_m: f64,
-    min_inclusive: bool,
+    (min_m, max_m): (f64, f64),
     range: &'static str,
 ) -> ShapeInput {
     ShapeInput {
@@ -633,9 +676,9 @@ const fn length_input(
         unit: "m",
         kind: InputKind::Length {
             default_m,
-            min_m: 0.0,
-            min_inclusive,
-            max_m: f64::INFINITY,
+            min_m,
+            min_inclusive: true,
+            max_m,
         },
         range,
     }
@@ -643,14 +686,21 @@ const fn length_input(
 
 /// Length and height of the humps, defaulting to the paper's 4 m × 6 cm example.
 const HUMP_INPUTS: &[ShapeInput] = &[
-    length_input("length_m", "length", "--length", 4.0, false, "above 0 m"),
+    length_input(
+        "length_m",
+        "length",
+        "--length",
+        4.0,
+        (MIN_BUMP_LENGTH_M, MAX_BUMP_LENGTH_M),
+        "from 0.05 m to 200 m",
+    ),
     length_input(
         "height_m",
         "height",
         "--height",
         0.06,
-        false,
-        "above 0 m and at most length/2",
+        (MIN_BUMP_HEIGHT_M, MAX_BUMP_HEIGHT_M),
+        "from 0.001 m to 1 m, and at most length/2",
     ),
 ];
 
@@ -662,24 +712,24 @@ const FLAT_TOP_INPUTS: &[ShapeInput] = &[
         "height",
         "--height",
         0.10,
-        false,
-        "above 0 m and at most the ramp length",
+        (MIN_BUMP_HEIGHT_M, MAX_BUMP_HEIGHT_M),
+        "from 0.001 m to 1 m, and at most the ramp length",
     ),
     length_input(
         "ramp_length_m",
         "ramp length",
         "--ramp-length",
         2.5,
-        false,
-        "above 0 m and at least the height",
+        (MIN_RAMP_LENGTH_M, MAX_BUMP_LENGTH_M / 2.0),
+        "from 0.01 m to 100 m, and at least the height",
     ),
     length_input(
         "plateau_length_m",
         "plateau length",
         "--plateau-length",
         4.0,
-        true,
-        "0 m or more",
+        (0.0, MAX_BUMP_LENGTH_M),
+        "from 0 m to 200 m, the whole flat-top at most 200 m",
     ),
     ShapeInput {
         key: "ramp_shape",

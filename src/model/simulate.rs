@@ -12,7 +12,7 @@ use std::sync::Arc;
 use nalgebra::SMatrix;
 use serde::Serialize;
 
-use crate::error::{Error, Result, require_positive};
+use crate::error::{Error, Result, at_least, num, require_finite, require_positive};
 use crate::model::bump::{Bump, ProfileMode, RoadProfile};
 use crate::model::comfort::WkFilter;
 use crate::model::contact::{ContactEvent, TyreContact, Unilateral};
@@ -29,6 +29,9 @@ pub const LEAD_IN_M: f64 = 1.0;
 pub const SETTLE_S: f64 = 3.0;
 /// Time step used unless the bump demands a finer one (s).
 pub const DEFAULT_TIME_STEP_S: f64 = 1e-3;
+/// Finest time step accepted when one is given (s). The automatic step may go lower for a short
+/// feature at high speed, where the sample limit then refuses the run with advice.
+pub const MIN_TIME_STEP_S: f64 = 1e-6;
 /// A wheel's passage over the bump is resolved by at least this many time steps.
 pub const MIN_STEPS_ON_BUMP: f64 = 200.0;
 /// Highest speed accepted (km/h).
@@ -55,6 +58,23 @@ pub struct Scenario {
     pub time_step_s: Option<f64>,
     /// The tyre model: the paper's linear tyre (the default) or one that cannot pull.
     pub tyre_contact: TyreContact,
+}
+
+/// Checks a speed in km/h: above 0 and at most [`MAX_SPEED_KMH`], the upper end included
+/// whatever unit the speed was typed in (300 km/h arrives as 300.00000000000006 after its trip
+/// through m/s). `field` names the option or key in the message.
+pub fn check_speed_kmh(field: &str, kmh: f64) -> Result<()> {
+    require_positive(field, kmh, "km/h")?;
+    if !crate::error::at_most(kmh, MAX_SPEED_KMH) {
+        return Err(Error::input(
+            field,
+            format!(
+                "{} km/h is not allowed; the speed must be above 0 and at most {MAX_SPEED_KMH} km/h",
+                crate::error::num(kmh)
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Converts km/h to m/s.
@@ -88,17 +108,7 @@ impl Scenario {
 
     /// Checks the speed: positive and at most [`MAX_SPEED_KMH`].
     pub fn validate_speed(speed_mps: f64) -> Result<()> {
-        let kmh = mps_to_kmh(speed_mps);
-        require_positive("speed", kmh, "km/h")?;
-        if kmh > MAX_SPEED_KMH {
-            return Err(Error::input(
-                "speed",
-                format!(
-                    "{kmh:.1} km/h is not allowed; the speed must be above 0 and at most {MAX_SPEED_KMH} km/h"
-                ),
-            ));
-        }
-        Ok(())
+        check_speed_kmh("speed", mps_to_kmh(speed_mps))
     }
 
     /// Checks every input; the first problem found is returned.
@@ -130,47 +140,52 @@ impl Scenario {
         let coarsest = feature_s / MIN_STEPS_ON_BUMP;
         let time_step_s = match self.time_step_s {
             Some(dt) => {
-                require_positive("time step", dt, "s")?;
-                if dt > coarsest * (1.0 + 1e-12) {
-                    let over = if feature_s < on_bump_s {
-                        format!(
-                            "takes {:.3} ms over the bump's shortest feature",
-                            feature_s * 1e3
-                        )
-                    } else {
-                        format!("is on the bump for {:.3} ms", on_bump_s * 1e3)
-                    };
-                    // In ms, rounded to the ns: 0.108 rather than 0.10799999999999998.
-                    let at_most_ms = (coarsest * 1e9).round() / 1e6;
+                require_finite("time step", dt)?;
+                if !at_least(dt, MIN_TIME_STEP_S) {
                     return Err(Error::input(
                         "time step",
                         format!(
-                            "{} ms is too coarse for this bump and speed; a wheel {over}, so the step must be above 0 and at most {at_most_ms} ms",
-                            dt * 1e3,
+                            "{} ms is not allowed; the step must be at least {} ms",
+                            num(dt * 1e3),
+                            num(MIN_TIME_STEP_S * 1e3)
+                        ),
+                    ));
+                }
+                if dt > coarsest * (1.0 + 1e-12) {
+                    let over = if feature_s < on_bump_s {
+                        format!(
+                            "takes {} ms over the bump's shortest feature",
+                            num(feature_s * 1e3)
+                        )
+                    } else {
+                        format!("is on the bump for {} ms", num(on_bump_s * 1e3))
+                    };
+                    return Err(Error::input(
+                        "time step",
+                        format!(
+                            "{} ms is too coarse for this bump and speed; a wheel {over}, so the step must be at most {} ms",
+                            num(dt * 1e3),
+                            num(coarsest * 1e3),
                         ),
                     ));
                 }
                 dt
             }
-            None => {
-                let mut dt = DEFAULT_TIME_STEP_S;
-                while dt > coarsest {
-                    dt /= 2.0;
-                }
-                dt
-            }
+            None => automatic_step(coarsest),
         };
         let front_on_s = LEAD_IN_M / v;
         let rear_on_s = (LEAD_IN_M + self.vehicle.wheelbase_m) / v;
         let rear_off_s = rear_on_s + on_bump_s;
         let end_s = rear_off_s + SETTLE_S;
         let steps = (end_s / time_step_s).ceil();
-        if steps.is_nan() || steps >= MAX_SAMPLES as f64 {
+        if !(steps < MAX_SAMPLES as f64) {
             return Err(Error::input(
                 "time step",
                 format!(
-                    "this scenario needs {steps:.0} samples of {:.4} ms, more than the limit of {MAX_SAMPLES}; use a longer bump, a lower speed or a coarser time step",
-                    time_step_s * 1e3
+                    "this scenario needs {} samples of {} ms, more than the limit of {MAX_SAMPLES}; {}",
+                    num(steps),
+                    num(time_step_s * 1e3),
+                    self.what_would_fit(profile, end_s, coarsest)
                 ),
             ));
         }
@@ -185,6 +200,65 @@ impl Scenario {
             },
         })
     }
+
+    /// Advice for a scenario over [`MAX_SAMPLES`] that names only what the tool accepts: a
+    /// coarser step that is still fine enough, or the speeds (tried from 1 to 300 km/h, with
+    /// the automatic step) at which this bump and vehicle fit.
+    fn what_would_fit(&self, profile: &dyn RoadProfile, end_s: f64, coarsest: f64) -> String {
+        let needed = end_s / (MAX_SAMPLES as f64 - 1.0);
+        if self.time_step_s.is_some() && needed <= coarsest {
+            return format!(
+                "a time step from {} ms to {} ms fits",
+                num(needed * 1e3),
+                num(coarsest * 1e3)
+            );
+        }
+        let distance_m = LEAD_IN_M + self.vehicle.wheelbase_m + profile.extent_m();
+        let feature_m = profile.shortest_feature_m().min(profile.extent_m());
+        let fits = |kmh: f64| {
+            let v = kmh_to_mps(kmh);
+            let dt = automatic_step(feature_m / v / MIN_STEPS_ON_BUMP);
+            ((distance_m / v + SETTLE_S) / dt).ceil() < MAX_SAMPLES as f64
+        };
+        // The whole km/h nearest the requested speed that fits, and the unbroken run of
+        // whole km/h around it that fit too.
+        let requested = self.speed_kmh().round().clamp(1.0, MAX_SPEED_KMH);
+        let nearest = (0..MAX_SPEED_KMH as u32)
+            .map(f64::from)
+            .flat_map(|d| [requested - d, requested + d])
+            .find(|&kmh| (1.0..=MAX_SPEED_KMH).contains(&kmh) && fits(kmh));
+        match nearest {
+            Some(kmh) => {
+                let mut low = kmh;
+                while low > 1.0 && fits(low - 1.0) {
+                    low -= 1.0;
+                }
+                let mut high = kmh;
+                while high < MAX_SPEED_KMH && fits(high + 1.0) {
+                    high += 1.0;
+                }
+                format!(
+                    "with the automatic time step, speeds from {} km/h to {} km/h fit",
+                    num(low),
+                    num(high)
+                )
+            }
+            None => format!(
+                "the bump's shortest feature ({} m) is too short to follow over a whole run at any speed; lengthen it",
+                num(feature_m)
+            ),
+        }
+    }
+}
+
+/// The automatic time step: 1 ms, halved until it is at most `coarsest` (and never below
+/// [`MIN_TIME_STEP_S`] / 2, where the sample limit refuses the run anyway).
+fn automatic_step(coarsest: f64) -> f64 {
+    let mut dt = DEFAULT_TIME_STEP_S;
+    while dt > coarsest && dt >= MIN_TIME_STEP_S {
+        dt /= 2.0;
+    }
+    dt
 }
 
 struct Timing {
@@ -257,6 +331,27 @@ impl Response {
         self.t_s.is_empty()
     }
 
+    /// Checks that every simulated sample is a finite number; the error names the signal.
+    pub fn check_finite(&self) -> Result<()> {
+        for (name, series) in [
+            ("vertical acceleration", &self.vertical_acceleration_mps2),
+            ("pitch", &self.pitch_deg),
+            ("front compression", &self.front_compression_m),
+            ("rear compression", &self.rear_compression_m),
+            ("bounce", &self.bounce_m),
+        ] {
+            // An OR over the whole series rather than a search that stops early: it
+            // vectorizes, and a finite run (the only common case) reads every sample anyway.
+            if series.iter().fold(false, |bad, v| bad | !v.is_finite()) {
+                return crate::finite::ensure_finite_series(
+                    &format!("the simulated {name}"),
+                    series,
+                );
+            }
+        }
+        Ok(())
+    }
+
     /// The series of one signal.
     pub fn signal(&self, signal: Signal) -> &[f64] {
         match signal {
@@ -302,7 +397,11 @@ impl Discretization {
     /// `d/dτ [x; u; Δu] = [[A·dt, B·dt, 0], [0, 0, I], [0, 0, 0]] · [x; u; Δu]` is autonomous,
     /// and its exponential holds Φ, Γ₁' (weight of u[k]) and Γ₂' (weight of Δu). Then
     /// Γ₀ = Γ₁' − Γ₂' and Γ₁ = Γ₂'.
-    pub fn new(halfcar: &HalfCar, time_step_s: f64) -> Self {
+    ///
+    /// The exponent is checked first ([`check_exponent`]) and the result after, so that a
+    /// vehicle and step whose motion cannot be resolved is an error, never an endless
+    /// computation or a NaN.
+    pub fn new(halfcar: &HalfCar, time_step_s: f64) -> Result<Self> {
         let (a, b) = halfcar.state_space();
         let mut m = SMatrix::<f64, AUGMENTED, AUGMENTED>::zeros();
         m.fixed_view_mut::<STATES, STATES>(0, 0)
@@ -311,7 +410,9 @@ impl Discretization {
             .copy_from(&(b * time_step_s));
         m.fixed_view_mut::<INPUTS, INPUTS>(STATES, STATES + INPUTS)
             .fill_with_identity();
+        check_exponent(m.as_slice(), AUGMENTED, time_step_s)?;
         let e = m.exp();
+        check_exponential(e.as_slice())?;
         let phi: StateMatrix = e.fixed_view::<STATES, STATES>(0, 0).into_owned();
         let g1: InputMatrix = e.fixed_view::<STATES, INPUTS>(0, STATES).into_owned();
         let g2: InputMatrix = e
@@ -328,7 +429,8 @@ impl Discretization {
             }
             power = phi * power;
         }
-        Discretization {
+        check_exponential(free_outputs.as_slice())?;
+        Ok(Discretization {
             time_step_s,
             phi,
             gamma0: g1 - g2,
@@ -336,7 +438,7 @@ impl Discretization {
             output,
             free_outputs,
             free_phi: power,
-        }
+        })
     }
 
     /// Runs the discrete system from the state `x0` over the sampled road inputs and returns the
@@ -456,6 +558,56 @@ impl Discretization {
     }
 }
 
+/// Largest 1-norm of an exponent `A·dt` handed to the matrix exponential.
+///
+/// nalgebra's `exp` scales the matrix down by 2^s until its norm is small, then squares s
+/// times; for a norm near 10⁴⁰ and above the scaling count overflows and the loop runs for
+/// ever. Far below that, each squaring also loses accuracy. With the vehicle parameters inside
+/// their plausibility bounds ([`crate::PARAMETERS`]) and the default step of 1 ms, the norm
+/// stays below about 2·10⁵; a coarser step set by hand for a slow crossing of a long bump can
+/// exceed this limit, and is then refused with the step that would do.
+pub const MAX_EXPONENT_NORM: f64 = 1e6;
+
+/// Checks an exponent (a column-major `n × n` matrix `A·dt`, augmented) before its
+/// exponential is taken: every entry finite and the 1-norm at most [`MAX_EXPONENT_NORM`].
+pub(crate) fn check_exponent(matrix: &[f64], n: usize, time_step_s: f64) -> Result<()> {
+    let mut norm: f64 = 0.0;
+    for column in matrix.chunks_exact(n) {
+        let sum: f64 = column.iter().map(|v| v.abs()).sum();
+        if !sum.is_finite() {
+            return Err(Error::numerical(
+                "the vehicle's equations of motion hold a number that is not finite; check its parameters",
+            ));
+        }
+        norm = norm.max(sum);
+    }
+    if norm > MAX_EXPONENT_NORM {
+        let at_most_s = time_step_s * MAX_EXPONENT_NORM / norm;
+        return Err(Error::input(
+            "time step",
+            format!(
+                "{} ms is too coarse for this vehicle's fastest motion (its equations over one step have norm {}, more than {}); use a time step of at most {} ms",
+                crate::error::num(time_step_s * 1e3),
+                crate::error::num(norm),
+                crate::error::num(MAX_EXPONENT_NORM),
+                crate::error::num(at_most_s * 1e3),
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Checks the result of a matrix exponential: every entry finite.
+pub(crate) fn check_exponential(matrix: &[f64]) -> Result<()> {
+    if matrix.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::numerical(
+            "the discrete-time model of this vehicle and time step is not finite; check the vehicle's parameters",
+        ))
+    }
+}
+
 /// Runs `work` compiled for AVX2 where the CPU has it, portable code elsewhere.
 ///
 /// The simulation is dense small matrix–vector products and scans over long series, so vector
@@ -539,33 +691,41 @@ impl Simulator {
     }
 
     /// The discretization for a vehicle and time step, computed once per pair.
-    pub fn discretization(&mut self, vehicle: &Vehicle, time_step_s: f64) -> Arc<Discretization> {
+    pub fn discretization(
+        &mut self,
+        vehicle: &Vehicle,
+        time_step_s: f64,
+    ) -> Result<Arc<Discretization>> {
         let key = (
             vehicle.parameter_values().map(f64::to_bits),
             time_step_s.to_bits(),
         );
-        if self.cache.len() >= Self::CACHE_LIMIT && !self.cache.contains_key(&key) {
+        if let Some(found) = self.cache.get(&key) {
+            return Ok(found.clone());
+        }
+        if self.cache.len() >= Self::CACHE_LIMIT {
             self.cache.clear();
         }
-        self.cache
-            .entry(key)
-            .or_insert_with(|| Arc::new(Discretization::new(&HalfCar::new(vehicle), time_step_s)))
-            .clone()
+        let made = Arc::new(Discretization::new(&HalfCar::new(vehicle), time_step_s)?);
+        self.cache.insert(key, made.clone());
+        Ok(made)
     }
 
     /// The unilateral-tyre model for a vehicle and time step, built once per pair.
-    pub fn unilateral(&mut self, vehicle: &Vehicle, time_step_s: f64) -> Arc<Unilateral> {
+    pub fn unilateral(&mut self, vehicle: &Vehicle, time_step_s: f64) -> Result<Arc<Unilateral>> {
         let key = (
             vehicle.parameter_values().map(f64::to_bits),
             time_step_s.to_bits(),
         );
-        if self.unilateral.len() >= Self::CACHE_LIMIT && !self.unilateral.contains_key(&key) {
+        if let Some(found) = self.unilateral.get(&key) {
+            return Ok(found.clone());
+        }
+        if self.unilateral.len() >= Self::CACHE_LIMIT {
             self.unilateral.clear();
         }
-        self.unilateral
-            .entry(key)
-            .or_insert_with(|| Arc::new(Unilateral::new(vehicle, time_step_s)))
-            .clone()
+        let made = Arc::new(Unilateral::new(vehicle, time_step_s)?);
+        self.unilateral.insert(key, made.clone());
+        Ok(made)
     }
 
     /// The ISO 2631-1 Wk filter for a time step, kept while the step stays the same.
@@ -588,13 +748,15 @@ impl Simulator {
     }
 
     /// Simulates one scenario into an existing response, reusing its buffers: a sweep that
-    /// keeps one `Response` allocates nothing per scenario. On error `response` is untouched.
+    /// keeps one `Response` allocates nothing per scenario. On an input error `response` is
+    /// untouched; when the motion comes out non-finite (which the parameter bounds are there to
+    /// prevent) it is emptied and the error says which signal failed.
     pub fn simulate_into(&mut self, scenario: &Scenario, response: &mut Response) -> Result<()> {
         scenario.vehicle.validate()?;
         let profile = scenario.road_profile()?;
         let timing = scenario.timing(profile.as_ref())?;
         let dt = timing.time_step_s;
-        let discretization = self.discretization(&scenario.vehicle, dt);
+        let discretization = self.discretization(&scenario.vehicle, dt)?;
 
         let v = scenario.speed_mps;
         let wheelbase = scenario.vehicle.wheelbase_m;
@@ -637,7 +799,7 @@ impl Simulator {
                 &r.road_rear_m,
                 &mut outputs,
             ),
-            TyreContact::Unilateral => self.unilateral(&scenario.vehicle, dt).run_into(
+            TyreContact::Unilateral => self.unilateral(&scenario.vehicle, dt)?.run_into(
                 &r.t_s,
                 &r.road_front_m,
                 &r.road_rear_m,
@@ -653,6 +815,10 @@ impl Simulator {
             r.bounce_m,
         ] = outputs;
 
+        if let Err(error) = r.check_finite() {
+            *r = Response::default();
+            return Err(error);
+        }
         r.time_step_s = dt;
         r.events = timing.events;
         r.lowpass = None;
@@ -712,7 +878,7 @@ mod tests {
     #[test]
     fn the_wide_vector_build_rounds_exactly_like_the_portable_one() {
         let vehicle = crate::presets::vehicle("D").unwrap();
-        let d = Discretization::new(&HalfCar::new(&vehicle), 1e-3);
+        let d = Discretization::new(&HalfCar::new(&vehicle), 1e-3).unwrap();
         let g = CircularSegment::new(0.9, 0.1).unwrap();
         let front: Vec<f64> = (0..3001)
             .map(|k| g.height_at(k as f64 * 1e-3 * 8.0 - 1.0))

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, require_finite, require_positive};
 use crate::model::bump::{Bump, ProfileMode};
-use crate::model::simulate::{MAX_SPEED_KMH, Response, Scenario, Simulator};
+use crate::model::simulate::{Response, Scenario, Simulator};
 use crate::model::vehicle::Vehicle;
 
 /// One measured case of a validation table: a bump at a speed, the measured peak |vertical
@@ -88,16 +88,7 @@ impl MeasuredCase {
                 ),
             ));
         }
-        require_positive("speed_kmh", self.speed_kmh, "km/h")?;
-        if self.speed_kmh > MAX_SPEED_KMH {
-            return Err(Error::input(
-                "speed_kmh",
-                format!(
-                    "{} km/h is not allowed; the speed must be above 0 and at most {MAX_SPEED_KMH} km/h",
-                    self.speed_kmh
-                ),
-            ));
-        }
+        crate::model::simulate::check_speed_kmh("speed_kmh", self.speed_kmh)?;
         require_positive("measured_mps2", self.measured_mps2, "m/s²")?;
         require_positive("paper_simulated_mps2", self.paper_simulated_mps2, "m/s²")?;
         require_finite("paper_printed_error_pct", self.paper_printed_error_pct)?;

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result, require_finite};
+use crate::error::{Error, Result, at_least, at_most, num, require_finite};
 
 /// Standard gravity (m/s²), for static loads.
 pub const GRAVITY_MPS2: f64 = 9.81;
@@ -91,16 +91,46 @@ pub enum AxleSide {
     Rear,
 }
 
-/// The lower bound a parameter must respect.
+/// The plausible range of a parameter, both ends included.
+///
+/// The ranges are wide enough for anything from a motorcycle to a 40 t truck or a 12 m bus,
+/// and narrow enough that the model's matrices stay well conditioned: inside them the fastest
+/// motion (a 1 kg wheel on a 10⁸ N/m tyre) keeps the matrix exponential's exponent below
+/// about 2·10⁵ at the default 1 ms step (see [`crate::model::simulate::MAX_EXPONENT_NORM`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Bound {
-    /// Strictly greater than zero.
-    Positive,
-    /// Zero or more.
-    NonNegative,
-    /// Strictly between 0 and 1.
-    Fraction,
+pub struct Bound {
+    /// Smallest value allowed.
+    pub min: f64,
+    /// Largest value allowed.
+    pub max: f64,
 }
+
+impl Bound {
+    const fn new(min: f64, max: f64) -> Bound {
+        Bound { min, max }
+    }
+}
+
+/// A share of the weight (front axle).
+const FRACTION: Bound = Bound::new(0.05, 0.95);
+/// A wheelbase (m): a small motorcycle's 1 m to the 20 m of an articulated vehicle.
+const WHEELBASE: Bound = Bound::new(0.5, 20.0);
+/// The sprung mass (kg): a 10 kg trailer body to a 100 t vehicle.
+const SPRUNG_MASS: Bound = Bound::new(10.0, 100_000.0);
+/// The pitch inertia (kg·m²): a 40 t truck with an 8 m wheelbase is about 2·10⁵.
+const PITCH_INERTIA: Bound = Bound::new(1.0, 1e7);
+/// A tyre's free radius (m): a scooter's 0.1 m to 1 m, above any road vehicle's.
+const TYRE_RADIUS: Bound = Bound::new(0.1, 1.0);
+/// An axle's unsprung mass (kg): a bicycle wheel to a heavy twin-tyre axle.
+const UNSPRUNG_MASS: Bound = Bound::new(1.0, 10_000.0);
+/// An axle's suspension rate (N/m): a car's is 10⁴–10⁵, a truck axle's a few 10⁶.
+const SUSPENSION_STIFFNESS: Bound = Bound::new(100.0, 1e8);
+/// An axle's damping (N·s/m): 0 (no damper) to 10⁶, beyond any real damper.
+const DAMPING: Bound = Bound::new(0.0, 1e6);
+/// An axle's tyre stiffness (N/m): a car tyre is 2·10⁵, four truck tyres about 4·10⁶.
+const TYRE_STIFFNESS: Bound = Bound::new(1_000.0, 1e8);
+/// Suspension travel to a stop (m).
+const TRAVEL: Bound = Bound::new(0.001, 1.0);
 
 /// Describes one numeric vehicle parameter: the key used in files and on the command line, how
 /// to read and write it, and what values it may take. The one list of parameters that the file
@@ -122,22 +152,18 @@ pub struct Parameter {
 }
 
 impl Parameter {
-    /// Checks a candidate value against this parameter's bound.
+    /// Checks a candidate value against this parameter's range (both ends included).
     pub fn check(&self, value: f64) -> Result<f64> {
         require_finite(self.key, value)?;
-        let ok = match self.bound {
-            Bound::Positive => value > 0.0,
-            Bound::NonNegative => value >= 0.0,
-            Bound::Fraction => value > 0.0 && value < 1.0,
-        };
-        if ok {
-            Ok(value)
+        if at_least(value, self.bound.min) && at_most(value, self.bound.max) {
+            // A value a rounding step outside an end is that end.
+            Ok(value.clamp(self.bound.min, self.bound.max))
         } else {
             Err(Error::input(
                 self.key,
                 format!(
-                    "{value} {} is not allowed; {}",
-                    self.unit,
+                    "{} is not allowed; {}",
+                    self.with_unit(value),
                     self.range_text()
                 ),
             ))
@@ -146,10 +172,18 @@ impl Parameter {
 
     /// The allowed range in words.
     pub fn range_text(&self) -> String {
-        match self.bound {
-            Bound::Positive => format!("it must be greater than 0 {}", self.unit),
-            Bound::NonNegative => format!("it must be 0 {} or more", self.unit),
-            Bound::Fraction => "it must be strictly between 0 and 1".to_string(),
+        format!(
+            "it must be from {} to {}",
+            self.with_unit(self.bound.min),
+            self.with_unit(self.bound.max)
+        )
+    }
+
+    fn with_unit(&self, value: f64) -> String {
+        if self.unit.is_empty() {
+            num(value)
+        } else {
+            format!("{} {}", num(value), self.unit)
         }
     }
 }
@@ -160,7 +194,7 @@ macro_rules! vehicle_param {
             key: $key,
             label: $label,
             unit: $unit,
-            bound: Bound::$bound,
+            bound: $bound,
             get: |v| v.$($field).+,
             set: |v, x| v.$($field).+ = x,
         }
@@ -173,107 +207,113 @@ pub const PARAMETERS: &[Parameter] = &[
         "front_weight_fraction",
         "front weight fraction",
         "",
-        Fraction,
+        FRACTION,
         front_weight_fraction
     ),
-    vehicle_param!("wheelbase_m", "wheelbase", "m", Positive, wheelbase_m),
+    vehicle_param!("wheelbase_m", "wheelbase", "m", WHEELBASE, wheelbase_m),
     vehicle_param!(
         "sprung_mass_kg",
         "sprung mass",
         "kg",
-        Positive,
+        SPRUNG_MASS,
         sprung_mass_kg
     ),
     vehicle_param!(
         "pitch_inertia_kgm2",
         "pitch inertia",
         "kg·m²",
-        Positive,
+        PITCH_INERTIA,
         pitch_inertia_kgm2
     ),
-    vehicle_param!("tyre_radius_m", "tyre radius", "m", Positive, tyre_radius_m),
+    vehicle_param!(
+        "tyre_radius_m",
+        "tyre radius",
+        "m",
+        TYRE_RADIUS,
+        tyre_radius_m
+    ),
     vehicle_param!(
         "front.unsprung_mass_kg",
         "front unsprung mass",
         "kg",
-        Positive,
+        UNSPRUNG_MASS,
         front.unsprung_mass_kg
     ),
     vehicle_param!(
         "front.suspension_stiffness_n_per_m",
         "front suspension stiffness",
         "N/m",
-        Positive,
+        SUSPENSION_STIFFNESS,
         front.suspension_stiffness_n_per_m
     ),
     vehicle_param!(
         "front.damping_ns_per_m",
         "front damping",
         "N·s/m",
-        NonNegative,
+        DAMPING,
         front.damping_ns_per_m
     ),
     vehicle_param!(
         "front.tyre_stiffness_n_per_m",
         "front tyre stiffness",
         "N/m",
-        Positive,
+        TYRE_STIFFNESS,
         front.tyre_stiffness_n_per_m
     ),
     vehicle_param!(
         "front.bump_travel_m",
         "front bump travel",
         "m",
-        Positive,
+        TRAVEL,
         front.bump_travel_m
     ),
     vehicle_param!(
         "front.rebound_travel_m",
         "front rebound travel",
         "m",
-        Positive,
+        TRAVEL,
         front.rebound_travel_m
     ),
     vehicle_param!(
         "rear.unsprung_mass_kg",
         "rear unsprung mass",
         "kg",
-        Positive,
+        UNSPRUNG_MASS,
         rear.unsprung_mass_kg
     ),
     vehicle_param!(
         "rear.suspension_stiffness_n_per_m",
         "rear suspension stiffness",
         "N/m",
-        Positive,
+        SUSPENSION_STIFFNESS,
         rear.suspension_stiffness_n_per_m
     ),
     vehicle_param!(
         "rear.damping_ns_per_m",
         "rear damping",
         "N·s/m",
-        NonNegative,
+        DAMPING,
         rear.damping_ns_per_m
     ),
     vehicle_param!(
         "rear.tyre_stiffness_n_per_m",
         "rear tyre stiffness",
         "N/m",
-        Positive,
+        TYRE_STIFFNESS,
         rear.tyre_stiffness_n_per_m
     ),
     vehicle_param!(
         "rear.bump_travel_m",
         "rear bump travel",
         "m",
-        Positive,
+        TRAVEL,
         rear.bump_travel_m
     ),
     vehicle_param!(
         "rear.rebound_travel_m",
         "rear rebound travel",
         "m",
-        Positive,
+        TRAVEL,
         rear.rebound_travel_m
     ),
 ];

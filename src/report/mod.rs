@@ -21,7 +21,7 @@ use crate::reference::{self, Table2Row};
 pub fn describe_bump(bump: &Bump, profile: ProfileMode) -> String {
     let slope = bump
         .geometry()
-        .map(|g| format!("steepest slope {:.1} %", g.max_slope() * 100.0))
+        .map(|g| format!("steepest slope {}", g.max_slope_text()))
         .unwrap_or_default();
     let shape = match bump {
         &Bump::Circular { length_m, height_m } => {

@@ -1607,7 +1607,7 @@ mod tests {
                 .error
                 .as_ref()
                 .unwrap()
-                .contains("0 N·s/m or more")
+                .contains("from 0 N·s/m to 1000000 N·s/m")
         );
         app.handle_key(press(KeyCode::Backspace));
         app.handle_key(press(KeyCode::Backspace));

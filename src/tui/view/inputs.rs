@@ -89,9 +89,9 @@ fn geometry(bump: &Bump) -> String {
             .map(|g| format!("R {:.3} m, α {:.2}°", g.radius_m, g.alpha_deg()))
             .unwrap_or_default(),
         (_, Ok(g)) => format!(
-            "{} m long, steepest {:.1} %",
+            "{} m long, steepest {}",
             crate::report::trim_float(bump.length_m()),
-            g.max_slope() * 100.0
+            g.max_slope_text()
         ),
         (_, Err(_)) => String::new(),
     }
