@@ -178,7 +178,7 @@ impl Scenario {
         let rear_off_s = rear_on_s + on_bump_s;
         let end_s = rear_off_s + SETTLE_S;
         let steps = (end_s / time_step_s).ceil();
-        if !(steps < MAX_SAMPLES as f64) {
+        if steps.is_nan() || steps >= MAX_SAMPLES as f64 {
             return Err(Error::input(
                 "time step",
                 format!(
