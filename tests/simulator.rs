@@ -492,7 +492,7 @@ fn a_too_coarse_or_too_fine_time_step_is_refused() {
     // 1 µs is accepted as a step, but the run would need 4.1 M samples: the advice names a
     // step that fits and is fine enough (from 2.06 µs to the 1.44 ms the bump allows).
     s.time_step_s = Some(1e-6);
-    let message = simulate(&s).err().expect("refused").to_string();
+    let message = refusal(&s);
     assert!(message.contains("limit"), "{message}");
     assert!(
         message.contains("a time step from 0.00176892 ms to 1.44 ms fits"),
@@ -514,7 +514,7 @@ fn advice_for_a_run_over_the_sample_limit_names_speeds_that_fit() {
         ramp_shape: bumpsim::RampShape::Straight,
     };
     s.speed_mps = 300.0 / 3.6;
-    let message = simulate(&s).err().expect("refused").to_string();
+    let message = refusal(&s);
     assert!(message.contains("more than the limit"), "{message}");
     let advice = message.split("; ").last().unwrap();
     let prefix = "with the automatic time step, speeds from ";
@@ -685,4 +685,12 @@ fn the_raw_road_lines_up_with_the_road_the_model_is_fed() {
         .fold(0.0, f64::max);
     assert!(worst < 1e-4, "{worst}");
     assert!(front.iter().any(|&h| h > 0.049));
+}
+
+/// The message a scenario is refused with (a response is too long to print on failure).
+fn refusal(s: &Scenario) -> String {
+    match simulate(s) {
+        Err(error) => error.to_string(),
+        Ok(_) => panic!("the scenario was accepted"),
+    }
 }
