@@ -600,9 +600,11 @@ fn run(args: &RunArgs) -> Result<Output> {
     // Safety and comfort from the acceleration as simulated (ISO 2631-1 weights it itself);
     // the low-pass, when asked for, then applies to the peaks only.
     let assessment = simulator.assess(&scenario.vehicle, &response);
+    assessment.check_finite()?;
     if let Some(cutoff_hz) = args.scenario.lowpass_hz()? {
         response.apply_lowpass(cutoff_hz)?;
     }
+    response.check_finite()?;
     Ok(Output::Text(match args.format {
         Format::Table => {
             let mut text = report::table::run(&scenario, &response);
@@ -653,9 +655,11 @@ fn compare(args: &CompareArgs) -> Result<Output> {
             let scenario = args.scenario.scenario(spec.trim())?;
             let mut response = simulator.simulate(&scenario)?;
             let assessment = simulator.assess(&scenario.vehicle, &response);
+            assessment.check_finite()?;
             if let Some(cutoff_hz) = lowpass_hz {
                 response.apply_lowpass(cutoff_hz)?;
             }
+            response.check_finite()?;
             Ok((scenario, response, assessment))
         })
         .collect::<Result<_>>()?;
@@ -870,6 +874,7 @@ fn sensitivity(args: &SensitivityArgs) -> Result<Output> {
         step,
         args.scenario.lowpass_hz()?,
     )?;
+    crate::finite::ensure_finite("the sensitivity analysis", &analysis)?;
     let signal = args.sort_by.signal();
     let lowpass_hz = args.scenario.lowpass_hz()?;
     Ok(Output::Text(match args.format {
@@ -892,6 +897,7 @@ fn validate(args: &ValidateArgs) -> Result<Output> {
     apply_overrides(&mut vehicle, &args.model.overrides)?;
     let options = args.model.options()?;
     let report = validation::evaluate(&table.rows, &vehicle, &options, &mut Simulator::new())?;
+    report.check_finite()?;
     Ok(Output::Text(match args.format {
         Format::Table => report::validation::table(&table, &report),
         Format::Json => report::json::to_text(&report::validation::json_value(&table, &report)),
@@ -991,7 +997,7 @@ fn check(args: &CheckArgs) -> Result<Output> {
         ramp_shape: None,
         profile_file: None,
         enveloping: false,
-        speed: design_speed_kmh.to_string(),
+        speed: args.design_speed.clone(),
         model: ModelArgs {
             profile: args.profile,
             points: args.points.clone(),
@@ -1030,6 +1036,8 @@ fn check(args: &CheckArgs) -> Result<Output> {
             )
         })
         .collect::<Result<Vec<_>>>()?;
+    // No verdict from a number that is not one.
+    crate::finite::ensure_finite("the design check", &checks)?;
     let passed = checks.iter().all(|c| c.passes());
     let (bump, profile) = (scenarios[0].bump.clone(), scenarios[0].profile);
     let text = match args.format {

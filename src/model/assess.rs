@@ -52,6 +52,24 @@ pub struct Assessment {
     pub comfort: Comfort,
 }
 
+impl Assessment {
+    /// Checks that every number read off the response is finite (the tyre loads, the weighted
+    /// acceleration, the safety and comfort summaries); the error names the first that is not.
+    /// A verdict is never drawn from a NaN: the command line and the terminal UI call this
+    /// before they show one.
+    pub fn check_finite(&self) -> crate::Result<()> {
+        use crate::finite::{ensure_finite, ensure_finite_series};
+        ensure_finite_series("the front tyre load", &self.front_tyre_load_n)?;
+        ensure_finite_series("the rear tyre load", &self.rear_tyre_load_n)?;
+        ensure_finite_series(
+            "the weighted vertical acceleration",
+            &self.weighted_acceleration_mps2,
+        )?;
+        ensure_finite("the safety summary", &self.safety)?;
+        ensure_finite("the comfort summary", &self.comfort)
+    }
+}
+
 thread_local! {
     static SIMULATOR: RefCell<Simulator> = RefCell::new(Simulator::new());
 }

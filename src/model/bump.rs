@@ -541,6 +541,13 @@ impl CircularSegment {
     /// ([`MIN_BUMP_HEIGHT_M`] …).
     pub fn new(length_m: f64, height_m: f64) -> Result<Self> {
         check_hump("circular", length_m, height_m)?;
+        Ok(Self::from_checked(length_m, height_m))
+    }
+
+    /// The segment for a length and height already checked to be positive and finite with
+    /// `H ≤ L/2` (up to rounding), outside the bounds of a bump of its own: a flat-top's
+    /// circular ramps are halves of such a segment, and may be shorter than any hump.
+    pub(crate) fn from_checked(length_m: f64, height_m: f64) -> Self {
         // A height a rounding step above L/2 is the semicircle.
         let height_m = height_m.min(length_m / 2.0);
         let cos_alpha = Self::cos_alpha_root(length_m, height_m);
@@ -549,13 +556,13 @@ impl CircularSegment {
         let alpha_rad = 2.0 * (2.0 * height_m).atan2(length_m);
         let quarter = length_m * length_m / 4.0;
         let radius_m = (quarter + height_m * height_m) / (2.0 * height_m);
-        Ok(CircularSegment {
+        CircularSegment {
             length_m,
             height_m,
             cos_alpha,
             alpha_rad,
             radius_m,
-        })
+        }
     }
 
     /// The non-trivial root x = cos α of the paper's quadratic (eq. 7–8)

@@ -189,6 +189,7 @@ pub fn check_vehicle(
         scenario.speed_mps = crate::model::simulate::kmh_to_mps(speed_kmh);
         let response = simulator.simulate(&scenario)?;
         let assessment = simulator.assess(vehicle, &response);
+        assessment.check_finite()?;
         let safety = &assessment.safety;
         let worst_stop = safety
             .warnings()

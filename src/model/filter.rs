@@ -207,6 +207,16 @@ impl Response {
             &applied.unfiltered_vertical_acceleration_mps2,
             &mut self.vertical_acceleration_mps2,
         );
+        if let Err(error) = crate::finite::ensure_finite_series(
+            "the low-passed vertical acceleration",
+            &self.vertical_acceleration_mps2,
+        ) {
+            // Leave the response as simulated rather than half filtered.
+            self.peaks.vertical_acceleration = applied.unfiltered_peak;
+            self.oscillation = applied.unfiltered_oscillation;
+            self.vertical_acceleration_mps2 = applied.unfiltered_vertical_acceleration_mps2;
+            return Err(error);
+        }
         let peak = metrics::max_abs(&self.t_s, &self.vertical_acceleration_mps2);
         self.peaks.vertical_acceleration = peak;
         self.oscillation = metrics::oscillation_with_peak(

@@ -248,7 +248,9 @@ impl FlatTop {
             ));
         }
         let arc = match ramp_shape {
-            RampShape::Circular => Some(CircularSegment::new(2.0 * ramp_length_m, height_m)?),
+            RampShape::Circular => {
+                Some(CircularSegment::from_checked(2.0 * ramp_length_m, height_m))
+            }
             _ => None,
         };
         Ok(FlatTop {

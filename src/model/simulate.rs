@@ -331,8 +331,17 @@ impl Response {
         self.t_s.is_empty()
     }
 
-    /// Checks that every simulated sample is a finite number; the error names the signal.
+    /// Checks that every simulated sample, peak and oscillation figure is a finite number; the
+    /// error names the signal.
     pub fn check_finite(&self) -> Result<()> {
+        self.check_finite_series()?;
+        crate::finite::ensure_finite("the peaks", &self.peaks)?;
+        crate::finite::ensure_finite("the oscillation count", &self.oscillation)
+    }
+
+    /// [`Response::check_finite`] for the series alone (the simulator checks them before it
+    /// takes the peaks).
+    fn check_finite_series(&self) -> Result<()> {
         for (name, series) in [
             ("vertical acceleration", &self.vertical_acceleration_mps2),
             ("pitch", &self.pitch_deg),
@@ -815,7 +824,7 @@ impl Simulator {
             r.bounce_m,
         ] = outputs;
 
-        if let Err(error) = r.check_finite() {
+        if let Err(error) = r.check_finite_series() {
             *r = Response::default();
             return Err(error);
         }

@@ -216,6 +216,21 @@ pub struct ValidationReport {
     pub summary: Summary,
 }
 
+impl ValidationReport {
+    /// Checks that every number reported is finite: each case's response, simulated peak and
+    /// errors, and the summary.
+    pub fn check_finite(&self) -> Result<()> {
+        for row in &self.rows {
+            row.response.check_finite()?;
+            crate::finite::ensure_finite(
+                &format!("the result of case {}", row.case.bump),
+                &(row.simulated_mps2, row.error_pct, row.paper_error_pct),
+            )?;
+        }
+        crate::finite::ensure_finite("the validation summary", &self.summary)
+    }
+}
+
 /// `(simulated − measured) / measured` in percent: positive when the model overestimates.
 pub fn error_pct(simulated: f64, measured: f64) -> f64 {
     (simulated - measured) / measured * 100.0
