@@ -136,11 +136,7 @@ pub fn resolve_bump(spec: &str) -> Result<BumpPreset> {
 
 /// Reads and checks a bump file.
 pub fn load_bump_file(path: &Path) -> Result<BumpPreset> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::File {
-        path: path.to_path_buf(),
-        line: None,
-        message: format!("cannot read the bump file: {e}"),
-    })?;
+    let text = crate::files::read_text(path, "bump file")?;
     parse_bump(&text, path)
 }
 
@@ -285,11 +281,7 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
 
 /// Reads a bump profile from a CSV file (see [`parse_profile_csv`]).
 pub fn load_profile_csv(path: &Path) -> Result<Bump> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::File {
-        path: path.to_path_buf(),
-        line: None,
-        message: format!("cannot read the profile file: {e}"),
-    })?;
+    let text = crate::files::read_text(path, "profile file")?;
     parse_profile_csv(&text, path)
 }
 

@@ -23,6 +23,7 @@ pub mod batch;
 pub mod bumps;
 pub mod cli;
 pub mod error;
+pub mod files;
 pub mod model;
 pub mod presets;
 pub mod reference;

@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
+use crate::files;
 use crate::model::validation::ValidationTable;
 use crate::model::vehicle::Vehicle;
 
@@ -71,13 +72,9 @@ fn is_builtin(name: &str) -> bool {
         .any(|(n, _)| n.eq_ignore_ascii_case(name))
 }
 
-/// Reads and checks a vehicle file.
+/// Reads and checks a vehicle file (a regular file of at most [`files::MAX_FILE_BYTES`]).
 pub fn load_vehicle_file(path: &Path) -> Result<Vehicle> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::File {
-        path: path.to_path_buf(),
-        line: None,
-        message: format!("cannot read the vehicle file: {e}"),
-    })?;
+    let text = files::read_text(path, "vehicle file")?;
     parse_vehicle(&text, path)
 }
 
@@ -135,7 +132,8 @@ pub fn vehicle_to_toml(vehicle: &Vehicle) -> String {
 }
 
 /// Every `*.toml` vehicle file in a directory, sorted by file name, and a message for each file
-/// that could not be used. A missing directory holds no vehicles.
+/// that could not be used (anything but a regular file among them too: a named pipe there is
+/// reported, never waited for). A missing directory holds no vehicles.
 pub fn load_vehicle_dir(dir: &Path) -> (Vec<(PathBuf, Vehicle)>, Vec<Error>) {
     let mut vehicles = Vec::new();
     let mut problems = Vec::new();
@@ -144,7 +142,7 @@ pub fn load_vehicle_dir(dir: &Path) -> (Vec<(PathBuf, Vehicle)>, Vec<Error>) {
     };
     let mut paths: Vec<PathBuf> = entries
         .filter_map(|entry| entry.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e == "toml") && p.is_file())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml") && !p.is_dir())
         .collect();
     paths.sort();
     for path in paths {
@@ -211,6 +209,12 @@ pub const PAPER_TABLE3: &str = include_str!("../presets/validation/paper-table3.
 /// The paper's Table 3: road measurements of a segment D car and the paper's simulated values.
 pub fn paper_table3() -> Result<ValidationTable> {
     parse_validation_table(PAPER_TABLE3, Path::new(PAPER_TABLE3_PATH))
+}
+
+/// Reads and checks a validation file (same schema as [`PAPER_TABLE3`]).
+pub fn load_validation_file(path: &Path) -> Result<ValidationTable> {
+    let text = files::read_text(path, "validation file")?;
+    parse_validation_table(&text, path)
 }
 
 /// Parses and checks the text of a validation file; `path` is only used in messages.
@@ -426,6 +430,43 @@ mod tests {
         assert_eq!(names.len(), 2, "{names:?}");
         // A missing directory is simply empty.
         assert!(load_vehicle_dir(&dir.path().join("nope")).0.is_empty());
+    }
+
+    #[test]
+    fn a_validation_file_is_read_through_the_same_checks() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("t3.toml");
+        std::fs::write(&path, PAPER_TABLE3).unwrap();
+        assert_eq!(
+            load_validation_file(&path).unwrap(),
+            paper_table3().unwrap()
+        );
+        let err = load_validation_file(dir.path()).unwrap_err().to_string();
+        assert!(
+            err.contains("cannot read the validation file: it is not a regular file"),
+            "{err}"
+        );
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_named_pipe_in_the_vehicles_directory_is_reported_not_waited_for() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("pipe.toml");
+        let status = std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let (vehicles, problems) = load_vehicle_dir(dir.path());
+        assert!(vehicles.is_empty());
+        assert_eq!(problems.len(), 1);
+        let message = problems[0].to_string();
+        assert!(message.contains("pipe.toml"), "{message}");
+        assert!(
+            message.contains("not a regular file (a named pipe)"),
+            "{message}"
+        );
     }
 
     #[test]

@@ -1,0 +1,151 @@
+//! User files on the command line: only regular files of bounded size are read (a named pipe
+//! or a device is refused at once, never waited for or read without end).
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+mod common;
+use common::bumpsim;
+
+/// Longer than any refusal takes by far: only a run that hangs reaches it.
+const HANG_GUARD: Duration = Duration::from_secs(30);
+
+/// Like `common::assert_rejected`, but the run is killed if it does not end (a hang fails the
+/// test instead of stalling the suite).
+fn assert_refused(args: &[&str], expected: &[&str]) {
+    let output = bumpsim().args(args).timeout(HANG_GUARD).output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(output.stdout.is_empty(), "{args:?}");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    for fragment in expected {
+        assert!(
+            stderr.contains(fragment),
+            "{args:?}: `{fragment}` missing from {stderr}"
+        );
+    }
+}
+
+fn mkfifo(path: &Path) {
+    let status = std::process::Command::new("mkfifo")
+        .arg(path)
+        .status()
+        .unwrap();
+    assert!(status.success(), "mkfifo {}", path.display());
+}
+
+fn text(path: &Path) -> &str {
+    path.to_str().unwrap()
+}
+
+/// A directory with a named pipe under each name a user file can have.
+fn pipes() -> (tempfile::TempDir, PathBuf, PathBuf, PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let vehicle = dir.path().join("vehicle.toml");
+    let bump = dir.path().join("bump.toml");
+    let profile = dir.path().join("profile.csv");
+    for path in [&vehicle, &bump, &profile] {
+        mkfifo(path);
+    }
+    (dir, vehicle, bump, profile)
+}
+
+#[test]
+fn a_named_pipe_is_refused_at_once_wherever_a_file_is_read() {
+    let (_dir, vehicle, bump, profile) = pipes();
+    let pipe = "is not a regular file (a named pipe)";
+    assert_refused(
+        &["run", "--vehicle", text(&vehicle)],
+        &[text(&vehicle), "cannot read the vehicle file", pipe],
+    );
+    assert_refused(
+        &["run", "--bump", text(&bump)],
+        &[text(&bump), "cannot read the bump file", pipe],
+    );
+    assert_refused(
+        &["run", "--profile-file", text(&profile)],
+        &[text(&profile), "cannot read the profile file", pipe],
+    );
+    assert_refused(
+        &["compare", "--vehicles", &format!("C,{}", text(&vehicle))],
+        &[text(&vehicle), pipe],
+    );
+    assert_refused(
+        &["validate", "--vehicle", text(&vehicle)],
+        &[text(&vehicle), pipe],
+    );
+}
+
+#[test]
+fn a_profile_named_by_a_bump_file_is_checked_the_same_way() {
+    let (dir, _vehicle, _bump, _profile) = pipes();
+    let bump = dir.path().join("measured.toml");
+    std::fs::write(
+        &bump,
+        "name = \"m\"\ndescription = \"d\"\nsource = \"s\"\nshape = \"profile\"\nfile = \"profile.csv\"\n",
+    )
+    .unwrap();
+    assert_refused(
+        &["run", "--bump", text(&bump)],
+        &["profile.csv", "cannot read the profile file", "named pipe"],
+    );
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn a_device_is_refused_instead_of_read_until_memory_runs_out() {
+    let device = "is not a regular file (a character device)";
+    assert_refused(
+        &["run", "--vehicle", "/dev/zero"],
+        &["/dev/zero: cannot read the vehicle file", device],
+    );
+    assert_refused(
+        &["run", "--bump", "/dev/zero"],
+        &["/dev/zero: cannot read the bump file", device],
+    );
+    assert_refused(
+        &["run", "--profile-file", "/dev/zero"],
+        &["/dev/zero: cannot read the profile file", device],
+    );
+    // Also through a link with an innocent name.
+    let dir = tempfile::tempdir().unwrap();
+    let link = dir.path().join("car.toml");
+    std::os::unix::fs::symlink("/dev/zero", &link).unwrap();
+    assert_refused(&["run", "--vehicle", text(&link)], &[text(&link), device]);
+}
+
+#[test]
+fn a_file_over_the_size_limit_is_refused_with_its_size() {
+    let dir = tempfile::tempdir().unwrap();
+    let big = dir.path().join("big.csv");
+    // Sparse: no disk space used.
+    std::fs::File::create(&big)
+        .unwrap()
+        .set_len(bumpsim::files::MAX_FILE_BYTES * 3)
+        .unwrap();
+    assert_refused(
+        &["run", "--profile-file", text(&big)],
+        &[
+            text(&big),
+            "cannot read the profile file: it is 12.0 MiB, more than the limit of 4 MiB",
+        ],
+    );
+    let big_vehicle = dir.path().join("big.toml");
+    std::fs::rename(&big, &big_vehicle).unwrap();
+    assert_refused(
+        &["run", "--vehicle", text(&big_vehicle)],
+        &["cannot read the vehicle file: it is 12.0 MiB"],
+    );
+}
+
+#[test]
+fn a_directory_is_refused_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let folder = dir.path().join("folder.toml");
+    std::fs::create_dir(&folder).unwrap();
+    assert_refused(
+        &["run", "--vehicle", text(&folder)],
+        &[text(&folder), "is not a regular file (a directory)"],
+    );
+}
