@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
-use crate::files;
+use crate::files::{self, IfExists, Saved};
 use crate::model::validation::ValidationTable;
 use crate::model::vehicle::Vehicle;
 
@@ -154,50 +154,100 @@ pub fn load_vehicle_dir(dir: &Path) -> (Vec<(PathBuf, Vehicle)>, Vec<Error>) {
     (vehicles, problems)
 }
 
-/// File name for a vehicle: its name with anything but letters, digits, `-` and `_` replaced.
+/// Characters no common file system takes in a name (Windows refuses all of these; `/` and
+/// `\` separate directories).
+const UNSAFE_IN_FILE_NAMES: [char; 9] = ['/', '\\', ':', '*', '?', '"', '<', '>', '|'];
+
+/// Characters that reorder the text around them: legal in a file name, but they make one name
+/// look like another.
+const BIDI_CONTROLS: [char; 12] = [
+    '\u{200e}', '\u{200f}', '\u{202a}', '\u{202b}', '\u{202c}', '\u{202d}', '\u{202e}', '\u{2066}',
+    '\u{2067}', '\u{2068}', '\u{2069}', '\u{feff}',
+];
+
+/// Longest file stem written, in bytes (file systems allow 255 bytes for the whole name).
+const MAX_STEM_BYTES: usize = 200;
+
+/// File name for a vehicle: its name as typed, Unicode letters and spaces included (`名前` →
+/// `名前.toml`), with only what a file name cannot safely hold replaced by `_`: path
+/// separators, control characters, the characters Windows refuses and text-direction
+/// controls. Leading and trailing dots and spaces are dropped (no hidden file, no `.` or
+/// `..`), a Windows device name (`con`, `lpt1`) gets a `_`, a very long name is cut, and a name
+/// with nothing readable left is `vehicle`.
+///
+/// Different names can give the same file name (`my/car` and `my_car`): [`save_vehicle_file`]
+/// never replaces an existing file unless asked to.
 pub fn vehicle_file_name(vehicle: &Vehicle) -> String {
-    let stem: String = vehicle
-        .name
+    format!("{}.toml", file_stem(&vehicle.name))
+}
+
+fn file_stem(name: &str) -> String {
+    let replaced: String = name
         .chars()
         .map(|c| {
-            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
-                c
-            } else {
+            if c.is_control() || UNSAFE_IN_FILE_NAMES.contains(&c) || BIDI_CONTROLS.contains(&c) {
                 '_'
+            } else {
+                c
             }
         })
         .collect();
-    let stem = if stem.trim_matches('_').is_empty() {
-        "vehicle".to_string()
+    let mut stem = replaced.trim_matches(['.', ' ']);
+    if stem.len() > MAX_STEM_BYTES {
+        let mut end = MAX_STEM_BYTES;
+        while !stem.is_char_boundary(end) {
+            end -= 1;
+        }
+        stem = stem[..end].trim_end_matches(['.', ' ']);
+    }
+    if stem.chars().all(|c| c == '_') {
+        return "vehicle".to_string();
+    }
+    // Windows reserves these device names, with any extension.
+    let device = stem.split('.').next().unwrap_or(stem).to_ascii_uppercase();
+    let reserved = matches!(device.as_str(), "CON" | "PRN" | "AUX" | "NUL")
+        || ((device.starts_with("COM") || device.starts_with("LPT"))
+            && device.len() == 4
+            && device.as_bytes()[3].is_ascii_digit()
+            && device.as_bytes()[3] != b'0');
+    if reserved {
+        format!("{stem}_")
     } else {
-        stem
-    };
-    format!("{stem}.toml")
+        stem.to_string()
+    }
 }
 
-/// Writes a vehicle file into `dir` (created if needed) and returns its path. The text goes to
-/// a temporary file first and is renamed into place, so a reader never sees half a file.
-pub fn save_vehicle_file(dir: &Path, vehicle: &Vehicle) -> Result<PathBuf> {
-    let io_error = |path: &Path, what: &str, e: std::io::Error| Error::File {
-        path: path.to_path_buf(),
-        line: None,
-        message: format!("cannot {what}: {e}"),
+/// A name for a copy of `vehicle` whose file does not exist in `dir` yet: the name with `-2`,
+/// `-3`, … (a name that already ends in `-N` counts on from it). `None` if the first thousand
+/// are all taken.
+pub fn unused_vehicle_name(dir: &Path, vehicle: &Vehicle) -> Option<String> {
+    let name = vehicle.name.as_str();
+    let numbered = name
+        .rsplit_once('-')
+        .and_then(|(base, n)| Some((base, n.parse::<u32>().ok()?)));
+    let (base, first) = match numbered {
+        Some((base, n)) if !base.is_empty() && (1..1_000_000).contains(&n) => (base, n + 1),
+        _ => (name, 2),
     };
+    (first..first + 1000)
+        .map(|n| format!("{base}-{n}"))
+        .find(|candidate| {
+            let stem = file_stem(candidate);
+            std::fs::symlink_metadata(dir.join(format!("{stem}.toml"))).is_err()
+        })
+}
+
+/// Writes a vehicle file into `dir` (created if needed), named by [`vehicle_file_name`], through
+/// [`files::save`]: a temporary file, synced and renamed into place, so a reader never sees half
+/// a file and nothing outside `dir` is written. An existing file of that name is replaced only
+/// with [`IfExists::Replace`]; otherwise the outcome is [`Saved::Exists`] and nothing is written.
+pub fn save_vehicle_file(dir: &Path, vehicle: &Vehicle, if_exists: IfExists) -> Result<Saved> {
     vehicle.validate()?;
-    std::fs::create_dir_all(dir).map_err(|e| io_error(dir, "create the vehicles directory", e))?;
-    let path = dir.join(vehicle_file_name(vehicle));
-    let temporary = dir.join(format!(".{}.tmp", vehicle_file_name(vehicle)));
     let text = format!(
         "# Vehicle file written by bumpsim; keys as in presets/vehicles/*.toml.\n{}",
         vehicle_to_toml(vehicle)
     );
-    std::fs::write(&temporary, text)
-        .map_err(|e| io_error(&temporary, "write the vehicle file", e))?;
-    std::fs::rename(&temporary, &path).map_err(|e| {
-        let _ = std::fs::remove_file(&temporary);
-        io_error(&path, "move the vehicle file into place", e)
-    })?;
-    Ok(path)
+    files::save(dir, &vehicle_file_name(vehicle), &text, if_exists)
 }
 
 /// Where the paper's Table 3 lives in the source tree (and in messages about it).
@@ -415,8 +465,11 @@ mod tests {
         let mut v = vehicle("D").unwrap();
         v.name = "my D/car".into();
         v.front.damping_ns_per_m = 4321.0;
-        let path = save_vehicle_file(dir.path(), &v).unwrap();
-        assert_eq!(path.file_name().unwrap(), "my_D_car.toml");
+        let Saved::Written(path) = save_vehicle_file(dir.path(), &v, IfExists::Keep).unwrap()
+        else {
+            panic!("nothing was there")
+        };
+        assert_eq!(path.file_name().unwrap(), "my D_car.toml");
         std::fs::write(dir.path().join("broken.toml"), "name = 3").unwrap();
         let (vehicles, problems) = load_vehicle_dir(dir.path());
         assert_eq!(vehicles, vec![(path, v)]);
@@ -430,6 +483,122 @@ mod tests {
         assert_eq!(names.len(), 2, "{names:?}");
         // A missing directory is simply empty.
         assert!(load_vehicle_dir(&dir.path().join("nope")).0.is_empty());
+    }
+
+    fn named(name: &str) -> Vehicle {
+        let mut v = vehicle("C").unwrap();
+        v.name = name.into();
+        v
+    }
+
+    fn file_name_of(name: &str) -> String {
+        vehicle_file_name(&named(name))
+    }
+
+    #[test]
+    fn file_names_keep_the_name_readable_and_replace_only_what_is_unsafe() {
+        for (name, file) in [
+            ("名前", "名前.toml"),
+            ("Citroën C4", "Citroën C4.toml"),
+            ("my car", "my car.toml"),
+            ("my_car", "my_car.toml"),
+            ("my/car", "my_car.toml"),
+            ("a\\b:c*d?e\"f<g>h|i", "a_b_c_d_e_f_g_h_i.toml"),
+            ("bell\u{7}esc\u{1b}[2J", "bell_esc_[2J.toml"),
+            ("rtl\u{202e}lmth.exe", "rtl_lmth.exe.toml"),
+            (".hidden", "hidden.toml"),
+            ("..", "vehicle.toml"),
+            (".", "vehicle.toml"),
+            ("*", "vehicle.toml"),
+            ("  trailing dot. ", "trailing dot.toml"),
+            ("🚗", "🚗.toml"),
+            ("con", "con_.toml"),
+            ("LPT1.x", "LPT1.x_.toml"),
+            ("COM0", "COM0.toml"),
+            ("C-custom", "C-custom.toml"),
+        ] {
+            assert_eq!(file_name_of(name), file, "{name:?}");
+        }
+        // A very long name is cut at a character boundary, under 255 bytes in all.
+        let long = file_name_of(&"é".repeat(300));
+        assert!(
+            long.len() <= MAX_STEM_BYTES + 5 && long.ends_with("é.toml"),
+            "{long}"
+        );
+    }
+
+    #[test]
+    fn names_that_give_the_same_file_never_overwrite_each_other() {
+        let dir = tempfile::tempdir().unwrap();
+        let first = named("my_car");
+        let written = save_vehicle_file(dir.path(), &first, IfExists::Keep).unwrap();
+        let path = dir.path().join("my_car.toml");
+        assert_eq!(written, Saved::Written(path.clone()));
+        let mut second = named("my/car");
+        second.sprung_mass_kg = 1234.0;
+        assert_eq!(
+            save_vehicle_file(dir.path(), &second, IfExists::Keep).unwrap(),
+            Saved::Exists(path.clone())
+        );
+        assert_eq!(load_vehicle_file(&path).unwrap(), first, "untouched");
+        // Only when asked.
+        assert_eq!(
+            save_vehicle_file(dir.path(), &second, IfExists::Replace).unwrap(),
+            Saved::Written(path.clone())
+        );
+        assert_eq!(load_vehicle_file(&path).unwrap(), second);
+        // Names made only of unsafe characters all map to vehicle.toml: the second is refused.
+        let star = save_vehicle_file(dir.path(), &named("*"), IfExists::Keep).unwrap();
+        assert_eq!(star, Saved::Written(dir.path().join("vehicle.toml")));
+        assert_eq!(
+            save_vehicle_file(dir.path(), &named("."), IfExists::Keep).unwrap(),
+            Saved::Exists(dir.path().join("vehicle.toml"))
+        );
+    }
+
+    #[test]
+    fn the_name_offered_instead_has_no_file_yet() {
+        let dir = tempfile::tempdir().unwrap();
+        let v = named("C-custom");
+        assert_eq!(unused_vehicle_name(dir.path(), &v).unwrap(), "C-custom-2");
+        for name in ["C-custom", "C-custom-2", "C-custom-3"] {
+            let _ = save_vehicle_file(dir.path(), &named(name), IfExists::Keep).unwrap();
+        }
+        assert_eq!(unused_vehicle_name(dir.path(), &v).unwrap(), "C-custom-4");
+        // Counting goes on from a number the name already ends in.
+        assert_eq!(
+            unused_vehicle_name(dir.path(), &named("C-custom-2")).unwrap(),
+            "C-custom-4"
+        );
+        assert_eq!(
+            unused_vehicle_name(dir.path(), &named("-7")).unwrap(),
+            "-7-2"
+        );
+    }
+
+    #[test]
+    fn vehicles_with_awkward_names_load_back_as_saved() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut saved = Vec::new();
+        for name in [
+            "名前",
+            "esc\u{1b}[2J\u{7}",
+            "quote \" and \\",
+            ".hidden",
+            "tab\tname",
+        ] {
+            let mut v = named(name);
+            v.description = format!("line one\nline two {name}");
+            let Saved::Written(path) = save_vehicle_file(dir.path(), &v, IfExists::Keep).unwrap()
+            else {
+                panic!("{name:?} collided")
+            };
+            saved.push((path, v));
+        }
+        saved.sort_by(|a, b| a.0.cmp(&b.0));
+        let (loaded, problems) = load_vehicle_dir(dir.path());
+        assert!(problems.is_empty(), "{problems:?}");
+        assert_eq!(loaded, saved);
     }
 
     #[test]

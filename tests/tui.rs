@@ -156,7 +156,7 @@ fn help_overlay_scrolls_at_80x24() {
     h.press(KeyCode::Char('?'));
     let first = h.text();
     assert!(first.contains("Anywhere") && first.contains("scroll"));
-    for _ in 0..40 {
+    for _ in 0..60 {
         h.press(KeyCode::Down);
     }
     let last = h.text();
@@ -646,4 +646,175 @@ fn the_contact_mode_is_a_toggle() {
         "the wheels fly and land"
     );
     assert!(h.text().contains("unilateral"));
+}
+
+fn with_vehicles_dir(width: u16, height: u16, dir: &std::path::Path) -> Harness {
+    Harness::with_options(
+        width,
+        height,
+        Options {
+            vehicles_dir: Some(dir.to_path_buf()),
+            ..Options::default()
+        },
+    )
+}
+
+fn ctrl_s(h: &mut Harness) {
+    h.press_with(KeyCode::Char('s'), KeyModifiers::CONTROL);
+}
+
+/// A file named like the custom vehicle's, already in the directory.
+fn plant_c_custom(dir: &std::path::Path) -> String {
+    let mut other = bumpsim::presets::vehicle("D").unwrap();
+    other.name = "C-custom".into();
+    other.description = "someone else's car".into();
+    let text = bumpsim::presets::vehicle_to_toml(&other);
+    std::fs::write(dir.join("C-custom.toml"), &text).unwrap();
+    text
+}
+
+#[test]
+fn saving_over_an_existing_file_asks_first() {
+    let dir = tempfile::tempdir().unwrap();
+    let planted = plant_c_custom(dir.path());
+    let existing = dir.path().join("C-custom.toml");
+    let mut h = with_vehicles_dir(100, 30, dir.path());
+    h.press(KeyCode::Char('e'));
+    ctrl_s(&mut h);
+    let prompt = h.app.overwrite_prompt.clone().expect("the form asks");
+    assert_eq!(prompt.path, existing);
+    assert_eq!(std::fs::read_to_string(&existing).unwrap(), planted);
+    let text = h.text();
+    assert!(
+        text.contains("C-custom.toml exists in the vehicles directory: replace it?"),
+        "{text}"
+    );
+    assert!(
+        text.contains("o overwrite · r save as C-custom-2.toml · Esc cancel"),
+        "{text}"
+    );
+    assert!(
+        text.contains("o overwrite  r save as new  Esc/n cancel"),
+        "the footer has the same keys: {text}"
+    );
+    insta::assert_snapshot!("overwrite_prompt_100x30", h.frame());
+
+    // Keys that mean something elsewhere do nothing here; Esc cancels and writes nothing.
+    h.press(KeyCode::Char('q'));
+    h.press(KeyCode::Down);
+    assert!(h.app.overwrite_prompt.is_some() && !h.app.should_quit);
+    h.press(KeyCode::Esc);
+    assert!(h.app.overwrite_prompt.is_none());
+    assert!(h.app.overlay.is_some(), "the form stays open");
+    assert_eq!(std::fs::read_to_string(&existing).unwrap(), planted);
+    assert!(
+        h.text()
+            .contains("not saved: C-custom.toml is kept as it was")
+    );
+
+    // r: the vehicle takes the free name and its own file.
+    ctrl_s(&mut h);
+    h.press(KeyCode::Char('r'));
+    assert!(h.app.overwrite_prompt.is_none());
+    assert_eq!(h.app.vehicle().name, "C-custom-2");
+    let renamed = dir.path().join("C-custom-2.toml");
+    assert_eq!(
+        bumpsim::presets::load_vehicle_file(&renamed).unwrap(),
+        *h.app.vehicle()
+    );
+    assert_eq!(std::fs::read_to_string(&existing).unwrap(), planted);
+    let notice = h.app.notice.clone().unwrap();
+    assert!(
+        !notice.is_error && notice.text == format!("saved {}", renamed.display()),
+        "{notice:?}"
+    );
+    assert!(
+        h.text().contains("C-custom-2.toml"),
+        "the file name is shown"
+    );
+
+    // Saving again asks again (the file is there now); o replaces it.
+    let row = bumpsim::tui::app::Form::TEXT_ROWS
+        + bumpsim::PARAMETERS
+            .iter()
+            .position(|p| p.key == "sprung_mass_kg")
+            .unwrap();
+    for _ in 0..row {
+        h.press(KeyCode::Down);
+    }
+    h.press(KeyCode::Enter);
+    for _ in 0..6 {
+        h.press(KeyCode::Backspace);
+    }
+    h.type_text("1000");
+    h.press(KeyCode::Enter);
+    ctrl_s(&mut h);
+    let prompt = h.app.overwrite_prompt.clone().unwrap();
+    assert_eq!(prompt.path, renamed);
+    assert_eq!(
+        prompt.alternative.as_ref().map(|(_, file)| file.as_str()),
+        Some("C-custom-3.toml")
+    );
+    h.press(KeyCode::Char('o'));
+    assert!(h.app.overwrite_prompt.is_none());
+    let reloaded = bumpsim::presets::load_vehicle_file(&renamed).unwrap();
+    assert_eq!(reloaded.sprung_mass_kg, 1000.0);
+    assert_eq!(reloaded, *h.app.vehicle());
+    assert_eq!(std::fs::read_to_string(&existing).unwrap(), planted);
+    // One list entry per file.
+    let files: Vec<_> = h
+        .app
+        .vehicles
+        .iter()
+        .filter(|e| matches!(&e.origin, bumpsim::tui::app::Origin::File(p) if *p == renamed))
+        .collect();
+    assert_eq!(files.len(), 1);
+    let mut names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        ["C-custom-2.toml", "C-custom.toml"],
+        "no temporary file"
+    );
+}
+
+#[test]
+fn the_overwrite_question_is_visible_on_a_small_screen() {
+    let dir = tempfile::tempdir().unwrap();
+    plant_c_custom(dir.path());
+    let mut h = with_vehicles_dir(80, 24, dir.path());
+    h.press(KeyCode::Char('e'));
+    ctrl_s(&mut h);
+    let text = h.text();
+    assert!(
+        text.contains("C-custom.toml exists in the vehicles directory"),
+        "{text}"
+    );
+    assert!(
+        text.contains("o overwrite · r save as C-custom-2.toml"),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_unicode_name_is_saved_under_a_readable_file_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = with_vehicles_dir(100, 30, dir.path());
+    h.press(KeyCode::Char('e'));
+    h.press(KeyCode::Enter); // the name row
+    for _ in 0..20 {
+        h.press(KeyCode::Backspace);
+    }
+    h.type_text("名前");
+    h.press(KeyCode::Enter);
+    ctrl_s(&mut h);
+    let path = dir.path().join("名前.toml");
+    assert_eq!(
+        bumpsim::presets::load_vehicle_file(&path).unwrap(),
+        *h.app.vehicle()
+    );
+    assert!(h.text().contains("名前.toml"));
 }

@@ -8,6 +8,7 @@ use std::time::Duration;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use crate::error::Error;
+use crate::files::{IfExists, Saved};
 use crate::model::assess::Assessment;
 use crate::model::bump::{Bump, ProfileMode};
 use crate::model::contact::TyreContact;
@@ -296,6 +297,16 @@ pub enum Overlay {
     Form(Form),
 }
 
+/// A save that would replace an existing file, waiting for the user's answer (shown in the
+/// vehicle form).
+#[derive(Debug, Clone, PartialEq)]
+pub struct OverwritePrompt {
+    /// The file that exists.
+    pub path: PathBuf,
+    /// A vehicle name whose file is free, offered instead (`C-custom-2`), with that file's name.
+    pub alternative: Option<(String, String)>,
+}
+
 /// The simulator's state as the status line reports it.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Status {
@@ -338,6 +349,8 @@ pub struct App {
     pub field_error: Option<String>,
     /// The open overlay, if any.
     pub overlay: Option<Overlay>,
+    /// A save waiting for "overwrite, rename or cancel" (the vehicle form is open under it).
+    pub overwrite_prompt: Option<OverwritePrompt>,
     /// Simulator status.
     pub status: Status,
     /// A message for the status line.
@@ -440,6 +453,7 @@ impl App {
             editor: None,
             field_error: None,
             overlay: None,
+            overwrite_prompt: None,
             status: Status::Computing,
             notice,
             marked,
@@ -657,6 +671,9 @@ impl App {
         if self.editor.is_some() {
             return vec![Scope::Editing];
         }
+        if self.overwrite_prompt.is_some() {
+            return vec![Scope::Overwrite];
+        }
         match self.overlay {
             Some(Overlay::Help(_)) => vec![Scope::Help],
             Some(Overlay::Form(_)) => vec![Scope::Form],
@@ -690,6 +707,9 @@ impl App {
         }
         let action = keys::action_for(&key, &self.scopes())?;
         self.notice = None;
+        if let Some(prompt) = self.overwrite_prompt.take() {
+            return self.handle_overwrite(action, prompt);
+        }
         match self.overlay {
             Some(Overlay::Help(offset)) => {
                 self.handle_help(action, offset);
@@ -838,7 +858,11 @@ impl App {
                 self.sensitivity_step = SENSITIVITY_STEPS[next];
                 self.request()
             }
-            Action::Save | Action::Close | Action::Apply => None,
+            Action::Save
+            | Action::Close
+            | Action::Apply
+            | Action::Overwrite
+            | Action::SaveRenamed => None,
         }
     }
 
@@ -1115,10 +1139,43 @@ impl App {
                 None
             }
             Action::Save => {
-                self.save_custom();
+                self.save_custom(IfExists::Keep);
                 None
             }
             _ => None,
+        }
+    }
+
+    /// The answer to "this file exists": replace it, save under the free name, or leave it.
+    fn handle_overwrite(&mut self, action: Action, prompt: OverwritePrompt) -> Option<Request> {
+        match action {
+            Action::Overwrite => {
+                self.save_custom(IfExists::Replace);
+                None
+            }
+            Action::SaveRenamed => match prompt.alternative {
+                Some((name, _)) => {
+                    let custom = self.custom_index();
+                    self.vehicles[custom].vehicle.name = name;
+                    self.save_custom(IfExists::Keep);
+                    self.request()
+                }
+                None => {
+                    self.overwrite_prompt = Some(prompt);
+                    None
+                }
+            },
+            Action::Close => {
+                self.notice = Some(Notice {
+                    text: format!("not saved: {} is kept as it was", file_name(&prompt.path)),
+                    is_error: false,
+                });
+                None
+            }
+            _ => {
+                self.overwrite_prompt = Some(prompt);
+                None
+            }
         }
     }
 
@@ -1145,7 +1202,9 @@ impl App {
         Ok(())
     }
 
-    fn save_custom(&mut self) {
+    /// Saves the custom vehicle into the vehicles directory. An existing file is replaced only
+    /// with [`IfExists::Replace`]; otherwise the form asks ([`OverwritePrompt`]).
+    fn save_custom(&mut self, if_exists: IfExists) {
         let Some(dir) = self.vehicles_dir.clone() else {
             self.notice = Some(Notice {
                 text: "no vehicles directory to save to; start bumpsim with --vehicles-dir DIR"
@@ -1155,8 +1214,16 @@ impl App {
             return;
         };
         let vehicle = self.vehicle().clone();
-        match presets::save_vehicle_file(&dir, &vehicle) {
-            Ok(path) => {
+        match presets::save_vehicle_file(&dir, &vehicle, if_exists) {
+            Ok(Saved::Exists(path)) => {
+                let alternative = presets::unused_vehicle_name(&dir, &vehicle).map(|name| {
+                    let mut renamed = vehicle.clone();
+                    renamed.name = name.clone();
+                    (name, presets::vehicle_file_name(&renamed))
+                });
+                self.overwrite_prompt = Some(OverwritePrompt { path, alternative });
+            }
+            Ok(Saved::Written(path)) => {
                 let entry = VehicleEntry {
                     vehicle,
                     origin: Origin::File(path.clone()),
@@ -1183,6 +1250,14 @@ impl App {
             }
         }
     }
+}
+
+/// The last component of a path, for messages.
+pub fn file_name(path: &std::path::Path) -> String {
+    path.file_name().map_or_else(
+        || path.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
 }
 
 /// The scenario for a vehicle and inputs, checked.

@@ -32,6 +32,10 @@ pub enum Action {
     EditVehicle,
     /// Save the custom vehicle as a file (vehicle form).
     Save,
+    /// Replace the existing file the save would have written over.
+    Overwrite,
+    /// Save under the free name offered instead (`C-custom-2`).
+    SaveRenamed,
     /// Close the overlay or cancel the edit.
     Close,
     /// Apply the typed value.
@@ -79,6 +83,8 @@ pub enum Scope {
     Editing,
     /// The vehicle form is open.
     Form,
+    /// A save would replace an existing file: the form asks first.
+    Overwrite,
     /// The help overlay is open.
     Help,
     /// The sweep view is shown.
@@ -100,6 +106,7 @@ impl Scope {
             Scope::Inputs => "Bump and speed inputs",
             Scope::Editing => "Typing a value",
             Scope::Form => "Vehicle form",
+            Scope::Overwrite => "Saving over an existing file",
             Scope::Help => "Help",
             Scope::Sweep => "Sweep view",
             Scope::Sensitivity => "Sensitivity view",
@@ -355,6 +362,27 @@ pub const BINDINGS: &[Binding] = &[
         scope: Scope::Form,
         help: "close the form (the custom vehicle stays selected)",
         hint: Some("close"),
+    },
+    Binding {
+        keys: &[ch('o')],
+        action: Action::Overwrite,
+        scope: Scope::Overwrite,
+        help: "overwrite: replace the existing file with the custom vehicle",
+        hint: Some("overwrite"),
+    },
+    Binding {
+        keys: &[ch('r')],
+        action: Action::SaveRenamed,
+        scope: Scope::Overwrite,
+        help: "rename the vehicle to the free name offered (name-2) and save",
+        hint: Some("save as new"),
+    },
+    Binding {
+        keys: &[key(KeyCode::Esc), ch('n')],
+        action: Action::Close,
+        scope: Scope::Overwrite,
+        help: "cancel: nothing is written",
+        hint: Some("cancel"),
     },
     Binding {
         keys: &[ch('t')],

@@ -6,12 +6,16 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph};
 
 use crate::model::vehicle::PARAMETERS;
-use crate::tui::app::{App, EditTarget, Form, form_row_text};
-use crate::tui::view::pane;
+use crate::tui::app::{App, EditTarget, Form, OverwritePrompt, file_name, form_row_text};
+use crate::tui::view::{pane, wrap_words};
 
-/// Draws the form over the main screen.
+/// Width of the form, borders included.
+const WIDTH: u16 = 66;
+
+/// Draws the form over the main screen; a save that would replace a file asks at its foot.
 pub fn render(frame: &mut Frame, app: &App, form: Form) {
     let area = frame.area();
+    let width = WIDTH.min(area.width.saturating_sub(2));
     let vehicle = app.vehicle();
     let label_width = PARAMETERS
         .iter()
@@ -57,25 +61,61 @@ pub fn render(frame: &mut Frame, app: &App, form: Form) {
         .collect();
     lines.push(Line::default());
     let error = app.editor.as_ref().and_then(|e| e.error.clone());
-    lines.push(match error {
-        Some(message) => Line::styled(message, app.theme.error),
-        None => {
+    match (error, &app.overwrite_prompt) {
+        (_, Some(prompt)) => {
+            lines.extend(prompt_lines(
+                app,
+                prompt,
+                usize::from(width.saturating_sub(2)),
+            ));
+        }
+        (Some(message), None) => lines.push(Line::styled(message, app.theme.error)),
+        (None, None) => {
             let text = match &app.vehicles_dir {
                 Some(dir) => format!("Ctrl-S saves to {}", dir.display()),
                 None => "no vehicles directory: start with --vehicles-dir DIR to save".to_string(),
             };
-            Line::styled(text, app.theme.dim)
+            lines.push(Line::styled(text, app.theme.dim));
         }
-    });
-    let width = 66.min(area.width.saturating_sub(2));
+    }
     let height = (lines.len() as u16 + 2).min(area.height.saturating_sub(2));
+    // On a short screen the question must not be cut off: show the foot of the form.
+    let scroll = if app.overwrite_prompt.is_some() {
+        (lines.len() as u16 + 2).saturating_sub(height)
+    } else {
+        0
+    };
     let overlay: Rect = area.centered(Constraint::Length(width), Constraint::Length(height));
     frame.render_widget(Clear, overlay);
     let title = format!("Vehicle {} (custom copy)", vehicle.name);
     frame.render_widget(
         Paragraph::new(lines)
             .wrap(ratatui::widgets::Wrap { trim: false })
+            .scroll((scroll, 0))
             .block(pane(app, &title, true)),
         overlay,
     );
+}
+
+/// The question of a save that would replace a file: which file, and the keys that answer it,
+/// wrapped to the form's inner width so that every row is counted in its height.
+fn prompt_lines(app: &App, prompt: &OverwritePrompt, width: usize) -> Vec<Line<'static>> {
+    let question = format!(
+        "{} exists in the vehicles directory: replace it?",
+        file_name(&prompt.path)
+    );
+    let answers = match &prompt.alternative {
+        Some((_, file)) => format!("o overwrite · r save as {} · Esc cancel", file),
+        None => "o overwrite · Esc cancel".to_string(),
+    };
+    let mut lines: Vec<Line<'static>> = wrap_words(&question, width)
+        .into_iter()
+        .map(|l| Line::styled(l, app.theme.error))
+        .collect();
+    lines.extend(
+        wrap_words(&answers, width)
+            .into_iter()
+            .map(|l| Line::styled(l, app.theme.key)),
+    );
+    lines
 }

@@ -9,7 +9,7 @@ use crate::tui::app::App;
 use crate::tui::keys::{BINDINGS, Scope};
 use crate::tui::view::{pane, wrap_words};
 
-const SCOPES: [Scope; 10] = [
+const SCOPES: [Scope; 11] = [
     Scope::Global,
     Scope::Vehicles,
     Scope::Inputs,
@@ -19,6 +19,7 @@ const SCOPES: [Scope; 10] = [
     Scope::Sensitivity,
     Scope::Validation,
     Scope::Form,
+    Scope::Overwrite,
     Scope::Help,
 ];
 
