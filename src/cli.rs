@@ -525,7 +525,7 @@ pub fn main() -> ExitCode {
             _ => ExitCode::from(EXIT_CHECK_FAILED),
         },
         Err(error) => {
-            eprintln!("bumpsim: {error}");
+            eprintln!("bumpsim: {}", crate::report::printable(&error.to_string()));
             ExitCode::from(EXIT_BAD_INPUT)
         }
     }

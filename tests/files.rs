@@ -1,11 +1,12 @@
 //! User files on the command line: only regular files of bounded size are read (a named pipe
-//! or a device is refused at once, never waited for or read without end).
+//! or a device is refused at once, never waited for or read without end), and names from files
+//! are printed with their control characters escaped.
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 mod common;
-use common::bumpsim;
+use common::{bumpsim, stdout_of};
 
 /// Longer than any refusal takes by far: only a run that hangs reaches it.
 const HANG_GUARD: Duration = Duration::from_secs(30);
@@ -147,5 +148,99 @@ fn a_directory_is_refused_by_name() {
     assert_refused(
         &["run", "--vehicle", text(&folder)],
         &[text(&folder), "is not a regular file (a directory)"],
+    );
+}
+
+/// A vehicle file whose name would clear the screen and ring the bell if printed raw.
+fn hostile_vehicle(dir: &Path) -> PathBuf {
+    let mut v = bumpsim::presets::vehicle("C").unwrap();
+    v.name = "evil\u{1b}[2J\u{7}".into();
+    v.description = "beeps\u{7}\nand breaks lines".into();
+    let path = dir.join("evil.toml");
+    std::fs::write(&path, bumpsim::presets::vehicle_to_toml(&v)).unwrap();
+    path
+}
+
+fn assert_escaped(output: &str) {
+    assert!(
+        !output.contains('\u{1b}') && !output.contains('\u{7}'),
+        "raw control characters in {output:?}"
+    );
+}
+
+#[test]
+fn control_characters_in_a_name_are_escaped_in_every_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = hostile_vehicle(dir.path());
+    let file = text(&file);
+    let name = "evil\\u{1b}[2J\\u{7}";
+
+    let run = stdout_of(&["run", "--vehicle", file]);
+    assert_escaped(&run);
+    assert!(
+        run.contains(&format!(
+            "vehicle {name} (beeps\\u{{7}}\\nand breaks lines)"
+        )),
+        "{run}"
+    );
+
+    let compare = stdout_of(&["compare", "--vehicles", &format!("C,{file}")]);
+    assert_escaped(&compare);
+    assert!(
+        compare.contains("\nevil\\u{ "),
+        "cut to the column: {compare}"
+    );
+
+    let sweep = stdout_of(&["sweep", "--vehicle", file, "--speed", "30:50:10"]);
+    assert_escaped(&sweep);
+    assert!(sweep.contains("\nevil\\u{1b"), "cut to the column: {sweep}");
+
+    let sensitivity = stdout_of(&["sensitivity", "--vehicle", file]);
+    assert_escaped(&sensitivity);
+    assert!(sensitivity.contains(name), "{sensitivity}");
+
+    let validate = stdout_of(&["validate", "--vehicle", file]);
+    assert_escaped(&validate);
+    assert!(validate.contains(name), "{validate}");
+
+    let output = bumpsim()
+        .args([
+            "check",
+            "--length",
+            "4",
+            "--height",
+            "0.06",
+            "--design-speed",
+            "30",
+            "--vehicles",
+            file,
+        ])
+        .timeout(HANG_GUARD)
+        .output()
+        .unwrap();
+    let check = String::from_utf8(output.stdout).unwrap();
+    assert_escaped(&check);
+    assert!(check.contains(&format!("vehicle {name}")), "{check}");
+
+    // JSON escapes them itself, and keeps the name exact.
+    let json: serde_json::Value =
+        serde_json::from_str(&stdout_of(&["run", "--vehicle", file, "--format", "json"])).unwrap();
+    assert_eq!(json["vehicle"]["name"], "evil\u{1b}[2J\u{7}");
+}
+
+#[test]
+fn control_characters_in_a_profile_file_name_are_escaped() {
+    let dir = tempfile::tempdir().unwrap();
+    let profile = dir.path().join("bell\u{7}.csv");
+    std::fs::write(&profile, "0,0\n1,0.05\n2,0\n").unwrap();
+    let run = stdout_of(&["run", "--profile-file", text(&profile)]);
+    assert_escaped(&run);
+    assert!(run.contains("bell\\u{7}.csv"), "{run}");
+    // An error message naming such a file is escaped too, and stays on one line.
+    let broken = dir.path().join("two\nlines\u{1b}.csv");
+    std::fs::write(&broken, "0,0\n1,x\n").unwrap();
+    assert_refused(
+        &["run", "--profile-file", text(&broken)],
+        &["two\\nlines\\u{1b}.csv:2:"],
     );
 }

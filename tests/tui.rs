@@ -818,3 +818,30 @@ fn a_unicode_name_is_saved_under_a_readable_file_name() {
     );
     assert!(h.text().contains("名前.toml"));
 }
+
+#[test]
+fn control_characters_in_a_vehicle_file_are_shown_escaped() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut v = bumpsim::presets::vehicle("E").unwrap();
+    v.name = "bad\u{1b}[2J\u{7}".into();
+    v.description = "rings\u{7} the bell".into();
+    std::fs::write(
+        dir.path().join("bad.toml"),
+        bumpsim::presets::vehicle_to_toml(&v),
+    )
+    .unwrap();
+    let mut h = with_vehicles_dir(120, 40, dir.path());
+    let text = h.text();
+    assert!(text.contains("+bad\\u{1b}[2J\\u{7} "), "{text}");
+    assert!(text.contains("rings\\u{7} the bell"), "{text}");
+    // Selected, its name heads the peaks.
+    while h.app.vehicle().name != v.name {
+        h.press(KeyCode::Down);
+    }
+    let text = h.text();
+    assert!(
+        text.contains("Peaks: bad\\u{1b}[2J\\u{7} at 50 km/h"),
+        "{text}"
+    );
+    assert!(!text.contains('\u{1b}') && !text.contains('\u{7}'));
+}

@@ -76,7 +76,7 @@ pub fn table(
     let limit = criteria.discomfort_limit_mps2;
     for check in checks {
         let (d, l) = (&check.at_design_speed, &check.at_legal_speed);
-        let _ = writeln!(out, "\nvehicle {}", check.vehicle);
+        let _ = writeln!(out, "\nvehicle {}", super::printable(&check.vehicle));
         let _ = writeln!(
             out,
             "  {:<34}{}  peak {:.3} m/s² {} the limit; ISO 2631-1: {} (MTVV {:.3} m/s²)",
@@ -155,10 +155,10 @@ pub fn table(
             verdict(check.suspension_within_travel()),
         );
     }
-    let failed: Vec<&str> = checks
+    let failed: Vec<String> = checks
         .iter()
         .filter(|c| !c.passes())
-        .map(|c| c.vehicle.as_str())
+        .map(|c| super::printable(&c.vehicle).into_owned())
         .collect();
     if failed.is_empty() {
         let _ = writeln!(out, "\nresult  every check passes for every vehicle");

@@ -247,7 +247,10 @@ pub fn compare_table(results: &[(Scenario, Response, Assessment)]) -> String {
     );
     for (scenario, _, a) in results {
         let s = &a.safety;
-        let name: String = scenario.vehicle.name.chars().take(7).collect();
+        let name: String = super::printable(&scenario.vehicle.name)
+            .chars()
+            .take(7)
+            .collect();
         let _ = writeln!(
             out,
             "{:<8}{:>16}{:>18}{:>20}{:>20}{:>8.3}  {}",

@@ -9,7 +9,7 @@ use crate::model::sensitivity::{Sensitivity, SensitivityRow};
 use crate::model::simulate::Scenario;
 use crate::model::sweep::{SweepPoint, SweepVariable};
 use crate::report::csv::csv_text;
-use crate::report::{describe_bump, describe_road, trim_float};
+use crate::report::{describe_bump, describe_road, printable, trim_float};
 
 /// JSON/CSV key of a swept value (`speed_kmh`, `height_m`, `length_m`).
 fn value_key(variable: SweepVariable) -> &'static str {
@@ -58,7 +58,10 @@ pub fn table(variable: SweepVariable, series: &[(Scenario, Vec<SweepPoint>)]) ->
             let _ = writeln!(
                 out,
                 "{:<10}{:>12}{:>14.3}{:>12.3}{:>12.4}{:>12.4}",
-                scenario.vehicle.name.chars().take(9).collect::<String>(),
+                printable(&scenario.vehicle.name)
+                    .chars()
+                    .take(9)
+                    .collect::<String>(),
                 trim_float(point.value),
                 v[0],
                 v[1],
@@ -136,7 +139,7 @@ pub fn sensitivity_table(scenario: &Scenario, analysis: &Sensitivity, signal: Si
     let _ = writeln!(
         out,
         "sensitivity of vehicle {} — {}, {} km/h\neach input moved by −{step} % and +{step} %; change of each peak in % of its base value; sorted by {}\n",
-        scenario.vehicle.name,
+        printable(&scenario.vehicle.name),
         describe_bump(&scenario.bump, scenario.profile),
         trim_float(scenario.speed_kmh()),
         signal.peak_label(),

@@ -4,14 +4,14 @@ use std::fmt::Write;
 
 use crate::model::simulate::{Response, Scenario};
 use crate::reference;
-use crate::report::{describe_road, paper_table2_row, trim_float};
+use crate::report::{describe_road, paper_table2_row, printable, trim_float};
 
 /// Header lines naming the vehicle, bump, speed and time step.
 fn scenario_header(scenario: &Scenario, response: &Response) -> String {
     format!(
         "vehicle {} ({})\nbump    {}\nspeed   {} km/h ({:.3} m/s), time step {} ms, {} samples over {:.2} s\n",
-        scenario.vehicle.name,
-        scenario.vehicle.description,
+        printable(&scenario.vehicle.name),
+        printable(&scenario.vehicle.description),
         describe_road(scenario),
         trim_float(scenario.speed_kmh()),
         scenario.speed_mps,
@@ -205,7 +205,11 @@ pub fn compare(results: &[(Scenario, Response)]) -> String {
                 4,
             ),
         ];
-        let _ = write!(out, "{:<8}", truncate(&scenario.vehicle.name, 7));
+        let _ = write!(
+            out,
+            "{:<8}",
+            truncate(&printable(&scenario.vehicle.name), 7)
+        );
         for (value, paper_value, decimals) in ours {
             let width = if any_paper { 8 } else { 10 };
             let _ = write!(out, "{:>width$.*}", decimals, value);

@@ -9,7 +9,7 @@ use crate::model::filter::LOWPASS_DESCRIPTION;
 use crate::model::metrics::SETTLING_BAND;
 use crate::model::validation::{CaseResult, ValidationReport, ValidationTable};
 use crate::report::csv::csv_text;
-use crate::report::trim_float;
+use crate::report::{printable, trim_float};
 
 /// How the errors are defined, as the reports print it.
 pub const ERROR_DEFINITION: &str = "(simulated − measured) / measured";
@@ -63,8 +63,8 @@ pub fn table(table: &ValidationTable, report: &ValidationReport) -> String {
         "vehicle",
         &format!(
             "{} ({}), {profile}, time step {}{step_note}",
-            vehicle.name,
-            vehicle.description,
+            printable(&vehicle.name),
+            printable(&vehicle.description),
             time_steps(report)
         ),
     );
@@ -168,7 +168,7 @@ pub fn table(table: &ValidationTable, report: &ValidationReport) -> String {
         ));
     }
     notes.push(("peaks:", peak_count_definition()));
-    notes.push(("source:", table.source.clone()));
+    notes.push(("source:", printable(&table.source).into_owned()));
     for (label, text) in notes {
         push_wrapped(&mut out, label, &text);
     }

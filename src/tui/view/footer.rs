@@ -31,7 +31,10 @@ pub fn render_status(frame: &mut Frame, app: &App, area: Rect) {
                 crate::report::trim_float(step_ms)
             ))]
         }
-        (Status::Failed(message), _) => vec![Span::styled(format!(" {message}"), app.theme.error)],
+        (Status::Failed(message), _) => vec![Span::styled(
+            format!(" {}", crate::report::printable(message)),
+            app.theme.error,
+        )],
     };
     if let Some(notice) = &app.notice {
         let style = if notice.is_error {
@@ -40,7 +43,10 @@ pub fn render_status(frame: &mut Frame, app: &App, area: Rect) {
             app.theme.dim
         };
         spans.push(Span::raw(" · "));
-        spans.push(Span::styled(notice.text.clone(), style));
+        spans.push(Span::styled(
+            crate::report::printable(&notice.text).into_owned(),
+            style,
+        ));
     }
     // The tabs, right-aligned, with the number that shows each: full names, else their first
     // letters, else the numbers alone.

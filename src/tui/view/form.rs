@@ -6,6 +6,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph};
 
 use crate::model::vehicle::PARAMETERS;
+use crate::report::printable;
 use crate::tui::app::{App, EditTarget, Form, OverwritePrompt, file_name, form_row_text};
 use crate::tui::view::{pane, wrap_words};
 
@@ -38,10 +39,13 @@ pub fn render(frame: &mut Frame, app: &App, form: Form) {
                 .as_ref()
                 .filter(|e| e.target == EditTarget::FormRow(row));
             let (value, style) = match editing {
-                Some(editor) => (format!("{}▏", editor.text), app.theme.editing),
-                None if row == form.row => (form_row_text(vehicle, row), app.theme.selected),
+                Some(editor) => (format!("{}▏", printable(&editor.text)), app.theme.editing),
+                None if row == form.row => (
+                    printable(&form_row_text(vehicle, row)).into_owned(),
+                    app.theme.selected,
+                ),
                 None => (
-                    form_row_text(vehicle, row),
+                    printable(&form_row_text(vehicle, row)).into_owned(),
                     ratatui::style::Style::default(),
                 ),
             };
@@ -87,7 +91,7 @@ pub fn render(frame: &mut Frame, app: &App, form: Form) {
     };
     let overlay: Rect = area.centered(Constraint::Length(width), Constraint::Length(height));
     frame.render_widget(Clear, overlay);
-    let title = format!("Vehicle {} (custom copy)", vehicle.name);
+    let title = format!("Vehicle {} (custom copy)", printable(&vehicle.name));
     frame.render_widget(
         Paragraph::new(lines)
             .wrap(ratatui::widgets::Wrap { trim: false })
@@ -102,10 +106,10 @@ pub fn render(frame: &mut Frame, app: &App, form: Form) {
 fn prompt_lines(app: &App, prompt: &OverwritePrompt, width: usize) -> Vec<Line<'static>> {
     let question = format!(
         "{} exists in the vehicles directory: replace it?",
-        file_name(&prompt.path)
+        printable(&file_name(&prompt.path))
     );
     let answers = match &prompt.alternative {
-        Some((_, file)) => format!("o overwrite · r save as {} · Esc cancel", file),
+        Some((_, file)) => format!("o overwrite · r save as {} · Esc cancel", printable(file)),
         None => "o overwrite · Esc cancel".to_string(),
     };
     let mut lines: Vec<Line<'static>> = wrap_words(&question, width)

@@ -48,9 +48,13 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
                 .as_ref()
                 .filter(|e| e.target == EditTarget::Input(field));
             let (value, style) = match editing {
-                Some(editor) => (format!("{}▏", editor.text), app.theme.editing),
+                Some(editor) => (
+                    format!("{}▏", crate::report::printable(&editor.text)),
+                    app.theme.editing,
+                ),
                 None => {
-                    let mut text = app.inputs.text(field);
+                    // A preset's name and a profile's file name come from files.
+                    let mut text = crate::report::printable(&app.inputs.text(field)).into_owned();
                     if field == Field::Preset
                         && let Some(speed) = app.preset_design_speed()
                     {

@@ -33,7 +33,7 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
     // new one is computed or has failed.
     let title = format!(
         "Peaks: {} at {} km/h",
-        scenario.vehicle.name,
+        crate::report::printable(&scenario.vehicle.name),
         trim_float(scenario.speed_kmh())
     );
     let block = pane(app, &title, false);
@@ -133,7 +133,10 @@ fn render_table(frame: &mut Frame, app: &App, area: Rect) {
     order.rotate_right(1);
     for i in order {
         let (scenario, _) = &app.shown[i];
-        let name: String = scenario.vehicle.name.chars().take(3).collect();
+        let name: String = crate::report::printable(&scenario.vehicle.name)
+            .chars()
+            .take(3)
+            .collect();
         let mut spans = vec![Span::styled(
             format!("{name:<4}"),
             vehicle_style(app, scenario),

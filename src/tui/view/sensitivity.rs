@@ -45,7 +45,7 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
         Line::styled(
             format!(
                 "{}: base {} {}; change in % at −{step} % and +{step} %",
-                scenario.vehicle.name,
+                crate::report::printable(&scenario.vehicle.name),
                 trim_float((base * 1e4).round() / 1e4),
                 signal.unit(),
                 step = trim_float(shown_step * 100.0)

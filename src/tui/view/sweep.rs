@@ -128,7 +128,7 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
         };
         datasets.push(
             Dataset::default()
-                .name(first.scenario.vehicle.name.clone())
+                .name(crate::report::printable(&first.scenario.vehicle.name).into_owned())
                 .marker(if i == last {
                     app.theme.marker
                 } else {

@@ -46,12 +46,15 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
 fn render_table(frame: &mut Frame, app: &App, area: Rect, report: &ValidationReport, filter: &str) {
     let title = format!(
         "Table 3: road measurements, vehicle {}, {filter}",
-        report.vehicle.name
+        crate::report::printable(&report.vehicle.name)
     );
     let title = if title.chars().count() + 4 <= usize::from(area.width) {
         title
     } else {
-        format!("Table 3: {}, {filter}", report.vehicle.name)
+        format!(
+            "Table 3: {}, {filter}",
+            crate::report::printable(&report.vehicle.name)
+        )
     };
     let block = pane(app, &title, false);
     // The peak counts (front + rear) when there is room for them.
@@ -112,7 +115,8 @@ fn render_table(frame: &mut Frame, app: &App, area: Rect, report: &ValidationRep
         lines.push(Line::styled(
             format!(
                 "the measurements are of a segment {} car; this is {}",
-                table.vehicle, report.vehicle.name
+                table.vehicle,
+                crate::report::printable(&report.vehicle.name)
             ),
             app.theme.error,
         ));

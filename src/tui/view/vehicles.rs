@@ -5,6 +5,7 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{List, ListItem, ListState};
 
+use crate::report::printable;
 use crate::tui::app::{App, Focus, Origin};
 use crate::tui::view::{is_focused, pane};
 
@@ -21,8 +22,11 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
                 Origin::Custom => "*",
             };
             ListItem::new(Line::from(vec![
-                Span::raw(format!("{tag}{:<3} ", entry.vehicle.name)),
-                Span::styled(entry.vehicle.description.clone(), app.theme.dim),
+                Span::raw(format!("{tag}{:<3} ", printable(&entry.vehicle.name))),
+                Span::styled(
+                    printable(&entry.vehicle.description).into_owned(),
+                    app.theme.dim,
+                ),
             ]))
         })
         .collect();
