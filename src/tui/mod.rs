@@ -4,6 +4,11 @@
 //! thread, results from the simulator thread — feeds one channel; the loop receives, updates
 //! the [`app::App`], and redraws only when something changed. Nothing else touches the
 //! terminal.
+//!
+//! SIGTERM, SIGHUP, SIGINT and SIGQUIT arrive on that channel too (from a signal thread): the
+//! loop leaves, the terminal is restored, and the process then ends by the same signal, so that
+//! its parent sees the usual status (128 + the signal's number in a shell). A second one while
+//! the first is being handled ends the process at once, in case the loop is stuck.
 
 pub mod app;
 pub mod keys;
@@ -12,12 +17,18 @@ pub mod view;
 pub mod worker;
 
 use std::io::{self, Write};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, Receiver, Sender};
 use std::thread;
 
+use signal_hook::SigId;
+use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+use signal_hook::iterator::Signals;
+
 use ratatui::DefaultTerminal;
 use ratatui::crossterm::event::{self, Event as TerminalEvent};
-use ratatui::crossterm::{execute, terminal};
+use ratatui::crossterm::{cursor, execute, terminal};
 
 use crate::tui::app::{App, Options};
 use crate::tui::worker::{Message, Worker};
@@ -31,17 +42,103 @@ pub enum Event {
     InputFailed(String),
     /// The simulator reported progress or finished a request.
     Worker(Message),
+    /// The process received this terminating signal.
+    Signal(i32),
 }
 
-/// Runs the UI until the user quits. The terminal is restored on return, on error and on a
-/// panic of the UI thread; a panic on the simulator thread is reported in the status line.
+/// The signals that end the UI with the terminal restored.
+const TERMINATING_SIGNALS: [i32; 4] = [SIGTERM, SIGHUP, SIGINT, SIGQUIT];
+
+/// Why the loop ended.
+enum Exit {
+    /// The user quit.
+    Quit,
+    /// A terminating signal arrived.
+    Signal(i32),
+}
+
+/// Runs the UI until the user quits. The terminal is restored on return, on error, on a panic
+/// of the UI thread and on a terminating signal (after which the process ends by that signal);
+/// a panic on the simulator thread is reported in the status line.
 pub fn run(options: Options) -> io::Result<()> {
     let mut app = App::new(options);
+    let (events, inbox) = mpsc::channel::<Event>();
+    // Before raw mode, so that no signal can leave the terminal unrestored.
+    let signals = SignalHandlers::install(events.clone())?;
     let mut terminal = ratatui::try_init()?;
     install_panic_hook();
-    let result = event_loop(&mut terminal, &mut app);
-    ratatui::restore();
-    result
+    let result = event_loop(&mut terminal, &mut app, events, &inbox, &signals.received);
+    match result {
+        Ok(Exit::Signal(signal)) => {
+            // As `ratatui::restore` and dropping the terminal do, but silent: after a hang-up
+            // there may be no terminal left to restore, nor anyone to tell.
+            let _ = ratatui::try_restore();
+            let _ = execute!(io::stdout(), cursor::Show);
+            die_by(signal)
+        }
+        result => {
+            ratatui::restore();
+            drop(signals);
+            result.map(|_| ())
+        }
+    }
+}
+
+/// Ends the process by `signal`'s default action, as if no handler had been installed.
+fn die_by(signal: i32) -> ! {
+    let _ = signal_hook::low_level::emulate_default_handler(signal);
+    // Only reached if the signal did not end the process: exit as a shell reports it.
+    std::process::exit(128 + signal)
+}
+
+/// The handlers of the terminating signals while the UI runs.
+struct SignalHandlers {
+    /// Set by the first terminating signal (in the handler itself).
+    received: Arc<AtomicBool>,
+    ids: Vec<SigId>,
+    iterator: signal_hook::iterator::Handle,
+}
+
+impl SignalHandlers {
+    /// Registers the handlers and starts the thread that turns each signal into an event.
+    fn install(events: Sender<Event>) -> io::Result<SignalHandlers> {
+        let received = Arc::new(AtomicBool::new(false));
+        let mut ids = Vec::new();
+        for signal in TERMINATING_SIGNALS {
+            // Run in this order: the default action if a signal came before, then the mark.
+            ids.push(signal_hook::flag::register_conditional_default(
+                signal,
+                Arc::clone(&received),
+            )?);
+            ids.push(signal_hook::flag::register(signal, Arc::clone(&received))?);
+        }
+        let mut signals = Signals::new(TERMINATING_SIGNALS)?;
+        let iterator = signals.handle();
+        thread::Builder::new()
+            .name("bumpsim-signals".into())
+            .spawn(move || {
+                for signal in signals.forever() {
+                    if events.send(Event::Signal(signal)).is_err() {
+                        return;
+                    }
+                }
+            })?;
+        Ok(SignalHandlers {
+            received,
+            ids,
+            iterator,
+        })
+    }
+}
+
+impl Drop for SignalHandlers {
+    /// After a normal quit the signals have their usual effect again.
+    fn drop(&mut self) {
+        self.iterator.close();
+        for id in self.ids.drain(..) {
+            signal_hook::low_level::unregister(id);
+        }
+    }
 }
 
 /// Keeps the terminal intact when the simulator thread panics: the worker turns the panic into
@@ -57,8 +154,13 @@ fn install_panic_hook() {
     }));
 }
 
-fn event_loop(terminal: &mut DefaultTerminal, app: &mut App) -> io::Result<()> {
-    let (events, inbox) = mpsc::channel::<Event>();
+fn event_loop(
+    terminal: &mut DefaultTerminal,
+    app: &mut App,
+    events: Sender<Event>,
+    inbox: &Receiver<Event>,
+    signalled: &AtomicBool,
+) -> io::Result<Exit> {
     let worker = Worker::spawn(events.clone(), Event::Worker, worker::compute)?;
     spawn_input_thread(events)?;
     if let Some(request) = app.request() {
@@ -72,15 +174,21 @@ fn event_loop(terminal: &mut DefaultTerminal, app: &mut App) -> io::Result<()> {
             Ok(event) => event,
             Err(_) => break,
         };
-        let mut changed = handle(first, app, &worker)?;
-        for event in drain(&inbox) {
-            changed |= handle(event, app, &worker)?;
+        let mut changed = false;
+        for event in std::iter::once(first).chain(drain(inbox)) {
+            match event {
+                Event::Signal(signal) => return Ok(Exit::Signal(signal)),
+                // A hang-up can close the input before its signal is taken off the channel:
+                // leave by the signal, which is on its way.
+                Event::InputFailed(_) if signalled.load(Ordering::SeqCst) => {}
+                event => changed |= handle(event, app, &worker)?,
+            }
         }
         if changed && !app.should_quit {
             draw(terminal, app)?;
         }
     }
-    Ok(())
+    Ok(Exit::Quit)
 }
 
 fn drain(inbox: &Receiver<Event>) -> Vec<Event> {
@@ -103,6 +211,7 @@ fn handle(event: Event, app: &mut App, worker: &Worker) -> io::Result<bool> {
             Ok(true)
         }
         Event::InputFailed(message) => Err(io::Error::other(message)),
+        Event::Signal(_) => Ok(false),
     }
 }
 
