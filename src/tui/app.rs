@@ -296,6 +296,11 @@ pub enum Overlay {
     Form(Form),
 }
 
+/// A duration for the status line, in seconds to a tenth: "2", "0.2", "12.5".
+pub fn seconds(duration: Duration) -> String {
+    crate::report::trim_float((duration.as_secs_f64() * 10.0).round() / 10.0)
+}
+
 /// The simulator's state as the status line reports it.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Status {
@@ -374,6 +379,8 @@ pub struct App {
     pub analysis: Option<(Analysis, AnalysisResult)>,
     /// Progress of a long job: (done, total).
     pub progress: Option<(usize, usize)>,
+    /// The job being computed has been running this long, past the worker's deadline.
+    pub overdue: Option<Duration>,
     /// Directory of user vehicle files.
     pub vehicles_dir: Option<PathBuf>,
     /// Styles.
@@ -457,6 +464,7 @@ impl App {
             show_loads: false,
             raw_road: None,
             progress: None,
+            overdue: None,
             vehicles_dir: options.vehicles_dir,
             theme: Theme::new(options.no_color, options.ascii),
             ascii: options.ascii,
@@ -569,6 +577,7 @@ impl App {
         self.pending = Some(job.clone());
         self.status = Status::Computing;
         self.progress = None;
+        self.overdue = None;
         Some(Request {
             generation: self.latest_generation,
             job,
@@ -589,6 +598,20 @@ impl App {
                 }
             }
             Message::Finished(outcome) => self.apply(*outcome),
+            Message::Overdue { generation, after } => {
+                if generation == self.latest_generation && self.status == Status::Computing {
+                    self.overdue = Some(after);
+                }
+            }
+            Message::Abandoned { after, .. } => {
+                self.notice = Some(Notice {
+                    text: format!(
+                        "the previous computation did not finish in {} s and was abandoned",
+                        seconds(after)
+                    ),
+                    is_error: true,
+                });
+            }
         }
     }
 
@@ -598,6 +621,7 @@ impl App {
             return;
         }
         self.progress = None;
+        self.overdue = None;
         let Some(job) = self.pending.clone() else {
             return;
         };

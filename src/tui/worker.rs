@@ -2,12 +2,19 @@
 //! waits for it; the worker skips to the newest queued request, computes it, and sends the
 //! outcome back on the UI's event channel, where stale generations are dropped. A long job
 //! (a sweep) reports its progress and stops early once a newer request is queued.
+//!
+//! No job can hold the worker up: a supervisor thread hands requests to a compute thread one at
+//! a time, and when a newer request has been waiting while the running job has been going for
+//! longer than [`DEADLINE`] (a job that does not stop when told, such as a numerical routine
+//! that never returns), it leaves that thread behind and starts a fresh one for the newer
+//! request. Rust cannot kill a thread; an abandoned one finishes on its own, or never, and what
+//! it sends then is dropped as stale.
 
 use std::panic::{self, AssertUnwindSafe};
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::mpsc::{self, Receiver, Sender, TryRecvError};
-use std::thread::{self, JoinHandle};
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
+use std::thread;
 use std::time::{Duration, Instant};
 
 use crate::model::assess::Assessment;
@@ -113,6 +120,23 @@ pub enum Message {
     },
     /// A request is finished.
     Finished(Box<Outcome>),
+    /// The job of `generation` has been running for `after` (at least [`DEADLINE`]) and is
+    /// still running; nothing newer is waiting yet.
+    Overdue {
+        /// The running request's generation.
+        generation: u64,
+        /// How long it has been running.
+        after: Duration,
+    },
+    /// The job of `generation` had not finished after `after` (at least [`DEADLINE`]) while a
+    /// newer request was waiting: its thread was left to itself (whatever it produces later is
+    /// stale and dropped) and the newer request runs on a fresh thread.
+    Abandoned {
+        /// The abandoned request's generation.
+        generation: u64,
+        /// How long it had been running.
+        after: Duration,
+    },
 }
 
 /// Called during a long job with (done, total); returns false to stop it.
@@ -217,51 +241,136 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
         .unwrap_or_else(|| "unknown panic".to_string())
 }
 
-/// Takes every request already queued behind `first` and returns the newest: when the user
-/// holds a key down, only the last state is worth computing.
-pub fn coalesce(requests: &Receiver<Request>, first: Request) -> Request {
-    let mut newest = first;
-    loop {
-        match requests.try_recv() {
-            Ok(next) => {
-                if next.generation >= newest.generation {
-                    newest = next;
-                }
-            }
-            Err(TryRecvError::Empty | TryRecvError::Disconnected) => return newest,
-        }
+/// The newer of the request already waiting and a new one: when the user holds a key down,
+/// only the last state is worth computing.
+pub fn coalesce(waiting: Option<Request>, next: Request) -> Request {
+    match waiting {
+        Some(waiting) if waiting.generation > next.generation => waiting,
+        _ => next,
     }
 }
 
 /// How often a long job reports its progress.
 const PROGRESS_INTERVAL: Duration = Duration::from_millis(50);
 
-/// Handle to the simulator thread.
+/// How long a job may run while a newer request waits before its thread is abandoned.
+pub const DEADLINE: Duration = Duration::from_secs(2);
+
+/// What the supervisor thread receives.
+enum Control {
+    /// A new request from the UI (boxed: the other variants are small).
+    Request(Box<Request>),
+    /// The compute thread with this number finished its job (or stopped it early).
+    Idle(u64),
+    /// The [`Worker`] was dropped.
+    Stop,
+}
+
+/// Handle to the simulator: a supervisor thread and the compute thread it runs jobs on.
 #[derive(Debug)]
 pub struct Worker {
-    requests: Sender<Request>,
-    /// Generation of the newest request submitted, read by the thread to stop stale work.
+    control: Sender<Control>,
+    /// Generation of the newest request submitted, read by the compute threads to stop stale
+    /// work.
     latest: Arc<AtomicU64>,
-    handle: Option<JoinHandle<()>>,
 }
 
 impl Worker {
-    /// Starts the thread. Messages are sent through `deliver`, wrapped into the UI's event type;
-    /// the thread ends when the `Worker` is dropped or `deliver`'s receiver is gone.
+    /// Starts the threads. Messages are sent through `deliver`, wrapped into the UI's event
+    /// type; the threads end when the `Worker` is dropped or `deliver`'s receiver is gone
+    /// (a compute thread after its current job).
     pub fn spawn<E: Send + 'static>(
         deliver: Sender<E>,
         wrap: fn(Message) -> E,
         compute: Compute,
     ) -> std::io::Result<Worker> {
-        let (requests, inbox) = mpsc::channel::<Request>();
+        Worker::spawn_with_deadline(deliver, wrap, compute, DEADLINE)
+    }
+
+    /// [`Worker::spawn`] with another deadline than [`DEADLINE`] (for tests).
+    pub fn spawn_with_deadline<E: Send + 'static>(
+        deliver: Sender<E>,
+        wrap: fn(Message) -> E,
+        compute: Compute,
+        deadline: Duration,
+    ) -> std::io::Result<Worker> {
+        let (control, inbox) = mpsc::channel::<Control>();
         let latest = Arc::new(AtomicU64::new(0));
-        let newest = Arc::clone(&latest);
-        let handle = thread::Builder::new()
+        let shared = Shared {
+            deliver,
+            wrap,
+            compute,
+            latest: Arc::clone(&latest),
+            control: control.clone(),
+        };
+        let lane = Lane::spawn(&shared, 0)?;
+        let supervisor = Supervisor {
+            shared,
+            deadline,
+            lane,
+            running: None,
+            waiting: None,
+        };
+        thread::Builder::new()
+            .name("bumpsim-supervisor".to_string())
+            .spawn(move || supervisor.run(&inbox))?;
+        Ok(Worker { control, latest })
+    }
+
+    /// Queues a request; never blocks.
+    pub fn submit(&self, request: Request) {
+        self.latest.fetch_max(request.generation, Ordering::Relaxed);
+        // If the threads are gone the UI has already been told (its channel closed); dropping
+        // the request is all that is left to do.
+        let _ = self.control.send(Control::Request(Box::new(request)));
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        // The supervisor ends at once and the compute thread after its current job. Nothing is
+        // joined: a long job must not delay quitting.
+        let _ = self.control.send(Control::Stop);
+    }
+}
+
+/// What the supervisor and every compute thread need.
+struct Shared<E> {
+    deliver: Sender<E>,
+    wrap: fn(Message) -> E,
+    compute: Compute,
+    latest: Arc<AtomicU64>,
+    control: Sender<Control>,
+}
+
+impl<E> Shared<E> {
+    /// Sends a message to the UI; false when the UI is gone.
+    fn tell(&self, message: Message) -> bool {
+        self.deliver.send((self.wrap)(message)).is_ok()
+    }
+}
+
+/// A compute thread, as the supervisor sees it.
+struct Lane {
+    /// Numbers the threads, so that a late word from an abandoned one is recognised.
+    id: u64,
+    /// Dropping it ends the thread once its job is done.
+    jobs: Sender<Request>,
+}
+
+impl Lane {
+    fn spawn<E: Send + 'static>(shared: &Shared<E>, id: u64) -> std::io::Result<Lane> {
+        let (jobs, inbox) = mpsc::channel::<Request>();
+        let deliver = shared.deliver.clone();
+        let wrap = shared.wrap;
+        let compute = shared.compute;
+        let newest = Arc::clone(&shared.latest);
+        let control = shared.control.clone();
+        thread::Builder::new()
             .name(THREAD_NAME.to_string())
             .spawn(move || {
                 let mut simulator = Simulator::new();
-                while let Ok(first) = inbox.recv() {
-                    let request = coalesce(&inbox, first);
+                while let Ok(request) = inbox.recv() {
                     let generation = request.generation;
                     let mut last_report = Instant::now();
                     let mut progress = |done: usize, total: usize| {
@@ -278,8 +387,13 @@ impl Worker {
                         }
                         true
                     };
-                    if let Some(outcome) =
-                        run_request(&mut simulator, compute, &request, &mut progress)
+                    let outcome = run_request(&mut simulator, compute, &request, &mut progress);
+                    // The supervisor first: once the UI has the outcome, a request it sends
+                    // must find this thread free, not overdue.
+                    if control.send(Control::Idle(id)).is_err() {
+                        return;
+                    }
+                    if let Some(outcome) = outcome
                         && deliver
                             .send(wrap(Message::Finished(Box::new(outcome))))
                             .is_err()
@@ -288,27 +402,128 @@ impl Worker {
                     }
                 }
             })?;
-        Ok(Worker {
-            requests,
-            latest,
-            handle: Some(handle),
-        })
-    }
-
-    /// Queues a request; never blocks.
-    pub fn submit(&self, request: Request) {
-        self.latest.fetch_max(request.generation, Ordering::Relaxed);
-        // If the thread is gone the UI has already been told (its channel closed); dropping
-        // the request is all that is left to do.
-        let _ = self.requests.send(request);
+        Ok(Lane { id, jobs })
     }
 }
 
-impl Drop for Worker {
-    fn drop(&mut self) {
-        // Closing the request channel ends the thread's loop after its current job. Do not
-        // join: a long job must not delay quitting.
-        drop(self.handle.take());
+/// The job on the current compute thread.
+struct Running {
+    generation: u64,
+    started: Instant,
+    /// The UI has been told that it is overdue.
+    told: bool,
+}
+
+/// Hands requests to the compute thread one at a time (the newest waiting one), and replaces a
+/// thread whose job overruns the deadline while something newer waits.
+struct Supervisor<E> {
+    shared: Shared<E>,
+    deadline: Duration,
+    lane: Lane,
+    running: Option<Running>,
+    /// The newest request not yet handed out: requests that arrive while a job runs coalesce
+    /// here.
+    waiting: Option<Request>,
+}
+
+impl<E: Send + 'static> Supervisor<E> {
+    fn run(mut self, inbox: &Receiver<Control>) {
+        loop {
+            let received = match self.wake_at() {
+                None => inbox.recv().map_err(|_| RecvTimeoutError::Disconnected),
+                Some(at) => inbox.recv_timeout(at.saturating_duration_since(Instant::now())),
+            };
+            match received {
+                Err(RecvTimeoutError::Disconnected) | Ok(Control::Stop) => return,
+                // The running job's deadline: `step` sees to it.
+                Err(RecvTimeoutError::Timeout) => {}
+                Ok(Control::Request(request)) => {
+                    self.waiting = Some(coalesce(self.waiting.take(), *request));
+                }
+                // A late word from an abandoned thread changes nothing.
+                Ok(Control::Idle(lane)) => {
+                    if lane == self.lane.id {
+                        self.running = None;
+                    }
+                }
+            }
+            if !self.step() {
+                return;
+            }
+        }
+    }
+
+    /// When the running job passes the deadline, if that matters (something waits, or the UI
+    /// has not been told yet).
+    fn wake_at(&self) -> Option<Instant> {
+        let running = self.running.as_ref()?;
+        if self.waiting.is_some() || !running.told {
+            // Far beyond what an `Instant` can hold: never.
+            running.started.checked_add(self.deadline)
+        } else {
+            None
+        }
+    }
+
+    /// Tells of an overdue job, abandons it if something newer waits, and starts the waiting
+    /// request when the compute thread is free. False when the UI is gone.
+    fn step(&mut self) -> bool {
+        if let Some(running) = &mut self.running {
+            let after = running.started.elapsed();
+            if after >= self.deadline {
+                let generation = running.generation;
+                if self.waiting.is_some() {
+                    if !self.shared.tell(Message::Abandoned { generation, after }) {
+                        return false;
+                    }
+                    self.running = None;
+                    if !self.replace_lane() {
+                        return false;
+                    }
+                } else if !running.told {
+                    running.told = true;
+                    if !self.shared.tell(Message::Overdue { generation, after }) {
+                        return false;
+                    }
+                }
+            }
+        }
+        if self.running.is_none()
+            && let Some(request) = self.waiting.take()
+        {
+            let generation = request.generation;
+            if self.lane.jobs.send(request).is_err() {
+                // The compute thread ended: the UI's channel is closed.
+                return false;
+            }
+            self.running = Some(Running {
+                generation,
+                started: Instant::now(),
+                told: false,
+            });
+        }
+        true
+    }
+
+    /// Leaves the current compute thread to itself and starts another. If no thread can be
+    /// started, the waiting request fails with that message instead. False when the UI is gone.
+    fn replace_lane(&mut self) -> bool {
+        match Lane::spawn(&self.shared, self.lane.id + 1) {
+            Ok(lane) => {
+                self.lane = lane;
+                true
+            }
+            Err(e) => {
+                let Some(request) = self.waiting.take() else {
+                    return true;
+                };
+                self.shared.tell(Message::Finished(Box::new(Outcome {
+                    generation: request.generation,
+                    result: Err(format!("cannot start a simulator thread: {e}")),
+                    elapsed: Duration::ZERO,
+                })))
+            }
+        }
     }
 }
 
@@ -340,19 +555,18 @@ mod tests {
     fn finished(message: Message) -> Option<Outcome> {
         match message {
             Message::Finished(outcome) => Some(*outcome),
-            Message::Progress { .. } => None,
+            _ => None,
         }
     }
 
     #[test]
     fn queued_requests_coalesce_to_the_newest() {
-        let (tx, rx) = mpsc::channel();
-        for generation in 2..=6 {
-            tx.send(request(generation)).unwrap();
-        }
-        let newest = coalesce(&rx, request(1));
+        let newest = (2..=6).fold(request(1), |waiting, generation| {
+            coalesce(Some(waiting), request(generation))
+        });
         assert_eq!(newest.generation, 6);
-        assert!(rx.try_recv().is_err(), "the queue is drained");
+        assert_eq!(coalesce(Some(request(7)), request(3)).generation, 7);
+        assert_eq!(coalesce(None, request(3)).generation, 3);
     }
 
     fn slow(
@@ -403,6 +617,207 @@ mod tests {
         worker.submit(request(2));
         let outcome = finished(rx.recv_timeout(Duration::from_secs(10)).unwrap()).unwrap();
         assert_eq!(outcome.generation, 2, "the thread survived the panic");
+    }
+
+    /// A short deadline, so that the tests of abandonment take a fraction of a second.
+    const SHORT: Duration = Duration::from_millis(100);
+
+    /// Far longer than any of these tests needs: only a broken worker waits this long.
+    const PATIENCE: Duration = Duration::from_secs(30);
+
+    /// The speed that marks a job that never returns, and one that returns when released.
+    const STUCK_KMH: f64 = 13.0;
+    const HELD_KMH: f64 = 14.0;
+
+    static RELEASED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+    /// The real computation, except for the marked jobs: one never returns (without using the
+    /// processor), the other waits until `RELEASED`. Neither looks at `progress`.
+    fn sometimes_stuck(
+        simulator: &mut Simulator,
+        job: &Job,
+        progress: Progress,
+    ) -> Result<Option<JobResult>, String> {
+        let speed = job.scenarios[0].speed_kmh();
+        if is_marked(speed, STUCK_KMH) {
+            loop {
+                thread::park();
+            }
+        }
+        if is_marked(speed, HELD_KMH) {
+            while !RELEASED.load(Ordering::SeqCst) {
+                thread::sleep(Duration::from_millis(5));
+            }
+        }
+        compute(simulator, job, progress)
+    }
+
+    fn is_marked(speed_kmh: f64, marker_kmh: f64) -> bool {
+        (speed_kmh - marker_kmh).abs() < 1e-9
+    }
+
+    fn request_at(generation: u64, speed_kmh: f64) -> Request {
+        let scenario = Scenario::new(
+            presets::vehicle("C").unwrap(),
+            Bump::PAPER_EXAMPLE,
+            ProfileMode::Exact,
+            speed_kmh,
+        );
+        Request {
+            generation,
+            job: Job {
+                scenarios: vec![scenario],
+                analysis: None,
+            },
+        }
+    }
+
+    /// The next message, which must come.
+    fn next(rx: &Receiver<Message>) -> Message {
+        rx.recv_timeout(PATIENCE).expect("the worker answers")
+    }
+
+    /// Messages up to and including the outcome of `generation`, without progress and without
+    /// word of overdue jobs (on a busy machine even a quick job can pass a short deadline).
+    fn until_finished(rx: &Receiver<Message>, generation: u64) -> Vec<Message> {
+        let mut seen = Vec::new();
+        loop {
+            let message = next(rx);
+            if matches!(message, Message::Progress { .. } | Message::Overdue { .. }) {
+                continue;
+            }
+            let done = matches!(&message, Message::Finished(o) if o.generation == generation);
+            seen.push(message);
+            if done {
+                return seen;
+            }
+        }
+    }
+
+    #[test]
+    fn a_job_that_never_returns_is_abandoned_and_the_newer_request_answered() {
+        let (tx, rx) = mpsc::channel::<Message>();
+        let worker = Worker::spawn_with_deadline(tx, |m| m, sometimes_stuck, SHORT).unwrap();
+        worker.submit(request_at(1, STUCK_KMH));
+        // Nothing newer is waiting: the UI is told once that the job is overdue.
+        let Message::Overdue { generation, after } = next(&rx) else {
+            panic!("the overdue job is reported")
+        };
+        assert_eq!(generation, 1);
+        assert!(after >= SHORT, "{after:?}");
+        worker.submit(request(2));
+        let seen = until_finished(&rx, 2);
+        assert!(
+            matches!(seen[0], Message::Abandoned { generation: 1, after } if after >= SHORT),
+            "{seen:?}"
+        );
+        let Message::Finished(outcome) = &seen[seen.len() - 1] else {
+            unreachable!()
+        };
+        assert!(outcome.result.is_ok(), "{:?}", outcome.result);
+        assert_eq!(seen.len(), 2, "nothing else came: {seen:?}");
+        // The fresh thread goes on serving; a second stuck job is abandoned in its turn.
+        worker.submit(request_at(3, STUCK_KMH));
+        worker.submit(request(4));
+        let seen = until_finished(&rx, 4);
+        assert!(
+            seen.iter().all(|m| match m {
+                Message::Finished(o) => o.generation == 4,
+                Message::Abandoned { generation, .. } => *generation == 3,
+                _ => false,
+            }),
+            "{seen:?}"
+        );
+    }
+
+    #[test]
+    fn requests_that_wait_on_an_overdue_job_coalesce_to_the_newest() {
+        let (tx, rx) = mpsc::channel::<Message>();
+        let worker = Worker::spawn_with_deadline(tx, |m| m, sometimes_stuck, SHORT).unwrap();
+        worker.submit(request_at(1, STUCK_KMH));
+        assert!(matches!(next(&rx), Message::Overdue { generation: 1, .. }));
+        // The first replaces the overdue job at once and is stuck too; the others wait for it.
+        worker.submit(request_at(2, STUCK_KMH));
+        for generation in 3..=9 {
+            worker.submit(request(generation));
+        }
+        let seen = until_finished(&rx, 9);
+        assert!(
+            matches!(seen[0], Message::Abandoned { generation: 1, .. }),
+            "{seen:?}"
+        );
+        assert!(
+            seen.iter()
+                .any(|m| matches!(m, Message::Abandoned { generation: 2, .. })),
+            "{seen:?}"
+        );
+        let finished: Vec<u64> = seen
+            .into_iter()
+            .filter_map(finished)
+            .map(|o| o.generation)
+            .collect();
+        assert!(finished.len() < 7, "coalesced: {finished:?}");
+        assert!(finished.iter().all(|g| *g >= 3), "{finished:?}");
+        assert!(finished.windows(2).all(|w| w[0] < w[1]), "{finished:?}");
+    }
+
+    #[test]
+    fn an_abandoned_job_that_returns_late_is_told_as_stale_and_the_worker_goes_on() {
+        let (tx, rx) = mpsc::channel::<Message>();
+        let worker = Worker::spawn_with_deadline(tx, |m| m, sometimes_stuck, SHORT).unwrap();
+        worker.submit(request_at(1, HELD_KMH));
+        assert!(matches!(next(&rx), Message::Overdue { generation: 1, .. }));
+        worker.submit(request(2));
+        let seen = until_finished(&rx, 2);
+        assert!(matches!(seen[0], Message::Abandoned { generation: 1, .. }));
+        RELEASED.store(true, Ordering::SeqCst);
+        // Its outcome still comes (the UI drops it by its generation) …
+        let late = until_finished(&rx, 1);
+        assert_eq!(late.len(), 1, "{late:?}");
+        // … and its thread takes no further work: the fresh one does.
+        worker.submit(request(3));
+        let seen = until_finished(&rx, 3);
+        assert_eq!(seen.len(), 1, "{seen:?}");
+    }
+
+    fn failing(_: &mut Simulator, job: &Job, _: Progress) -> Result<Option<JobResult>, String> {
+        if is_marked(job.scenarios[0].speed_kmh(), STUCK_KMH) {
+            return Err("the integration did not converge".to_string());
+        }
+        Ok(Some(JobResult {
+            responses: Vec::new(),
+            assessments: Vec::new(),
+            analysis: None,
+        }))
+    }
+
+    #[test]
+    fn a_failing_job_is_reported_and_the_next_request_served() {
+        let (tx, rx) = mpsc::channel::<Message>();
+        let worker = Worker::spawn(tx, |m| m, failing).unwrap();
+        worker.submit(request_at(1, STUCK_KMH));
+        let outcome = finished(next(&rx)).unwrap();
+        assert_eq!(outcome.generation, 1);
+        assert_eq!(
+            outcome.result,
+            Err("the integration did not converge".to_string())
+        );
+        worker.submit(request(2));
+        let outcome = finished(next(&rx)).unwrap();
+        assert_eq!(outcome.generation, 2);
+        assert!(outcome.result.is_ok());
+    }
+
+    #[test]
+    fn a_quick_job_is_never_overdue_nor_abandoned() {
+        let (tx, rx) = mpsc::channel::<Message>();
+        // A deadline no test reaches: quick jobs only ever finish.
+        let worker = Worker::spawn_with_deadline(tx, |m| m, failing, PATIENCE).unwrap();
+        for generation in 1..=5 {
+            worker.submit(request(generation));
+            let outcome = finished(next(&rx)).expect("only outcomes");
+            assert_eq!(outcome.generation, generation);
+        }
     }
 
     fn sweep_request(generation: u64, points: usize) -> Request {

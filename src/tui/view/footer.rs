@@ -19,7 +19,16 @@ pub fn render_status(frame: &mut Frame, app: &App, area: Rect) {
                 app.theme.dim,
             )]
         }
-        (Status::Computing, None) => vec![Span::styled(" computing…", app.theme.dim)],
+        (Status::Computing, None) => match app.overdue {
+            Some(after) => vec![Span::styled(
+                format!(
+                    " still computing after {} s (changing an input abandons it)",
+                    crate::tui::app::seconds(after)
+                ),
+                app.theme.dim,
+            )],
+            None => vec![Span::styled(" computing…", app.theme.dim)],
+        },
         (Status::Done { elapsed }, _) => {
             let samples: usize = app.shown.iter().map(|(_, r)| r.len()).sum();
             let step_ms = app
