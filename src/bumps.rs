@@ -267,7 +267,10 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
     {
         return Err(at_key(
             "design_speed_kmh",
-            format!("{v} km/h is not allowed; it must be greater than 0 km/h"),
+            format!(
+                "{} km/h is not allowed; it must be greater than 0 km/h",
+                crate::error::num(v)
+            ),
         ));
     }
     Ok(BumpPreset {

@@ -469,7 +469,8 @@ pub fn parse_lowpass(text: Option<&str>) -> Result<Option<f64>> {
             Err(Error::input(
                 "lowpass",
                 format!(
-                    "{hz} Hz is not allowed; the cutoff must be above 0 Hz and below the Nyquist frequency 1/(2·time step)"
+                    "{} Hz is not allowed; the cutoff must be above 0 Hz and below the Nyquist frequency 1/(2·time step)",
+                    crate::error::num(hz)
                 ),
             ))
         }

@@ -30,8 +30,20 @@ pub fn ensure_finite_series(what: &str, series: &[f64]) -> Result<()> {
         None => Ok(()),
         Some(index) => Err(Error::numerical(format!(
             "{what} is {} at sample {index}; nothing is reported rather than a wrong value",
-            series[index]
+            in_words(series[index])
         ))),
+    }
+}
+
+/// "not a number", "infinite" or "minus infinite": a message says what went wrong without
+/// printing a token that a script could read as a value.
+fn in_words(value: f64) -> &'static str {
+    if value.is_nan() {
+        "not a number"
+    } else if value > 0.0 {
+        "infinite"
+    } else {
+        "minus infinite"
     }
 }
 
@@ -66,7 +78,7 @@ impl Checker {
             } else {
                 self.path.join(".")
             };
-            Err(NotFinite(format!("{path}` (it is {value})")))
+            Err(NotFinite(format!("{path}` (it is {})", in_words(value))))
         }
     }
 
@@ -354,7 +366,7 @@ mod tests {
         };
         let message = ensure_finite("the report", &outer).unwrap_err().to_string();
         assert!(message.contains("peaks.[1].at"), "{message}");
-        assert!(message.contains("NaN"), "{message}");
+        assert!(message.contains("not a number"), "{message}");
         let message = ensure_finite_series("the pitch", &[0.0, f64::INFINITY])
             .unwrap_err()
             .to_string();

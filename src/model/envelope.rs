@@ -46,7 +46,8 @@ impl EnvelopedProfile {
             return Err(Error::input(
                 "tyre_radius_m",
                 format!(
-                    "{radius_m} m is not allowed for tyre enveloping; it must be greater than 0 m and at most {MAX_TYRE_RADIUS_M} m"
+                    "{} m is not allowed for tyre enveloping; it must be greater than 0 m and at most {MAX_TYRE_RADIUS_M} m",
+                    crate::error::num(radius_m)
                 ),
             ));
         }

@@ -66,8 +66,10 @@ impl Lowpass {
             return Err(Error::input(
                 "lowpass",
                 format!(
-                    "{cutoff_hz} Hz is not allowed; the cutoff must be above 0 Hz and below {nyquist} Hz, the Nyquist frequency of the {} ms time step",
-                    time_step_s * 1e3
+                    "{} Hz is not allowed; the cutoff must be above 0 Hz and below {} Hz, the Nyquist frequency of the {} ms time step",
+                    crate::error::num(cutoff_hz),
+                    crate::error::num(nyquist),
+                    crate::error::num(time_step_s * 1e3)
                 ),
             ));
         }

@@ -441,8 +441,9 @@ impl ProfileTable {
                 return Err(PointError::at(
                     i,
                     format!(
-                        "x = {x} m does not increase (the point before has x = {} m); x must increase strictly from point to point",
-                        points[i - 1].0
+                        "x = {} m does not increase (the point before has x = {} m); x must increase strictly from point to point",
+                        num(x),
+                        num(points[i - 1].0)
                     ),
                 ));
             }

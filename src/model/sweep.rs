@@ -97,7 +97,10 @@ impl SweepRange {
         if step <= 0.0 {
             return Err(Error::input(
                 field,
-                format!("the step {step} is not allowed; it must be greater than 0"),
+                format!(
+                    "the step {} is not allowed; it must be greater than 0",
+                    crate::error::num(step)
+                ),
             ));
         }
         if stop < start {
@@ -166,7 +169,8 @@ pub fn scenarios(
                 Error::Input { field, message } => Error::input(
                     variable.name(),
                     format!(
-                        "at {value} {} in the sweep: {field}: {message}",
+                        "at {} {} in the sweep: {field}: {message}",
+                        crate::error::num(value),
                         variable.unit()
                     ),
                 ),

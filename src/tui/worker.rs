@@ -178,25 +178,39 @@ pub fn compute(
                 }
                 series.push(points);
             }
+            crate::finite::ensure_finite("the sweep", &series).map_err(|e| e.to_string())?;
             Some(AnalysisResult::Sweep(series))
         }
         Some(Analysis::Validation {
             cases,
             vehicle,
             options,
-        }) => Some(AnalysisResult::Validation(Box::new(
-            validation::evaluate(cases, vehicle, options, simulator).map_err(|e| e.to_string())?,
-        ))),
-        Some(Analysis::Sensitivity { scenario, step }) => Some(AnalysisResult::Sensitivity(
-            sensitivity::analyse(simulator, scenario, *step).map_err(|e| e.to_string())?,
-        )),
+        }) => {
+            let report = validation::evaluate(cases, vehicle, options, simulator)
+                .map_err(|e| e.to_string())?;
+            report.check_finite().map_err(|e| e.to_string())?;
+            Some(AnalysisResult::Validation(Box::new(report)))
+        }
+        Some(Analysis::Sensitivity { scenario, step }) => {
+            let analysis =
+                sensitivity::analyse(simulator, scenario, *step).map_err(|e| e.to_string())?;
+            crate::finite::ensure_finite("the sensitivity analysis", &analysis)
+                .map_err(|e| e.to_string())?;
+            Some(AnalysisResult::Sensitivity(analysis))
+        }
     };
+    // Every number the screen shows is finite, or the status line says why there is none: a
+    // verdict is never drawn from a NaN.
     let assessments = job
         .scenarios
         .iter()
         .zip(&responses)
-        .map(|(scenario, response)| simulator.assess(&scenario.vehicle, response))
-        .collect();
+        .map(|(scenario, response)| {
+            let assessment = simulator.assess(&scenario.vehicle, response);
+            assessment.check_finite().map(|()| assessment)
+        })
+        .collect::<crate::Result<Vec<_>>>()
+        .map_err(|e| e.to_string())?;
     Ok(Some(JobResult {
         assessments,
         responses,
