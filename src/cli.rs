@@ -190,16 +190,16 @@ pub struct ScenarioArgs {
     /// Bump shape; default circular, or profile when --profile-file is given.
     #[arg(long, value_enum, value_name = "SHAPE")]
     pub shape: Option<ShapeArg>,
-    /// Bump length along the road (circular, parabolic, cosine); metres unless a unit is given (4, 400cm); default 4.
+    /// Bump length along the road (circular, parabolic, cosine), 5 cm to 200 m; metres unless a unit is given (4, 400cm); default 4.
     #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
     pub length: Option<String>,
-    /// Bump height at the crest, above 0 and at most length/2 (flat-top: at most the ramp length); metres unless a unit is given (0.06, 6cm, 60mm); default 0.06 (flat-top 0.10).
+    /// Bump height at the crest, 1 mm to 1 m and at most length/2 (flat-top: at most the ramp length); metres unless a unit is given (0.06, 6cm, 60mm); default 0.06 (flat-top 0.10).
     #[arg(long, value_name = "HEIGHT", allow_hyphen_values = true)]
     pub height: Option<String>,
-    /// Length of each flat-top ramp, above 0; default 2.5 m (the Spanish raised crossing for 50 km/h).
+    /// Length of each flat-top ramp, 1 cm to 100 m; default 2.5 m (the Spanish raised crossing for 50 km/h).
     #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
     pub ramp_length: Option<String>,
-    /// Length of the flat-top plateau, 0 or more; default 4 m.
+    /// Length of the flat-top plateau, 0 to 200 m (the whole flat-top at most 200 m); default 4 m.
     #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
     pub plateau_length: Option<String>,
     /// How the flat-top ramps rise; rounded ramps are halves of the hump of that family; default straight.
@@ -912,7 +912,7 @@ pub struct CheckArgs {
     /// Bump length (chord) along the road; metres unless a unit is given (4, 400cm).
     #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
     pub length: String,
-    /// Bump height at the crest, above 0 and at most length/2; metres unless a unit is given (0.06, 6cm).
+    /// Bump height at the crest, 1 mm to 1 m and at most length/2; metres unless a unit is given (0.06, 6cm).
     #[arg(long, value_name = "HEIGHT", allow_hyphen_values = true)]
     pub height: String,
     /// The speed the bump is designed for, above 0 and at most 300 km/h; km/h unless a unit is given.

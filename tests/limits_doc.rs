@@ -1,0 +1,72 @@
+//! The README's table of limits is the code's: every parameter range and bump bound it states
+//! is checked here against the constants the checks use.
+
+use bumpsim::PARAMETERS;
+use bumpsim::error::num;
+
+fn readme() -> String {
+    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap()
+}
+
+/// The README row for a vehicle parameter.
+fn parameter_row(p: &bumpsim::Parameter) -> String {
+    let unit = if p.unit.is_empty() { "–" } else { p.unit };
+    format!(
+        "| `{}` | {} | {} | {} | {unit} |",
+        p.key,
+        p.label,
+        num(p.bound.min),
+        num(p.bound.max)
+    )
+}
+
+#[test]
+fn the_readme_states_every_parameter_range_as_the_code_checks_it() {
+    let readme = readme();
+    for parameter in PARAMETERS {
+        let row = parameter_row(parameter);
+        assert!(readme.contains(&row), "README lacks the row\n{row}");
+    }
+}
+
+#[test]
+fn the_readme_states_the_bump_speed_and_sample_limits() {
+    use bumpsim::model::bump::{
+        MAX_BUMP_HEIGHT_M, MAX_BUMP_LENGTH_M, MIN_BUMP_HEIGHT_M, MIN_BUMP_LENGTH_M,
+    };
+    use bumpsim::model::shapes::MIN_RAMP_LENGTH_M;
+    use bumpsim::model::simulate::{
+        MAX_EXPONENT_NORM, MAX_SAMPLES, MAX_SPEED_KMH, MIN_TIME_STEP_S,
+    };
+    let readme = readme();
+    for fragment in [
+        format!(
+            "| bump height | {} m to {} m |",
+            num(MIN_BUMP_HEIGHT_M),
+            num(MAX_BUMP_HEIGHT_M)
+        ),
+        format!(
+            "| bump length | {} m to {} m |",
+            num(MIN_BUMP_LENGTH_M),
+            num(MAX_BUMP_LENGTH_M)
+        ),
+        format!(
+            "| flat-top ramp length | {} m to {} m |",
+            num(MIN_RAMP_LENGTH_M),
+            num(MAX_BUMP_LENGTH_M / 2.0)
+        ),
+        format!("| speed | above 0 to {} km/h |", num(MAX_SPEED_KMH)),
+        format!(
+            "| time step (`--time-step`) | {} ms to",
+            num(MIN_TIME_STEP_S * 1e3)
+        ),
+        format!("| samples per run | at most {MAX_SAMPLES} |"),
+        format!("at most {}", num(MAX_EXPONENT_NORM)),
+        format!(
+            "| file size | at most {} MiB |",
+            bumpsim::files::MAX_FILE_BYTES / (1024 * 1024)
+        ),
+    ] {
+        assert!(readme.contains(&fragment), "README lacks `{fragment}`");
+    }
+}
