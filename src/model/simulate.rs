@@ -118,8 +118,14 @@ impl Scenario {
     /// least 200 steps. Halving (rather than dividing by an arbitrary factor) keeps the number of
     /// distinct steps small, so scenarios that differ only in speed share discretizations.
     pub fn time_step_s(&self) -> Result<f64> {
+        Ok(self.run_timing()?.time_step_s)
+    }
+
+    /// The time step, the number of samples and the wheel events of this run, checked as
+    /// [`Scenario::validate`] checks them; what a run will cost is known before it is simulated.
+    pub fn run_timing(&self) -> Result<Timing> {
         let profile = self.road_profile()?;
-        Ok(self.timing(profile.as_ref())?.time_step_s)
+        self.timing(profile.as_ref())
     }
 
     fn timing(&self, profile: &dyn RoadProfile) -> Result<Timing> {
@@ -187,10 +193,15 @@ impl Scenario {
     }
 }
 
-struct Timing {
-    time_step_s: f64,
-    samples: usize,
-    events: WheelEvents,
+/// How a scenario is sampled (see [`Scenario::run_timing`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timing {
+    /// The time step (s).
+    pub time_step_s: f64,
+    /// Samples in the run, the one at t = 0 included.
+    pub samples: usize,
+    /// When each wheel meets and leaves the bump.
+    pub events: WheelEvents,
 }
 
 /// When each wheel meets and leaves the bump (s from the start of the run).
