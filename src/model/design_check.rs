@@ -193,6 +193,18 @@ pub fn check_vehicle(
     profile: ProfileMode,
     criteria: &DesignCriteria,
 ) -> Result<VehicleCheck> {
+    check_vehicle_with_progress(simulator, vehicle, bump, profile, criteria, &|| {})
+}
+
+/// [`check_vehicle`], calling `on_speed` after each speed is simulated.
+pub fn check_vehicle_with_progress(
+    simulator: &mut Simulator,
+    vehicle: &Vehicle,
+    bump: Bump,
+    profile: ProfileMode,
+    criteria: &DesignCriteria,
+    on_speed: &dyn Fn(),
+) -> Result<VehicleCheck> {
     let mut scenario = Scenario::new(vehicle.clone(), bump, profile, criteria.design_speed_kmh);
     scenario.tyre_contact = criteria.tyre_contact;
     let mut speeds = Vec::new();
@@ -220,6 +232,7 @@ pub fn check_vehicle(
                 .flat_map(|w| [w.bump_stop.margin_m, w.rebound_stop.margin_m])
                 .fold(f64::INFINITY, f64::min),
         });
+        on_speed();
     }
     let at = |kmh: f64| {
         *speeds

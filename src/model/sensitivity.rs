@@ -148,6 +148,24 @@ pub fn analyse_filtered(
     step: f64,
     lowpass_hz: Option<f64>,
 ) -> Result<Sensitivity> {
+    analyse_with_progress(simulator, base, step, lowpass_hz, &mut || {})
+}
+
+/// Scenarios one analysis runs, or skips when a moved input is not allowed: the base and two
+/// per input.
+pub fn scenario_count() -> usize {
+    1 + 2 * (PARAMETERS.len() + SweepVariable::ALL.len())
+}
+
+/// [`analyse_filtered`], calling `on_scenario` after each of its [`scenario_count`] scenarios
+/// (skipped ones included).
+pub fn analyse_with_progress(
+    simulator: &mut Simulator,
+    base: &Scenario,
+    step: f64,
+    lowpass_hz: Option<f64>,
+    on_scenario: &mut dyn FnMut(),
+) -> Result<Sensitivity> {
     let step = check_step(step)?;
     let mut response = Response::default();
     let mut peaks_of = |scenario: &Scenario, response: &mut Response| -> Result<[f64; 4]> {
@@ -158,11 +176,14 @@ pub fn analyse_filtered(
         Ok(response.peaks.values())
     };
     let base_peaks = peaks_of(base, &mut response)?;
+    on_scenario();
     let mut changes = |scenario: Option<Scenario>| -> Result<Option<[f64; 4]>> {
         let Some(scenario) = scenario else {
+            on_scenario();
             return Ok(None);
         };
         let moved = peaks_of(&scenario, &mut response)?;
+        on_scenario();
         Ok(Some(std::array::from_fn(|i| {
             if base_peaks[i] == 0.0 {
                 0.0

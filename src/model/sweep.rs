@@ -161,20 +161,23 @@ pub fn scenarios(
 ) -> Result<Vec<SweepCase>> {
     values
         .iter()
-        .map(|&value| {
-            let scenario = variable.apply(base, value).map_err(|e| match e {
-                Error::Input { field, message } => Error::input(
-                    variable.name(),
-                    format!(
-                        "at {value} {} in the sweep: {field}: {message}",
-                        variable.unit()
-                    ),
-                ),
-                other => other,
-            })?;
-            Ok(SweepCase { value, scenario })
-        })
+        .map(|&value| case(base, variable, value))
         .collect()
+}
+
+/// One point of a sweep, checked; a value out of range is an error that names it.
+pub fn case(base: &Scenario, variable: SweepVariable, value: f64) -> Result<SweepCase> {
+    let scenario = variable.apply(base, value).map_err(|e| match e {
+        Error::Input { field, message } => Error::input(
+            variable.name(),
+            format!(
+                "at {value} {} in the sweep: {field}: {message}",
+                variable.unit()
+            ),
+        ),
+        other => other,
+    })?;
+    Ok(SweepCase { value, scenario })
 }
 
 /// Runs a sweep on one thread. `keep_going(done)` is asked before each point; when it says
