@@ -25,6 +25,7 @@ pub mod cli;
 pub mod error;
 pub mod model;
 pub mod presets;
+pub mod progress;
 pub mod reference;
 pub mod report;
 pub mod tui;
