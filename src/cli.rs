@@ -8,6 +8,7 @@ use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use crate::batch;
 use crate::bumps;
 use crate::error::{Error, Result};
 use crate::model::assess::Assessment;
@@ -16,11 +17,13 @@ use crate::model::contact::TyreContact;
 use crate::model::design_check::{self, DesignCriteria};
 use crate::model::shapes::{InputValue, RampShape, Shape};
 use crate::model::simulate::{Response, Scenario, Simulator};
-use crate::model::sweep::{SweepPoint, SweepRange, SweepVariable};
+use crate::model::sweep::{SweepRange, SweepVariable};
 use crate::model::validation::{self, ModelOptions};
 use crate::model::vehicle::Vehicle;
 use crate::presets;
+use crate::progress::Progress;
 use crate::report;
+use crate::report::sweep::StreamError;
 use crate::units;
 
 /// Exit status for bad input (as clap uses for bad arguments).
@@ -509,7 +512,12 @@ enum Output {
     Text(String),
     /// A report and whether every check passed (exit status 0, else 1).
     Verdict(String, bool),
+    /// Output written as it is computed (a sweep), so that it never has to be held whole.
+    Stream(StreamWriter),
 }
+
+/// Writes a command's output to the given writer as it is computed.
+type StreamWriter = Box<dyn FnOnce(&mut dyn Write) -> std::result::Result<(), StreamError>>;
 
 /// Exit status of `bumpsim check` when a check fails.
 pub const EXIT_CHECK_FAILED: u8 = 1;
@@ -519,6 +527,7 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match execute(cli) {
         Ok(Output::Text(text)) => write_stdout(&text),
+        Ok(Output::Stream(write)) => write_stream(write),
         Ok(Output::Verdict(text, passed)) => match write_stdout(&text) {
             status if status != ExitCode::SUCCESS => status,
             _ if passed => ExitCode::SUCCESS,
@@ -543,13 +552,30 @@ fn write_stdout(text: &str) -> ExitCode {
         .and_then(|()| stdout.flush())
     {
         Ok(()) => ExitCode::SUCCESS,
-        // A reader that stopped early (`| head`) is not an error worth a message.
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("bumpsim: cannot write the output: {e}");
-            ExitCode::from(EXIT_IO)
-        }
+        Err(e) => output_failed(e),
     }
+}
+
+/// Runs a streamed command into stdout. A scenario that fails part-way is reported like bad
+/// input (exit status 2), after the rows before it.
+fn write_stream(write: StreamWriter) -> ExitCode {
+    match write(&mut std::io::stdout().lock()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(StreamError::Simulation(error)) => {
+            eprintln!("bumpsim: {error}");
+            ExitCode::from(EXIT_BAD_INPUT)
+        }
+        Err(StreamError::Output(e)) => output_failed(e),
+    }
+}
+
+fn output_failed(e: std::io::Error) -> ExitCode {
+    // A reader that stopped early (`| head`) is not an error worth a message.
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        return ExitCode::SUCCESS;
+    }
+    eprintln!("bumpsim: cannot write the output: {e}");
+    ExitCode::from(EXIT_IO)
 }
 
 fn execute(cli: Cli) -> Result<Output> {
@@ -637,40 +663,63 @@ fn run_value(
 }
 
 fn compare(args: &CompareArgs) -> Result<Output> {
-    if args.vehicles.iter().all(|v| v.trim().is_empty()) {
+    let specs: Vec<&str> = args
+        .vehicles
+        .iter()
+        .map(|v| v.trim())
+        .filter(|v| !v.is_empty())
+        .collect();
+    if specs.is_empty() {
         return Err(Error::input(
             "vehicles",
             "the list is empty; name at least one category or file",
         ));
     }
-    let mut simulator = Simulator::new();
+    batch::check_vehicle_count("--vehicles", specs.len())?;
     let lowpass_hz = args.scenario.lowpass_hz()?;
-    let assessed: Vec<(Scenario, Response, Assessment)> = args
-        .vehicles
+    let scenarios = specs
         .iter()
-        .filter(|v| !v.trim().is_empty())
-        .map(|spec| {
-            let scenario = args.scenario.scenario(spec.trim())?;
-            let mut response = simulator.simulate(&scenario)?;
-            let assessment = simulator.assess(&scenario.vehicle, &response);
-            if let Some(cutoff_hz) = lowpass_hz {
-                response.apply_lowpass(cutoff_hz)?;
-            }
-            Ok((scenario, response, assessment))
-        })
-        .collect::<Result<_>>()?;
-    let results: Vec<(Scenario, Response)> = assessed
-        .iter()
-        .map(|(s, r, _)| (s.clone(), r.clone()))
-        .collect();
+        .map(|spec| args.scenario.scenario(spec))
+        .collect::<Result<Vec<_>>>()?;
+    let mut units = 0.0;
+    for scenario in &scenarios {
+        units += batch::work_units(scenario, lowpass_hz)?;
+    }
+    batch::check_work(
+        "compare",
+        units,
+        "compare fewer vehicles at a time (--vehicles)",
+    )?;
+    let progress = Progress::new("compare", scenarios.len());
+    let mut simulator = Simulator::new();
+    let mut results: Vec<(Scenario, Response)> = Vec::with_capacity(scenarios.len());
+    let mut assessments: Vec<Assessment> = Vec::with_capacity(scenarios.len());
+    for scenario in scenarios {
+        let mut response = simulator.simulate(&scenario)?;
+        assessments.push(simulator.assess(&scenario.vehicle, &response));
+        if let Some(cutoff_hz) = lowpass_hz {
+            response.apply_lowpass(cutoff_hz)?;
+        }
+        results.push((scenario, response));
+        progress.inc(1);
+    }
+    drop(progress);
+    // Each response is held once (they can be long): moved, not copied, into what a format needs.
+    let assessed = |results: Vec<(Scenario, Response)>| -> Vec<(Scenario, Response, Assessment)> {
+        results
+            .into_iter()
+            .zip(assessments)
+            .map(|((s, r), a)| (s, r, a))
+            .collect()
+    };
     Ok(Output::Text(match args.format {
         Format::Table => {
             let mut text = report::table::compare(&results);
-            text.push_str(&report::safety::compare_table(&assessed));
+            text.push_str(&report::safety::compare_table(&assessed(results)));
             text
         }
         Format::Json => {
-            let array = assessed
+            let array = assessed(results)
                 .iter()
                 .map(|(s, r, a)| with_preset(run_value(s, r, a), &args.scenario))
                 .collect::<Vec<_>>();
@@ -825,30 +874,65 @@ fn sweep(args: &SweepArgs) -> Result<Output> {
             "the list is empty; name at least one category or file",
         ));
     }
+    // The sizes are checked before any vehicle or point is built.
+    batch::check_vehicle_count("--vehicles", specs.len())?;
     let (base_args, variable, values) = split_range(&args.scenario)?;
-    let mut bases = Vec::new();
-    let mut all = Vec::new();
-    for spec in &specs {
-        let base = base_args.scenario(spec)?;
-        all.extend(crate::model::sweep::scenarios(&base, variable, &values)?);
-        bases.push(base);
+    batch::check_sweep_size(specs.len(), variable, values.len())?;
+    let bases = specs
+        .iter()
+        .map(|spec| base_args.scenario(spec))
+        .collect::<Result<Vec<_>>>()?;
+    let plan = batch::SweepPlan {
+        bases,
+        variable,
+        values,
+        lowpass_hz: args.scenario.lowpass_hz()?,
+    };
+    // Every point is checked before the first row is written, so bad input prints nothing.
+    let units = plan.check()?;
+    batch::check_work(
+        "sweep",
+        units,
+        &format!(
+            "use fewer vehicles (--vehicles) or fewer points (a coarser --{} step)",
+            variable.name()
+        ),
+    )?;
+    let format = args.format;
+    Ok(Output::Stream(Box::new(move |out| {
+        write_sweep(&plan, format, out)
+    })))
+}
+
+/// Writes a sweep as it is computed, a chunk of rows at a time, with its progress on stderr.
+fn write_sweep(
+    plan: &batch::SweepPlan,
+    format: Format,
+    out: &mut dyn Write,
+) -> std::result::Result<(), StreamError> {
+    let progress = Progress::new("sweep", plan.len());
+    // Buffered inside the bar's writer, so the bar is lifted once per 64 KiB, not per row.
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, progress.writer(out));
+    let on_done = |n| progress.inc(n);
+    let mut rows = plan.rows(batch::CHUNK_SCENARIOS, &on_done).peekable();
+    // The first chunk is computed before anything is written: a sweep that fits in one chunk
+    // prints all or nothing.
+    if let Some(Err(_)) = rows.peek()
+        && let Some(Err(e)) = rows.next()
+    {
+        return Err(StreamError::Simulation(e));
     }
-    let lowpass_hz = args.scenario.lowpass_hz()?;
-    let points = crate::batch::sweep_points(&all, lowpass_hz)?;
-    let series: Vec<(Scenario, Vec<SweepPoint>)> = bases
-        .into_iter()
-        .zip(points.chunks(values.len()))
-        .map(|(base, chunk)| (base, chunk.to_vec()))
-        .collect();
-    Ok(Output::Text(match args.format {
-        Format::Table => report::sweep::table(variable, &series) + &lowpass_note(lowpass_hz),
-        Format::Json => {
-            let mut value = report::sweep::json(variable, &series);
-            value["lowpass_hz"] = serde_json::json!(lowpass_hz);
-            report::json::to_text(&value)
-        }
-        Format::Csv => report::sweep::csv(variable, &series),
-    }))
+    let (variable, bases) = (plan.variable, plan.bases.as_slice());
+    let written = match format {
+        Format::Table => report::sweep::write_table(&mut out, variable, bases, rows)
+            .and_then(|()| Ok(out.write_all(lowpass_note(plan.lowpass_hz).as_bytes())?)),
+        Format::Json => report::sweep::write_json(&mut out, variable, bases, rows, plan.lowpass_hz),
+        Format::Csv => report::sweep::write_csv(&mut out, variable, bases, rows),
+    };
+    // The rows before a failure stand.
+    let flushed = out.flush();
+    written?;
+    Ok(flushed?)
 }
 
 /// A step written as `10%` or `0.1`.
@@ -862,16 +946,27 @@ fn parse_step(text: &str) -> Result<f64> {
 }
 
 fn sensitivity(args: &SensitivityArgs) -> Result<Output> {
+    use crate::model::sensitivity;
     let step = parse_step(&args.step)?;
     let scenario = args.scenario.scenario(&args.vehicle)?;
-    let analysis = crate::model::sensitivity::analyse_filtered(
+    let lowpass_hz = args.scenario.lowpass_hz()?;
+    // Every moved scenario costs about what the base does.
+    let count = sensitivity::scenario_count();
+    batch::check_work(
+        "sensitivity",
+        batch::work_units(&scenario, lowpass_hz)? * count as f64,
+        "use a longer time step (--time-step), a higher speed or a shorter bump",
+    )?;
+    let progress = Progress::new("sensitivity", count);
+    let analysis = sensitivity::analyse_with_progress(
         &mut Simulator::new(),
         &scenario,
         step,
-        args.scenario.lowpass_hz()?,
+        lowpass_hz,
+        &mut || progress.inc(1),
     )?;
+    drop(progress);
     let signal = args.sort_by.signal();
-    let lowpass_hz = args.scenario.lowpass_hz()?;
     Ok(Output::Text(match args.format {
         Format::Table => {
             report::sweep::sensitivity_table(&scenario, &analysis, signal)
@@ -1013,23 +1108,46 @@ fn check(args: &CheckArgs) -> Result<Output> {
             "the list is empty; name at least one category or file",
         ));
     }
+    batch::check_vehicle_count("--vehicles", specs.len())?;
     let scenarios = specs
         .iter()
         .map(|spec| scenario_args.scenario(spec))
         .collect::<Result<Vec<_>>>()?;
-    let mut simulator = Simulator::new();
-    let checks = scenarios
-        .iter()
-        .map(|s| {
-            design_check::check_vehicle(
-                &mut simulator,
-                &s.vehicle,
-                s.bump.clone(),
-                s.profile,
-                &criteria,
-            )
-        })
-        .collect::<Result<Vec<_>>>()?;
+    let speeds = criteria.speeds_kmh();
+    let mut units = 0.0;
+    for scenario in &scenarios {
+        let mut at = scenario.clone();
+        for &kmh in &speeds {
+            at.speed_mps = crate::model::simulate::kmh_to_mps(kmh);
+            units += batch::work_units(&at, None)?;
+        }
+    }
+    batch::check_work(
+        "check",
+        units,
+        "check fewer vehicles (--vehicles) or fewer speeds (a coarser --speed-step)",
+    )?;
+    let progress = Progress::new("check", scenarios.len() * speeds.len());
+    // One vehicle per core; the first failure in the list's order is the one reported.
+    let checks = {
+        use rayon::prelude::*;
+        scenarios
+            .par_iter()
+            .map_init(Simulator::new, |simulator, s| {
+                design_check::check_vehicle_with_progress(
+                    simulator,
+                    &s.vehicle,
+                    s.bump.clone(),
+                    s.profile,
+                    &criteria,
+                    &|| progress.inc(1),
+                )
+            })
+            .collect::<Vec<_>>()
+    }
+    .into_iter()
+    .collect::<Result<Vec<_>>>()?;
+    drop(progress);
     let passed = checks.iter().all(|c| c.passes());
     let (bump, profile) = (scenarios[0].bump.clone(), scenarios[0].profile);
     let text = match args.format {

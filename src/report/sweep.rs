@@ -1,9 +1,15 @@
-//! Output of `bumpsim sweep` and `bumpsim sensitivity`.
+//! Output of `bumpsim sweep`, written row by row as the sweep is computed, and of
+//! `bumpsim sensitivity`.
 
-use std::fmt::Write;
+use std::cell::RefCell;
+use std::fmt::Write as _;
+use std::io::Write;
 
+use serde::ser::{Serialize, SerializeMap, SerializeSeq, Serializer};
 use serde_json::{Value, json};
 
+use crate::batch::SweepRow;
+use crate::error::{Error, Result};
 use crate::model::halfcar::Signal;
 use crate::model::sensitivity::{Sensitivity, SensitivityRow};
 use crate::model::simulate::Scenario;
@@ -20,11 +26,38 @@ fn value_key(variable: SweepVariable) -> &'static str {
     }
 }
 
-/// The sweep as a table: one row per vehicle and value.
-pub fn table(variable: SweepVariable, series: &[(Scenario, Vec<SweepPoint>)]) -> String {
-    let mut out = String::new();
-    let Some((first, _)) = series.first() else {
-        return out;
+/// What writing a sweep as it is computed can fail with: a point that could not be computed,
+/// or the output itself.
+#[derive(Debug)]
+pub enum StreamError {
+    /// A scenario failed; what was written before it stands.
+    Simulation(Error),
+    /// The output could not be written.
+    Output(std::io::Error),
+}
+
+impl From<std::io::Error> for StreamError {
+    fn from(e: std::io::Error) -> Self {
+        StreamError::Output(e)
+    }
+}
+
+impl From<Error> for StreamError {
+    fn from(e: Error) -> Self {
+        StreamError::Simulation(e)
+    }
+}
+
+/// The sweep as a table, one row per vehicle and value, written as the rows come; `bases` are
+/// the vehicles' scenarios at the sweep's first value, in the order of the rows' indices.
+pub fn write_table(
+    out: &mut impl Write,
+    variable: SweepVariable,
+    bases: &[Scenario],
+    rows: impl Iterator<Item = Result<SweepRow>>,
+) -> Result<(), StreamError> {
+    let Some(first) = bases.first() else {
+        return Ok(());
     };
     // The bump and speed as at the sweep's first point; the swept one is said to vary.
     let bump = describe_road(first);
@@ -36,13 +69,14 @@ pub fn table(variable: SweepVariable, series: &[(Scenario, Vec<SweepPoint>)]) ->
         SweepVariable::Speed => "varies".to_string(),
         _ => format!("{} km/h", trim_float(first.speed_kmh())),
     };
-    let _ = writeln!(
+    writeln!(
         out,
         "sweep of {} ({})\nbump  {bump}\nspeed {speed}\n",
         variable.name(),
         variable.unit(),
-    );
-    let _ = writeln!(
+    )?;
+    // Fixed widths, so that every chunk of rows lines up with the header.
+    writeln!(
         out,
         "{:<10}{:>12}{:>14}{:>12}{:>12}{:>12}",
         "vehicle",
@@ -51,78 +85,153 @@ pub fn table(variable: SweepVariable, series: &[(Scenario, Vec<SweepPoint>)]) ->
         "pitch deg",
         "front m",
         "rear m"
-    );
-    for (scenario, points) in series {
-        for point in points {
-            let v = point.peaks.values();
-            let _ = writeln!(
-                out,
-                "{:<10}{:>12}{:>14.3}{:>12.3}{:>12.4}{:>12.4}",
-                scenario.vehicle.name.chars().take(9).collect::<String>(),
-                trim_float(point.value),
-                v[0],
-                v[1],
-                v[2],
-                v[3]
-            );
-        }
-    }
-    out
-}
-
-/// The sweep as JSON: the variable, what was fixed, and one flat row per point.
-pub fn json(variable: SweepVariable, series: &[(Scenario, Vec<SweepPoint>)]) -> Value {
-    let rows: Vec<Value> = series
+    )?;
+    let names: Vec<String> = bases
         .iter()
-        .flat_map(|(scenario, points)| {
-            points.iter().map(move |point| {
-                let mut row = json!({ "vehicle": scenario.vehicle.name, "value": point.value });
-                let object = row.as_object_mut().expect("an object");
-                object.insert(value_key(variable).into(), json!(point.value));
-                for signal in Signal::ALL {
-                    object.insert(
-                        signal.peak_key().into(),
-                        json!(point.peaks.of(signal).value),
-                    );
-                }
-                row
-            })
-        })
+        .map(|s| s.vehicle.name.chars().take(9).collect())
         .collect();
-    let base = series.first().map(|(s, _)| s);
-    json!({
-        "variable": variable.name(),
-        "unit": variable.unit(),
-        "bump": base.map(|s| crate::report::json::bump_value(&s.bump, s.profile)),
-        "speed_kmh": base.filter(|_| variable != SweepVariable::Speed).map(|s| s.speed_kmh()),
-        "vehicles": series.iter().map(|(s, _)| s.vehicle.name.clone()).collect::<Vec<_>>(),
-        "rows": rows,
-    })
+    for row in rows {
+        let row = row?;
+        let v = row.point.peaks.values();
+        writeln!(
+            out,
+            "{:<10}{:>12}{:>14.3}{:>12.3}{:>12.4}{:>12.4}",
+            names[row.vehicle],
+            trim_float(row.point.value),
+            v[0],
+            v[1],
+            v[2],
+            v[3]
+        )?;
+    }
+    Ok(())
 }
 
-/// The sweep as CSV: `vehicle,<variable>,<four peaks>`.
-pub fn csv(variable: SweepVariable, series: &[(Scenario, Vec<SweepPoint>)]) -> String {
-    let mut out = format!("vehicle,{}", value_key(variable));
+/// The sweep as CSV, `vehicle,<variable>,<four peaks>`, written as the rows come.
+pub fn write_csv(
+    out: &mut impl Write,
+    variable: SweepVariable,
+    bases: &[Scenario],
+    rows: impl Iterator<Item = Result<SweepRow>>,
+) -> Result<(), StreamError> {
+    let mut header = format!("vehicle,{}", value_key(variable));
     for signal in Signal::ALL {
-        let _ = write!(out, ",{}", signal.peak_key());
+        header.push(',');
+        header.push_str(signal.peak_key());
     }
-    out.push('\n');
-    for (scenario, points) in series {
-        for point in points {
-            let v = point.peaks.values();
-            let _ = writeln!(
-                out,
-                "{},{},{},{},{},{}",
-                csv_text(&scenario.vehicle.name),
-                point.value,
-                v[0],
-                v[1],
-                v[2],
-                v[3]
-            );
+    writeln!(out, "{header}")?;
+    let names: Vec<String> = bases.iter().map(|s| csv_text(&s.vehicle.name)).collect();
+    for row in rows {
+        let row = row?;
+        let v = row.point.peaks.values();
+        writeln!(
+            out,
+            "{},{},{},{},{},{}",
+            names[row.vehicle], row.point.value, v[0], v[1], v[2], v[3]
+        )?;
+    }
+    Ok(())
+}
+
+/// One JSON row: the vehicle, the value (under `value` and its own key) and the four peaks.
+fn row_value(variable: SweepVariable, vehicle: &str, point: &SweepPoint) -> Value {
+    let mut object = serde_json::Map::new();
+    object.insert("vehicle".into(), json!(vehicle));
+    object.insert("value".into(), json!(point.value));
+    object.insert(value_key(variable).into(), json!(point.value));
+    for signal in Signal::ALL {
+        object.insert(
+            signal.peak_key().into(),
+            json!(point.peaks.of(signal).value),
+        );
+    }
+    Value::Object(object)
+}
+
+/// The sweep as one pretty-printed JSON document, written as the rows come: the variable, what
+/// was fixed, one flat row per point, and `lowpass_hz`.
+pub fn write_json(
+    out: &mut impl Write,
+    variable: SweepVariable,
+    bases: &[Scenario],
+    rows: impl Iterator<Item = Result<SweepRow>>,
+    lowpass_hz: Option<f64>,
+) -> Result<(), StreamError> {
+    let document = JsonDocument {
+        variable,
+        bases,
+        rows: RefCell::new(Some(rows)),
+        lowpass_hz,
+        failure: RefCell::new(None),
+    };
+    let written = serde_json::to_writer_pretty(&mut *out, &document);
+    if let Some(e) = document.failure.into_inner() {
+        return Err(StreamError::Simulation(e));
+    }
+    written.map_err(std::io::Error::from)?;
+    out.write_all(b"\n")?;
+    Ok(())
+}
+
+/// The JSON document, serialized with its rows pulled from the iterator one at a time, so that
+/// it is written by the same serializer, byte for byte, as a document held whole.
+struct JsonDocument<'a, I> {
+    variable: SweepVariable,
+    bases: &'a [Scenario],
+    rows: RefCell<Option<I>>,
+    lowpass_hz: Option<f64>,
+    /// The error that stopped the rows, kept to be returned as itself.
+    failure: RefCell<Option<Error>>,
+}
+
+impl<I: Iterator<Item = Result<SweepRow>>> Serialize for JsonDocument<'_, I> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let base = self.bases.first();
+        let names: Vec<&str> = self.bases.iter().map(|s| s.vehicle.name.as_str()).collect();
+        let mut map = serializer.serialize_map(None)?;
+        map.serialize_entry("variable", self.variable.name())?;
+        map.serialize_entry("unit", self.variable.unit())?;
+        map.serialize_entry(
+            "bump",
+            &base.map(|s| crate::report::json::bump_value(&s.bump, s.profile)),
+        )?;
+        map.serialize_entry(
+            "speed_kmh",
+            &base
+                .filter(|_| self.variable != SweepVariable::Speed)
+                .map(|s| s.speed_kmh()),
+        )?;
+        map.serialize_entry("vehicles", &names)?;
+        map.serialize_entry("rows", &JsonRows(self))?;
+        map.serialize_entry("lowpass_hz", &self.lowpass_hz)?;
+        map.end()
+    }
+}
+
+struct JsonRows<'d, 'a, I>(&'d JsonDocument<'a, I>);
+
+impl<I: Iterator<Item = Result<SweepRow>>> Serialize for JsonRows<'_, '_, I> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let document = self.0;
+        let mut seq = serializer.serialize_seq(None)?;
+        let Some(rows) = document.rows.borrow_mut().take() else {
+            return seq.end();
+        };
+        for row in rows {
+            match row {
+                Ok(row) => {
+                    let vehicle = &document.bases[row.vehicle].vehicle.name;
+                    seq.serialize_element(&row_value(document.variable, vehicle, &row.point))?;
+                }
+                Err(e) => {
+                    let message = e.to_string();
+                    *document.failure.borrow_mut() = Some(e);
+                    return Err(serde::ser::Error::custom(message));
+                }
+            }
         }
+        seq.end()
     }
-    out
 }
 
 fn signed_percent(value: Option<f64>) -> String {
@@ -254,4 +363,175 @@ pub fn sensitivity_csv(analysis: &Sensitivity, signal: Signal) -> String {
         out.push('\n');
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::bump::{Bump, ProfileMode};
+    use crate::model::metrics::Peaks;
+    use crate::presets;
+    use std::rc::Rc;
+
+    /// An output the test can read while it is being written.
+    #[derive(Clone, Default)]
+    struct Shared(Rc<RefCell<Vec<u8>>>);
+
+    impl Write for Shared {
+        fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+            self.0.borrow_mut().extend_from_slice(buf);
+            Ok(buf.len())
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+
+    impl Shared {
+        fn text(&self) -> String {
+            String::from_utf8(self.0.borrow().clone()).unwrap()
+        }
+    }
+
+    fn bases() -> Vec<Scenario> {
+        ["A", "E"]
+            .iter()
+            .map(|name| {
+                Scenario::new(
+                    presets::vehicle(name).unwrap(),
+                    Bump::PAPER_EXAMPLE,
+                    ProfileMode::Exact,
+                    30.0,
+                )
+            })
+            .collect()
+    }
+
+    fn row(vehicle: usize, value: f64) -> SweepRow {
+        let mut peaks = Peaks::default();
+        peaks.vertical_acceleration.value = value / 10.0;
+        SweepRow {
+            vehicle,
+            point: SweepPoint { value, peaks },
+        }
+    }
+
+    /// Rows that check, as each is asked for, that every row before it is already written
+    /// (`written` counts the rows in the output): nothing is held back until the end.
+    fn watched(
+        out: &Shared,
+        count: usize,
+        written: fn(&str) -> usize,
+    ) -> impl Iterator<Item = Result<SweepRow>> + use<> {
+        let out = out.clone();
+        (0..count).map(move |i| {
+            assert_eq!(written(&out.text()), i, "rows written before row {i}");
+            Ok(row(i % 2, (10 + i) as f64))
+        })
+    }
+
+    #[test]
+    fn every_format_writes_each_row_before_the_next_is_computed() {
+        let bases = bases();
+        let lines = |text: &str| {
+            text.lines()
+                .filter(|l| {
+                    l.starts_with("A ")
+                        || l.starts_with("E ")
+                        || l.starts_with("A,")
+                        || l.starts_with("E,")
+                })
+                .count()
+        };
+        for format in ["table", "csv", "json"] {
+            let out = Shared::default();
+            let mut writer = out.clone();
+            match format {
+                "table" => write_table(
+                    &mut writer,
+                    SweepVariable::Speed,
+                    &bases,
+                    watched(&out, 6, lines),
+                ),
+                "csv" => write_csv(
+                    &mut writer,
+                    SweepVariable::Speed,
+                    &bases,
+                    watched(&out, 6, lines),
+                ),
+                _ => write_json(
+                    &mut writer,
+                    SweepVariable::Speed,
+                    &bases,
+                    watched(&out, 6, |text| text.matches("\"value\":").count()),
+                    None,
+                ),
+            }
+            .unwrap();
+            assert!(out.text().contains("15"), "{format}");
+        }
+    }
+
+    #[test]
+    fn the_json_written_row_by_row_is_the_document_held_whole() {
+        let bases = bases();
+        let rows: Vec<SweepRow> = (0..4).map(|i| row(i / 2, 20.0 + i as f64)).collect();
+        let mut streamed = Vec::new();
+        write_json(
+            &mut streamed,
+            SweepVariable::Height,
+            &bases,
+            rows.iter().copied().map(Ok),
+            Some(20.0),
+        )
+        .unwrap();
+        let whole = json!({
+            "variable": "height",
+            "unit": "m",
+            "bump": crate::report::json::bump_value(&bases[0].bump, bases[0].profile),
+            "speed_kmh": bases[0].speed_kmh(),
+            "vehicles": ["A", "E"],
+            "rows": rows
+                .iter()
+                .map(|r| row_value(SweepVariable::Height, &bases[r.vehicle].vehicle.name, &r.point))
+                .collect::<Vec<_>>(),
+            "lowpass_hz": 20.0,
+        });
+        assert_eq!(
+            String::from_utf8(streamed).unwrap(),
+            crate::report::json::to_text(&whole)
+        );
+    }
+
+    #[test]
+    fn a_failed_row_stops_the_output_with_its_own_error() {
+        let bases = bases();
+        let failure = Error::input("speed", "the third point failed");
+        let rows = || {
+            (0..5).map(|i| {
+                if i == 2 {
+                    Err(failure.clone())
+                } else {
+                    Ok(row(0, 10.0 + i as f64))
+                }
+            })
+        };
+        for format in ["table", "csv", "json"] {
+            let mut out = Vec::new();
+            let result = match format {
+                "table" => write_table(&mut out, SweepVariable::Speed, &bases, rows()),
+                "csv" => write_csv(&mut out, SweepVariable::Speed, &bases, rows()),
+                _ => write_json(&mut out, SweepVariable::Speed, &bases, rows(), None),
+            };
+            match result {
+                Err(StreamError::Simulation(e)) => assert_eq!(e, failure, "{format}"),
+                other => panic!("{format}: {other:?}"),
+            }
+            let text = String::from_utf8(out).unwrap();
+            assert!(
+                text.contains("11") && !text.contains("13"),
+                "{format}: {text}"
+            );
+        }
+    }
 }
