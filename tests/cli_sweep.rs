@@ -1,0 +1,195 @@
+//! Sweeps written as they are computed, and the limits on what one command may ask for.
+
+use bumpsim::batch::{MAX_SCENARIOS, MAX_VEHICLES};
+use bumpsim::model::sensitivity;
+use bumpsim::{Bump, ProfileMode, Scenario, Simulator, presets};
+
+mod common;
+use common::{assert_rejected, stdout_of};
+
+/// Sweeps whose table, CSV and JSON were written by the release before sweeps were streamed
+/// (`tests/fixtures/sweep/NAME.FORMAT`): the streamed output must be the same, byte for byte.
+const FIXTURES: &[(&str, &[&str])] = &[
+    (
+        "speed_four_vehicles",
+        &[
+            "--vehicles",
+            "A,C,D,E",
+            "--length",
+            "0.9",
+            "--height",
+            "0.1",
+            "--speed",
+            "10:100:15",
+        ],
+    ),
+    (
+        "height_lowpass",
+        &[
+            "--vehicle",
+            "C",
+            "--speed",
+            "36",
+            "--length",
+            "0.9",
+            "--height",
+            "0.02:0.10:0.04",
+            "--lowpass",
+            "20",
+        ],
+    ),
+    (
+        "length_paper_profile",
+        &[
+            "--vehicles",
+            "D,A",
+            "--speed",
+            "40",
+            "--length",
+            "0.6:1.8:0.6",
+            "--height",
+            "0.07",
+            "--profile",
+            "paper",
+            "--points",
+            "5",
+        ],
+    ),
+    (
+        "preset_bump_speed",
+        &[
+            "--vehicles",
+            "E",
+            "--bump",
+            "watts-75",
+            "--speed",
+            "20:40:10",
+            "--enveloping",
+        ],
+    ),
+];
+
+#[test]
+fn streamed_sweeps_print_what_the_whole_sweep_printed() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/sweep");
+    for (name, args) in FIXTURES {
+        for format in ["table", "csv", "json"] {
+            let mut all = vec!["sweep"];
+            all.extend(*args);
+            all.extend(["--format", format]);
+            let expected = std::fs::read_to_string(dir.join(format!("{name}.{format}"))).unwrap();
+            assert_eq!(stdout_of(&all), expected, "{name}.{format}");
+        }
+    }
+}
+
+/// A list of `count` vehicles whose last one does not exist: a refusal that names the count
+/// was made before any vehicle was read.
+fn vehicles(count: usize) -> String {
+    let mut list = vec!["C"; count - 1];
+    list.push("no-such-vehicle.toml");
+    list.join(",")
+}
+
+#[test]
+fn too_many_vehicles_are_refused_before_any_is_read() {
+    let list = vehicles(MAX_VEHICLES + 1);
+    let expected = ["--vehicles lists 65 vehicles", "limit of 64"];
+    assert_rejected(
+        &["sweep", "--vehicles", &list, "--speed", "10:20:5"],
+        &expected,
+    );
+    assert_rejected(&["compare", "--vehicles", &list], &expected);
+    assert_rejected(
+        &[
+            "check",
+            "--length",
+            "4",
+            "--height",
+            "0.06",
+            "--design-speed",
+            "30",
+            "--vehicles",
+            &list,
+        ],
+        &expected,
+    );
+    let list = vehicles(400);
+    assert_rejected(&["compare", "--vehicles", &list], &["400 vehicles"]);
+}
+
+#[test]
+fn a_sweep_of_too_many_scenarios_is_refused_before_any_is_built() {
+    let list = vehicles(50);
+    assert_rejected(
+        &["sweep", "--vehicles", &list, "--speed", "10:109.999:0.001"],
+        &[
+            "50 vehicles × 100000 speed values",
+            "5000000 scenarios",
+            &format!("limit of {MAX_SCENARIOS}"),
+            "--vehicles",
+            "--speed",
+        ],
+    );
+}
+
+#[test]
+fn a_sweep_of_too_much_work_is_refused_before_it_runs() {
+    // Few scenarios, but each a long crawl over a 20 m bump through the enveloping tyre.
+    assert_rejected(
+        &[
+            "sweep",
+            "--vehicles",
+            "A,C,D,E",
+            "--length",
+            "20",
+            "--height",
+            "0.1",
+            "--speed",
+            "1:50:0.01",
+            "--enveloping",
+        ],
+        &[
+            "invalid sweep",
+            "units of work",
+            "limit of 1e10",
+            "--vehicles",
+            "--speed",
+        ],
+    );
+}
+
+#[test]
+fn a_bad_point_late_in_a_long_sweep_prints_nothing() {
+    // More points than one chunk: the check of every point comes before the first row.
+    assert_rejected(
+        &["sweep", "--vehicle", "C", "--speed", "1:300.5:0.05"],
+        &["at 300.05 km/h in the sweep", "at most 300 km/h"],
+    );
+}
+
+#[test]
+fn the_sensitivity_progress_counts_each_of_its_scenarios() {
+    let base = Scenario::new(
+        presets::vehicle("C").unwrap(),
+        Bump::PAPER_EXAMPLE,
+        ProfileMode::Exact,
+        50.0,
+    );
+    for step in [0.1, 0.9] {
+        let mut count = 0;
+        let analysis = sensitivity::analyse_with_progress(
+            &mut Simulator::new(),
+            &base,
+            step,
+            None,
+            &mut || count += 1,
+        )
+        .unwrap();
+        assert_eq!(count, sensitivity::scenario_count(), "step {step}");
+        assert_eq!(
+            analysis,
+            sensitivity::analyse(&mut Simulator::new(), &base, step).unwrap()
+        );
+    }
+}
