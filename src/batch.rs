@@ -18,7 +18,7 @@ use crate::error::{Error, Result};
 use crate::model::bump::ProfileMode;
 use crate::model::contact::TyreContact;
 use crate::model::filter::Lowpass;
-use crate::model::simulate::{Response, Scenario, Simulator};
+use crate::model::simulate::{MAX_SAMPLES, Response, Scenario, Simulator};
 use crate::model::sweep::{self, SweepCase, SweepPoint, SweepVariable};
 
 /// Most vehicles one command takes (`--vehicles` of `compare`, `sweep` and `check`).
@@ -30,6 +30,9 @@ pub const MAX_SCENARIOS: usize = 1_000_000;
 /// Most work one command may ask for, in work units (see [`work_units`]): about 300 s of one
 /// core at the estimate's worst.
 pub const MAX_WORK_UNITS: f64 = 1e10;
+/// Most samples `compare` may hold at once: it keeps every vehicle's whole run for its report.
+/// Four runs of the longest a scenario may be ([`MAX_SAMPLES`]) fit, about 600 MB.
+pub const MAX_HELD_SAMPLES: usize = 4 * MAX_SAMPLES;
 /// Scenarios a sweep computes together (on every core) before their rows are written.
 pub const CHUNK_SCENARIOS: usize = 4096;
 
@@ -109,6 +112,20 @@ pub fn check_work(field: &str, units: f64, advice: &str) -> Result<()> {
             field,
             format!(
                 "this needs an estimated {units:.2e} units of work, more than the limit of {MAX_WORK_UNITS:.0e} (one unit is about one simulated time step; --enveloping, --tyre-contact unilateral, --lowpass and --profile paper cost more per step); {advice}"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses runs that together hold more than [`MAX_HELD_SAMPLES`] samples; `field` names the
+/// command and `advice` what to give less of.
+pub fn check_held_samples(field: &str, samples: usize, advice: &str) -> Result<()> {
+    if samples > MAX_HELD_SAMPLES {
+        return Err(Error::input(
+            field,
+            format!(
+                "the runs hold {samples} samples in all, more than the limit of {MAX_HELD_SAMPLES} (about 600 MB); {advice}"
             ),
         ));
     }

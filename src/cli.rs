@@ -681,29 +681,38 @@ fn compare(args: &CompareArgs) -> Result<Output> {
         .iter()
         .map(|spec| args.scenario.scenario(spec))
         .collect::<Result<Vec<_>>>()?;
-    let mut units = 0.0;
+    let (mut units, mut samples) = (0.0, 0);
     for scenario in &scenarios {
         units += batch::work_units(scenario, lowpass_hz)?;
+        samples += scenario.run_timing()?.samples;
     }
-    batch::check_work(
-        "compare",
-        units,
-        "compare fewer vehicles at a time (--vehicles)",
-    )?;
+    let advice = "compare fewer vehicles at a time (--vehicles)";
+    batch::check_work("compare", units, advice)?;
+    batch::check_held_samples("compare", samples, advice)?;
     let progress = Progress::new("compare", scenarios.len());
-    let mut simulator = Simulator::new();
-    let mut results: Vec<(Scenario, Response)> = Vec::with_capacity(scenarios.len());
-    let mut assessments: Vec<Assessment> = Vec::with_capacity(scenarios.len());
-    for scenario in scenarios {
-        let mut response = simulator.simulate(&scenario)?;
-        assessments.push(simulator.assess(&scenario.vehicle, &response));
-        if let Some(cutoff_hz) = lowpass_hz {
-            response.apply_lowpass(cutoff_hz)?;
-        }
-        results.push((scenario, response));
-        progress.inc(1);
-    }
+    // One vehicle per core; the first failure in the list's order is the one reported.
+    let runs = {
+        use rayon::prelude::*;
+        scenarios
+            .into_par_iter()
+            .map_init(Simulator::new, |simulator, scenario| {
+                let mut response = simulator.simulate(&scenario)?;
+                let assessment = simulator.assess(&scenario.vehicle, &response);
+                if let Some(cutoff_hz) = lowpass_hz {
+                    response.apply_lowpass(cutoff_hz)?;
+                }
+                progress.inc(1);
+                Ok((scenario, response, assessment))
+            })
+            .collect::<Vec<Result<_>>>()
+    };
     drop(progress);
+    let (mut results, mut assessments) = (Vec::new(), Vec::new());
+    for run in runs {
+        let (scenario, response, assessment) = run?;
+        results.push((scenario, response));
+        assessments.push(assessment);
+    }
     // Each response is held once (they can be long): moved, not copied, into what a format needs.
     let assessed = |results: Vec<(Scenario, Response)>| -> Vec<(Scenario, Response, Assessment)> {
         results
@@ -955,7 +964,7 @@ fn sensitivity(args: &SensitivityArgs) -> Result<Output> {
     batch::check_work(
         "sensitivity",
         batch::work_units(&scenario, lowpass_hz)? * count as f64,
-        "use a longer time step (--time-step), a higher speed or a shorter bump",
+        "simulate fewer time steps (a higher --speed or a shorter bump) or drop --enveloping",
     )?;
     let progress = Progress::new("sensitivity", count);
     let analysis = sensitivity::analyse_with_progress(

@@ -160,6 +160,25 @@ fn a_sweep_of_too_much_work_is_refused_before_it_runs() {
 }
 
 #[test]
+fn a_compare_that_would_hold_too_many_samples_is_refused_before_it_runs() {
+    // Five crawls over a 20 m bump, each about 1.7 million samples.
+    assert_rejected(
+        &[
+            "compare",
+            "--vehicles",
+            "C,C,C,C,C",
+            "--length",
+            "20",
+            "--height",
+            "0.1",
+            "--speed",
+            "0.05",
+        ],
+        &["invalid compare", "limit of 8000000", "--vehicles"],
+    );
+}
+
+#[test]
 fn a_bad_point_late_in_a_long_sweep_prints_nothing() {
     // More points than one chunk: the check of every point comes before the first row.
     assert_rejected(
