@@ -27,6 +27,7 @@ pub mod files;
 pub mod finite;
 pub mod model;
 pub mod presets;
+pub mod progress;
 pub mod reference;
 pub mod report;
 pub mod tui;
