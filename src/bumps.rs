@@ -366,4 +366,45 @@ mod tests {
             preset.bump.validate().unwrap();
         }
     }
+
+    #[test]
+    fn a_profile_too_large_to_compute_with_is_refused_at_its_line() {
+        // Found by fuzzing: 1e308 m then 0 m made the interpolation overflow to -inf.
+        let cases = [
+            (
+                "0.4,0\n1,6\n1.5,1e308\n5,0\n",
+                3,
+                "too far from the height before",
+            ),
+            (
+                "0,0\n1e-10,1e308\n2e-10,-1e308\n3e-10,0\n",
+                3,
+                "too far from the height before",
+            ),
+            (
+                "-1e308,0\n0,1\n1e308,0\n",
+                3,
+                "too far from the first point",
+            ),
+        ];
+        for (text, line, fragment) in cases {
+            let message = parse_profile_csv(text, Path::new("p.csv"))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                message.starts_with(&format!("p.csv:{line}:")) && message.contains(fragment),
+                "{text:?}: {message}"
+            );
+        }
+        let message = parse_profile_csv(
+            "0,0\n1e-10,1e308\n2e-10,1e308\n3e-10,0\n",
+            Path::new("p.csv"),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(message.contains("area"), "{message}");
+        // Large but computable numbers are still accepted.
+        let bump = parse_profile_csv("0,0\n1e100,1e100\n2e100,0\n", Path::new("p.csv")).unwrap();
+        assert_eq!(bump.length_m(), 2e100);
+    }
 }

@@ -461,11 +461,41 @@ impl ProfileTable {
                 ),
             });
         }
-        Ok(ProfileTable {
+        // What the profile is computed with must stay finite: its extent, the height change of a
+        // segment times the distance into it (the interpolation) and its area.
+        let extent_m = polyline.extent_m();
+        if !extent_m.is_finite() {
+            return Err(PointError::at(
+                last,
+                format!(
+                    "x = {} m is too far from the first point ({x0} m) to compute with; x is in metres",
+                    points[last].0
+                ),
+            ));
+        }
+        for i in 1..points.len() {
+            let (before, h) = (points[i - 1].1, points[i].1);
+            if !((h - before) * extent_m).is_finite() {
+                return Err(PointError::at(
+                    i,
+                    format!(
+                        "height = {h} m is too far from the height before ({before} m) to compute with; heights are in metres"
+                    ),
+                ));
+            }
+        }
+        let table = ProfileTable {
             source: source.into(),
             points,
             polyline,
-        })
+        };
+        if !table.area_m2().is_finite() {
+            return Err(PointError {
+                index: None,
+                message: "the area under the profile is too large to compute with; x and heights are in metres".to_string(),
+            });
+        }
+        Ok(table)
     }
 
     /// The points as given.
