@@ -367,9 +367,68 @@ mod tests {
         }
     }
 
+    fn bump_file(shape_keys: &str) -> String {
+        format!("name = \"n\"\ndescription = \"d\"\nsource = \"s\"\n{shape_keys}")
+    }
+
+    #[test]
+    fn dimensions_too_large_or_small_to_compute_with_are_refused_at_their_key() {
+        // Found by the bump_toml fuzz checks on edge-case seeds: the circle of a 1e200 m bump
+        // overflowed (NaN extent and area), a 1e200 m parabola became a block, a 1e-300 m cosine
+        // hump had no area.
+        let cases = [
+            (
+                "shape = \"circular\"\nlength_m = 1e200\nheight_m = 1.0\n",
+                "length_m",
+            ),
+            (
+                "shape = \"parabolic\"\nlength_m = 1e200\nheight_m = 1.0\n",
+                "length_m",
+            ),
+            (
+                "shape = \"cosine\"\nlength_m = 1e-300\nheight_m = 1e-301\n",
+                "length_m",
+            ),
+            (
+                "shape = \"flat-top\"\nheight_m = 0.1\nramp_length_m = 1.0\nplateau_length_m = 1e300\nramp_shape = \"straight\"\n",
+                "plateau_length_m",
+            ),
+        ];
+        for (keys, key) in cases {
+            let text = bump_file(keys);
+            let message = parse_bump(&text, Path::new("b.toml"))
+                .unwrap_err()
+                .to_string();
+            let line = text.lines().position(|l| l.starts_with(key)).unwrap() + 1;
+            assert!(
+                message.starts_with(&format!("b.toml:{line}: key `{key}`:"))
+                    && message.contains("bumpsim can compute with (1e-50 m to 1e50 m)"),
+                "{keys}: {message}"
+            );
+        }
+        let edge = bump_file("shape = \"circular\"\nlength_m = 1e50\nheight_m = 1e-50\n");
+        assert!(parse_bump(&edge, Path::new("b.toml")).is_ok());
+    }
+
+    #[test]
+    fn a_flat_circular_bump_keeps_its_area() {
+        // Found by the bump_toml fuzz checks: 2α − sin 2α cancelled to 0 for a 1 m × 1 nm bump.
+        for height_m in [1e-3, 1e-9, 1e-12, 1e-40] {
+            let text = bump_file(&format!(
+                "shape = \"circular\"\nlength_m = 1.0\nheight_m = {height_m}\n"
+            ));
+            let bump = parse_bump(&text, Path::new("b.toml")).unwrap().bump;
+            let area = bump.geometry().unwrap().area_m2();
+            // A flat segment is a parabola to first order: 2/3 of length × height.
+            let share = area / height_m;
+            assert!((share - 2.0 / 3.0).abs() < 1e-6, "{height_m}: {share}");
+        }
+    }
+
     #[test]
     fn a_profile_too_large_to_compute_with_is_refused_at_its_line() {
-        // Found by fuzzing: 1e308 m then 0 m made the interpolation overflow to -inf.
+        // Found by the profile_csv fuzz target: 1e308 m then 0 m made the interpolation
+        // overflow to -inf.
         let cases = [
             (
                 "0.4,0\n1,6\n1.5,1e308\n5,0\n",

@@ -521,4 +521,31 @@ mod tests {
             .to_string();
         assert!(err.contains("no [[rows]]"), "{err}");
     }
+
+    #[test]
+    fn a_row_whose_bump_cannot_be_computed_in_metres_is_refused() {
+        // Found by the validation_toml fuzz checks: 1e-100 cm passed the row's checks, and its bump
+        // in metres did not.
+        let height_cm = 1e-100;
+        let text = PAPER_TABLE3
+            .replacen(
+                "bump = \"10 × 90\"",
+                &format!("bump = \"{height_cm} × 90\""),
+                1,
+            )
+            .replacen("height_cm = 10.0", "height_cm = 1e-100", 1);
+        let err = parse_validation_table(&text, Path::new("t3.toml"))
+            .unwrap_err()
+            .to_string();
+        let line = text
+            .lines()
+            .position(|l| l == "height_cm = 1e-100")
+            .unwrap()
+            + 1;
+        assert!(err.starts_with(&format!("t3.toml:{line}:")), "{err}");
+        assert!(
+            err.contains("key `height_cm` of row 1: as a bump in metres"),
+            "{err}"
+        );
+    }
 }

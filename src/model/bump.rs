@@ -11,9 +11,10 @@ use std::sync::Arc;
 
 use serde::Serialize;
 
-use crate::error::{Error, Result, require_positive};
+use crate::error::{Error, Result};
 use crate::model::shapes::{
     CosineHump, FlatTop, InputKind, InputValue, Parabola, ProfileTable, RampShape, Shape,
+    require_dimension,
 };
 
 /// A road profile as a wheel meets it: height above the road as a function of the distance `s`
@@ -480,8 +481,8 @@ pub struct CircularSegment {
 impl CircularSegment {
     /// Builds the segment; `0 < H ≤ L/2` (at most a semicircle) and `L > 0`.
     pub fn new(length_m: f64, height_m: f64) -> Result<Self> {
-        require_positive("length", length_m, "m")?;
-        require_positive("height", height_m, "m")?;
+        require_dimension("length", length_m, false)?;
+        require_dimension("height", height_m, false)?;
         if height_m > length_m / 2.0 {
             return Err(Error::input(
                 "height",
@@ -553,9 +554,20 @@ impl CircularSegment {
     }
 
     /// Area between the arc and the road (m²), closed form `R²/2 · (2α − sin 2α)`.
+    ///
+    /// For a flat bump `2α − sin 2α` is a difference of nearly equal numbers, so below 0.1 it is
+    /// taken from its series, which loses nothing.
     pub fn area_m2(&self) -> f64 {
-        let two_alpha = 2.0 * self.alpha_rad;
-        self.radius_m * self.radius_m / 2.0 * (two_alpha - two_alpha.sin())
+        let x = 2.0 * self.alpha_rad;
+        let x_minus_sin = if x < 0.1 {
+            // x³/3! − x⁵/5! + x⁷/7! − x⁹/9! + x¹¹/11!; the next term is below 1e-19 of the first.
+            let x2 = x * x;
+            x * x2 / 6.0
+                * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0 * (1.0 - x2 / 110.0))))
+        } else {
+            x - x.sin()
+        };
+        self.radius_m * self.radius_m / 2.0 * x_minus_sin
     }
 
     /// Vertices of the paper's discretization of the left half (Fig. 2, eq. 12):

@@ -12,10 +12,33 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result, require_finite, require_positive};
 use crate::model::bump::{Bump, CircularSegment, Polyline, RoadProfile};
 
+/// The widest range of bump dimensions (m) whose geometry can be computed in `f64`: the radius of
+/// a flat circular bump, `L²/8H`, and the squares in the profiles stay finite and normal inside
+/// it, and overflow or underflow far outside. Physically sensible limits are narrower.
+pub const COMPUTABLE_DIMENSION_M: (f64, f64) = (1e-50, 1e50);
+
+/// `value > 0`, finite and within [`COMPUTABLE_DIMENSION_M`] (or 0 when `zero_allowed`).
+pub(crate) fn require_dimension(field: &str, value_m: f64, zero_allowed: bool) -> Result<f64> {
+    require_finite(field, value_m)?;
+    if !(zero_allowed && value_m == 0.0) {
+        require_positive(field, value_m, "m")?;
+    }
+    let (min, max) = COMPUTABLE_DIMENSION_M;
+    if (value_m > 0.0 && value_m < min) || value_m > max {
+        return Err(Error::input(
+            field,
+            format!(
+                "{value_m:e} m is outside the dimensions bumpsim can compute with ({min:e} m to {max:e} m)"
+            ),
+        ));
+    }
+    Ok(value_m)
+}
+
 /// Checks `0 < H ≤ L/2` and `L > 0` for a hump of the given family (`"parabolic"`, …).
 fn check_hump(family: &str, length_m: f64, height_m: f64) -> Result<()> {
-    require_positive("length", length_m, "m")?;
-    require_positive("height", height_m, "m")?;
+    require_dimension("length", length_m, false)?;
+    require_dimension("height", height_m, false)?;
     if height_m > length_m / 2.0 {
         return Err(Error::input(
             "height",
@@ -214,8 +237,8 @@ impl FlatTop {
         plateau_length_m: f64,
         ramp_shape: RampShape,
     ) -> Result<Self> {
-        require_positive("height", height_m, "m")?;
-        require_positive("ramp length", ramp_length_m, "m")?;
+        require_dimension("height", height_m, false)?;
+        require_dimension("ramp length", ramp_length_m, false)?;
         require_finite("plateau length", plateau_length_m)?;
         if plateau_length_m < 0.0 {
             return Err(Error::input(
@@ -223,6 +246,7 @@ impl FlatTop {
                 format!("{plateau_length_m} m is not allowed; it must be 0 m or more"),
             ));
         }
+        require_dimension("plateau length", plateau_length_m, true)?;
         if height_m > ramp_length_m {
             return Err(Error::input(
                 "height",

@@ -78,6 +78,18 @@ impl MeasuredCase {
                 ),
             ));
         }
+        // The bump in metres, as the simulator will build it (the conversion can underflow).
+        self.bump_geometry().validate().map_err(|e| match e {
+            Error::Input { field, message } => {
+                let key = if field == "length" {
+                    "length_cm"
+                } else {
+                    "height_cm"
+                };
+                Error::input(key, format!("as a bump in metres: {message}"))
+            }
+            other => other,
+        })?;
         let name = Self::bump_name(self.height_cm, self.length_cm);
         if self.bump != name {
             return Err(Error::input(
