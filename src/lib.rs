@@ -23,6 +23,8 @@ pub mod batch;
 pub mod bumps;
 pub mod cli;
 pub mod error;
+#[doc(hidden)]
+pub mod fuzzing;
 pub mod model;
 pub mod presets;
 pub mod reference;

@@ -1,0 +1,4 @@
+//! Fuzz target: see `bumpsim::fuzzing::check_vehicle_toml` for what must hold.
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| bumpsim::fuzzing::check_vehicle_toml(data));
