@@ -361,4 +361,89 @@ mod tests {
             preset.bump.validate().unwrap();
         }
     }
+
+    fn bump_file(shape_keys: &str) -> String {
+        format!("name = \"n\"\ndescription = \"d\"\nsource = \"s\"\n{shape_keys}")
+    }
+
+    #[test]
+    fn dimensions_too_large_or_small_to_compute_with_are_refused_at_their_key() {
+        // Found by the bump_toml fuzz checks on edge-case seeds: the circle of a 1e200 m bump
+        // overflowed (NaN extent and area), a 1e200 m parabola became a block, a 1e-300 m cosine
+        // hump had no area.
+        let cases = [
+            (
+                "shape = \"circular\"\nlength_m = 1e200\nheight_m = 1.0\n",
+                "length_m",
+            ),
+            (
+                "shape = \"parabolic\"\nlength_m = 1e200\nheight_m = 1.0\n",
+                "length_m",
+            ),
+            (
+                "shape = \"cosine\"\nlength_m = 1e-300\nheight_m = 1e-301\n",
+                "length_m",
+            ),
+            (
+                "shape = \"flat-top\"\nheight_m = 0.1\nramp_length_m = 1.0\nplateau_length_m = 1e300\nramp_shape = \"straight\"\n",
+                "plateau_length_m",
+            ),
+        ];
+        for (keys, key) in cases {
+            let text = bump_file(keys);
+            let message = parse_bump(&text, Path::new("b.toml"))
+                .unwrap_err()
+                .to_string();
+            let line = text.lines().position(|l| l.starts_with(key)).unwrap() + 1;
+            assert!(
+                message.starts_with(&format!("b.toml:{line}: key `{key}`:"))
+                    && message.contains("it must be from"),
+                "{keys}: {message}"
+            );
+        }
+        let edge = bump_file("shape = \"circular\"\nlength_m = 200\nheight_m = 0.001\n");
+        assert!(parse_bump(&edge, Path::new("b.toml")).is_ok());
+    }
+
+    #[test]
+    fn a_flat_circular_bump_keeps_its_area() {
+        // Found by the bump_toml fuzz checks: 2α − sin 2α cancelled to 0 for a 1 m × 1 nm bump.
+        for (length_m, height_m) in [(1.0, 1e-3), (50.0, 1e-3), (200.0, 1e-3)] {
+            let text = bump_file(&format!(
+                "shape = \"circular\"\nlength_m = {length_m}\nheight_m = {height_m}\n"
+            ));
+            let bump = parse_bump(&text, Path::new("b.toml")).unwrap().bump;
+            let area = bump.geometry().unwrap().area_m2();
+            // A flat segment is a parabola to first order: 2/3 of length × height.
+            let share = area / (length_m * height_m);
+            assert!((share - 2.0 / 3.0).abs() < 1e-6, "{height_m}: {share}");
+        }
+    }
+
+    #[test]
+    fn a_profile_too_large_to_compute_with_is_refused_at_its_line() {
+        // Found by the profile_csv fuzz target: 1e308 m then 0 m made the interpolation
+        // overflow to -inf. Such heights are now outside the bounds, and refused at their line.
+        let cases = [
+            ("0.4,0\n1,0.5\n1.5,1e308\n5,0\n", 3),
+            ("0,0\n1e-10,1e308\n2e-10,-1e308\n3e-10,0\n", 2),
+        ];
+        for (text, line) in cases {
+            let message = parse_profile_csv(text, Path::new("p.csv"))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                message.starts_with(&format!("p.csv:{line}:"))
+                    && message.contains("heights must be from -1 m to 1 m"),
+                "{text:?}: {message}"
+            );
+        }
+        let message = parse_profile_csv("-1e308,0\n0,1\n1e308,0\n", Path::new("p.csv"))
+            .unwrap_err()
+            .to_string();
+        assert!(message.starts_with("p.csv:"), "{message}");
+        // The largest accepted profile is accepted.
+        let bump = parse_profile_csv("0,0\n100,1\n200,0\n", Path::new("p.csv")).unwrap();
+        assert_eq!(bump.length_m(), 200.0);
+    }
 }

@@ -4,11 +4,13 @@ use std::path::PathBuf;
 
 /// Everything that can go wrong while building or running a scenario.
 ///
-/// Each variant displays as a single line suitable for stderr or a status bar.
+/// Each variant displays as a single line suitable for stderr or a status bar: control
+/// characters that came in with the user's text (a newline, an escape sequence) are shown
+/// escaped (`\n`, `\u{1b}`), never sent raw to the terminal.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error {
     /// A value outside its allowed range, or text where a number belongs.
-    #[error("invalid {field}: {message}")]
+    #[error("invalid {}: {}", Escaped(field), Escaped(message))]
     Input {
         /// The name of the field as the user typed or saw it (`height`, `front.damping_ns_per_m`).
         field: String,
@@ -16,7 +18,12 @@ pub enum Error {
         message: String,
     },
     /// A vehicle, bump or validation file that cannot be used.
-    #[error("{}{}: {message}", path.display(), line.map(|l| format!(":{l}")).unwrap_or_default())]
+    #[error(
+        "{}{}: {}",
+        Escaped(&path.display().to_string()),
+        line.map(|l| format!(":{l}")).unwrap_or_default(),
+        Escaped(message)
+    )]
     File {
         /// The file that was read.
         path: PathBuf,
@@ -29,6 +36,23 @@ pub enum Error {
     /// exponential, a NaN in a series): reported instead of a wrong value.
     #[error("cannot compute a result: {0}")]
     Numerical(String),
+}
+
+/// Text with its control characters escaped as Rust writes them (`\n`, `\t`, `\u{0}`).
+struct Escaped<'a>(&'a str);
+
+impl std::fmt::Display for Escaped<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        use std::fmt::Write;
+        for c in self.0.chars() {
+            if c.is_control() {
+                write!(f, "{}", c.escape_default())?;
+            } else {
+                f.write_char(c)?;
+            }
+        }
+        Ok(())
+    }
 }
 
 impl Error {
@@ -188,5 +212,21 @@ mod tests {
         assert!(!at_most(300.001, 300.0));
         assert!(at_least(0.1 * 3.0, 0.3));
         assert!(!at_least(0.29, 0.3));
+    }
+
+    #[test]
+    fn control_characters_in_a_message_are_shown_escaped_on_one_line() {
+        // Found by fuzzing the unit parser: `50 k` followed by a newline and a NUL.
+        let err = crate::units::parse_length_m("length", "50 k\n\0").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "invalid length: `50 k\\n\\u{0}` is not a length; write a number, optionally with a unit (4, 4m, 60cm, 600mm)"
+        );
+        let err = Error::File {
+            path: PathBuf::from("a\rb.toml"),
+            line: Some(3),
+            message: "key `x\u{1b}[2J`: é\tbad".into(),
+        };
+        assert_eq!(err.to_string(), "a\\rb.toml:3: key `x\\u{1b}[2J`: é\\tbad");
     }
 }

@@ -25,6 +25,8 @@ pub mod cli;
 pub mod error;
 pub mod files;
 pub mod finite;
+#[doc(hidden)]
+pub mod fuzzing;
 pub mod model;
 pub mod presets;
 pub mod progress;

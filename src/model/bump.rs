@@ -613,9 +613,20 @@ impl CircularSegment {
     }
 
     /// Area between the arc and the road (m²), closed form `R²/2 · (2α − sin 2α)`.
+    ///
+    /// For a flat bump `2α − sin 2α` is a difference of nearly equal numbers, so below 0.1 it is
+    /// taken from its series, which loses nothing.
     pub fn area_m2(&self) -> f64 {
-        let two_alpha = 2.0 * self.alpha_rad;
-        self.radius_m * self.radius_m / 2.0 * (two_alpha - two_alpha.sin())
+        let x = 2.0 * self.alpha_rad;
+        let x_minus_sin = if x < 0.1 {
+            // x³/3! − x⁵/5! + x⁷/7! − x⁹/9! + x¹¹/11!; the next term is below 1e-19 of the first.
+            let x2 = x * x;
+            x * x2 / 6.0
+                * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0 * (1.0 - x2 / 110.0))))
+        } else {
+            x - x.sin()
+        };
+        self.radius_m * self.radius_m / 2.0 * x_minus_sin
     }
 
     /// Vertices of the paper's discretization of the left half (Fig. 2, eq. 12):
