@@ -116,11 +116,12 @@ pub(crate) fn require_range(
     if at_least(value, min) && at_most(value, max) {
         Ok(value)
     } else {
+        let nearest = if value < min { min } else { max };
         Err(Error::input(
             field,
             format!(
                 "{} {unit} is not allowed; it must be from {} {unit} to {} {unit}",
-                num(value),
+                num_apart(value, nearest),
                 num(min),
                 num(max)
             ),
@@ -132,6 +133,22 @@ pub(crate) fn require_range(
 /// notation outside 0.001–10⁷ (`30`, `0.0625`, `1e-50`, `2.5e+20`), so that a message never
 /// prints 300 digits or `30.000000000000004`.
 pub fn num(value: f64) -> String {
+    num_to(value, 6)
+}
+
+/// [`num`] for a value refused against a limit: with as many more digits (up to 15) as it takes
+/// for the two to read differently, so that "300.0001 km/h is not allowed; … at most 300 km/h"
+/// never reads "300 km/h is not allowed".
+pub fn num_apart(value: f64, limit: f64) -> String {
+    let limit_text = num(limit);
+    (6..=15)
+        .map(|digits| num_to(value, digits))
+        .find(|text| *text != limit_text)
+        .unwrap_or_else(|| num_to(value, 17))
+}
+
+/// [`num`] with `digits` significant digits.
+fn num_to(value: f64, digits: i32) -> String {
     if !value.is_finite() {
         return format!("{value}");
     }
@@ -142,7 +159,7 @@ pub fn num(value: f64) -> String {
     if (1e-3..1e7).contains(&magnitude) {
         // Six significant digits: the decimals left after the integer digits.
         let integer_digits = magnitude.log10().floor() as i32 + 1;
-        let decimals = (6 - integer_digits).clamp(0, 9) as usize;
+        let decimals = (digits - integer_digits).clamp(0, 20) as usize;
         let text = format!("{value:.decimals$}");
         let text = if text.contains('.') {
             text.trim_end_matches('0').trim_end_matches('.')
@@ -155,7 +172,7 @@ pub fn num(value: f64) -> String {
             text.into()
         }
     } else {
-        let text = format!("{value:.5e}");
+        let text = format!("{value:.*e}", (digits - 1) as usize);
         let (mantissa, exponent) = text
             .split_once('e')
             .expect("`e` formatting has an exponent");
@@ -202,6 +219,10 @@ mod tests {
         assert_eq!(num(0.0), "0");
         assert_eq!(num(4.9e-324), "4.94066e-324");
         assert_eq!(num(f64::INFINITY), "inf");
+        assert_eq!(num_apart(300.0001, 300.0), "300.0001");
+        assert_eq!(num_apart(1.0000000001, 1.0), "1.0000000001");
+        assert_eq!(num_apart(0.04999999, 0.05), "0.04999999");
+        assert_eq!(num_apart(1e-50, 10.0), "1e-50");
     }
 
     #[test]

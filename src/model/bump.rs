@@ -528,7 +528,7 @@ pub(crate) fn check_hump(family: &str, length_m: f64, height_m: f64) -> Result<(
             "height",
             format!(
                 "{} m is more than half the length ({} m); a {family} bump is at most half as high as it is long, so height ≤ length/2",
-                num(height_m),
+                crate::error::num_apart(height_m, length_m / 2.0),
                 num(length_m / 2.0)
             ),
         ));

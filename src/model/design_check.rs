@@ -63,7 +63,7 @@ impl DesignCriteria {
                 "legal-speed",
                 format!(
                     "{} km/h is below the design speed; it must be at least {} km/h and at most {MAX_SPEED_KMH} km/h",
-                    num(self.legal_speed_kmh),
+                    crate::error::num_apart(self.legal_speed_kmh, self.design_speed_kmh),
                     num(self.design_speed_kmh)
                 ),
             ));

@@ -230,7 +230,7 @@ impl FlatTop {
                 "height",
                 format!(
                     "{} m is more than the ramp length ({} m); a flat-top's ramps rise at most as much as they are long, so height ≤ ramp length",
-                    num(height_m),
+                    crate::error::num_apart(height_m, ramp_length_m),
                     num(ramp_length_m)
                 ),
             ));

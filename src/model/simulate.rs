@@ -70,7 +70,7 @@ pub fn check_speed_kmh(field: &str, kmh: f64) -> Result<()> {
             field,
             format!(
                 "{} km/h is not allowed; the speed must be above 0 and at most {MAX_SPEED_KMH} km/h",
-                crate::error::num(kmh)
+                crate::error::num_apart(kmh, MAX_SPEED_KMH)
             ),
         ));
     }

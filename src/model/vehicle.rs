@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result, at_least, at_most, num, require_finite};
+use crate::error::{Error, Result, at_least, at_most, num, num_apart, require_finite};
 
 /// Standard gravity (m/s²), for static loads.
 pub const GRAVITY_MPS2: f64 = 9.81;
@@ -159,13 +159,20 @@ impl Parameter {
             // A value a rounding step outside an end is that end.
             Ok(value.clamp(self.bound.min, self.bound.max))
         } else {
+            let nearest = if value < self.bound.min {
+                self.bound.min
+            } else {
+                self.bound.max
+            };
+            let value = num_apart(value, nearest);
+            let value = if self.unit.is_empty() {
+                value
+            } else {
+                format!("{value} {}", self.unit)
+            };
             Err(Error::input(
                 self.key,
-                format!(
-                    "{} is not allowed; {}",
-                    self.with_unit(value),
-                    self.range_text()
-                ),
+                format!("{value} is not allowed; {}", self.range_text()),
             ))
         }
     }
