@@ -324,9 +324,6 @@ pub enum ListFormat {
     Json,
 }
 
-/// Default segments per half for the paper profile: the paper's Fig. 2 example.
-pub const DEFAULT_PAPER_POINTS: u32 = 3;
-
 impl ScenarioArgs {
     /// The profile mode from `--profile` and `--points`.
     pub fn profile_mode(&self) -> Result<ProfileMode> {
@@ -451,7 +448,7 @@ pub fn profile_mode(profile: ProfileArg, points: Option<&str>) -> Result<Profile
         (ProfileArg::Paper, points) => {
             let points_per_half = match points {
                 Some(text) => units::parse_count("points", text, 1, ProfileMode::MAX_POINTS)?,
-                None => DEFAULT_PAPER_POINTS,
+                None => ProfileMode::DEFAULT_POINTS,
             };
             Ok(ProfileMode::Paper { points_per_half })
         }

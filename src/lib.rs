@@ -25,6 +25,7 @@ pub mod cli;
 pub mod error;
 pub mod files;
 pub mod finite;
+pub mod format;
 pub mod model;
 pub mod presets;
 pub mod reference;

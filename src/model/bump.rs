@@ -62,6 +62,9 @@ impl ProfileMode {
     /// from the arc at any time step the simulator uses.
     pub const MAX_POINTS: u32 = 10_000;
 
+    /// Default segments per half for the paper profile: the paper's Fig. 2 example.
+    pub const DEFAULT_POINTS: u32 = 3;
+
     /// Checks the mode's own parameters.
     pub fn validate(&self) -> Result<()> {
         match *self {

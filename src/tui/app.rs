@@ -182,7 +182,7 @@ impl Default for Inputs {
             preset: None,
             speed_kmh: 50.0,
             paper_profile: false,
-            points: crate::cli::DEFAULT_PAPER_POINTS,
+            points: ProfileMode::DEFAULT_POINTS,
             enveloping: false,
             tyre_contact: TyreContact::Linear,
         }
@@ -226,7 +226,7 @@ impl Inputs {
 
     /// The value of a field as shown.
     pub fn text(&self, field: Field) -> String {
-        use crate::report::trim_float;
+        use crate::format::trim_float;
         match field {
             Field::Preset => self.preset.clone().unwrap_or_else(|| "–".to_string()),
             Field::Shape => self.bump.shape().name().to_string(),
@@ -309,7 +309,7 @@ pub struct OverwritePrompt {
 
 /// A duration for the status line, in seconds to a tenth: "2", "0.2", "12.5".
 pub fn seconds(duration: Duration) -> String {
-    crate::report::trim_float((duration.as_secs_f64() * 10.0).round() / 10.0)
+    crate::format::trim_float((duration.as_secs_f64() * 10.0).round() / 10.0)
 }
 
 /// The simulator's state as the status line reports it.
@@ -1355,14 +1355,14 @@ pub fn form_row_text(vehicle: &Vehicle, row: usize) -> String {
     match row {
         0 => vehicle.name.clone(),
         1 => vehicle.description.clone(),
-        _ => crate::report::trim_float((PARAMETERS[row - Form::TEXT_ROWS].get)(vehicle)),
+        _ => crate::format::trim_float((PARAMETERS[row - Form::TEXT_ROWS].get)(vehicle)),
     }
 }
 
 /// The text an input editor starts with: the bare number in the field's base unit, or the
 /// name or path as shown.
 fn edit_text(inputs: &Inputs, field: Field) -> String {
-    use crate::report::trim_float;
+    use crate::format::trim_float;
     match field {
         Field::Dimension(key) => match inputs.bump.input(key) {
             Some(InputValue::Length(v)) => trim_float(v),

@@ -296,7 +296,7 @@ fn render_chart(frame: &mut Frame, app: &App, area: Rect, signal: Signal, title:
         datasets.push(if comparing {
             // The legend, on the first chart only, names the vehicles.
             let named = if signal == Signal::VerticalAcceleration {
-                dataset.name(crate::report::printable(&scenario.vehicle.name).into_owned())
+                dataset.name(crate::format::printable(&scenario.vehicle.name).into_owned())
             } else {
                 dataset
             };

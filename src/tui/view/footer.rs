@@ -37,11 +37,11 @@ pub fn render_status(frame: &mut Frame, app: &App, area: Rect) {
             vec![Span::raw(format!(
                 " done in {:.1} ms · {samples} samples, step {} ms",
                 elapsed.as_secs_f64() * 1e3,
-                crate::report::trim_float(step_ms)
+                crate::format::trim_float(step_ms)
             ))]
         }
         (Status::Failed(message), _) => vec![Span::styled(
-            format!(" {}", crate::report::printable(message)),
+            format!(" {}", crate::format::printable(message)),
             app.theme.error,
         )],
     };
@@ -53,7 +53,7 @@ pub fn render_status(frame: &mut Frame, app: &App, area: Rect) {
         };
         spans.push(Span::raw(" · "));
         spans.push(Span::styled(
-            crate::report::printable(&notice.text).into_owned(),
+            crate::format::printable(&notice.text).into_owned(),
             style,
         ));
     }

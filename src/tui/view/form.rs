@@ -5,8 +5,8 @@ use ratatui::layout::{Constraint, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph};
 
+use crate::format::printable;
 use crate::model::vehicle::PARAMETERS;
-use crate::report::printable;
 use crate::tui::app::{App, EditTarget, Form, OverwritePrompt, file_name, form_row_text};
 use crate::tui::view::{pane, wrap_words};
 

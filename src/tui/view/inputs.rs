@@ -49,16 +49,16 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
                 .filter(|e| e.target == EditTarget::Input(field));
             let (value, style) = match editing {
                 Some(editor) => (
-                    format!("{}▏", crate::report::printable(&editor.text)),
+                    format!("{}▏", crate::format::printable(&editor.text)),
                     app.theme.editing,
                 ),
                 None => {
                     // A preset's name and a profile's file name come from files.
-                    let mut text = crate::report::printable(&app.inputs.text(field)).into_owned();
+                    let mut text = crate::format::printable(&app.inputs.text(field)).into_owned();
                     if field == Field::Preset
                         && let Some(speed) = app.preset_design_speed()
                     {
-                        text.push_str(&format!(" ({} km/h)", crate::report::trim_float(speed)));
+                        text.push_str(&format!(" ({} km/h)", crate::format::trim_float(speed)));
                     }
                     let style = match (selected, focused) {
                         (true, true) => app.theme.selected,
@@ -94,7 +94,7 @@ fn geometry(bump: &Bump) -> String {
             .unwrap_or_default(),
         (_, Ok(g)) => format!(
             "{} m long, steepest {}",
-            crate::report::trim_float(bump.length_m()),
+            crate::format::trim_float(bump.length_m()),
             g.max_slope_text()
         ),
         (_, Err(_)) => String::new(),

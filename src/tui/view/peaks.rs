@@ -7,10 +7,10 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
+use crate::format::trim_float;
 use crate::model::assess::Assessment;
 use crate::model::contact::Wheel;
 use crate::model::halfcar::Signal;
-use crate::report::trim_float;
 use crate::tui::app::App;
 use crate::tui::view::charts::vehicle_style;
 use crate::tui::view::pane;
@@ -33,7 +33,7 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
     // new one is computed or has failed.
     let title = format!(
         "Peaks: {} at {} km/h",
-        crate::report::printable(&scenario.vehicle.name),
+        crate::format::printable(&scenario.vehicle.name),
         trim_float(scenario.speed_kmh())
     );
     let block = pane(app, &title, false);
@@ -133,7 +133,7 @@ fn render_table(frame: &mut Frame, app: &App, area: Rect) {
     order.rotate_right(1);
     for i in order {
         let (scenario, _) = &app.shown[i];
-        let name: String = crate::report::printable(&scenario.vehicle.name)
+        let name: String = crate::format::printable(&scenario.vehicle.name)
             .chars()
             .take(3)
             .collect();

@@ -6,7 +6,7 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
-use crate::report::trim_float;
+use crate::format::trim_float;
 use crate::tui::app::App;
 use crate::tui::view::pane;
 use crate::tui::worker::{Analysis, AnalysisResult};
@@ -45,7 +45,7 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
         Line::styled(
             format!(
                 "{}: base {} {}; change in % at −{step} % and +{step} %",
-                crate::report::printable(&scenario.vehicle.name),
+                crate::format::printable(&scenario.vehicle.name),
                 trim_float((base * 1e4).round() / 1e4),
                 signal.unit(),
                 step = trim_float(shown_step * 100.0)

@@ -114,7 +114,7 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
     let marker_line = [(now, y_lo), (now, y_hi)];
     let mut datasets = vec![
         line(app.theme.other_marker, app.theme.dim, &marker_line)
-            .name(format!("now {}", crate::report::trim_float(now))),
+            .name(format!("now {}", crate::format::trim_float(now))),
     ];
     let last = curves.len().saturating_sub(1);
     for (i, (curve, vehicle_cases)) in curves.iter().zip(cases).enumerate() {
@@ -128,7 +128,7 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
         };
         datasets.push(
             Dataset::default()
-                .name(crate::report::printable(&first.scenario.vehicle.name).into_owned())
+                .name(crate::format::printable(&first.scenario.vehicle.name).into_owned())
                 .marker(if i == last {
                     app.theme.marker
                 } else {

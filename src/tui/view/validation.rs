@@ -7,8 +7,8 @@ use ratatui::style::Style;
 use ratatui::text::Line;
 use ratatui::widgets::Paragraph;
 
+use crate::format::trim_float;
 use crate::model::validation::ValidationReport;
-use crate::report::trim_float;
 use crate::tui::app::App;
 use crate::tui::view::charts::{decimate, line, padded_bounds, shown_until, time_chart};
 use crate::tui::view::pane;
@@ -46,14 +46,14 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
 fn render_table(frame: &mut Frame, app: &App, area: Rect, report: &ValidationReport, filter: &str) {
     let title = format!(
         "Table 3: road measurements, vehicle {}, {filter}",
-        crate::report::printable(&report.vehicle.name)
+        crate::format::printable(&report.vehicle.name)
     );
     let title = if title.chars().count() + 4 <= usize::from(area.width) {
         title
     } else {
         format!(
             "Table 3: {}, {filter}",
-            crate::report::printable(&report.vehicle.name)
+            crate::format::printable(&report.vehicle.name)
         )
     };
     let block = pane(app, &title, false);
@@ -116,7 +116,7 @@ fn render_table(frame: &mut Frame, app: &App, area: Rect, report: &ValidationRep
             format!(
                 "the measurements are of a segment {} car; this is {}",
                 table.vehicle,
-                crate::report::printable(&report.vehicle.name)
+                crate::format::printable(&report.vehicle.name)
             ),
             app.theme.error,
         ));

@@ -5,7 +5,7 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{List, ListItem, ListState};
 
-use crate::report::printable;
+use crate::format::printable;
 use crate::tui::app::{App, Focus, Origin};
 use crate::tui::view::{is_focused, pane};
 
