@@ -16,13 +16,14 @@
 //!  keys: ↑/k ↓/j select · Tab focus · ? help · q quit
 //! ```
 
-mod charts;
 mod footer;
 mod form;
 mod help;
 mod inputs;
 mod peaks;
+mod plot;
 mod sensitivity;
+mod simulation;
 mod sweep;
 mod validation;
 mod vehicles;
@@ -70,7 +71,7 @@ pub fn render(frame: &mut Frame, app: &App) {
         inputs::render(frame, app, inputs_area);
         peaks::render(frame, app, peaks_area);
         match app.tab {
-            Tab::Simulation => charts::render(frame, app, right),
+            Tab::Simulation => simulation::render(frame, app, right),
             Tab::Sweep => sweep::render(frame, app, right),
             Tab::Sensitivity => sensitivity::render(frame, app, right),
             Tab::Validation => validation::render(frame, app, right),
@@ -117,6 +118,17 @@ fn pane<'a>(app: &App, title: &'a str, focused: bool) -> Block<'a> {
         .borders(Borders::ALL)
         .border_style(border)
         .title(Line::styled(format!(" {title} "), app.theme.title))
+}
+
+/// The colour of a compared vehicle: by its place in the vehicle list, so that it keeps its
+/// colour whichever others are marked.
+pub fn vehicle_style(app: &App, scenario: &crate::Scenario) -> ratatui::style::Style {
+    let index = app
+        .vehicles
+        .iter()
+        .position(|e| e.vehicle == scenario.vehicle)
+        .unwrap_or(app.vehicles.len());
+    app.theme.vehicles[index % app.theme.vehicles.len()]
 }
 
 fn is_focused(app: &App, focus: Focus) -> bool {

@@ -12,8 +12,8 @@ use crate::model::assess::Assessment;
 use crate::model::contact::Wheel;
 use crate::model::halfcar::Signal;
 use crate::tui::app::App;
-use crate::tui::view::charts::vehicle_style;
 use crate::tui::view::pane;
+use crate::tui::view::vehicle_style;
 
 /// Draws the peaks of the responses on screen.
 pub fn render(frame: &mut Frame, app: &App, area: Rect) {

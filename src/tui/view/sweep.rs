@@ -9,8 +9,9 @@ use ratatui::widgets::{Chart, Dataset, GraphType, LegendPosition, Paragraph};
 
 use crate::model::sweep::SweepVariable;
 use crate::tui::app::App;
-use crate::tui::view::charts::{axis, line, padded_bounds, vehicle_style};
 use crate::tui::view::pane;
+use crate::tui::view::plot::{axis, line, padded_bounds};
+use crate::tui::view::vehicle_style;
 use crate::tui::worker::{Analysis, AnalysisResult};
 
 /// Draws the sweep chart.

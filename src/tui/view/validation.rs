@@ -10,8 +10,8 @@ use ratatui::widgets::Paragraph;
 use crate::format::trim_float;
 use crate::model::validation::ValidationReport;
 use crate::tui::app::App;
-use crate::tui::view::charts::{decimate, line, padded_bounds, shown_until, time_chart};
 use crate::tui::view::pane;
+use crate::tui::view::plot::{decimate, line, padded_bounds, shown_until, time_chart};
 use crate::tui::worker::{Analysis, AnalysisResult};
 
 /// Draws the table and the chart of the selected case.
