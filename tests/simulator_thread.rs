@@ -94,7 +94,7 @@ impl Ui {
 }
 
 fn is_done(app: &App) -> bool {
-    matches!(app.status, Status::Done { .. })
+    matches!(app.sync.status, Status::Done { .. })
 }
 
 #[test]
@@ -102,8 +102,8 @@ fn a_job_that_never_returns_is_reported_and_the_next_change_is_computed() {
     let mut ui = Ui::new();
     ui.until(is_done);
     ui.press(KeyCode::Down); // C → D, which never finishes
-    ui.until(|app| app.overdue.is_some());
-    assert_eq!(ui.app.status, Status::Computing);
+    ui.until(|app| app.sync.overdue.is_some());
+    assert_eq!(ui.app.sync.status, Status::Computing);
     let status = ui.status_line();
     // The seconds are those actually waited (at least the deadline; more on a busy machine).
     assert!(
@@ -114,7 +114,7 @@ fn a_job_that_never_returns_is_reported_and_the_next_change_is_computed() {
     ui.press(KeyCode::Down); // D → E: computed on a fresh thread
     ui.until(is_done);
     assert_eq!(ui.app.vehicle().name, "E");
-    assert_eq!(ui.app.shown.last().unwrap().0.vehicle.name, "E");
+    assert_eq!(ui.app.simulation.shown.last().unwrap().0.vehicle.name, "E");
     let status = ui.status_line();
     assert!(status.contains("done in"), "{status}");
     assert!(
@@ -125,8 +125,8 @@ fn a_job_that_never_returns_is_reported_and_the_next_change_is_computed() {
     // And back to D: the same stuck state is asked for again (and abandoned again) rather
     // than taken as already computed.
     ui.press(KeyCode::Up);
-    ui.until(|app| app.overdue.is_some());
+    ui.until(|app| app.sync.overdue.is_some());
     ui.press(KeyCode::Up); // D → C
     ui.until(is_done);
-    assert_eq!(ui.app.shown.last().unwrap().0.vehicle.name, "C");
+    assert_eq!(ui.app.simulation.shown.last().unwrap().0.vehicle.name, "C");
 }

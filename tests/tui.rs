@@ -109,8 +109,8 @@ fn after_selecting_d_and_raising_the_speed() {
     h.press(KeyCode::Right);
     h.press(KeyCode::Char('+')); // 65 km/h
     assert_eq!(h.app.vehicle().name, "D");
-    assert_eq!(h.app.inputs.speed_kmh, 65.0);
-    let (scenario, response) = h.app.shown_selected().cloned().unwrap();
+    assert_eq!(h.app.inputs.values.speed_kmh, 65.0);
+    let (scenario, response) = h.app.simulation.selected().cloned().unwrap();
     assert!((scenario.speed_kmh() - 65.0).abs() < 1e-9);
     // The numbers on screen are the library's numbers for that scenario.
     assert_eq!(response, bumpsim::simulate(&scenario).unwrap());
@@ -186,7 +186,7 @@ fn vehicle_form() {
     h.type_text("2500");
     h.press(KeyCode::Enter);
     assert_eq!(h.app.vehicle().front.damping_ns_per_m, 2500.0);
-    let (scenario, _) = h.app.shown_selected().unwrap();
+    let (scenario, _) = h.app.simulation.selected().unwrap();
     assert_eq!(
         scenario.vehicle.front.damping_ns_per_m, 2500.0,
         "the edit is simulated"
@@ -206,7 +206,7 @@ fn an_invalid_entry_shows_its_message_in_place() {
     h.type_text("3m");
     h.press(KeyCode::Enter);
     assert_eq!(
-        h.app.inputs.bump.height_m(),
+        h.app.inputs.values.bump.height_m(),
         0.06,
         "the previous value stays"
     );
@@ -234,7 +234,7 @@ fn a_simulator_failure_shows_in_the_status_line_and_the_app_goes_on() {
     let mut h = Harness::new(100, 30);
     h.compute = failing;
     h.press(KeyCode::Down); // select D: its simulation fails
-    assert!(matches!(&h.app.status, Status::Failed(m) if m.contains("singular matrix")));
+    assert!(matches!(&h.app.sync.status, Status::Failed(m) if m.contains("singular matrix")));
     let text = h.text();
     assert!(
         text.contains("the simulator failed: singular matrix"),
@@ -245,7 +245,7 @@ fn a_simulator_failure_shows_in_the_status_line_and_the_app_goes_on() {
     h.compute = worker::compute;
     h.press(KeyCode::Down);
     assert_eq!(
-        h.app.status,
+        h.app.sync.status,
         Status::Done {
             elapsed: Duration::from_micros(250)
         }
@@ -347,6 +347,7 @@ fn three_vehicles(h: &mut Harness) {
     assert_eq!(h.app.vehicle().name, "C");
     let names: Vec<&str> = h
         .app
+        .simulation
         .shown
         .iter()
         .map(|(s, _)| s.vehicle.name.as_str())
@@ -365,7 +366,7 @@ fn three_vehicles_overlaid_at_120x40_and_80x24() {
         three_vehicles(&mut h);
         let text = h.text();
         // The comparison table holds every vehicle's numbers, from the library.
-        for (scenario, response) in &h.app.shown {
+        for (scenario, response) in &h.app.simulation.shown {
             let p = response.peaks;
             let row = text
                 .lines()
@@ -396,13 +397,19 @@ fn the_worst_value_of_each_column_is_highlighted() {
     );
     three_vehicles(&mut h);
     let buffer = h.frame().buffer().clone();
-    let values: Vec<[f64; 4]> = h.app.shown.iter().map(|(_, r)| r.peaks.values()).collect();
+    let values: Vec<[f64; 4]> = h
+        .app
+        .simulation
+        .shown
+        .iter()
+        .map(|(_, r)| r.peaks.values())
+        .collect();
     // Find the table row of each vehicle and check the emphasis of its acceleration cell.
     let worst_accel = values
         .iter()
         .map(|v| v[0])
         .fold(f64::NEG_INFINITY, f64::max);
-    for ((scenario, _), v) in h.app.shown.iter().zip(&values) {
+    for ((scenario, _), v) in h.app.simulation.shown.iter().zip(&values) {
         let y = (0..40)
             .find(|&y| {
                 let row: String = (1..7)
@@ -426,13 +433,14 @@ fn sweep_view_at_120x40() {
     let mut h = Harness::new(120, 40);
     three_vehicles(&mut h);
     h.press(KeyCode::Char('2'));
-    let Some((_, bumpsim::tui::worker::AnalysisResult::Sweep(series))) = &h.app.analysis else {
+    let Some((_, bumpsim::tui::worker::AnalysisResult::Sweep(series))) = &h.app.studies.shown
+    else {
         panic!()
     };
     assert_eq!(series.len(), 3);
     assert_eq!(series[0].len(), 91);
     // Each point is the library's peak for that speed.
-    let (scenario, _) = &h.app.shown[0];
+    let (scenario, _) = &h.app.simulation.shown[0];
     let mut at_70 = scenario.clone();
     at_70.speed_mps = 70.0 / 3.6;
     assert_eq!(series[0][60].value, 70.0);
@@ -464,7 +472,7 @@ fn sensitivity_view_at_120x40_and_80x24() {
         let mut h = Harness::new(w, hgt);
         h.press(KeyCode::Char('3'));
         let Some((_, bumpsim::tui::worker::AnalysisResult::Sensitivity(analysis))) =
-            &h.app.analysis
+            &h.app.studies.shown
         else {
             panic!()
         };
@@ -487,7 +495,7 @@ fn validation_view_shows_table_3_and_the_selected_case() {
         "D",
         "the measured car's category is selected"
     );
-    let Some((_, bumpsim::tui::worker::AnalysisResult::Validation(report))) = &h.app.analysis
+    let Some((_, bumpsim::tui::worker::AnalysisResult::Validation(report))) = &h.app.studies.shown
     else {
         panic!()
     };
@@ -505,14 +513,15 @@ fn validation_view_shows_table_3_and_the_selected_case() {
     assert!(h.text().contains(&format!("{first:.3}")));
     h.press(KeyCode::Char(']'));
     h.press(KeyCode::Char(']'));
-    assert_eq!(h.app.validation_row, 2);
+    assert_eq!(h.app.validation.row, 2);
     let text = h.text();
     assert!(text.contains("10 × 90 cm at 70 km/h"), "{text}");
     insta::assert_snapshot!("validation_120x40", h.frame());
     // The filter key re-runs the table with the low-pass.
     h.press(KeyCode::Char('f'));
-    assert_eq!(h.app.validation_lowpass, Some(30.0));
-    let Some((_, bumpsim::tui::worker::AnalysisResult::Validation(filtered))) = &h.app.analysis
+    assert_eq!(h.app.validation.lowpass, Some(30.0));
+    let Some((_, bumpsim::tui::worker::AnalysisResult::Validation(filtered))) =
+        &h.app.studies.shown
     else {
         panic!()
     };
@@ -536,18 +545,18 @@ fn a_flat_top_with_enveloping_shows_the_bump_and_the_tyre_profile() {
         h.press(KeyCode::Right); // parabolic, cosine, flat-top
     }
     assert_eq!(
-        h.app.inputs.bump.shape(),
+        h.app.inputs.values.bump.shape(),
         bumpsim::model::shapes::Shape::FlatTop
     );
-    while h.app.field != bumpsim::tui::app::Field::Enveloping {
+    while h.app.inputs.field != bumpsim::tui::app::Field::Enveloping {
         h.press(KeyCode::Down);
     }
     h.press(KeyCode::Enter);
-    let (scenario, response) = h.app.shown_selected().cloned().unwrap();
+    let (scenario, response) = h.app.simulation.selected().cloned().unwrap();
     assert!(scenario.enveloping);
     assert_eq!(response, bumpsim::simulate(&scenario).unwrap());
     // The bump itself is drawn beside the profile the tyre sees.
-    let (raw_front, _) = h.app.raw_road.clone().expect("the raw profile");
+    let (raw_front, _) = h.app.simulation.raw_road.clone().expect("the raw profile");
     assert_eq!(raw_front, scenario.raw_road_at(&response.t_s).unwrap().0);
     let text = h.text();
     assert!(
@@ -562,7 +571,7 @@ fn d_on_the_90cm_module(h: &mut Harness) {
     h.press(KeyCode::Down); // D
     h.press(KeyCode::Tab);
     for (field, value) in [("length_m", "90cm"), ("height_m", "10cm")] {
-        while h.app.field != bumpsim::tui::app::Field::Dimension(field) {
+        while h.app.inputs.field != bumpsim::tui::app::Field::Dimension(field) {
             h.press(KeyCode::Down);
         }
         h.press(KeyCode::Enter);
@@ -573,7 +582,10 @@ fn d_on_the_90cm_module(h: &mut Harness) {
         h.press(KeyCode::Enter);
     }
     assert_eq!(
-        (h.app.inputs.bump.length_m(), h.app.inputs.bump.height_m()),
+        (
+            h.app.inputs.values.bump.length_m(),
+            h.app.inputs.values.bump.height_m()
+        ),
         (0.9, 0.1)
     );
 }
@@ -582,8 +594,8 @@ fn d_on_the_90cm_module(h: &mut Harness) {
 fn a_lift_off_warning_is_shown_and_marked_on_the_charts() {
     let mut h = Harness::new(120, 40);
     d_on_the_90cm_module(&mut h);
-    let assessment = h.app.selected_assessment().cloned().unwrap();
-    let (scenario, response) = h.app.shown_selected().cloned().unwrap();
+    let assessment = h.app.simulation.selected_assessment().cloned().unwrap();
+    let (scenario, response) = h.app.simulation.selected().cloned().unwrap();
     assert_eq!(
         assessment,
         bumpsim::assess(&scenario.vehicle, &response),
@@ -635,11 +647,11 @@ fn the_tyre_load_charts_are_one_key_away() {
 fn the_contact_mode_is_a_toggle() {
     let mut h = Harness::new(100, 30);
     d_on_the_90cm_module(&mut h);
-    while h.app.field != bumpsim::tui::app::Field::Contact {
+    while h.app.inputs.field != bumpsim::tui::app::Field::Contact {
         h.press(KeyCode::Down);
     }
     h.press(KeyCode::Enter);
-    let (scenario, response) = h.app.shown_selected().cloned().unwrap();
+    let (scenario, response) = h.app.simulation.selected().cloned().unwrap();
     assert_eq!(scenario.tyre_contact, bumpsim::TyreContact::Unilateral);
     assert!(
         !response.contact_events.is_empty(),
@@ -681,7 +693,11 @@ fn saving_over_an_existing_file_asks_first() {
     let mut h = with_vehicles_dir(100, 30, dir.path());
     h.press(KeyCode::Char('e'));
     ctrl_s(&mut h);
-    let prompt = h.app.overwrite_prompt.clone().expect("the form asks");
+    let prompt = h
+        .app
+        .form()
+        .and_then(|f| f.prompt.clone())
+        .expect("the form asks");
     assert_eq!(prompt.path, existing);
     assert_eq!(std::fs::read_to_string(&existing).unwrap(), planted);
     let text = h.text();
@@ -702,9 +718,9 @@ fn saving_over_an_existing_file_asks_first() {
     // Keys that mean something elsewhere do nothing here; Esc cancels and writes nothing.
     h.press(KeyCode::Char('q'));
     h.press(KeyCode::Down);
-    assert!(h.app.overwrite_prompt.is_some() && !h.app.should_quit);
+    assert!(h.app.form().is_some_and(|f| f.prompt.is_some()) && !h.app.should_quit);
     h.press(KeyCode::Esc);
-    assert!(h.app.overwrite_prompt.is_none());
+    assert!(h.app.form().is_none_or(|f| f.prompt.is_none()));
     assert!(h.app.overlay.is_some(), "the form stays open");
     assert_eq!(std::fs::read_to_string(&existing).unwrap(), planted);
     assert!(
@@ -715,7 +731,7 @@ fn saving_over_an_existing_file_asks_first() {
     // r: the vehicle takes the free name and its own file.
     ctrl_s(&mut h);
     h.press(KeyCode::Char('r'));
-    assert!(h.app.overwrite_prompt.is_none());
+    assert!(h.app.form().is_none_or(|f| f.prompt.is_none()));
     assert_eq!(h.app.vehicle().name, "C-custom-2");
     let renamed = dir.path().join("C-custom-2.toml");
     assert_eq!(
@@ -749,14 +765,14 @@ fn saving_over_an_existing_file_asks_first() {
     h.type_text("1000");
     h.press(KeyCode::Enter);
     ctrl_s(&mut h);
-    let prompt = h.app.overwrite_prompt.clone().unwrap();
+    let prompt = h.app.form().and_then(|f| f.prompt.clone()).unwrap();
     assert_eq!(prompt.path, renamed);
     assert_eq!(
         prompt.alternative.as_ref().map(|(_, file)| file.as_str()),
         Some("C-custom-3.toml")
     );
     h.press(KeyCode::Char('o'));
-    assert!(h.app.overwrite_prompt.is_none());
+    assert!(h.app.form().is_none_or(|f| f.prompt.is_none()));
     let reloaded = bumpsim::presets::load_vehicle_file(&renamed).unwrap();
     assert_eq!(reloaded.sprung_mass_kg, 1000.0);
     assert_eq!(reloaded, *h.app.vehicle());
@@ -765,6 +781,7 @@ fn saving_over_an_existing_file_asks_first() {
     let files: Vec<_> = h
         .app
         .vehicles
+        .entries
         .iter()
         .filter(|e| matches!(&e.origin, bumpsim::tui::app::Origin::File(p) if *p == renamed))
         .collect();

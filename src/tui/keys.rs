@@ -521,15 +521,20 @@ impl Binding {
     }
 }
 
-/// The action a key triggers in the given scopes (searched in order), if any.
-pub fn action_for(event: &KeyEvent, scopes: &[Scope]) -> Option<Action> {
+/// The binding a key triggers in the given scopes (searched in order), if any. Its scope says
+/// which part of the app takes the action.
+pub fn binding_for(event: &KeyEvent, scopes: &[Scope]) -> Option<&'static Binding> {
     scopes.iter().find_map(|&scope| {
         BINDINGS
             .iter()
             .filter(|b| b.scope == scope)
             .find(|b| b.keys.iter().any(|k| k.matches(event)))
-            .map(|b| b.action)
     })
+}
+
+/// The action a key triggers in the given scopes (searched in order), if any.
+pub fn action_for(event: &KeyEvent, scopes: &[Scope]) -> Option<Action> {
+    binding_for(event, scopes).map(|b| b.action)
 }
 
 /// Footer hints for the given scopes: `(keys, hint)` pairs in table order. Bindings with the

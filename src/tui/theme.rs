@@ -1,4 +1,4 @@
-//! Colours and emphasis. With `NO_COLOR` set (https://no-color.org) every distinction is made
+//! Colours and emphasis. With `NO_COLOR` set (<https://no-color.org>) every distinction is made
 //! with bold, underline and reverse video instead, so focus and selection stay visible.
 
 use ratatui::style::{Color, Modifier, Style};
@@ -38,6 +38,9 @@ pub struct Theme {
     pub vehicles: [Style; 8],
     /// The worst value of a column in the comparison table.
     pub worst: Style,
+    /// Plain ASCII output: bars are drawn with `#`, and every other character that is not
+    /// ASCII is replaced once the frame is drawn.
+    pub ascii: bool,
 }
 
 impl Theme {
@@ -71,6 +74,7 @@ impl Theme {
                 other_marker,
                 vehicles: [plain; 8],
                 worst: plain.add_modifier(Modifier::BOLD | Modifier::UNDERLINED),
+                ascii,
             }
         } else {
             Theme {
@@ -110,6 +114,7 @@ impl Theme {
                 worst: Style::new()
                     .fg(Color::LightRed)
                     .add_modifier(Modifier::BOLD),
+                ascii,
             }
         }
     }

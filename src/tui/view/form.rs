@@ -7,17 +7,19 @@ use ratatui::widgets::{Clear, Paragraph};
 
 use crate::format::printable;
 use crate::model::vehicle::PARAMETERS;
-use crate::tui::app::{App, EditTarget, Form, OverwritePrompt, file_name, form_row_text};
+use crate::tui::app::form::{file_name, row_text};
+use crate::tui::app::{Form, OverwritePrompt, Vehicles};
+use crate::tui::theme::Theme;
 use crate::tui::view::{pane, wrap_words};
 
 /// Width of the form, borders included.
 const WIDTH: u16 = 66;
 
 /// Draws the form over the main screen; a save that would replace a file asks at its foot.
-pub fn render(frame: &mut Frame, app: &App, form: Form) {
+pub fn render(frame: &mut Frame, form: &Form, vehicles: &Vehicles, theme: &Theme) {
     let area = frame.area();
     let width = WIDTH.min(area.width.saturating_sub(2));
-    let vehicle = app.vehicle();
+    let vehicle = vehicles.selected();
     let label_width = PARAMETERS
         .iter()
         .map(|p| p.label.chars().count())
@@ -34,23 +36,20 @@ pub fn render(frame: &mut Frame, app: &App, form: Form) {
                     (p.label, p.unit)
                 }
             };
-            let editing = app
-                .editor
-                .as_ref()
-                .filter(|e| e.target == EditTarget::FormRow(row));
+            let editing = form.editor.as_ref().filter(|_| row == form.row);
             let (value, style) = match editing {
-                Some(editor) => (format!("{}▏", printable(&editor.text)), app.theme.editing),
+                Some(editor) => (format!("{}▏", printable(&editor.text)), theme.editing),
                 None if row == form.row => (
-                    printable(&form_row_text(vehicle, row)).into_owned(),
-                    app.theme.selected,
+                    printable(&row_text(vehicle, row)).into_owned(),
+                    theme.selected,
                 ),
                 None => (
-                    printable(&form_row_text(vehicle, row)).into_owned(),
+                    printable(&row_text(vehicle, row)).into_owned(),
                     ratatui::style::Style::default(),
                 ),
             };
             Line::from(vec![
-                Span::styled(format!("{label:<label_width$}"), app.theme.dim),
+                Span::styled(format!("{label:<label_width$}"), theme.dim),
                 Span::styled(value, style),
                 Span::styled(
                     if unit.is_empty() {
@@ -58,33 +57,33 @@ pub fn render(frame: &mut Frame, app: &App, form: Form) {
                     } else {
                         format!(" {unit}")
                     },
-                    app.theme.dim,
+                    theme.dim,
                 ),
             ])
         })
         .collect();
     lines.push(Line::default());
-    let error = app.editor.as_ref().and_then(|e| e.error.clone());
-    match (error, &app.overwrite_prompt) {
+    let error = form.editor.as_ref().and_then(|e| e.error.clone());
+    match (error, &form.prompt) {
         (_, Some(prompt)) => {
             lines.extend(prompt_lines(
-                app,
+                theme,
                 prompt,
                 usize::from(width.saturating_sub(2)),
             ));
         }
-        (Some(message), None) => lines.push(Line::styled(message, app.theme.error)),
+        (Some(message), None) => lines.push(Line::styled(message, theme.error)),
         (None, None) => {
-            let text = match &app.vehicles_dir {
+            let text = match &vehicles.dir {
                 Some(dir) => format!("Ctrl-S saves to {}", dir.display()),
                 None => "no vehicles directory: start with --vehicles-dir DIR to save".to_string(),
             };
-            lines.push(Line::styled(text, app.theme.dim));
+            lines.push(Line::styled(text, theme.dim));
         }
     }
     let height = (lines.len() as u16 + 2).min(area.height.saturating_sub(2));
     // On a short screen the question must not be cut off: show the foot of the form.
-    let scroll = if app.overwrite_prompt.is_some() {
+    let scroll = if form.prompt.is_some() {
         (lines.len() as u16 + 2).saturating_sub(height)
     } else {
         0
@@ -96,14 +95,14 @@ pub fn render(frame: &mut Frame, app: &App, form: Form) {
         Paragraph::new(lines)
             .wrap(ratatui::widgets::Wrap { trim: false })
             .scroll((scroll, 0))
-            .block(pane(app, &title, true)),
+            .block(pane(theme, &title, true)),
         overlay,
     );
 }
 
 /// The question of a save that would replace a file: which file, and the keys that answer it,
 /// wrapped to the form's inner width so that every row is counted in its height.
-fn prompt_lines(app: &App, prompt: &OverwritePrompt, width: usize) -> Vec<Line<'static>> {
+fn prompt_lines(theme: &Theme, prompt: &OverwritePrompt, width: usize) -> Vec<Line<'static>> {
     let question = format!(
         "{} exists in the vehicles directory: replace it?",
         printable(&file_name(&prompt.path))
@@ -114,12 +113,12 @@ fn prompt_lines(app: &App, prompt: &OverwritePrompt, width: usize) -> Vec<Line<'
     };
     let mut lines: Vec<Line<'static>> = wrap_words(&question, width)
         .into_iter()
-        .map(|l| Line::styled(l, app.theme.error))
+        .map(|l| Line::styled(l, theme.error))
         .collect();
     lines.extend(
         wrap_words(&answers, width)
             .into_iter()
-            .map(|l| Line::styled(l, app.theme.key)),
+            .map(|l| Line::styled(l, theme.key)),
     );
     lines
 }

@@ -5,8 +5,8 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph};
 
-use crate::tui::app::App;
 use crate::tui::keys::{BINDINGS, Scope};
+use crate::tui::theme::Theme;
 use crate::tui::view::{pane, wrap_words};
 
 const SCOPES: [Scope; 11] = [
@@ -35,14 +35,14 @@ fn keys_width() -> usize {
 
 /// The help text, one line per binding under a heading per scope; descriptions wider than
 /// `text_width` continue on indented lines.
-pub fn lines(app: &App, text_width: usize) -> Vec<Line<'static>> {
+pub fn lines(theme: &Theme, text_width: usize) -> Vec<Line<'static>> {
     let width = keys_width();
     let mut lines = Vec::new();
     for scope in SCOPES {
         if !lines.is_empty() {
             lines.push(Line::default());
         }
-        lines.push(Line::styled(scope.title(), app.theme.title));
+        lines.push(Line::styled(scope.title(), theme.title));
         for binding in BINDINGS.iter().filter(|b| b.scope == scope) {
             for (i, part) in wrap_words(binding.help, text_width.max(10))
                 .into_iter()
@@ -54,7 +54,7 @@ pub fn lines(app: &App, text_width: usize) -> Vec<Line<'static>> {
                     String::new()
                 };
                 lines.push(Line::from(vec![
-                    Span::styled(format!("  {keys:<width$}"), app.theme.key),
+                    Span::styled(format!("  {keys:<width$}"), theme.key),
                     Span::raw(part),
                 ]));
             }
@@ -65,16 +65,16 @@ pub fn lines(app: &App, text_width: usize) -> Vec<Line<'static>> {
 
 /// Draws the overlay: in two columns when one does not fit and the screen is wide enough,
 /// scrolled down by `offset` lines when it still does not fit.
-pub fn render(frame: &mut Frame, app: &App, offset: usize) {
+pub fn render(frame: &mut Frame, theme: &Theme, offset: usize) {
     let area = frame.area();
-    let single = lines(app, usize::MAX);
+    let single = lines(theme, usize::MAX);
     let line_width = single.iter().map(Line::width).max().unwrap_or(0) as u16;
     let room = area.height.saturating_sub(4);
     // Two columns of at least 50 characters, descriptions wrapped to fit, when one column
     // would need scrolling.
     let column_width = area.width.saturating_sub(7) / 2;
     let columns: Vec<Vec<Line>> = if single.len() as u16 > room && column_width >= 50 {
-        let mut left = lines(app, usize::from(column_width) - keys_width() - 2);
+        let mut left = lines(theme, usize::from(column_width) - keys_width() - 2);
         let right = left.split_off(split_point(&left));
         vec![left, right]
     } else {
@@ -103,7 +103,7 @@ pub fn render(frame: &mut Frame, app: &App, offset: usize) {
     } else {
         "Keys".to_string()
     };
-    let block = pane(app, &title, true);
+    let block = pane(theme, &title, true);
     let inner = block.inner(overlay);
     frame.render_widget(Clear, overlay);
     frame.render_widget(block, overlay);

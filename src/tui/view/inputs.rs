@@ -6,81 +6,74 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 use crate::model::bump::{Bump, CircularSegment};
-use crate::tui::app::{App, EditTarget, Field, Focus};
-use crate::tui::view::{is_focused, pane};
+use crate::tui::app::{Field, InputsPane};
+use crate::tui::theme::Theme;
+use crate::tui::view::pane;
 
 /// Rows the pane needs: the fields, the geometry line or the whole error message (wrapped to
 /// the pane's width), and the border.
-pub fn height(app: &App, width: u16, short: bool) -> u16 {
+pub fn height(inputs: &InputsPane, width: u16, short: bool) -> u16 {
     let inner = usize::from(width.saturating_sub(2)).max(1);
     let geometry_rows = if short { 0 } else { 1 };
-    let message_rows = error(app).map_or(geometry_rows, |m| super::wrap_words(&m, inner).len());
-    app.inputs.fields().len() as u16 + 2 + message_rows as u16
-}
-
-fn error(app: &App) -> Option<String> {
-    app.editor
-        .as_ref()
-        .and_then(|e| e.error.clone())
-        .or_else(|| app.field_error.clone())
+    let message_rows = inputs
+        .message()
+        .map_or(geometry_rows, |m| super::wrap_words(&m, inner).len());
+    inputs.values.fields().len() as u16 + 2 + message_rows as u16
 }
 
 /// Draws the fields.
-pub fn render(frame: &mut Frame, app: &App, area: Rect) {
-    let focused = is_focused(app, Focus::Inputs);
+pub fn render(frame: &mut Frame, inputs: &InputsPane, theme: &Theme, focused: bool, area: Rect) {
     // Labels of the flat-top's inputs are the longest ("plateau length").
-    let label_width = app
-        .inputs
+    let label_width = inputs
+        .values
         .fields()
         .iter()
         .map(|f| f.label().chars().count())
         .max()
         .unwrap_or(0)
         + 1;
-    let mut lines: Vec<Line> = app
-        .inputs
+    let mut lines: Vec<Line> = inputs
+        .values
         .fields()
         .into_iter()
         .map(|field| {
-            let selected = app.field == field;
-            let editing = app
-                .editor
-                .as_ref()
-                .filter(|e| e.target == EditTarget::Input(field));
+            let selected = inputs.field == field;
+            let editing = inputs.editor.as_ref().filter(|_| selected);
             let (value, style) = match editing {
                 Some(editor) => (
                     format!("{}▏", crate::format::printable(&editor.text)),
-                    app.theme.editing,
+                    theme.editing,
                 ),
                 None => {
                     // A preset's name and a profile's file name come from files.
-                    let mut text = crate::format::printable(&app.inputs.text(field)).into_owned();
+                    let mut text =
+                        crate::format::printable(&inputs.values.text(field)).into_owned();
                     if field == Field::Preset
-                        && let Some(speed) = app.preset_design_speed()
+                        && let Some(speed) = inputs.preset_design_speed()
                     {
                         text.push_str(&format!(" ({} km/h)", crate::format::trim_float(speed)));
                     }
                     let style = match (selected, focused) {
-                        (true, true) => app.theme.selected,
-                        (true, false) => app.theme.selected_unfocused,
+                        (true, true) => theme.selected,
+                        (true, false) => theme.selected_unfocused,
                         _ => ratatui::style::Style::default(),
                     };
                     (text, style)
                 }
             };
             Line::from(vec![
-                Span::styled(format!("{:<label_width$}", field.label()), app.theme.dim),
+                Span::styled(format!("{:<label_width$}", field.label()), theme.dim),
                 Span::styled(value, style),
             ])
         })
         .collect();
-    match error(app) {
-        Some(message) => lines.push(Line::styled(message, app.theme.error)),
-        None => lines.push(Line::styled(geometry(&app.inputs.bump), app.theme.dim)),
+    match inputs.message() {
+        Some(message) => lines.push(Line::styled(message, theme.error)),
+        None => lines.push(Line::styled(geometry(&inputs.values.bump), theme.dim)),
     }
     // An error may be longer than the pane: wrap it over the remaining rows.
     let paragraph = Paragraph::new(lines)
-        .block(pane(app, "Bump and speed", focused))
+        .block(pane(theme, "Bump and speed", focused))
         .wrap(ratatui::widgets::Wrap { trim: false });
     frame.render_widget(paragraph, area);
 }

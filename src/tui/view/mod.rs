@@ -1,5 +1,8 @@
-//! Drawing. Each pane has one `render(frame, app, area)` in its own file; this module lays
-//! them out. Rendering reads the state and never computes physics or waits for anything.
+//! Drawing. Each pane, tab and overlay has one `render` in its own file, named after it, that
+//! takes its component of the [`App`] and the [`Theme`] (and, where it shows data of two
+//! components, the few other things it reads, such as the vehicle list that gives compared
+//! vehicles their colours); this module lays them out. Rendering reads the state and never
+//! computes physics or waits for anything.
 //!
 //! ```text
 //! ┌ Vehicle ─────────────┐┌ Vertical acceleration ──────┐┌ Pitch ──────────────────────┐
@@ -31,10 +34,13 @@ mod vehicles;
 use ratatui::Frame;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::Style;
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Borders, Paragraph, Wrap};
 
-use crate::tui::app::{App, Focus, Overlay, Tab};
+use crate::model::simulate::Scenario;
+use crate::tui::app::{App, Focus, Overlay, Tab, Vehicles};
+use crate::tui::theme::Theme;
 
 /// Smallest terminal the layout works in.
 pub const MIN_WIDTH: u16 = 60;
@@ -59,32 +65,66 @@ pub fn render(frame: &mut Frame, app: &App) {
         // On a short screen the vehicle list scrolls and the geometry line goes, so that the
         // peaks (or the comparison table) keep their rows.
         let short = left.height < 26;
-        let vehicle_rows = (app.vehicles.len() as u16 + 2)
+        let vehicle_rows = (app.vehicles.entries.len() as u16 + 2)
             .clamp(4, (left.height / if short { 4 } else { 3 }).max(4));
         let [vehicle_area, inputs_area, peaks_area] = Layout::vertical([
             Constraint::Length(vehicle_rows),
-            Constraint::Length(inputs::height(app, left.width, short)),
+            Constraint::Length(inputs::height(&app.inputs, left.width, short)),
             Constraint::Min(0),
         ])
         .areas(left);
-        vehicles::render(frame, app, vehicle_area);
-        inputs::render(frame, app, inputs_area);
-        peaks::render(frame, app, peaks_area);
+        let theme = &app.theme;
+        let focused = |focus| app.overlay.is_none() && app.focus == focus;
+        vehicles::render(
+            frame,
+            &app.vehicles,
+            theme,
+            focused(Focus::Vehicles),
+            vehicle_area,
+        );
+        inputs::render(
+            frame,
+            &app.inputs,
+            theme,
+            focused(Focus::Inputs),
+            inputs_area,
+        );
+        peaks::render(frame, &app.simulation, &app.vehicles, theme, peaks_area);
         match app.tab {
-            Tab::Simulation => simulation::render(frame, app, right),
-            Tab::Sweep => sweep::render(frame, app, right),
-            Tab::Sensitivity => sensitivity::render(frame, app, right),
-            Tab::Validation => validation::render(frame, app, right),
+            Tab::Simulation => {
+                simulation::render(frame, &app.simulation, &app.vehicles, theme, right)
+            }
+            Tab::Sweep => sweep::render(
+                frame,
+                &app.sweep,
+                &app.studies,
+                app.sweep.operating_point(&app.inputs.values),
+                &app.vehicles,
+                theme,
+                right,
+            ),
+            Tab::Sensitivity => {
+                sensitivity::render(frame, &app.sensitivity, &app.studies, theme, right)
+            }
+            Tab::Validation => {
+                validation::render(frame, &app.validation, &app.studies, theme, right)
+            }
         }
-        footer::render_status(frame, app, status);
-        footer::render_keys(frame, app, keys);
-        match app.overlay {
-            Some(Overlay::Help(offset)) => help::render(frame, app, offset),
-            Some(Overlay::Form(form)) => form::render(frame, app, form),
+        let line = footer::StatusLine {
+            sync: &app.sync,
+            simulation: &app.simulation,
+            notice: app.notice.as_ref(),
+            tab: app.tab,
+        };
+        footer::render_status(frame, &line, theme, status);
+        footer::render_keys(frame, &app.scopes(), theme, keys);
+        match &app.overlay {
+            Some(Overlay::Help(help)) => help::render(frame, theme, help.offset),
+            Some(Overlay::Form(form)) => form::render(frame, form, &app.vehicles, theme),
             None => {}
         }
     }
-    if app.ascii {
+    if app.theme.ascii {
         asciify(frame.buffer_mut());
     }
 }
@@ -108,31 +148,23 @@ fn render_too_small(frame: &mut Frame, area: Rect) {
 }
 
 /// A pane's block: its title, and a bold border when it has focus.
-fn pane<'a>(app: &App, title: &'a str, focused: bool) -> Block<'a> {
+fn pane<'a>(theme: &Theme, title: &'a str, focused: bool) -> Block<'a> {
     let border = if focused {
-        app.theme.focused_border
+        theme.focused_border
     } else {
-        app.theme.border
+        theme.border
     };
     Block::default()
         .borders(Borders::ALL)
         .border_style(border)
-        .title(Line::styled(format!(" {title} "), app.theme.title))
+        .title(Line::styled(format!(" {title} "), theme.title))
 }
 
 /// The colour of a compared vehicle: by its place in the vehicle list, so that it keeps its
 /// colour whichever others are marked.
-pub fn vehicle_style(app: &App, scenario: &crate::Scenario) -> ratatui::style::Style {
-    let index = app
-        .vehicles
-        .iter()
-        .position(|e| e.vehicle == scenario.vehicle)
-        .unwrap_or(app.vehicles.len());
-    app.theme.vehicles[index % app.theme.vehicles.len()]
-}
-
-fn is_focused(app: &App, focus: Focus) -> bool {
-    app.overlay.is_none() && app.focus == focus
+fn vehicle_style(theme: &Theme, vehicles: &Vehicles, scenario: &Scenario) -> Style {
+    let index = vehicles.colour_index(&scenario.vehicle);
+    theme.vehicles[index % theme.vehicles.len()]
 }
 
 /// Replaces every non-ASCII character on screen with an ASCII stand-in, for terminals that

@@ -11,22 +11,29 @@ use crate::format::trim_float;
 use crate::model::assess::Assessment;
 use crate::model::contact::Wheel;
 use crate::model::halfcar::Signal;
-use crate::tui::app::App;
+use crate::tui::app::{Simulation, Vehicles};
+use crate::tui::theme::Theme;
 use crate::tui::view::pane;
 use crate::tui::view::vehicle_style;
 
 /// Draws the peaks of the responses on screen.
-pub fn render(frame: &mut Frame, app: &App, area: Rect) {
-    let Some((scenario, response)) = app.shown_selected() else {
-        let block = pane(app, "Peaks", false);
+pub fn render(
+    frame: &mut Frame,
+    simulation: &Simulation,
+    vehicles: &Vehicles,
+    theme: &Theme,
+    area: Rect,
+) {
+    let Some((scenario, response)) = simulation.selected() else {
+        let block = pane(theme, "Peaks", false);
         frame.render_widget(
-            Paragraph::new(Line::styled("computing…", app.theme.dim)).block(block),
+            Paragraph::new(Line::styled("computing…", theme.dim)).block(block),
             area,
         );
         return;
     };
-    if app.shown.len() > 1 {
-        render_table(frame, app, area);
+    if simulation.shown.len() > 1 {
+        render_table(frame, simulation, vehicles, theme, area);
         return;
     }
     // Say what the numbers are for: the screen may still show the previous scenario while a
@@ -36,7 +43,7 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
         crate::format::printable(&scenario.vehicle.name),
         trim_float(scenario.speed_kmh())
     );
-    let block = pane(app, &title, false);
+    let block = pane(theme, &title, false);
     let inner_height = block.inner(area).height;
     let p = &response.peaks;
     let o = &response.oscillation;
@@ -62,11 +69,11 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
         ),
     ];
     // Safety first (a wheel off the road, a stop struck), in red; then the comfort band.
-    if let Some(assessment) = app.selected_assessment() {
+    if let Some(assessment) = simulation.selected_assessment() {
         lines.extend(
             safety_lines(assessment)
                 .into_iter()
-                .map(|text| Line::styled(text, app.theme.error)),
+                .map(|text| Line::styled(text, theme.error)),
         );
         // The band alone when "comfort: " would not leave it room on the line.
         let band = assessment.comfort.band.to_string();
@@ -76,7 +83,7 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
         } else {
             band
         };
-        lines.push(Line::styled(text, app.theme.dim));
+        lines.push(Line::styled(text, theme.dim));
     }
     let settle = o
         .settling_time_s
@@ -103,11 +110,21 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
 
 /// The comparison: the four maxima per vehicle (compressions in mm to fit), the worst of each
 /// column highlighted.
-fn render_table(frame: &mut Frame, app: &App, area: Rect) {
-    let speed = app.shown_selected().map_or(0.0, |(s, _)| s.speed_kmh());
+fn render_table(
+    frame: &mut Frame,
+    simulation: &Simulation,
+    vehicles: &Vehicles,
+    theme: &Theme,
+    area: Rect,
+) {
+    let speed = simulation.selected().map_or(0.0, |(s, _)| s.speed_kmh());
     let title = format!("Peaks at {} km/h", trim_float(speed));
-    let block = pane(app, &title, false);
-    let values: Vec<[f64; 4]> = app.shown.iter().map(|(_, r)| r.peaks.values()).collect();
+    let block = pane(theme, &title, false);
+    let values: Vec<[f64; 4]> = simulation
+        .shown
+        .iter()
+        .map(|(_, r)| r.peaks.values())
+        .collect();
     let worst: [f64; 4] = std::array::from_fn(|i| {
         values
             .iter()
@@ -118,28 +135,28 @@ fn render_table(frame: &mut Frame, app: &App, area: Rect) {
     let mut lines = vec![
         Line::styled(
             format!("{:<4}{:>5}{:>5}{:>5}{:>5}", "", "m/s²", "deg", "mm", "mm"),
-            app.theme.dim,
+            theme.dim,
         ),
         Line::styled(
             format!(
                 "{:<4}{:>5}{:>5}{:>5}{:>5}",
                 "", "acc", "ptch", "frnt", "rear"
             ),
-            app.theme.dim,
+            theme.dim,
         ),
     ];
     // Selected vehicle first in the table (it is last on the charts, on top).
-    let mut order: Vec<usize> = (0..app.shown.len()).collect();
+    let mut order: Vec<usize> = (0..simulation.shown.len()).collect();
     order.rotate_right(1);
     for i in order {
-        let (scenario, _) = &app.shown[i];
+        let (scenario, _) = &simulation.shown[i];
         let name: String = crate::format::printable(&scenario.vehicle.name)
             .chars()
             .take(3)
             .collect();
         let mut spans = vec![Span::styled(
             format!("{name:<4}"),
-            vehicle_style(app, scenario),
+            vehicle_style(theme, vehicles, scenario),
         )];
         for (column, signal) in Signal::ALL.iter().enumerate() {
             let value = values[i][column];
@@ -148,7 +165,7 @@ fn render_table(frame: &mut Frame, app: &App, area: Rect) {
                 _ => format!("{:>5.1}", value * 1e3),
             };
             let style = if value == worst[column] {
-                app.theme.worst
+                theme.worst
             } else {
                 Default::default()
             };

@@ -9,12 +9,12 @@ use ratatui::widgets::{Axis, Chart, Dataset, GraphType, LegendPosition};
 use std::ops::Add;
 
 use crate::model::simulate::Response;
-use crate::tui::app::App;
+use crate::tui::theme::Theme;
 
 /// A chart against time from 0 to `t_end` with the legend top right, shown only when it takes
 /// at most 1/`legend_share` of the width and half the height.
 pub fn time_chart<'a>(
-    app: &App,
+    theme: &Theme,
     block: ratatui::widgets::Block<'a>,
     datasets: Vec<Dataset<'a>>,
     t_end: f64,
@@ -25,8 +25,8 @@ pub fn time_chart<'a>(
         .block(block)
         .legend_position(Some(LegendPosition::TopRight))
         .hidden_legend_constraints((Constraint::Ratio(1, legend_share), Constraint::Ratio(1, 2)))
-        .x_axis(axis(app, Some("t (s)".to_string()), [0.0, t_end]))
-        .y_axis(axis(app, None, y_bounds))
+        .x_axis(axis(theme, Some("t (s)".to_string()), [0.0, t_end]))
+        .y_axis(axis(theme, None, y_bounds))
         .style(Style::default())
 }
 
@@ -44,14 +44,14 @@ pub fn line<'a>(
 }
 
 /// An axis over `bounds` with labels at both ends and in the middle.
-pub fn axis(app: &App, title: Option<String>, bounds: [f64; 2]) -> Axis<'static> {
+pub fn axis(theme: &Theme, title: Option<String>, bounds: [f64; 2]) -> Axis<'static> {
     let [lo, hi] = bounds;
     let axis = Axis::default()
         .bounds(bounds)
         .labels([lo, (lo + hi) / 2.0, hi].map(|v| Span::raw(axis_label(v))))
-        .style(app.theme.dim);
+        .style(theme.dim);
     match title {
-        Some(title) => axis.title(Span::styled(title, app.theme.dim)),
+        Some(title) => axis.title(Span::styled(title, theme.dim)),
         None => axis,
     }
 }

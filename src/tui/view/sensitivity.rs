@@ -7,23 +7,30 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 use crate::format::trim_float;
-use crate::tui::app::App;
+use crate::tui::app::{Sensitivity, Studies};
+use crate::tui::theme::Theme;
 use crate::tui::view::pane;
 use crate::tui::worker::{Analysis, AnalysisResult};
 
 /// Draws the bars.
-pub fn render(frame: &mut Frame, app: &App, area: Rect) {
-    let step = trim_float(app.sensitivity_step * 100.0);
+pub fn render(
+    frame: &mut Frame,
+    sensitivity: &Sensitivity,
+    studies: &Studies,
+    theme: &Theme,
+    area: Rect,
+) {
+    let step = trim_float(sensitivity.step * 100.0);
     let title = format!(
         "Sensitivity of {} (±{step} % of each input)",
-        app.peak.peak_label()
+        studies.peak.peak_label()
     );
     let title = if title.chars().count() + 4 <= usize::from(area.width) {
         title
     } else {
-        format!("Sensitivity of {} (±{step} %)", app.peak.short_label())
+        format!("Sensitivity of {} (±{step} %)", studies.peak.short_label())
     };
-    let block = pane(app, &title, false);
+    let block = pane(theme, &title, false);
     let inner = block.inner(area);
     let Some((
         Analysis::Sensitivity {
@@ -31,15 +38,15 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
             step: shown_step,
         },
         AnalysisResult::Sensitivity(analysis),
-    )) = &app.analysis
+    )) = &studies.shown
     else {
         frame.render_widget(
-            Paragraph::new(Line::styled("computing…", app.theme.dim)).block(block),
+            Paragraph::new(Line::styled("computing…", theme.dim)).block(block),
             area,
         );
         return;
     };
-    let signal = app.peak;
+    let signal = studies.peak;
     let base = analysis.base_peaks[signal as usize];
     let mut lines = vec![
         Line::styled(
@@ -50,7 +57,7 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
                 signal.unit(),
                 step = trim_float(shown_step * 100.0)
             ),
-            app.theme.dim,
+            theme.dim,
         ),
         Line::default(),
     ];
@@ -76,11 +83,11 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
         // The bar's colour says whether raising the input raises the peak.
         let rising = plus.unwrap_or(0.0) >= 0.0 && minus.unwrap_or(0.0) <= 0.0;
         let style = if rising {
-            app.theme.signals[1]
+            theme.signals[1]
         } else {
-            app.theme.signals[3]
+            theme.signals[3]
         };
-        let bar = if app.ascii { "#" } else { "█" }.repeat(bar_len);
+        let bar = if theme.ascii { "#" } else { "█" }.repeat(bar_len);
         lines.push(Line::from(vec![
             Span::raw(format!("{label:<label_width$}")),
             Span::raw(format!("{} {} ", cell(minus), cell(plus))),

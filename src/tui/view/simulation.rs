@@ -9,7 +9,8 @@ use ratatui::widgets::{Dataset, GraphType, Paragraph};
 use crate::model::contact::Wheel;
 use crate::model::halfcar::Signal;
 use crate::model::simulate::Response;
-use crate::tui::app::App;
+use crate::tui::app::{Simulation, Vehicles};
+use crate::tui::theme::Theme;
 use crate::tui::view::plot::{
     decimate, finite_range, line, padded_bounds, shown_until, time_chart,
 };
@@ -39,7 +40,13 @@ const CHARTS: [(Signal, &str, &str, &str); 4] = [
 ];
 
 /// Draws the four charts in a 2 × 2 grid.
-pub fn render(frame: &mut Frame, app: &App, area: Rect) {
+pub fn render(
+    frame: &mut Frame,
+    simulation: &Simulation,
+    vehicles: &Vehicles,
+    theme: &Theme,
+    area: Rect,
+) {
     let [top, bottom] =
         Layout::vertical([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(area);
     let [a, b] = Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(top);
@@ -59,8 +66,10 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
             _ => None,
         };
         match wheel {
-            Some(wheel) if app.show_loads => render_load_chart(frame, app, area, wheel),
-            _ => render_chart(frame, app, area, signal, &title),
+            Some(wheel) if simulation.show_loads => {
+                render_load_chart(frame, simulation, theme, area, wheel)
+            }
+            _ => render_chart(frame, simulation, vehicles, theme, area, signal, &title),
         }
     }
 }
@@ -76,8 +85,13 @@ fn marked_wheels(signal: Signal) -> &'static [Wheel] {
 
 /// Red marks along the bottom of a chart where a wheel is off the road (or, with the
 /// paper's linear tyre, would be: its load is negative), one dataset per stretch.
-fn airborne_marks(app: &App, wheels: &[Wheel], y: f64, t_end: f64) -> Vec<[(f64, f64); 2]> {
-    let Some(assessment) = app.selected_assessment() else {
+fn airborne_marks(
+    simulation: &Simulation,
+    wheels: &[Wheel],
+    y: f64,
+    t_end: f64,
+) -> Vec<[(f64, f64); 2]> {
+    let Some(assessment) = simulation.selected_assessment() else {
         return Vec::new();
     };
     wheels
@@ -90,7 +104,13 @@ fn airborne_marks(app: &App, wheels: &[Wheel], y: f64, t_end: f64) -> Vec<[(f64,
 
 /// A wheel's tyre load as a multiple of its static load, with zero (the wheel leaves the road
 /// below it) and one (at rest) marked.
-fn render_load_chart(frame: &mut Frame, app: &App, area: Rect, wheel: Wheel) {
+fn render_load_chart(
+    frame: &mut Frame,
+    simulation: &Simulation,
+    theme: &Theme,
+    area: Rect,
+    wheel: Wheel,
+) {
     let title = format!(
         "{} tyre load (× static)",
         if wheel == Wheel::Front {
@@ -99,11 +119,12 @@ fn render_load_chart(frame: &mut Frame, app: &App, area: Rect, wheel: Wheel) {
             "Rear"
         }
     );
-    let block = pane(app, &title, false);
-    let (Some((_, response)), Some(assessment)) = (app.shown_selected(), app.selected_assessment())
+    let block = pane(theme, &title, false);
+    let (Some((_, response)), Some(assessment)) =
+        (simulation.selected(), simulation.selected_assessment())
     else {
         frame.render_widget(
-            Paragraph::new(Line::styled("computing…", app.theme.dim)).block(block),
+            Paragraph::new(Line::styled("computing…", theme.dim)).block(block),
             area,
         );
         return;
@@ -127,39 +148,47 @@ fn render_load_chart(frame: &mut Frame, app: &App, area: Rect, wheel: Wheel) {
     let [y_lo, y_hi] = padded_bounds(lo, hi);
     let zero = [(0.0, 0.0), (t_end, 0.0)];
     let one = [(0.0, 1.0), (t_end, 1.0)];
-    let marks = airborne_marks(app, &[wheel], y_lo, t_end);
+    let marks = airborne_marks(simulation, &[wheel], y_lo, t_end);
     let mut datasets = vec![
-        line(app.theme.other_marker, app.theme.error, &zero).name("no load"),
-        line(app.theme.other_marker, app.theme.dim, &one).name("static"),
+        line(theme.other_marker, theme.error, &zero).name("no load"),
+        line(theme.other_marker, theme.dim, &one).name("static"),
     ];
     for (i, mark) in marks.iter().enumerate() {
-        let dataset = line(app.theme.marker, app.theme.error, mark);
+        let dataset = line(theme.marker, theme.error, mark);
         datasets.push(if i == 0 {
             dataset.name("off road")
         } else {
             dataset
         });
     }
-    datasets.push(line(app.theme.marker, app.theme.signals[2], &curve));
-    let chart = time_chart(app, block, datasets, t_end, [y_lo, y_hi], 3);
+    datasets.push(line(theme.marker, theme.signals[2], &curve));
+    let chart = time_chart(theme, block, datasets, t_end, [y_lo, y_hi], 3);
     frame.render_widget(chart, area);
 }
 
-fn render_chart(frame: &mut Frame, app: &App, area: Rect, signal: Signal, title: &str) {
-    let block = pane(app, title, false);
-    let Some((_, selected)) = app.shown_selected() else {
+fn render_chart(
+    frame: &mut Frame,
+    simulation: &Simulation,
+    vehicles: &Vehicles,
+    theme: &Theme,
+    area: Rect,
+    signal: Signal,
+    title: &str,
+) {
+    let block = pane(theme, title, false);
+    let Some((_, selected)) = simulation.selected() else {
         frame.render_widget(
-            Paragraph::new(Line::styled("computing…", app.theme.dim)).block(block),
+            Paragraph::new(Line::styled("computing…", theme.dim)).block(block),
             area,
         );
         return;
     };
-    let comparing = app.shown.len() > 1;
+    let comparing = simulation.shown.len() > 1;
     // Braille packs 2 × 4 dots in a cell; one column of points per dot column is all the
     // detail the chart can show. The y-axis labels take a few columns; the exact width does
     // not matter for the decimation.
     let columns = usize::from(area.width.saturating_sub(8)).max(1) * 2;
-    let t_end = app
+    let t_end = simulation
         .shown
         .iter()
         .map(|(_, r)| shown_until(r))
@@ -167,7 +196,7 @@ fn render_chart(frame: &mut Frame, app: &App, area: Rect, signal: Signal, title:
     let visible = |r: &Response| r.t_s.partition_point(|&t| t <= t_end);
 
     // One curve per vehicle on screen; the selected one is last.
-    let curves: Vec<Vec<(f64, f64)>> = app
+    let curves: Vec<Vec<(f64, f64)>> = simulation
         .shown
         .iter()
         .map(|(_, r)| {
@@ -223,7 +252,7 @@ fn render_chart(frame: &mut Frame, app: &App, area: Rect, signal: Signal, title:
         }
     }
     // A struck bump stop is drawn, in red, at its travel (compression charts).
-    let stop = app.selected_assessment().and_then(|a| {
+    let stop = simulation.selected_assessment().and_then(|a| {
         let limit = match signal {
             Signal::FrontCompression => &a.safety.front.bump_stop,
             Signal::RearCompression => &a.safety.rear.bump_stop,
@@ -236,10 +265,10 @@ fn render_chart(frame: &mut Frame, app: &App, area: Rect, signal: Signal, title:
     }
     let [y_lo, y_hi] = padded_bounds(y_lo, y_hi);
     let stop_line = stop.map(|travel| [(0.0, travel), (t_end, travel)]);
-    let marks = airborne_marks(app, marked_wheels(signal), y_lo, t_end);
+    let marks = airborne_marks(simulation, marked_wheels(signal), y_lo, t_end);
 
     // With enveloping, the bump itself beside the profile the tyre sees (compression charts).
-    let raw_curve: Option<Vec<(f64, f64)>> = match (&app.raw_road, signal) {
+    let raw_curve: Option<Vec<(f64, f64)>> = match (&simulation.raw_road, signal) {
         (Some((front, _)), Signal::FrontCompression) => {
             Some(decimate(&selected.t_s[..n], &front[..n], columns, t_end))
         }
@@ -250,7 +279,7 @@ fn render_chart(frame: &mut Frame, app: &App, area: Rect, signal: Signal, title:
     };
     let mut datasets: Vec<Dataset> = raw_curve
         .iter()
-        .map(|points| line(app.theme.other_marker, app.theme.dim, points).name("bump"))
+        .map(|points| line(theme.other_marker, theme.dim, points).name("bump"))
         .collect();
     datasets.extend(
         roads
@@ -259,7 +288,9 @@ fn render_chart(frame: &mut Frame, app: &App, area: Rect, signal: Signal, title:
             .map(|((name, _), points)| {
                 let label = match (*name, to_scale, comparing) {
                     ("", _, _) | (_, _, true) => String::new(),
-                    (name, true, false) if app.raw_road.is_some() => format!("{name} (tyre)"),
+                    (name, true, false) if simulation.raw_road.is_some() => {
+                        format!("{name} (tyre)")
+                    }
                     (name, true, false) => name.to_string(),
                     (name, false, false) => format!("{name}, scaled"),
                 };
@@ -269,18 +300,18 @@ fn render_chart(frame: &mut Frame, app: &App, area: Rect, signal: Signal, title:
                     Dataset::default().name(label)
                 };
                 dataset
-                    .marker(app.theme.marker)
+                    .marker(theme.marker)
                     .graph_type(GraphType::Line)
-                    .style(app.theme.road)
+                    .style(theme.road)
                     .data(points)
             })
             .collect::<Vec<_>>(),
     );
     if let Some(stop) = &stop_line {
-        datasets.push(line(app.theme.other_marker, app.theme.error, stop).name("bump stop"));
+        datasets.push(line(theme.other_marker, theme.error, stop).name("bump stop"));
     }
     for (i, mark) in marks.iter().enumerate() {
-        let dataset = line(app.theme.marker, app.theme.error, mark);
+        let dataset = line(theme.marker, theme.error, mark);
         datasets.push(if i == 0 && signal != Signal::VerticalAcceleration {
             dataset.name("off road")
         } else {
@@ -289,8 +320,8 @@ fn render_chart(frame: &mut Frame, app: &App, area: Rect, signal: Signal, title:
     }
     // Drawn after the road, and the selected vehicle last, so that it stays on top where the
     // curves cross (a braille cell shows only the last dataset drawn into it).
-    let last = app.shown.len() - 1;
-    for (i, ((scenario, _), curve)) in app.shown.iter().zip(&curves).enumerate() {
+    let last = simulation.shown.len() - 1;
+    for (i, ((scenario, _), curve)) in simulation.shown.iter().zip(&curves).enumerate() {
         let dataset = Dataset::default().graph_type(GraphType::Line).data(curve);
         datasets.push(if comparing {
             // The legend, on the first chart only, names the vehicles.
@@ -300,18 +331,18 @@ fn render_chart(frame: &mut Frame, app: &App, area: Rect, signal: Signal, title:
                 dataset
             };
             named
-                .style(vehicle_style(app, scenario))
+                .style(vehicle_style(theme, vehicles, scenario))
                 .marker(if i == last {
-                    app.theme.marker
+                    theme.marker
                 } else {
-                    app.theme.other_marker
+                    theme.other_marker
                 })
         } else {
             dataset
-                .marker(app.theme.marker)
-                .style(app.theme.signals[signal as usize])
+                .marker(theme.marker)
+                .style(theme.signals[signal as usize])
         });
     }
-    let chart = time_chart(app, block, datasets, t_end, [y_lo, y_hi], 2);
+    let chart = time_chart(theme, block, datasets, t_end, [y_lo, y_hi], 2);
     frame.render_widget(chart, area);
 }

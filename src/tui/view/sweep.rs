@@ -7,20 +7,28 @@ use ratatui::style::Style;
 use ratatui::text::Line;
 use ratatui::widgets::{Chart, Dataset, GraphType, LegendPosition, Paragraph};
 
-use crate::model::sweep::SweepVariable;
-use crate::tui::app::App;
+use crate::tui::app::{Studies, Sweep, Vehicles};
+use crate::tui::theme::Theme;
 use crate::tui::view::pane;
 use crate::tui::view::plot::{axis, line, padded_bounds};
 use crate::tui::view::vehicle_style;
 use crate::tui::worker::{Analysis, AnalysisResult};
 
-/// Draws the sweep chart.
-pub fn render(frame: &mut Frame, app: &App, area: Rect) {
-    let variable = app.sweep_variable;
+/// Draws the sweep chart, with the swept input's current value `now` marked.
+pub fn render(
+    frame: &mut Frame,
+    sweep: &Sweep,
+    studies: &Studies,
+    now: f64,
+    vehicles: &Vehicles,
+    theme: &Theme,
+    area: Rect,
+) {
+    let variable = sweep.variable;
     let title = format!(
         "{} ({}) against {} ({})",
-        app.peak.peak_label(),
-        app.peak.unit(),
+        studies.peak.peak_label(),
+        studies.peak.unit(),
         variable.name(),
         variable.unit()
     );
@@ -29,30 +37,30 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
     } else {
         format!(
             "{} ({}) vs {} ({})",
-            app.peak.short_label(),
-            app.peak.unit(),
+            studies.peak.short_label(),
+            studies.peak.unit(),
             variable.name(),
             variable.unit()
         )
     };
-    let block = pane(app, &title, false);
+    let block = pane(theme, &title, false);
     let Some((
         Analysis::Sweep {
             variable: shown_variable,
             cases,
         },
         AnalysisResult::Sweep(series),
-    )) = &app.analysis
+    )) = &studies.shown
     else {
         frame.render_widget(
-            Paragraph::new(Line::styled("computing the sweep…", app.theme.dim)).block(block),
+            Paragraph::new(Line::styled("computing the sweep…", theme.dim)).block(block),
             area,
         );
         return;
     };
     if *shown_variable != variable {
         frame.render_widget(
-            Paragraph::new(Line::styled("computing the sweep…", app.theme.dim)).block(block),
+            Paragraph::new(Line::styled("computing the sweep…", theme.dim)).block(block),
             area,
         );
         return;
@@ -62,7 +70,7 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
         .map(|points| {
             points
                 .iter()
-                .map(|p| (p.value, p.peaks.of(app.peak).value))
+                .map(|p| (p.value, p.peaks.of(studies.peak).value))
                 .filter(|(x, y)| x.is_finite() && y.is_finite())
                 .collect()
         })
@@ -107,14 +115,9 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
         LegendPosition::TopRight
     };
     // The operating point: a vertical line at the current value of the swept input.
-    let now = match variable {
-        SweepVariable::Speed => app.inputs.speed_kmh,
-        SweepVariable::Height => app.inputs.bump.height_m(),
-        SweepVariable::Length => app.inputs.bump.length_m(),
-    };
     let marker_line = [(now, y_lo), (now, y_hi)];
     let mut datasets = vec![
-        line(app.theme.other_marker, app.theme.dim, &marker_line)
+        line(theme.other_marker, theme.dim, &marker_line)
             .name(format!("now {}", crate::format::trim_float(now))),
     ];
     let last = curves.len().saturating_sub(1);
@@ -123,17 +126,17 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
             continue;
         };
         let style = if curves.len() > 1 {
-            vehicle_style(app, &first.scenario)
+            vehicle_style(theme, vehicles, &first.scenario)
         } else {
-            app.theme.signals[app.peak as usize]
+            theme.signals[studies.peak as usize]
         };
         datasets.push(
             Dataset::default()
                 .name(crate::format::printable(&first.scenario.vehicle.name).into_owned())
                 .marker(if i == last {
-                    app.theme.marker
+                    theme.marker
                 } else {
-                    app.theme.other_marker
+                    theme.other_marker
                 })
                 .graph_type(GraphType::Line)
                 .style(style)
@@ -145,11 +148,11 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
         .legend_position(Some(legend))
         .hidden_legend_constraints((Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)))
         .x_axis(axis(
-            app,
+            theme,
             Some(format!("{} ({})", variable.name(), variable.unit())),
             [x_lo, x_hi],
         ))
-        .y_axis(axis(app, None, [y_lo, y_hi]))
+        .y_axis(axis(theme, None, [y_lo, y_hi]))
         .style(Style::default());
     frame.render_widget(chart, area);
 }

@@ -9,23 +9,30 @@ use ratatui::widgets::Paragraph;
 
 use crate::format::trim_float;
 use crate::model::validation::ValidationReport;
-use crate::tui::app::App;
+use crate::tui::app::{Studies, Validation};
+use crate::tui::theme::Theme;
 use crate::tui::view::pane;
 use crate::tui::view::plot::{decimate, line, padded_bounds, shown_until, time_chart};
 use crate::tui::worker::{Analysis, AnalysisResult};
 
 /// Draws the table and the chart of the selected case.
-pub fn render(frame: &mut Frame, app: &App, area: Rect) {
+pub fn render(
+    frame: &mut Frame,
+    validation: &Validation,
+    studies: &Studies,
+    theme: &Theme,
+    area: Rect,
+) {
     let Some((Analysis::Validation { options, .. }, AnalysisResult::Validation(report))) =
-        &app.analysis
+        &studies.shown
     else {
-        let message = match &app.validation_table {
+        let message = match &validation.table {
             Ok(_) => "computing…".to_string(),
             Err(e) => e.clone(),
         };
         frame.render_widget(
-            Paragraph::new(Line::styled(message, app.theme.dim)).block(pane(
-                app,
+            Paragraph::new(Line::styled(message, theme.dim)).block(pane(
+                theme,
                 "Validation",
                 false,
             )),
@@ -39,11 +46,18 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
     let filter = options.lowpass_hz.map_or("no filter".to_string(), |hz| {
         format!("low-pass {} Hz", trim_float(hz))
     });
-    render_table(frame, app, table_area, report, &filter);
-    render_chart(frame, app, chart_area, report);
+    render_table(frame, validation, theme, table_area, report, &filter);
+    render_chart(frame, validation, theme, chart_area, report);
 }
 
-fn render_table(frame: &mut Frame, app: &App, area: Rect, report: &ValidationReport, filter: &str) {
+fn render_table(
+    frame: &mut Frame,
+    validation: &Validation,
+    theme: &Theme,
+    area: Rect,
+    report: &ValidationReport,
+    filter: &str,
+) {
     let title = format!(
         "Table 3: road measurements, vehicle {}, {filter}",
         crate::format::printable(&report.vehicle.name)
@@ -56,7 +70,7 @@ fn render_table(frame: &mut Frame, app: &App, area: Rect, report: &ValidationRep
             crate::format::printable(&report.vehicle.name)
         )
     };
-    let block = pane(app, &title, false);
+    let block = pane(theme, &title, false);
     // The peak counts (front + rear) when there is room for them.
     let with_peaks = usize::from(area.width) >= 60;
     let peaks_header = if with_peaks {
@@ -69,9 +83,9 @@ fn render_table(frame: &mut Frame, app: &App, area: Rect, report: &ValidationRep
             "{:<8}{:>5}{:>8}{:>7}{:>7}{:>8}{:>8}{peaks_header}",
             "bump", "km/h", "ours", "paper", "meas.", "err %", "paper %"
         ),
-        app.theme.dim,
+        theme.dim,
     )];
-    let selected = app.validation_row.min(report.rows.len().saturating_sub(1));
+    let selected = validation.row.min(report.rows.len().saturating_sub(1));
     for (i, row) in report.rows.iter().enumerate() {
         let peaks = if with_peaks {
             format!(
@@ -92,7 +106,7 @@ fn render_table(frame: &mut Frame, app: &App, area: Rect, report: &ValidationRep
             row.paper_error_pct,
         );
         let style = if i == selected {
-            app.theme.selected
+            theme.selected
         } else {
             Style::default()
         };
@@ -107,9 +121,9 @@ fn render_table(frame: &mut Frame, app: &App, area: Rect, report: &ValidationRep
             s.paper_mean_abs_error_pct,
             s.paper_max_abs_error_pct
         ),
-        app.theme.dim,
+        theme.dim,
     ));
-    if let Ok(table) = &app.validation_table
+    if let Ok(table) = &validation.table
         && report.vehicle.name != table.vehicle
     {
         lines.push(Line::styled(
@@ -118,16 +132,22 @@ fn render_table(frame: &mut Frame, app: &App, area: Rect, report: &ValidationRep
                 table.vehicle,
                 crate::format::printable(&report.vehicle.name)
             ),
-            app.theme.error,
+            theme.error,
         ));
     }
     frame.render_widget(Paragraph::new(lines).block(block), area);
 }
 
-fn render_chart(frame: &mut Frame, app: &App, area: Rect, report: &ValidationReport) {
+fn render_chart(
+    frame: &mut Frame,
+    validation: &Validation,
+    theme: &Theme,
+    area: Rect,
+    report: &ValidationReport,
+) {
     let Some(row) = report
         .rows
-        .get(app.validation_row.min(report.rows.len().saturating_sub(1)))
+        .get(validation.row.min(report.rows.len().saturating_sub(1)))
     else {
         return;
     };
@@ -147,7 +167,7 @@ fn render_chart(frame: &mut Frame, app: &App, area: Rect, report: &ValidationRep
             trim_float(row.case.measured_mps2)
         )
     };
-    let block = pane(app, &title, false);
+    let block = pane(theme, &title, false);
     let response = &row.response;
     let t_end = shown_until(response);
     let n = response.t_s.partition_point(|&t| t <= t_end);
@@ -168,10 +188,10 @@ fn render_chart(frame: &mut Frame, app: &App, area: Rect, report: &ValidationRep
         });
     let [y_lo, y_hi] = padded_bounds(lo, hi);
     let datasets = vec![
-        line(app.theme.other_marker, app.theme.road, &high).name("measured"),
-        line(app.theme.other_marker, app.theme.road, &low),
-        line(app.theme.marker, app.theme.signals[0], &curve).name("simulated"),
+        line(theme.other_marker, theme.road, &high).name("measured"),
+        line(theme.other_marker, theme.road, &low),
+        line(theme.marker, theme.signals[0], &curve).name("simulated"),
     ];
-    let chart = time_chart(app, block, datasets, t_end, [y_lo, y_hi], 2);
+    let chart = time_chart(theme, block, datasets, t_end, [y_lo, y_hi], 2);
     frame.render_widget(chart, area);
 }

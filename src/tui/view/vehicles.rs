@@ -6,14 +6,14 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{List, ListItem, ListState};
 
 use crate::format::printable;
-use crate::tui::app::{App, Focus, Origin};
-use crate::tui::view::{is_focused, pane};
+use crate::tui::app::{Origin, Vehicles};
+use crate::tui::theme::Theme;
+use crate::tui::view::pane;
 
 /// Draws the list with the selected vehicle highlighted.
-pub fn render(frame: &mut Frame, app: &App, area: Rect) {
-    let focused = is_focused(app, Focus::Vehicles);
-    let items: Vec<ListItem> = app
-        .vehicles
+pub fn render(frame: &mut Frame, vehicles: &Vehicles, theme: &Theme, focused: bool, area: Rect) {
+    let items: Vec<ListItem> = vehicles
+        .entries
         .iter()
         .map(|entry| {
             let tag = match entry.origin {
@@ -25,19 +25,19 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
                 Span::raw(format!("{tag}{:<3} ", printable(&entry.vehicle.name))),
                 Span::styled(
                     printable(&entry.vehicle.description).into_owned(),
-                    app.theme.dim,
+                    theme.dim,
                 ),
             ]))
         })
         .collect();
     let highlight = if focused {
-        app.theme.selected
+        theme.selected
     } else {
-        app.theme.selected_unfocused
+        theme.selected_unfocused
     };
     let list = List::new(items)
-        .block(pane(app, "Vehicle", focused))
+        .block(pane(theme, "Vehicle", focused))
         .highlight_style(highlight);
-    let mut state = ListState::default().with_selected(Some(app.selected));
+    let mut state = ListState::default().with_selected(Some(vehicles.selected));
     frame.render_stateful_widget(list, area, &mut state);
 }

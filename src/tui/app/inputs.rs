@@ -1,0 +1,510 @@
+//! The bump and speed inputs pane: the values (bump, preset, speed, profile, enveloping,
+//! contact), the selected row, and stepping or typing a value, each checked before it is taken.
+
+use crate::bumps::BumpPreset;
+use crate::error::Error;
+use crate::model::bump::{Bump, ProfileMode};
+use crate::model::contact::TyreContact;
+use crate::model::shapes::{InputKind, InputValue, Shape, ShapeInput};
+use crate::model::simulate::{Scenario, mps_to_kmh};
+use crate::model::vehicle::Vehicle;
+use crate::tui::app::editor::{Editor, Typed};
+use crate::tui::app::{Effect, position, step_index};
+use crate::tui::keys::Action;
+use crate::units;
+
+use ratatui::crossterm::event::KeyEvent;
+
+/// A row of the inputs pane. The bump's rows depend on its shape (see [`Inputs::fields`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Field {
+    /// A built-in bump preset (or a bump file, typed).
+    Preset,
+    /// The bump's shape (or a CSV profile, typed).
+    Shape,
+    /// One of the shape's own inputs, by key (`length_m`, `height_m`, `ramp_length_m`, …).
+    Dimension(&'static str),
+    /// Vehicle speed.
+    Speed,
+    /// Exact arc or the paper's discretization (circular bumps).
+    Profile,
+    /// Segments per half for the paper profile.
+    Points,
+    /// Point contact or the rolling rigid tyre.
+    Enveloping,
+    /// The paper's linear tyre, or one that never pulls (the wheel can leave the road).
+    Contact,
+}
+
+impl Field {
+    /// Label shown in the pane.
+    pub fn label(self) -> &'static str {
+        match self {
+            Field::Preset => "preset",
+            Field::Shape => "shape",
+            Field::Dimension(key) => shape_input(key).map_or(key, |input| input.field),
+            Field::Speed => "speed",
+            Field::Profile => "profile",
+            Field::Points => "points",
+            Field::Enveloping => "tyre",
+            Field::Contact => "contact",
+        }
+    }
+
+    /// (coarse, fine) step of a numeric field.
+    fn steps(self) -> (f64, f64) {
+        match self {
+            Field::Dimension("height_m") => (0.01, 0.001),
+            Field::Dimension(_) => (0.1, 0.01),
+            Field::Speed => (5.0, 1.0),
+            _ => (1.0, 1.0),
+        }
+    }
+
+    /// Whether Enter steps to the next choice instead of opening an editor.
+    fn cycles(self) -> bool {
+        match self {
+            Field::Profile | Field::Enveloping | Field::Contact => true,
+            Field::Dimension(key) => matches!(
+                shape_input(key).map(|i| i.kind),
+                Some(InputKind::Choice { .. })
+            ),
+            _ => false,
+        }
+    }
+}
+
+/// The description of a shape input by key (the same key means the same input in every shape).
+fn shape_input(key: &str) -> Option<&'static ShapeInput> {
+    Shape::ALL.iter().find_map(|shape| shape.input(key))
+}
+
+/// The bump, speed and model options as the user set them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Inputs {
+    /// The bump, of any shape.
+    pub bump: Bump,
+    /// The preset the bump came from, until it is edited.
+    pub preset: Option<String>,
+    /// Speed (km/h).
+    pub speed_kmh: f64,
+    /// The paper's discretization instead of the exact arc (circular bumps only).
+    pub paper_profile: bool,
+    /// Segments per half for the paper profile.
+    pub points: u32,
+    /// See the road through the tyre (rolling rigid circle) instead of a point contact.
+    pub enveloping: bool,
+    /// The tyre model.
+    pub tyre_contact: TyreContact,
+}
+
+impl Default for Inputs {
+    /// The default scenario's bump and speed: 4 m × 6 cm at 50 km/h.
+    fn default() -> Self {
+        Inputs {
+            bump: Bump::PAPER_EXAMPLE,
+            preset: None,
+            speed_kmh: 50.0,
+            paper_profile: false,
+            points: ProfileMode::DEFAULT_POINTS,
+            enveloping: false,
+            tyre_contact: TyreContact::Linear,
+        }
+    }
+}
+
+impl Inputs {
+    /// The rows of the inputs pane for this bump: preset and shape, the shape's own inputs,
+    /// the speed, the profile mode (circular bumps), and the tyre.
+    pub fn fields(&self) -> Vec<Field> {
+        let mut fields = vec![Field::Preset, Field::Shape];
+        fields.extend(
+            self.bump
+                .shape()
+                .inputs()
+                .iter()
+                .map(|input| Field::Dimension(input.key)),
+        );
+        fields.push(Field::Speed);
+        if self.bump.shape() == Shape::Circular {
+            fields.push(Field::Profile);
+            if self.paper_profile {
+                fields.push(Field::Points);
+            }
+        }
+        fields.push(Field::Enveloping);
+        fields.push(Field::Contact);
+        fields
+    }
+
+    /// The profile mode these inputs select (the paper's only applies to a circular bump).
+    pub fn profile(&self) -> ProfileMode {
+        if self.paper_profile && self.bump.shape() == Shape::Circular {
+            ProfileMode::Paper {
+                points_per_half: self.points,
+            }
+        } else {
+            ProfileMode::Exact
+        }
+    }
+
+    /// The value of a field as shown.
+    pub fn text(&self, field: Field) -> String {
+        use crate::format::trim_float;
+        match field {
+            Field::Preset => self.preset.clone().unwrap_or_else(|| "–".to_string()),
+            Field::Shape => self.bump.shape().name().to_string(),
+            Field::Dimension(key) => match self.bump.input(key) {
+                Some(InputValue::Length(v)) => format!("{} m", trim_float(v)),
+                Some(InputValue::Choice(c)) => c.to_string(),
+                Some(InputValue::File(f)) => f,
+                None => String::new(),
+            },
+            Field::Speed => format!("{} km/h", trim_float(self.speed_kmh)),
+            Field::Profile => if self.paper_profile { "paper" } else { "exact" }.to_string(),
+            Field::Points => self.points.to_string(),
+            Field::Enveloping => if self.enveloping {
+                "rolling (enveloping)"
+            } else {
+                "point contact"
+            }
+            .to_string(),
+            Field::Contact => match self.tyre_contact {
+                TyreContact::Linear => "linear (may pull)",
+                TyreContact::Unilateral => "unilateral (can lift)",
+            }
+            .to_string(),
+        }
+    }
+
+    /// The scenario for a vehicle and these inputs, checked.
+    pub fn scenario(&self, vehicle: Vehicle) -> Result<Scenario, Error> {
+        let mut scenario =
+            Scenario::new(vehicle, self.bump.clone(), self.profile(), self.speed_kmh);
+        scenario.enveloping = self.enveloping;
+        scenario.tyre_contact = self.tyre_contact;
+        scenario.validate()?;
+        Ok(scenario)
+    }
+
+    /// The text an editor starts with: the bare number in the field's base unit, or the name
+    /// or path as shown.
+    fn edit_text(&self, field: Field) -> String {
+        use crate::format::trim_float;
+        match field {
+            Field::Dimension(key) => match self.bump.input(key) {
+                Some(InputValue::Length(v)) => trim_float(v),
+                _ => self.text(field),
+            },
+            Field::Speed => trim_float(self.speed_kmh),
+            Field::Preset if self.preset.is_none() => String::new(),
+            _ => self.text(field),
+        }
+    }
+}
+
+/// The inputs pane: the values, the selected row, the value being typed and the last refusal.
+#[derive(Debug)]
+pub struct InputsPane {
+    /// Bump, speed and profile.
+    pub values: Inputs,
+    /// The selected row.
+    pub field: Field,
+    /// The selected row's value being typed, if any.
+    pub editor: Option<Editor>,
+    /// Why the last step of an input was refused (shown in the pane).
+    pub error: Option<String>,
+    /// The built-in bump presets, in the order the preset row cycles through them.
+    pub presets: Vec<BumpPreset>,
+}
+
+impl Default for InputsPane {
+    /// The default scenario's inputs with the bump's length selected.
+    fn default() -> Self {
+        InputsPane {
+            values: Inputs::default(),
+            field: Field::Dimension("length_m"),
+            editor: None,
+            error: None,
+            presets: crate::bumps::builtin_bumps(),
+        }
+    }
+}
+
+impl InputsPane {
+    /// The design speed of the preset the bump came from, if it has one.
+    pub fn preset_design_speed(&self) -> Option<f64> {
+        let name = self.values.preset.as_ref()?;
+        self.presets
+            .iter()
+            .find(|p| &p.name == name)?
+            .design_speed_kmh
+    }
+
+    /// Why the pane shows a refusal: the editor's last Enter, else the last step.
+    pub fn message(&self) -> Option<String> {
+        self.editor
+            .as_ref()
+            .and_then(|e| e.error.clone())
+            .or_else(|| self.error.clone())
+    }
+
+    /// Applies an action of the inputs scope. Every new value is checked as a scenario with
+    /// the selected `vehicle`; a refused one leaves the values as they were.
+    pub fn handle(&mut self, action: Action, vehicle: &Vehicle) -> Effect {
+        match action {
+            Action::Up | Action::Down => {
+                let fields = self.values.fields();
+                let i = position(&fields, self.field);
+                self.field = fields[step_index(i, fields.len(), action == Action::Down)];
+                Effect::NONE
+            }
+            Action::Increase | Action::Decrease | Action::IncreaseFine | Action::DecreaseFine => {
+                let (coarse, fine) = self.field.steps();
+                let step = match action {
+                    Action::Increase => coarse,
+                    Action::Decrease => -coarse,
+                    Action::IncreaseFine => fine,
+                    _ => -fine,
+                };
+                self.step_field(step, vehicle)
+            }
+            Action::Edit if self.field.cycles() => self.step_field(1.0, vehicle),
+            Action::Edit => {
+                self.editor = Some(Editor::new(self.values.edit_text(self.field)));
+                Effect::NONE
+            }
+            _ => Effect::NONE,
+        }
+    }
+
+    /// Takes a key while the selected row's value is typed; Enter applies it if it parses and
+    /// makes a valid scenario, else the editor stays open and says why.
+    pub fn type_key(&mut self, key: KeyEvent, vehicle: &Vehicle) -> Effect {
+        let Some(editor) = self.editor.as_mut() else {
+            return Effect::NONE;
+        };
+        match editor.key(key) {
+            Typed::Text => Effect::NONE,
+            Typed::Cancel => {
+                self.editor = None;
+                Effect::NONE
+            }
+            Typed::Apply => {
+                let text = editor.text.clone();
+                let outcome = self
+                    .parse(self.field, &text)
+                    .and_then(|candidate| self.adopt(candidate, vehicle));
+                match outcome {
+                    Ok(()) => {
+                        self.editor = None;
+                        self.error = None;
+                        Effect::RECOMPUTE
+                    }
+                    Err(message) => {
+                        if let Some(editor) = self.editor.as_mut() {
+                            editor.error = Some(message);
+                        }
+                        Effect::NONE
+                    }
+                }
+            }
+        }
+    }
+
+    /// Steps or cycles the selected field; an out-of-range result is refused with its message.
+    fn step_field(&mut self, step: f64, vehicle: &Vehicle) -> Effect {
+        let mut candidate = self.values.clone();
+        let round = |v: f64| (v * 1e9).round() / 1e9;
+        let forward = step > 0.0;
+        let changed: Result<(), Error> = match self.field {
+            Field::Preset => {
+                let presets = &self.presets;
+                let at = candidate
+                    .preset
+                    .as_ref()
+                    .and_then(|name| presets.iter().position(|p| &p.name == name));
+                let next = match (at, forward) {
+                    (None, true) => 0,
+                    (None, false) => presets.len() - 1,
+                    (Some(i), true) => (i + 1) % presets.len(),
+                    (Some(i), false) => (i + presets.len() - 1) % presets.len(),
+                };
+                candidate.bump = presets[next].bump.clone();
+                candidate.preset = Some(presets[next].name.clone());
+                Ok(())
+            }
+            Field::Shape => {
+                // The analytic shapes; a measured profile is typed in (Enter).
+                let shapes: Vec<Shape> = Shape::ALL
+                    .into_iter()
+                    .filter(|s| *s != Shape::Profile)
+                    .collect();
+                let at = position(&shapes, candidate.bump.shape());
+                let next = if forward {
+                    (at + 1) % shapes.len()
+                } else {
+                    (at + shapes.len() - 1) % shapes.len()
+                };
+                match candidate.bump.with_shape(shapes[next]) {
+                    Some(bump) => {
+                        candidate.bump = bump;
+                        candidate.preset = None;
+                        Ok(())
+                    }
+                    None => Err(Error::input("shape", "this shape needs a profile file")),
+                }
+            }
+            Field::Dimension(key) => {
+                match (candidate.bump.input(key), shape_input(key).map(|i| i.kind)) {
+                    (Some(InputValue::Length(v)), _) => {
+                        candidate.preset = None;
+                        candidate
+                            .bump
+                            .set_input(key, InputValue::Length(round(v + step)))
+                    }
+                    (
+                        Some(InputValue::Choice(current)),
+                        Some(InputKind::Choice { options, .. }),
+                    ) => {
+                        let at = options.iter().position(|o| *o == current).unwrap_or(0);
+                        let next = if forward {
+                            (at + 1) % options.len()
+                        } else {
+                            (at + options.len() - 1) % options.len()
+                        };
+                        candidate.preset = None;
+                        candidate
+                            .bump
+                            .set_input(key, InputValue::Choice(options[next]))
+                    }
+                    // A file is typed (Enter).
+                    _ => return Effect::NONE,
+                }
+            }
+            Field::Speed => {
+                candidate.speed_kmh = round(candidate.speed_kmh + step);
+                Ok(())
+            }
+            Field::Profile => {
+                candidate.paper_profile = !candidate.paper_profile;
+                Ok(())
+            }
+            Field::Enveloping => {
+                candidate.enveloping = !candidate.enveloping;
+                Ok(())
+            }
+            Field::Contact => {
+                candidate.tyre_contact = match candidate.tyre_contact {
+                    TyreContact::Linear => TyreContact::Unilateral,
+                    TyreContact::Unilateral => TyreContact::Linear,
+                };
+                Ok(())
+            }
+            Field::Points => {
+                let value = i64::from(candidate.points) + step as i64;
+                match u32::try_from(value)
+                    .ok()
+                    .filter(|v| (1..=ProfileMode::MAX_POINTS).contains(v))
+                {
+                    Some(points) => {
+                        candidate.points = points;
+                        Ok(())
+                    }
+                    None => Err(Error::input(
+                        "points",
+                        format!(
+                            "{value} is not allowed; it must be a whole number from 1 to {}",
+                            ProfileMode::MAX_POINTS
+                        ),
+                    )),
+                }
+            }
+        };
+        if let Err(error) = changed {
+            self.error = Some(error.to_string());
+            return Effect::NONE;
+        }
+        match self.adopt(candidate, vehicle) {
+            Ok(()) => Effect::RECOMPUTE,
+            Err(_) => Effect::NONE,
+        }
+    }
+
+    /// Takes new values if they make a valid scenario; otherwise keeps the old ones and
+    /// records why.
+    fn adopt(&mut self, candidate: Inputs, vehicle: &Vehicle) -> Result<(), String> {
+        match candidate.scenario(vehicle.clone()) {
+            Ok(_) => {
+                self.values = candidate;
+                self.error = None;
+                Ok(())
+            }
+            Err(error) => {
+                let message = error.to_string();
+                self.error = Some(message.clone());
+                Err(message)
+            }
+        }
+    }
+
+    /// The values with `field` set from typed `text` (not yet checked as a scenario).
+    fn parse(&self, field: Field, text: &str) -> Result<Inputs, String> {
+        let mut candidate = self.values.clone();
+        let label = field.label();
+        let trimmed = text.trim();
+        let parsed: Result<(), Error> = match field {
+            // A preset's name or a bump file.
+            Field::Preset => crate::bumps::resolve_bump(trimmed).map(|preset| {
+                candidate.bump = preset.bump;
+                candidate.preset = Some(preset.name);
+            }),
+            // A shape's name, or the path of a CSV profile.
+            Field::Shape => match Shape::from_name(trimmed) {
+                Ok(shape) => candidate
+                    .bump
+                    .with_shape(shape)
+                    .map(|bump| {
+                        candidate.bump = bump;
+                        candidate.preset = None;
+                    })
+                    .ok_or_else(|| {
+                        Error::input("shape", "a profile is read from a CSV file: type its path")
+                    }),
+                Err(_) => {
+                    crate::bumps::load_profile_csv(std::path::Path::new(trimmed)).map(|bump| {
+                        candidate.bump = bump;
+                        candidate.preset = None;
+                    })
+                }
+            },
+            Field::Dimension("file") => {
+                crate::bumps::load_profile_csv(std::path::Path::new(trimmed)).map(|bump| {
+                    candidate.bump = bump;
+                    candidate.preset = None;
+                })
+            }
+            Field::Dimension(key) => match shape_input(key).map(|i| i.kind) {
+                Some(InputKind::Choice { options, .. }) => {
+                    match options.iter().find(|o| **o == trimmed) {
+                        Some(option) => candidate.bump.set_input(key, InputValue::Choice(option)),
+                        None => Err(Error::input(
+                            label,
+                            format!("`{trimmed}` is not one of {}", options.join(", ")),
+                        )),
+                    }
+                }
+                _ => units::parse_length_m(label, text)
+                    .and_then(|v| candidate.bump.set_input(key, InputValue::Length(v))),
+            }
+            .map(|()| candidate.preset = None),
+            Field::Speed => {
+                units::parse_speed_mps(label, text).map(|v| candidate.speed_kmh = mps_to_kmh(v))
+            }
+            Field::Points => units::parse_count(label, text, 1, ProfileMode::MAX_POINTS)
+                .map(|v| candidate.points = v),
+            Field::Profile | Field::Enveloping | Field::Contact => Ok(()),
+        };
+        parsed.map(|()| candidate).map_err(|e| e.to_string())
+    }
+}

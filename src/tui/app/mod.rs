@@ -1,0 +1,508 @@
+//! The terminal UI's state and how keys and simulator results change it. Nothing here draws
+//! or computes physics: the state says what to simulate, the worker simulates, and the views
+//! draw what the state holds.
+//!
+//! [`App`] only composes the components and dispatches to them. Each pane, tab and overlay has
+//! its own state struct in its own file, which takes the actions of its binding scope
+//! ([`keys::Scope`]) in a `handle` method and answers with an [`Effect`]: whether what is on
+//! screen must be computed again, whether its overlay closes, and a notice for the status
+//! line. The app follows the effect (asking the worker through [`WorkerSync`] when told to
+//! recompute); a component never reaches into another one, and what it needs from one (the
+//! selected vehicle, the bump) it is handed as an argument.
+//!
+//! ```text
+//! ┌ Vehicle ─────────────┐┌ the tab shown (1–4) ────────────────────────────────────────┐
+//! │ vehicles::Vehicles   ││ 1 simulation::Simulation   responses on screen, tyre loads  │
+//! │ list, marks, dir     ││ 2 sweep::Sweep             the swept input                  │
+//! ├ Bump and speed ──────┤│ 3 sensitivity::Sensitivity the step                         │
+//! │ inputs::InputsPane   ││ 4 validation::Validation   Table 3, the case, the low-pass  │
+//! │ values, row, editor  ││   studies::Studies         the analysis on screen and the   │
+//! ├ Peaks ───────────────┤│                            peak the tabs 2 and 3 show       │
+//! │ reads Simulation     ││                                                             │
+//! └──────────────────────┘└─────────────────────────────────────────────────────────────┘
+//!  status: sync::WorkerSync (generations, status, progress, overdue) · notice · tabs
+//!  keys:   keys::hints(App::scopes())
+//!  over it: help::Help (scroll) or form::Form (row, editor, overwrite prompt), which edits
+//!           and saves the custom vehicle of Vehicles
+//! ```
+//!
+//! | scope                    | taken by                                      | file            |
+//! |--------------------------|-----------------------------------------------|-----------------|
+//! | `Global`                 | [`App`] (quit, help, focus, tabs, compare)    | `mod.rs`        |
+//! | `Vehicles`               | [`Vehicles::handle`]                          | `vehicles.rs`   |
+//! | `Inputs`                 | [`InputsPane::handle`]                        | `inputs.rs`     |
+//! | `Editing`                | [`editor::Editor`], of the pane or the form   | `editor.rs`     |
+//! | `Simulation`             | [`Simulation::handle`]                        | `simulation.rs` |
+//! | `Sweep`                  | [`Sweep::handle`]; `p` [`Studies::next_peak`] | `sweep.rs`      |
+//! | `Sensitivity`            | [`Sensitivity::handle`]; `p` likewise         | `sensitivity.rs`|
+//! | `Validation`             | [`Validation::handle`]                        | `validation.rs` |
+//! | `Form`, `Overwrite`      | [`Form::handle`]                              | `form.rs`       |
+//! | `Help`                   | [`Help::handle`]                              | `help.rs`       |
+//!
+//! A key goes: typing (an open [`editor::Editor`] takes every key but Ctrl-C) → the binding
+//! that matches in [`App::scopes`] → the component of that binding's scope → its effect. The
+//! recipe for a new pane is in `docs/recipes-tui.md`.
+
+pub mod editor;
+pub mod form;
+pub mod help;
+pub mod inputs;
+pub mod sensitivity;
+pub mod simulation;
+pub mod studies;
+pub mod sweep;
+pub mod sync;
+pub mod validation;
+pub mod vehicles;
+
+use std::path::PathBuf;
+
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+
+use crate::error::Error;
+use crate::model::simulate::Scenario;
+use crate::model::vehicle::Vehicle;
+use crate::tui::keys::{self, Action, Scope};
+use crate::tui::theme::Theme;
+use crate::tui::worker::{Message, Outcome, Request};
+
+pub use form::{Form, OverwritePrompt};
+pub use help::Help;
+pub use inputs::{Field, Inputs, InputsPane};
+pub use sensitivity::{SENSITIVITY_STEPS, Sensitivity};
+pub use simulation::Simulation;
+pub use studies::Studies;
+pub use sweep::Sweep;
+pub use sync::{Status, WorkerSync, seconds};
+pub use validation::{VALIDATION_LOWPASS, Validation};
+pub use vehicles::{Origin, VehicleEntry, Vehicles};
+
+/// Start-up options of the UI.
+#[derive(Debug, Clone, Default)]
+pub struct Options {
+    /// Where user vehicle files are read from and saved to; `None` disables both.
+    pub vehicles_dir: Option<PathBuf>,
+    /// Plain ASCII output for terminals without UTF-8.
+    pub ascii: bool,
+    /// Monochrome theme.
+    pub no_color: bool,
+}
+
+/// The pane that has keyboard focus.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Focus {
+    /// The vehicle list.
+    Vehicles,
+    /// The bump and speed inputs.
+    Inputs,
+}
+
+impl Focus {
+    /// The scope of the pane's bindings.
+    pub fn scope(self) -> Scope {
+        match self {
+            Focus::Vehicles => Scope::Vehicles,
+            Focus::Inputs => Scope::Inputs,
+        }
+    }
+}
+
+/// The view on the right of the screen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tab {
+    /// The four responses over time.
+    Simulation,
+    /// A peak against speed, bump height or length.
+    Sweep,
+    /// The change of the peaks when each input moves by ±step.
+    Sensitivity,
+    /// The paper's road measurements beside the simulation.
+    Validation,
+}
+
+impl Tab {
+    /// Every tab, in key order (1, 2, 3, 4).
+    pub const ALL: [Tab; 4] = [
+        Tab::Simulation,
+        Tab::Sweep,
+        Tab::Sensitivity,
+        Tab::Validation,
+    ];
+
+    /// Name in the tab bar.
+    pub fn title(self) -> &'static str {
+        match self {
+            Tab::Simulation => "Simulation",
+            Tab::Sweep => "Sweep",
+            Tab::Sensitivity => "Sensitivity",
+            Tab::Validation => "Validation",
+        }
+    }
+
+    /// The scope of the tab's bindings.
+    pub fn scope(self) -> Scope {
+        match self {
+            Tab::Simulation => Scope::Simulation,
+            Tab::Sweep => Scope::Sweep,
+            Tab::Sensitivity => Scope::Sensitivity,
+            Tab::Validation => Scope::Validation,
+        }
+    }
+}
+
+/// An overlay drawn over the main screen.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Overlay {
+    /// The key help.
+    Help(Help),
+    /// The vehicle form.
+    Form(Form),
+}
+
+/// A one-off message for the status line (saved a file, skipped a bad file).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Notice {
+    /// The text.
+    pub text: String,
+    /// Shown as an error.
+    pub is_error: bool,
+}
+
+/// What a component's action asks of the rest of the app.
+#[derive(Debug, Default, PartialEq)]
+#[must_use]
+pub struct Effect {
+    /// What is on screen may have changed (scenarios or the tab's analysis): bring it up to
+    /// date with a request to the worker.
+    pub recompute: bool,
+    /// Close the overlay the action came from.
+    pub close: bool,
+    /// A message for the status line.
+    pub notice: Option<Notice>,
+}
+
+impl Effect {
+    /// Nothing beyond the component's own state changed.
+    pub const NONE: Effect = Effect {
+        recompute: false,
+        close: false,
+        notice: None,
+    };
+    /// Ask for what is now on screen.
+    pub const RECOMPUTE: Effect = Effect {
+        recompute: true,
+        close: false,
+        notice: None,
+    };
+    /// Close the overlay.
+    pub const CLOSE: Effect = Effect {
+        recompute: false,
+        close: true,
+        notice: None,
+    };
+
+    /// Say something in the status line.
+    pub fn notice(notice: Notice) -> Effect {
+        Effect {
+            notice: Some(notice),
+            ..Effect::NONE
+        }
+    }
+}
+
+/// The whole state of the UI: the components, which pane and tab are shown, and the overlay.
+#[derive(Debug)]
+pub struct App {
+    /// The vehicle list, its marks, and the directory of user files.
+    pub vehicles: Vehicles,
+    /// The bump and speed inputs.
+    pub inputs: InputsPane,
+    /// The responses on screen and the simulation tab.
+    pub simulation: Simulation,
+    /// The sweep tab.
+    pub sweep: Sweep,
+    /// The sensitivity tab.
+    pub sensitivity: Sensitivity,
+    /// The validation tab.
+    pub validation: Validation,
+    /// The analysis on screen and the peak the study tabs show.
+    pub studies: Studies,
+    /// The requests sent to the worker and its status.
+    pub sync: WorkerSync,
+    /// Which pane has focus.
+    pub focus: Focus,
+    /// The view on the right.
+    pub tab: Tab,
+    /// The open overlay, if any.
+    pub overlay: Option<Overlay>,
+    /// A message for the status line.
+    pub notice: Option<Notice>,
+    /// Styles.
+    pub theme: Theme,
+    /// Set when the user asked to quit.
+    pub should_quit: bool,
+}
+
+impl App {
+    /// The app on the default scenario: category C, 4 m × 6 cm, 50 km/h.
+    pub fn new(options: Options) -> App {
+        let (vehicles, notice) = Vehicles::load(options.vehicles_dir);
+        App {
+            vehicles,
+            inputs: InputsPane::default(),
+            simulation: Simulation::default(),
+            sweep: Sweep::default(),
+            sensitivity: Sensitivity::default(),
+            validation: Validation::load(),
+            studies: Studies::default(),
+            sync: WorkerSync::default(),
+            focus: Focus::Vehicles,
+            tab: Tab::Simulation,
+            overlay: None,
+            notice,
+            theme: Theme::new(options.no_color, options.ascii),
+            should_quit: false,
+        }
+    }
+
+    /// The selected vehicle.
+    pub fn vehicle(&self) -> &Vehicle {
+        self.vehicles.selected()
+    }
+
+    /// The scenario the current state describes, checked.
+    pub fn scenario(&self) -> Result<Scenario, Error> {
+        self.inputs.values.scenario(self.vehicle().clone())
+    }
+
+    /// The vehicle form, when it is open.
+    pub fn form(&self) -> Option<&Form> {
+        match &self.overlay {
+            Some(Overlay::Form(form)) => Some(form),
+            _ => None,
+        }
+    }
+
+    /// Whether a value is being typed (into the inputs pane or the form).
+    fn is_typing(&self) -> bool {
+        self.inputs.editor.is_some() || self.form().is_some_and(|f| f.editor.is_some())
+    }
+
+    /// The scopes whose bindings apply now, most specific first.
+    pub fn scopes(&self) -> Vec<Scope> {
+        if self.is_typing() {
+            return vec![Scope::Editing];
+        }
+        match &self.overlay {
+            Some(Overlay::Help(_)) => vec![Scope::Help],
+            Some(Overlay::Form(form)) if form.prompt.is_some() => vec![Scope::Overwrite],
+            Some(Overlay::Form(_)) => vec![Scope::Form],
+            None => vec![self.focus.scope(), self.tab.scope(), Scope::Global],
+        }
+    }
+
+    /// Applies a key press; returns the simulation request it calls for, if any.
+    pub fn handle_key(&mut self, key: KeyEvent) -> Option<Request> {
+        if key.kind != KeyEventKind::Press {
+            return None;
+        }
+        // Ctrl-C quits from anywhere, even while typing.
+        if key.code == KeyCode::Char('c') && key.modifiers.contains(KeyModifiers::CONTROL) {
+            self.should_quit = true;
+            return None;
+        }
+        let effect = if self.is_typing() {
+            self.type_key(key)
+        } else {
+            let binding = keys::binding_for(&key, &self.scopes())?;
+            self.notice = None;
+            self.dispatch(binding.scope, binding.action)
+        };
+        self.follow(effect)
+    }
+
+    /// Gives a key to the editor that is open.
+    fn type_key(&mut self, key: KeyEvent) -> Effect {
+        if self.inputs.editor.is_some() {
+            return self.inputs.type_key(key, self.vehicles.selected());
+        }
+        let Some(Overlay::Form(form)) = &mut self.overlay else {
+            return Effect::NONE;
+        };
+        let effect = form.type_key(key, &mut self.vehicles);
+        if effect.recompute {
+            // A value applied in the form clears the inputs pane's last refusal too, as every
+            // applied value does.
+            self.inputs.error = None;
+        }
+        effect
+    }
+
+    /// Hands an action to the component of the scope its binding is in.
+    fn dispatch(&mut self, scope: Scope, action: Action) -> Effect {
+        match scope {
+            Scope::Global => self.handle_global(action),
+            Scope::Vehicles => self.vehicles.handle(action),
+            Scope::Inputs => self.inputs.handle(action, self.vehicles.selected()),
+            Scope::Simulation => self.simulation.handle(action),
+            Scope::Sweep | Scope::Sensitivity if action == Action::NextPeak => {
+                self.studies.next_peak()
+            }
+            Scope::Sweep => self.sweep.handle(action, &self.inputs.values.bump),
+            Scope::Sensitivity => self.sensitivity.handle(action),
+            Scope::Validation => self.validation.handle(action),
+            Scope::Form | Scope::Overwrite => match &mut self.overlay {
+                Some(Overlay::Form(form)) => form.handle(action, &mut self.vehicles),
+                _ => Effect::NONE,
+            },
+            Scope::Help => match &mut self.overlay {
+                Some(Overlay::Help(help)) => help.handle(action),
+                _ => Effect::NONE,
+            },
+            // Typing never reaches the bindings (see `type_key`).
+            Scope::Editing => Effect::NONE,
+        }
+    }
+
+    /// The bindings that work anywhere outside text entry and overlays.
+    fn handle_global(&mut self, action: Action) -> Effect {
+        match action {
+            Action::Quit => self.should_quit = true,
+            Action::Help => self.overlay = Some(Overlay::Help(Help::default())),
+            Action::FocusNext | Action::FocusPrevious => {
+                self.focus = match self.focus {
+                    Focus::Vehicles => Focus::Inputs,
+                    Focus::Inputs => Focus::Vehicles,
+                };
+            }
+            Action::EditVehicle => {
+                self.vehicles.select_custom_copy();
+                self.overlay = Some(Overlay::Form(Form::default()));
+                return Effect::RECOMPUTE;
+            }
+            Action::ShowSimulation
+            | Action::ShowSweep
+            | Action::ShowSensitivity
+            | Action::ShowValidation => {
+                self.tab = match action {
+                    Action::ShowSimulation => Tab::Simulation,
+                    Action::ShowSweep => Tab::Sweep,
+                    Action::ShowSensitivity => Tab::Sensitivity,
+                    _ => Tab::Validation,
+                };
+                // The validation opens on the category the measurements were made with.
+                if self.tab == Tab::Validation
+                    && let Some(name) = self.validation.measured_vehicle()
+                {
+                    self.vehicles.select_builtin(name);
+                }
+                return Effect::RECOMPUTE;
+            }
+            Action::MarkCategories => return self.vehicles.mark_categories(),
+            _ => {}
+        }
+        Effect::NONE
+    }
+
+    /// Does what an effect asks; returns the request it calls for, if any.
+    fn follow(&mut self, effect: Effect) -> Option<Request> {
+        if let Some(notice) = effect.notice {
+            self.notice = Some(notice);
+        }
+        if effect.close {
+            self.overlay = None;
+        }
+        if effect.recompute {
+            self.request()
+        } else {
+            None
+        }
+    }
+
+    /// The request that brings the screen up to date with the state (or `None` when the
+    /// state is already being computed or cannot be).
+    pub fn request(&mut self) -> Option<Request> {
+        let wanted = self.wanted();
+        self.sync.request(wanted, self.studies.analysis())
+    }
+
+    /// What the screen shows for the state: the scenarios of the vehicles on screen, and the
+    /// analysis the tab needs for them.
+    fn wanted(&self) -> Result<sync::Wanted, Error> {
+        let scenarios = self
+            .vehicles
+            .displayed()
+            .into_iter()
+            .map(|i| {
+                let vehicle = self.vehicles.entries[i].vehicle.clone();
+                self.inputs.values.scenario(vehicle)
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let analysis = match self.tab {
+            Tab::Simulation => None,
+            Tab::Sweep => Some(self.sweep.analysis(&self.inputs.values, &scenarios)?),
+            Tab::Sensitivity => self.sensitivity.analysis(&scenarios),
+            Tab::Validation => Some(
+                self.validation
+                    .analysis(self.vehicle(), self.inputs.values.profile())?,
+            ),
+        };
+        Ok((scenarios, analysis))
+    }
+
+    /// Takes a message from the worker; anything about an older request than the newest is
+    /// dropped.
+    pub fn apply_message(&mut self, message: Message) {
+        match message {
+            Message::Progress {
+                generation,
+                done,
+                total,
+            } => self.sync.progress(generation, done, total),
+            Message::Finished(outcome) => self.apply(*outcome),
+            Message::Overdue { generation, after } => self.sync.overdue(generation, after),
+            Message::Abandoned { after, .. } => {
+                self.notice = Some(Notice {
+                    text: format!(
+                        "the previous computation did not finish in {} s and was abandoned",
+                        seconds(after)
+                    ),
+                    is_error: true,
+                });
+            }
+        }
+    }
+
+    /// Takes a finished request; outcomes older than the newest request are dropped.
+    pub fn apply(&mut self, outcome: Outcome) {
+        let Some((job, result)) = self.sync.finish(outcome) else {
+            return;
+        };
+        self.simulation
+            .show(job.scenarios, result.responses, result.assessments);
+        if let (Some(analysis), Some(computed)) = (job.analysis, result.analysis) {
+            self.studies.show(analysis, computed);
+        }
+    }
+}
+
+/// Where `item` is in `all` (0 if it is not).
+fn position<T: PartialEq>(all: &[T], item: T) -> usize {
+    all.iter().position(|x| *x == item).unwrap_or(0)
+}
+
+/// The entry after `item` in `all`, wrapping around.
+fn next<T: PartialEq + Copy>(all: &[T], item: T) -> T {
+    all[(position(all, item) + 1) % all.len()]
+}
+
+/// One step up or down a list of `len` entries, stopping at either end.
+fn step_index(index: usize, len: usize, down: bool) -> usize {
+    if down {
+        (index + 1).min(len.saturating_sub(1))
+    } else {
+        index.saturating_sub(1)
+    }
+}
+#[cfg(test)]
+mod tests;
