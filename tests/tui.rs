@@ -195,6 +195,21 @@ fn vehicle_form() {
 }
 
 #[test]
+fn a_refused_form_value_is_shown_in_the_form_only() {
+    let mut h = Harness::new(100, 30);
+    h.press(KeyCode::Char('e'));
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Down); // the first parameter
+    h.press(KeyCode::Enter);
+    h.type_text("x");
+    h.press(KeyCode::Enter);
+    let text = h.text();
+    assert!(text.contains("is not a number"), "{text}");
+    // Once, at the form's foot: the inputs pane beside the form keeps its own rows.
+    assert_eq!(text.matches("invalid").count(), 1, "{text}");
+}
+
+#[test]
 fn an_invalid_entry_shows_its_message_in_place() {
     let mut h = Harness::new(100, 30);
     h.press(KeyCode::Tab);
