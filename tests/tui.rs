@@ -385,7 +385,14 @@ fn three_vehicles_overlaid_at_120x40_and_80x24() {
             let p = response.peaks;
             let row = text
                 .lines()
-                .find(|l| l.contains(&format!("│{:<4}", scenario.vehicle.name)) && l.contains('.'))
+                .map(|l| l.split('│').nth(1).unwrap_or_default())
+                .find(|left| {
+                    // In the left pane: a mark (✗ for a vehicle off the road or on a stop, else
+                    // blank), the name, the numbers.
+                    [' ', '✗'].iter().any(|mark| {
+                        left.starts_with(&format!("{mark}{:<3}", scenario.vehicle.name))
+                    }) && left.contains('.')
+                })
                 .unwrap_or_else(|| panic!("{text}"));
             assert!(
                 row.contains(&format!("{:.2}", p.vertical_acceleration.value)),
@@ -430,7 +437,11 @@ fn the_worst_value_of_each_column_is_highlighted() {
                 let row: String = (1..7)
                     .map(|x| buffer[(x, y)].symbol().to_string())
                     .collect();
-                row.starts_with(&format!("{:<4}", scenario.vehicle.name)) && y > 10
+                row.chars()
+                    .skip(1)
+                    .collect::<String>()
+                    .starts_with(&format!("{:<3}", scenario.vehicle.name))
+                    && y > 10
             })
             .expect("a table row");
         let cell = &buffer[(8, y)]; // inside the acceleration column
@@ -872,8 +883,94 @@ fn control_characters_in_a_vehicle_file_are_shown_escaped() {
     }
     let text = h.text();
     assert!(
-        text.contains("Peaks: bad\\u{1b}[2J\\u{7} at 50 km/h"),
+        text.contains("safe · bad\\u{1b}[2J\\u{7} at 50 km/h"),
         "{text}"
     );
     assert!(!text.contains('\u{1b}') && !text.contains('\u{7}'));
+}
+
+/// The inputs pane's preset field stepped with → until the named bump preset is chosen.
+fn choose_preset(h: &mut Harness, name: &str) {
+    h.app.focus = bumpsim::tui::app::Focus::Inputs;
+    while h.app.inputs.field != bumpsim::tui::app::Field::Preset {
+        h.press(KeyCode::Up);
+    }
+    for _ in 0..40 {
+        if h.app.inputs.values.preset.as_deref() == Some(name) {
+            return;
+        }
+        h.press(KeyCode::Right);
+    }
+    panic!("no preset {name}");
+}
+
+#[test]
+fn the_verdict_is_never_hidden_at_80x24() {
+    // es-crossing-30 driven at 50 km/h: the safety warnings come first, folded into
+    // "+N more" when they do not all fit, and the title carries the verdict.
+    let mut h = Harness::new(80, 24);
+    choose_preset(&mut h, "es-crossing-30");
+    let assessment = h.app.simulation.selected_assessment().cloned().unwrap();
+    // One warning per wheel and kind (off the road, bump stop, rebound stop), however many
+    // times it happened.
+    let mut kinds: Vec<String> = assessment
+        .safety
+        .warnings()
+        .iter()
+        .map(|w| format!("{:?}{:?}", w.wheel, w.kind))
+        .collect();
+    kinds.sort();
+    kinds.dedup();
+    let warnings = kinds.len();
+    assert!(
+        warnings >= 2,
+        "the preset at 50 km/h strikes stops or lifts wheels"
+    );
+    let text = h.text();
+    let title = format!("✗ {warnings} warnings ·");
+    assert!(text.contains(&title), "{text}");
+    assert!(
+        text.contains("! front") || text.contains("! rear"),
+        "{text}"
+    );
+    insta::assert_snapshot!("es_crossing_30_at_50_80x24", h.frame());
+}
+
+#[test]
+fn six_compared_vehicles_each_show_their_verdict() {
+    // D over the 90 cm module lifts a wheel; with five others marked, the comparison's title
+    // counts the unsafe ones and each unsafe row is marked ✗.
+    let mut h = Harness::new(120, 40);
+    d_on_the_90cm_module(&mut h);
+    h.app.focus = bumpsim::tui::app::Focus::Vehicles;
+    for _ in 0..6 {
+        h.press(KeyCode::Up);
+    }
+    // A, C, E and the custom copy marked beside the selected D.
+    for _ in 0..5 {
+        if h.app.vehicle().name != "D" {
+            h.press(KeyCode::Char(' '));
+        }
+        h.press(KeyCode::Down);
+    }
+    while h.app.vehicle().name != "D" {
+        h.press(KeyCode::Up);
+    }
+    let shown = h.app.simulation.shown.len();
+    assert!(shown >= 4, "{shown} vehicles compared");
+    let unsafe_count = h
+        .app
+        .simulation
+        .assessments
+        .iter()
+        .filter(|a| !a.safety.warnings().is_empty())
+        .count();
+    assert!(unsafe_count >= 1);
+    let text = h.text();
+    assert!(
+        text.contains(&format!("✗ {unsafe_count} of {shown} unsafe")),
+        "{text}"
+    );
+    assert!(text.contains("│✗D  "), "{text}");
+    insta::assert_snapshot!("compare_with_lift_off_120x40", h.frame());
 }
