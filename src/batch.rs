@@ -15,11 +15,13 @@
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
-use crate::model::bump::ProfileMode;
 use crate::model::contact::TyreContact;
 use crate::model::filter::Lowpass;
-use crate::model::simulate::{MAX_SAMPLES, Response, Scenario, Simulator};
-use crate::model::sweep::{self, SweepCase, SweepPoint, SweepVariable};
+use crate::model::response::Response;
+use crate::model::road::ProfileMode;
+use crate::model::scenario::{MAX_SAMPLES, Scenario};
+use crate::model::simulate::Simulator;
+use crate::model::studies::sweep::{self, SweepCase, SweepPoint, SweepVariable};
 
 /// Most vehicles one command takes (`--vehicles` of `compare`, `sweep` and `check`).
 pub const MAX_VEHICLES: usize = 64;
@@ -313,7 +315,7 @@ impl Iterator for SweepRows<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::bump::Bump;
+    use crate::model::road::Bump;
     use crate::presets;
     use std::sync::atomic::{AtomicU64, Ordering};
 

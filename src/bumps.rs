@@ -23,8 +23,8 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use crate::error::{Error, Result};
-use crate::model::bump::Bump;
-use crate::model::shapes::{InputKind, InputValue, ProfileTable, RampShape, Shape};
+use crate::model::road::Bump;
+use crate::model::road::{InputKind, InputValue, ProfileTable, RampShape, Shape};
 use crate::presets::{line_of_key, toml_error};
 
 /// The built-in bump presets, in listing order, with the text of their files.

@@ -12,13 +12,15 @@ use crate::batch;
 use crate::bumps;
 use crate::error::{Error, Result};
 use crate::model::assess::Assessment;
-use crate::model::bump::{Bump, ProfileMode};
 use crate::model::contact::TyreContact;
-use crate::model::design_check::{self, DesignCriteria};
-use crate::model::shapes::{InputValue, RampShape, Shape};
-use crate::model::simulate::{Response, Scenario, Simulator};
-use crate::model::sweep::{SweepRange, SweepVariable};
-use crate::model::validation::{self, ModelOptions};
+use crate::model::response::Response;
+use crate::model::road::{Bump, ProfileMode};
+use crate::model::road::{InputValue, RampShape, Shape};
+use crate::model::scenario::Scenario;
+use crate::model::simulate::Simulator;
+use crate::model::studies::check::{self as design_check, DesignCriteria};
+use crate::model::studies::sweep::{SweepRange, SweepVariable};
+use crate::model::studies::validation::{self, ModelOptions};
 use crate::model::vehicle::Vehicle;
 use crate::presets;
 use crate::progress::Progress;
@@ -841,7 +843,7 @@ fn split_range(args: &ScenarioArgs) -> Result<(ScenarioArgs, SweepVariable, Vec<
     let parse = |part: &str| -> Result<f64> {
         match variable {
             SweepVariable::Speed => {
-                units::parse_speed_mps("speed", part).map(crate::model::simulate::mps_to_kmh)
+                units::parse_speed_mps("speed", part).map(crate::model::scenario::mps_to_kmh)
             }
             SweepVariable::Height => units::parse_length_m("height", part),
             SweepVariable::Length => units::parse_length_m("length", part),
@@ -956,11 +958,11 @@ fn parse_step(text: &str) -> Result<f64> {
         Some(percent) => units::parse_number("step", percent)? / 100.0,
         None => units::parse_number("step", trimmed)?,
     };
-    crate::model::sensitivity::check_step(value)
+    crate::model::studies::sensitivity::check_step(value)
 }
 
 fn sensitivity(args: &SensitivityArgs) -> Result<Output> {
-    use crate::model::sensitivity;
+    use crate::model::studies::sensitivity;
     let step = parse_step(&args.step)?;
     let scenario = args.scenario.scenario(&args.vehicle)?;
     let lowpass_hz = args.scenario.lowpass_hz()?;
@@ -1077,7 +1079,7 @@ pub enum CheckFormat {
 
 fn check(args: &CheckArgs) -> Result<Output> {
     let speed_kmh = |field: &str, text: &str| -> Result<f64> {
-        Ok(crate::model::simulate::mps_to_kmh(units::parse_speed_mps(
+        Ok(crate::model::scenario::mps_to_kmh(units::parse_speed_mps(
             field, text,
         )?))
     };
@@ -1134,7 +1136,7 @@ fn check(args: &CheckArgs) -> Result<Output> {
     for scenario in &scenarios {
         let mut at = scenario.clone();
         for &kmh in &speeds {
-            at.speed_mps = crate::model::simulate::kmh_to_mps(kmh);
+            at.speed_mps = crate::model::scenario::kmh_to_mps(kmh);
             units += batch::work_units(&at, None)?;
         }
     }

@@ -13,7 +13,7 @@ use std::path::{Component, Path};
 
 use crate::bumps::{parse_bump, parse_profile_csv};
 use crate::error::{Error, Result};
-use crate::model::bump::{Bump, ProfileMode, RoadProfile};
+use crate::model::road::{Bump, ProfileMode, RoadProfile};
 use crate::model::vehicle::Vehicle;
 use crate::presets::{parse_validation_table, parse_vehicle, vehicle_to_toml};
 use crate::units;
@@ -250,7 +250,7 @@ fn check_bump(bump: &Bump) {
             "height {foot} m at 1/32 of the rise, not near the road: {bump:?}"
         );
     }
-    if bump.shape() == crate::model::shapes::Shape::Circular {
+    if bump.shape() == crate::model::road::Shape::Circular {
         match bump.profile(ProfileMode::Paper { points_per_half: 8 }) {
             Ok(paper) => check_profile(paper.as_ref(), low, high, bump),
             Err(error) => panic!("a valid circular bump has no paper profile: {error}"),

@@ -1,8 +1,8 @@
 //! bumpsim predicts what a speed bump does to a vehicle: a circular bump built from its length
-//! and height (or a parabolic, cosine, flat-top or measured one, [`model::shapes`]), driven over
+//! and height (or a parabolic, cosine, flat-top or measured one, [`model::road`]), driven over
 //! at constant speed by a 4-degree-of-freedom half-car model (after "Bump Modeling and Vehicle
 //! Vertical Dynamics Prediction"), by a point contact or through a rigid tyre
-//! ([`model::envelope`]).
+//! ([`model::road::envelope`]).
 //!
 //! The library is the one place where anything is computed; the command line and the terminal
 //! UI are thin front ends over [`simulate`] (the motion) and its companion [`assess`] (what the
@@ -37,18 +37,21 @@ pub mod units;
 
 pub use error::{Error, Result};
 pub use model::assess::{Assessment, assess};
-pub use model::bump::{Bump, CircularSegment, Geometry, ProfileMode, RoadProfile};
 pub use model::comfort::{Comfort, ComfortBand, ComfortReaction, WkFilter};
 pub use model::contact::{ContactChange, ContactEvent, TyreContact, Wheel};
-pub use model::envelope::{EnvelopedProfile, ProfilePlot};
-pub use model::filter::{AppliedLowpass, Lowpass};
+pub use model::discretization::Discretization;
+pub use model::filter::Lowpass;
 pub use model::halfcar::{HalfCar, Signal};
 pub use model::metrics::{Oscillation, Peak, Peaks};
+pub use model::response::{AppliedLowpass, Response};
+pub use model::road::{
+    Bump, CircularSegment, EnvelopedProfile, Geometry, InputKind, InputValue, ProfileMode,
+    RampShape, RoadProfile, Shape, ShapeInput,
+};
 pub use model::safety::{Interval, Safety, SafetyWarning, TravelLimit, WarningKind, WheelSafety};
-pub use model::shapes::{InputKind, InputValue, RampShape, Shape, ShapeInput};
-pub use model::simulate::{Discretization, Response, Scenario, Simulator, WheelEvents, simulate};
-pub use model::tyre::StaticLoads;
-pub use model::validation::{
+pub use model::scenario::{ProfilePlot, Scenario, WheelEvents};
+pub use model::simulate::{Simulator, simulate};
+pub use model::studies::validation::{
     CaseResult, MeasuredCase, ModelOptions, Summary, ValidationReport, ValidationTable,
 };
-pub use model::vehicle::{Axle, PARAMETERS, Parameter, Vehicle};
+pub use model::vehicle::{Axle, PARAMETERS, Parameter, StaticLoads, Vehicle};

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
 use crate::files::{self, IfExists, Saved};
-use crate::model::validation::ValidationTable;
+use crate::model::studies::validation::ValidationTable;
 use crate::model::vehicle::Vehicle;
 
 /// The paper's categories (Table 1), in its order, with the text of their files.

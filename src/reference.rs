@@ -1,7 +1,7 @@
 //! Figures printed in the paper, kept as transcribed facts so that results can be set beside
 //! them. Nothing in the model reads these.
 
-use crate::model::bump::Bump;
+use crate::model::road::Bump;
 
 /// One row of the paper's Table 2 ("Maximum values for each vehicle category").
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,8 +1,8 @@
 //! Sweeps and sensitivity against single runs and finite differences computed here.
 
 use assert_cmd::Command;
-use bumpsim::model::sensitivity;
-use bumpsim::model::sweep::{self, SweepRange, SweepVariable};
+use bumpsim::model::studies::sensitivity;
+use bumpsim::model::studies::sweep::{self, SweepRange, SweepVariable};
 use bumpsim::{Bump, ProfileMode, Scenario, Signal, Simulator, presets, simulate};
 
 mod common;

@@ -1,7 +1,7 @@
 //! Sweeps written as they are computed, and the limits on what one command may ask for.
 
 use bumpsim::batch::{MAX_SCENARIOS, MAX_VEHICLES};
-use bumpsim::model::sensitivity;
+use bumpsim::model::studies::sensitivity;
 use bumpsim::{Bump, ProfileMode, Scenario, Simulator, presets};
 
 mod common;

@@ -1,8 +1,8 @@
 //! The tyre enveloping filter against brute force and closed forms, its limits, and its use
 //! by the simulator.
 
-use bumpsim::model::shapes::{CosineHump, FlatTop, Parabola, ProfileTable};
-use bumpsim::model::simulate::LEAD_IN_M;
+use bumpsim::model::road::{CosineHump, FlatTop, Parabola, ProfileTable};
+use bumpsim::model::scenario::LEAD_IN_M;
 use bumpsim::{
     Bump, CircularSegment, EnvelopedProfile, ProfileMode, RampShape, RoadProfile, Scenario,
     presets, simulate,

@@ -1,6 +1,6 @@
 //! Bump geometry against closed forms (paper §3).
 
-use bumpsim::model::bump::Polyline;
+use bumpsim::model::road::Polyline;
 use bumpsim::{Bump, CircularSegment, ProfileMode, RoadProfile};
 
 /// Bumps from the paper: its worked example, the prefabricated modules of Table 3, and a

@@ -31,13 +31,12 @@ fn the_readme_states_every_parameter_range_as_the_code_checks_it() {
 
 #[test]
 fn the_readme_states_the_bump_speed_and_sample_limits() {
-    use bumpsim::model::bump::{
+    use bumpsim::model::discretization::MAX_EXPONENT_NORM;
+    use bumpsim::model::road::MIN_RAMP_LENGTH_M;
+    use bumpsim::model::road::{
         MAX_BUMP_HEIGHT_M, MAX_BUMP_LENGTH_M, MIN_BUMP_HEIGHT_M, MIN_BUMP_LENGTH_M,
     };
-    use bumpsim::model::shapes::MIN_RAMP_LENGTH_M;
-    use bumpsim::model::simulate::{
-        MAX_EXPONENT_NORM, MAX_SAMPLES, MAX_SPEED_KMH, MIN_TIME_STEP_S,
-    };
+    use bumpsim::model::scenario::{MAX_SAMPLES, MAX_SPEED_KMH, MIN_TIME_STEP_S};
     let readme = readme();
     for fragment in [
         format!(

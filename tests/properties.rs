@@ -6,11 +6,11 @@ use std::sync::mpsc;
 use std::thread;
 use std::time::Duration;
 
-use bumpsim::model::bump::{
+use bumpsim::model::road::MIN_RAMP_LENGTH_M;
+use bumpsim::model::road::{
     MAX_BUMP_HEIGHT_M, MAX_BUMP_LENGTH_M, MIN_BUMP_HEIGHT_M, MIN_BUMP_LENGTH_M,
 };
-use bumpsim::model::shapes::MIN_RAMP_LENGTH_M;
-use bumpsim::model::simulate::MAX_SPEED_KMH;
+use bumpsim::model::scenario::MAX_SPEED_KMH;
 use bumpsim::{
     Bump, Error, PARAMETERS, ProfileMode, RampShape, Scenario, Simulator, TyreContact, Vehicle,
     presets,
@@ -261,6 +261,6 @@ fn the_semicircle_is_accepted_and_its_edge_is_reported_vertical() {
         height_m: 0.5,
     };
     let geometry = bump.geometry().unwrap();
-    assert_eq!(geometry.max_slope(), bumpsim::model::bump::VERTICAL_SLOPE);
+    assert_eq!(geometry.max_slope(), bumpsim::model::road::VERTICAL_SLOPE);
     assert_eq!(geometry.max_slope_text(), "vertical");
 }

@@ -1,7 +1,7 @@
 //! The bump shapes against their closed forms: crest height, extent, symmetry, continuity,
 //! steepest slope and area; and the checks on their inputs.
 
-use bumpsim::model::shapes::{CosineHump, FlatTop, Parabola, PointError, ProfileTable};
+use bumpsim::model::road::{CosineHump, FlatTop, Parabola, PointError, ProfileTable};
 use bumpsim::{
     Bump, CircularSegment, InputKind, InputValue, ProfileMode, RampShape, RoadProfile, Shape,
 };
@@ -307,7 +307,7 @@ fn invalid_shapes_name_the_field_and_the_range() {
 
 #[test]
 fn the_paper_profile_applies_to_the_circular_bump_only() {
-    let cosine = Shape::Cosine.default_bump().unwrap();
+    let cosine = Bump::default_of(Shape::Cosine).unwrap();
     let message = cosine
         .profile(ProfileMode::Paper { points_per_half: 3 })
         .unwrap_err()
@@ -368,7 +368,7 @@ fn profile_tables_are_checked_point_by_point() {
 
 #[test]
 fn inputs_are_read_and_set_by_key_with_every_check() {
-    let mut bump = Shape::FlatTop.default_bump().unwrap();
+    let mut bump = Bump::default_of(Shape::FlatTop).unwrap();
     assert_eq!(bump.input("ramp_length_m"), Some(InputValue::Length(2.5)));
     assert_eq!(
         bump.input("ramp_shape"),
@@ -428,7 +428,7 @@ fn inputs_are_read_and_set_by_key_with_every_check() {
     for shape in Shape::ALL {
         for input in shape.inputs() {
             assert!(!input.range.is_empty() && input.flag.starts_with("--"));
-            if let Some(bump) = shape.default_bump() {
+            if let Some(bump) = Bump::default_of(shape) {
                 assert!(bump.input(input.key).is_some(), "{}", input.key);
             } else {
                 assert_eq!(input.kind, InputKind::File);

@@ -4,7 +4,7 @@
 use std::sync::Arc;
 
 use bumpsim::model::halfcar::{INPUTS, STATES, State};
-use bumpsim::model::simulate::{LEAD_IN_M, SETTLE_S};
+use bumpsim::model::scenario::{LEAD_IN_M, SETTLE_S};
 use bumpsim::{
     Bump, CircularSegment, Discretization, HalfCar, ProfileMode, Scenario, Simulator, Vehicle,
     presets, simulate,

@@ -493,7 +493,7 @@ fn validation_view_shows_table_3_and_the_selected_case() {
     };
     // The same numbers as the library's evaluation of the embedded table.
     let table = bumpsim::presets::paper_table3().unwrap();
-    let expected = bumpsim::model::validation::evaluate(
+    let expected = bumpsim::model::studies::validation::evaluate(
         &table.rows,
         &bumpsim::presets::vehicle("D").unwrap(),
         &Default::default(),
@@ -537,7 +537,7 @@ fn a_flat_top_with_enveloping_shows_the_bump_and_the_tyre_profile() {
     }
     assert_eq!(
         h.app.inputs.bump.shape(),
-        bumpsim::model::shapes::Shape::FlatTop
+        bumpsim::model::road::Shape::FlatTop
     );
     while h.app.field != bumpsim::tui::app::Field::Enveloping {
         h.press(KeyCode::Down);

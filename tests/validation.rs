@@ -1,7 +1,7 @@
 //! Validation against the paper's Table 3 (`bumpsim validate`) and the low-pass on the simulated
 //! acceleration (`--lowpass`): the library and the command line.
 
-use bumpsim::model::validation::{self, ModelOptions};
+use bumpsim::model::studies::validation::{self, ModelOptions};
 use bumpsim::{Bump, Lowpass, ProfileMode, Response, Scenario, Simulator, presets, simulate};
 use serde_json::Value;
 

@@ -30,8 +30,9 @@
 use std::cell::RefCell;
 
 use crate::model::comfort::{Comfort, WkFilter};
+use crate::model::response::Response;
 use crate::model::safety::{self, Safety};
-use crate::model::simulate::{Response, Simulator};
+use crate::model::simulate::Simulator;
 use crate::model::tyre;
 use crate::model::vehicle::Vehicle;
 
@@ -57,7 +58,7 @@ impl Assessment {
     /// acceleration, the safety and comfort summaries); the error names the first that is not.
     /// A verdict is never drawn from a NaN: the command line and the terminal UI call this
     /// before they show one.
-    pub fn check_finite(&self) -> crate::Result<()> {
+    pub fn check_finite(&self) -> crate::error::Result<()> {
         use crate::finite::{ensure_finite, ensure_finite_series};
         ensure_finite_series("the front tyre load", &self.front_tyre_load_n)?;
         ensure_finite_series("the rear tyre load", &self.rear_tyre_load_n)?;
@@ -136,9 +137,9 @@ fn fill_inline(vehicle: &Vehicle, r: &Response, weighting: &WkFilter, a: &mut As
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::bump::{Bump, ProfileMode};
     use crate::model::contact::TyreContact;
-    use crate::model::simulate::Scenario;
+    use crate::model::road::bump::{Bump, ProfileMode};
+    use crate::model::scenario::Scenario;
 
     #[test]
     fn the_wide_vector_build_rounds_exactly_like_the_portable_one() {

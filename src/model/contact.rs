@@ -10,7 +10,7 @@
 //! static load `F₀` acting on the wheel as a constant force (coordinates are measured from static
 //! equilibrium, and an airborne tyre no longer carries that load). Each state is integrated
 //! exactly, like the linear model (first-order-hold exponential, see
-//! [`crate::model::simulate::Discretization`]). A switch happens where a tyre's linear load
+//! [`crate::model::discretization::Discretization`], one shared [`FohStep`]). A switch happens where a tyre's linear load
 //! crosses zero; it is located inside the time step by a safeguarded Newton iteration on the
 //! exact flow (started from the cubic Hermite interpolant of the load over the step), and the
 //! step is continued from there in the new state. The load is continuous across a switch, so
@@ -20,10 +20,9 @@ use nalgebra::{SMatrix, SVector};
 use serde::Serialize;
 
 use crate::error::Result;
+use crate::model::discretization::FohStep;
 use crate::model::halfcar::{DOF, HalfCar, STATES, State, StateMatrix, TRACKED, TrackedMatrix};
-use crate::model::simulate::{check_exponent, check_exponential};
-use crate::model::tyre::StaticLoads;
-use crate::model::vehicle::Vehicle;
+use crate::model::vehicle::{StaticLoads, Vehicle};
 
 /// How the tyre meets the road.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize)]
@@ -127,63 +126,15 @@ const SWITCH_TOLERANCE: f64 = 1e-9;
 /// Newton iterations allowed when locating one switch (it converges in two or three).
 const MAX_LOCATE_ITERATIONS: usize = 60;
 
-/// The exact discretization of one contact state over one step length, for inputs linear in
-/// time across the step: `x⁺ = Φ x + Γ₀ u₀ + Γ₁ u₁`.
-#[derive(Debug, Clone, PartialEq)]
-struct FohStep {
-    phi: StateMatrix,
-    gamma0: ModeInputMatrix,
-    gamma1: ModeInputMatrix,
-}
-
-impl FohStep {
-    /// The same augmented-exponential construction as `Discretization::new`, with a third
-    /// (constant) input.
-    fn new(a: &StateMatrix, b: &ModeInputMatrix, h: f64) -> Self {
-        let mut m = SMatrix::<f64, MODE_AUGMENTED, MODE_AUGMENTED>::zeros();
-        m.fixed_view_mut::<STATES, STATES>(0, 0).copy_from(&(a * h));
-        m.fixed_view_mut::<STATES, MODE_INPUTS>(0, STATES)
-            .copy_from(&(b * h));
-        m.fixed_view_mut::<MODE_INPUTS, MODE_INPUTS>(STATES, STATES + MODE_INPUTS)
-            .fill_with_identity();
-        let e = m.exp();
-        let phi = e.fixed_view::<STATES, STATES>(0, 0).into_owned();
-        let g1: ModeInputMatrix = e.fixed_view::<STATES, MODE_INPUTS>(0, STATES).into_owned();
-        let g2: ModeInputMatrix = e
-            .fixed_view::<STATES, MODE_INPUTS>(0, STATES + MODE_INPUTS)
-            .into_owned();
-        FohStep {
-            phi,
-            gamma0: g1 - g2,
-            gamma1: g2,
-        }
-    }
-
-    /// [`FohStep::new`] for a full step, with the exponent and the result checked.
-    fn checked(a: &StateMatrix, b: &ModeInputMatrix, h: f64) -> Result<Self> {
-        let mut m = SMatrix::<f64, MODE_AUGMENTED, MODE_AUGMENTED>::zeros();
-        m.fixed_view_mut::<STATES, STATES>(0, 0).copy_from(&(a * h));
-        m.fixed_view_mut::<STATES, MODE_INPUTS>(0, STATES)
-            .copy_from(&(b * h));
-        check_exponent(m.as_slice(), MODE_AUGMENTED, h)?;
-        let step = FohStep::new(a, b, h);
-        check_exponential(step.phi.as_slice())?;
-        check_exponential(step.gamma0.as_slice())?;
-        check_exponential(step.gamma1.as_slice())?;
-        Ok(step)
-    }
-
-    fn apply(&self, x: &State, u0: &ModeInput, u1: &ModeInput) -> State {
-        self.phi * x + self.gamma0 * u0 + self.gamma1 * u1
-    }
-}
+/// The exact step of one contact state, its inputs the road under each wheel and the constant.
+type ModeStep = FohStep<MODE_INPUTS>;
 
 /// One contact state: its continuous-time matrices and its discretization for the full step.
 #[derive(Debug, Clone, PartialEq)]
 struct Mode {
     a: StateMatrix,
     b: ModeInputMatrix,
-    step: FohStep,
+    step: ModeStep,
 }
 
 /// The half-car with unilateral tyres, discretized for one time step in each contact state.
@@ -203,7 +154,7 @@ impl Unilateral {
     /// Builds the four contact states of a (valid) vehicle for a time step.
     ///
     /// Each state's exponent is checked before its exponential is taken (see
-    /// [`crate::model::simulate::MAX_EXPONENT_NORM`]); the partial steps taken to locate a
+    /// [`crate::model::discretization::MAX_EXPONENT_NORM`]); the partial steps taken to locate a
     /// switch are shorter, so their exponents are smaller still.
     pub fn new(vehicle: &Vehicle, time_step_s: f64) -> Result<Self> {
         let base = HalfCar::new(vehicle);
@@ -235,7 +186,7 @@ impl Unilateral {
             for (c, force) in constant_force.iter().enumerate() {
                 b[(DOF + c, 2)] = force / halfcar.mass[(c, c)];
             }
-            let step = FohStep::checked(&a, &b, time_step_s)?;
+            let step = ModeStep::checked::<MODE_AUGMENTED>(&a, &b, time_step_s)?;
             modes.push(Mode { a, b, step });
         }
         Ok(Unilateral {
@@ -317,7 +268,7 @@ impl Unilateral {
     fn propagate(&self, mode: usize, x: &State, road: Road, rate: Road, h: f64) -> State {
         let m = &self.modes[mode];
         let end = [road[0] + rate[0] * h, road[1] + rate[1] * h];
-        FohStep::new(&m.a, &m.b, h).apply(x, &input(road), &input(end))
+        ModeStep::new::<MODE_AUGMENTED>(&m.a, &m.b, h).apply(x, &input(road), &input(end))
     }
 
     /// Advances one time step from `x` in contact state `mode`, switching state wherever a
@@ -572,7 +523,8 @@ mod tests {
         let vehicle = crate::presets::vehicle("D").unwrap();
         let unilateral = Unilateral::new(&vehicle, 1e-3).unwrap();
         let linear =
-            crate::model::simulate::Discretization::new(&HalfCar::new(&vehicle), 1e-3).unwrap();
+            crate::model::discretization::Discretization::new(&HalfCar::new(&vehicle), 1e-3)
+                .unwrap();
         let both_on = &unilateral.modes[0].step;
         assert!((both_on.phi - linear.phi).abs().max() < 1e-12);
         assert!(

@@ -25,8 +25,6 @@
 //! filtered signal starts moving slightly before the wheel meets the bump.
 
 use crate::error::{Error, Result, require_positive};
-use crate::model::metrics::{self, Oscillation, Peak};
-use crate::model::simulate::Response;
 
 /// The filter's response must have decayed to this share before the end padding stops.
 const EDGE_DECAY: f64 = 1e-12;
@@ -163,84 +161,8 @@ impl Lowpass {
         [(1.0 - b0) * value, (b2 - a2) * value]
     }
 }
-
-/// What [`Response::apply_lowpass`] did, with what it replaced.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct AppliedLowpass {
-    /// Cutoff frequency (Hz).
-    pub cutoff_hz: f64,
-    /// The vertical acceleration as simulated, before filtering (m/s²).
-    pub unfiltered_vertical_acceleration_mps2: Vec<f64>,
-    /// Its peak |value| and time.
-    pub unfiltered_peak: Peak,
-    /// Its oscillation count and settling time.
-    pub unfiltered_oscillation: Oscillation,
-}
-
 /// A short description of the filter for reports.
 pub const LOWPASS_DESCRIPTION: &str = "zero-phase 2nd-order Butterworth, run forward and backward";
-
-impl Response {
-    /// Low-passes the vertical acceleration with the zero-phase [`Lowpass`] at `cutoff_hz`, as a
-    /// measured signal is filtered before its peak is read, and recomputes from the filtered
-    /// series its peak (`peaks.vertical_acceleration`) and the oscillation (peak count and
-    /// settling time). The other signals are left as simulated. The series as simulated is kept
-    /// in [`Response::lowpass`]; applying a filter again starts from it, so filters do not stack.
-    ///
-    /// The cutoff must be above 0 and below the Nyquist frequency of the response's time step;
-    /// otherwise the response is left unchanged and the error names `lowpass` and the range.
-    pub fn apply_lowpass(&mut self, cutoff_hz: f64) -> Result<()> {
-        let filter = Lowpass::new(cutoff_hz, self.time_step_s)?;
-        let applied = match self.lowpass.take() {
-            Some(previous) => AppliedLowpass {
-                cutoff_hz,
-                ..previous
-            },
-            None => AppliedLowpass {
-                cutoff_hz,
-                unfiltered_vertical_acceleration_mps2: std::mem::take(
-                    &mut self.vertical_acceleration_mps2,
-                ),
-                unfiltered_peak: self.peaks.vertical_acceleration,
-                unfiltered_oscillation: self.oscillation,
-            },
-        };
-        filter.filtfilt_into(
-            &applied.unfiltered_vertical_acceleration_mps2,
-            &mut self.vertical_acceleration_mps2,
-        );
-        if let Err(error) = crate::finite::ensure_finite_series(
-            "the low-passed vertical acceleration",
-            &self.vertical_acceleration_mps2,
-        ) {
-            // Leave the response as simulated rather than half filtered.
-            self.peaks.vertical_acceleration = applied.unfiltered_peak;
-            self.oscillation = applied.unfiltered_oscillation;
-            self.vertical_acceleration_mps2 = applied.unfiltered_vertical_acceleration_mps2;
-            return Err(error);
-        }
-        let peak = metrics::max_abs(&self.t_s, &self.vertical_acceleration_mps2);
-        self.peaks.vertical_acceleration = peak;
-        self.oscillation = metrics::oscillation_with_peak(
-            &self.t_s,
-            &self.vertical_acceleration_mps2,
-            peak.value,
-            &self.events,
-        );
-        self.lowpass = Some(applied);
-        Ok(())
-    }
-
-    /// The vertical acceleration as simulated, whether or not a low-pass has been applied (m/s²).
-    pub fn unfiltered_vertical_acceleration_mps2(&self) -> &[f64] {
-        self.lowpass
-            .as_ref()
-            .map_or(&self.vertical_acceleration_mps2, |applied| {
-                &applied.unfiltered_vertical_acceleration_mps2
-            })
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 use crate::model::halfcar::Signal;
-use crate::model::simulate::WheelEvents;
+use crate::model::scenario::WheelEvents;
 
 /// A peak value and the time it occurs.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]

@@ -1,21 +1,32 @@
 //! The physics: bump geometry, vehicle parameters, the half-car model, its exact integration,
 //! tyre contact, and the metrics read off the response (the paper's peaks, tyre loads and
 //! safety, ISO 2631-1 comfort). Pure computation: no files, terminals or threads.
+//!
+//! One concept per file, in layers that import downwards only (a test, `tests/model_layers.rs`,
+//! fails on a circle):
+//!
+//! ```text
+//! studies/    sweep, sensitivity, validation, check   many runs read together
+//! assess      safety, tyre                            what a response means for car and occupants
+//! simulate                                            the Simulator: scenario -> response
+//! response    metrics, filter, comfort                the motion, its peaks and its filters
+//! scenario                                            one run's inputs and its timing
+//! contact     discretization, halfcar                 the equations and their exact steps
+//! vehicle     road/                                   what is driven over what
+//! ```
 
 pub mod assess;
-pub mod bump;
 pub mod comfort;
 pub mod contact;
-pub mod design_check;
-pub mod envelope;
+pub mod discretization;
 pub mod filter;
 pub mod halfcar;
 pub mod metrics;
+pub mod response;
+pub mod road;
 pub mod safety;
-pub mod sensitivity;
-pub mod shapes;
+pub mod scenario;
 pub mod simulate;
-pub mod sweep;
+pub mod studies;
 pub mod tyre;
-pub mod validation;
 pub mod vehicle;

@@ -7,9 +7,9 @@ use serde::Serialize;
 
 use crate::model::contact::{ContactChange, ContactEvent, TyreContact, Wheel};
 use crate::model::metrics::Peak;
-use crate::model::simulate::Response;
-use crate::model::tyre::{self, Extremes, LoadScan, StaticLoads};
-use crate::model::vehicle::{Axle, Vehicle};
+use crate::model::response::Response;
+use crate::model::tyre::{self, Extremes, LoadScan};
+use crate::model::vehicle::{Axle, StaticLoads, Vehicle};
 
 /// A stretch of time, `start_s ≤ t ≤ end_s` (s from the start of the run).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]

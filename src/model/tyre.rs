@@ -6,41 +6,9 @@
 //! paper's linear tyre lets `F` go negative (the road pulling the wheel down); a real tyre
 //! cannot pull, so a negative `F` means the wheel has left the road (see [`crate::model::contact`]).
 
-use serde::Serialize;
-
 use crate::model::contact::TyreContact;
-use crate::model::simulate::Response;
-use crate::model::vehicle::{GRAVITY_MPS2, Vehicle};
-
-/// Static tyre loads of the half-car at rest on a flat road (N).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
-pub struct StaticLoads {
-    /// Front tyre: the front axle's share of the sprung weight plus the front unsprung weight.
-    pub front_n: f64,
-    /// Rear tyre: the rear axle's share of the sprung weight plus the rear unsprung weight.
-    pub rear_n: f64,
-}
-
-impl StaticLoads {
-    /// The static loads of a vehicle, with g = [`GRAVITY_MPS2`].
-    ///
-    /// The sprung weight splits by moment balance about the centre of gravity:
-    /// `F_f·l_f = F_r·l_r` with `l_f = (1 − w_f)·L` and `l_r = w_f·L` gives the front axle
-    /// `w_f·m_s·g`, the paper's "percentage of front weight".
-    pub fn of(vehicle: &Vehicle) -> Self {
-        let w_f = vehicle.front_weight_fraction;
-        StaticLoads {
-            front_n: (w_f * vehicle.sprung_mass_kg + vehicle.front.unsprung_mass_kg) * GRAVITY_MPS2,
-            rear_n: ((1.0 - w_f) * vehicle.sprung_mass_kg + vehicle.rear.unsprung_mass_kg)
-                * GRAVITY_MPS2,
-        }
-    }
-
-    /// Total weight carried by both tyres (N).
-    pub fn total_n(&self) -> f64 {
-        self.front_n + self.rear_n
-    }
-}
+use crate::model::response::Response;
+use crate::model::vehicle::{StaticLoads, Vehicle};
 
 /// What the load of one tyre depends on, besides the motion.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -7,8 +7,8 @@ use std::fmt::Write;
 use serde_json::{Value, json};
 
 use crate::bumps::builtin_bumps;
-use crate::model::bump::ProfileMode;
-use crate::model::shapes::{InputKind, Shape};
+use crate::model::road::ProfileMode;
+use crate::model::road::{InputKind, Shape};
 use crate::report::{json::bump_value, trim_float};
 
 /// The readable list.

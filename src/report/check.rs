@@ -5,10 +5,10 @@ use std::fmt::Write;
 
 use serde_json::{Value, json};
 
-use crate::model::bump::{Bump, ProfileMode};
 use crate::model::contact::Wheel;
-use crate::model::design_check::{DesignCriteria, SpeedResult, VehicleCheck};
+use crate::model::road::{Bump, ProfileMode};
 use crate::model::safety::WarningKind;
+use crate::model::studies::check::{DesignCriteria, SpeedResult, VehicleCheck};
 use crate::report::{describe_bump, trim_float};
 
 fn verdict(pass: bool) -> &'static str {

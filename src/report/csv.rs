@@ -2,7 +2,8 @@
 
 use std::fmt::Write;
 
-use crate::model::simulate::{Response, Scenario};
+use crate::model::response::Response;
+use crate::model::scenario::Scenario;
 
 /// Columns of `bumpsim run --format csv`, in order (SPEC §6).
 pub const SERIES_HEADER: &str = "t_s,vertical_acceleration_mps2,pitch_deg,front_compression_m,rear_compression_m,road_front_m,road_rear_m";

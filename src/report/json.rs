@@ -4,8 +4,9 @@
 use serde::Serialize;
 use serde_json::{Value, json};
 
-use crate::model::bump::{Bump, Geometry, ProfileMode};
-use crate::model::simulate::{Response, Scenario};
+use crate::model::response::Response;
+use crate::model::road::{Bump, Geometry, ProfileMode};
+use crate::model::scenario::Scenario;
 use crate::model::vehicle::Vehicle;
 use crate::report::paper_table2_row;
 

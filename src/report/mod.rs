@@ -13,8 +13,8 @@ pub mod validation;
 
 use std::borrow::Cow;
 
-use crate::model::bump::{Bump, ProfileMode};
-use crate::model::simulate::Scenario;
+use crate::model::road::{Bump, ProfileMode};
+use crate::model::scenario::Scenario;
 use crate::presets;
 use crate::reference::{self, Table2Row};
 

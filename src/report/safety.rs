@@ -7,8 +7,9 @@ use serde_json::{Value, json};
 
 use crate::model::assess::Assessment;
 use crate::model::contact::TyreContact;
+use crate::model::response::Response;
 use crate::model::safety::{Interval, TravelLimit, WheelSafety};
-use crate::model::simulate::{Response, Scenario};
+use crate::model::scenario::Scenario;
 
 fn intervals(list: &[Interval]) -> Value {
     Value::Array(list.iter().map(|i| json!([i.start_s, i.end_s])).collect())
@@ -215,7 +216,7 @@ pub fn run_table(response: &Response, assessment: &Assessment) -> String {
         "{:<26}{}  (Annex C, read from the MTVV)",
         "comfort", c.band
     );
-    if response.time_step_s > crate::model::simulate::DEFAULT_TIME_STEP_S {
+    if response.time_step_s > crate::model::scenario::DEFAULT_TIME_STEP_S {
         let _ = writeln!(
             out,
             "        a time step above 1 ms weights the top of the band (near 80 Hz) less accurately than ISO 8041 asks"

@@ -11,9 +11,9 @@ use serde_json::{Value, json};
 use crate::batch::SweepRow;
 use crate::error::{Error, Result};
 use crate::model::halfcar::Signal;
-use crate::model::sensitivity::{Sensitivity, SensitivityRow};
-use crate::model::simulate::Scenario;
-use crate::model::sweep::{SweepPoint, SweepVariable};
+use crate::model::scenario::Scenario;
+use crate::model::studies::sensitivity::{Sensitivity, SensitivityRow};
+use crate::model::studies::sweep::{SweepPoint, SweepVariable};
 use crate::report::csv::csv_text;
 use crate::report::{describe_bump, describe_road, printable, trim_float};
 
@@ -368,8 +368,8 @@ pub fn sensitivity_csv(analysis: &Sensitivity, signal: Signal) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::bump::{Bump, ProfileMode};
     use crate::model::metrics::Peaks;
+    use crate::model::road::{Bump, ProfileMode};
     use crate::presets;
     use std::rc::Rc;
 

@@ -2,7 +2,8 @@
 
 use std::fmt::Write;
 
-use crate::model::simulate::{Response, Scenario};
+use crate::model::response::Response;
+use crate::model::scenario::Scenario;
 use crate::reference;
 use crate::report::{describe_road, paper_table2_row, printable, trim_float};
 

@@ -4,10 +4,10 @@ use std::fmt::Write;
 
 use serde_json::{Value, json};
 
-use crate::model::bump::ProfileMode;
 use crate::model::filter::LOWPASS_DESCRIPTION;
 use crate::model::metrics::SETTLING_BAND;
-use crate::model::validation::{CaseResult, ValidationReport, ValidationTable};
+use crate::model::road::ProfileMode;
+use crate::model::studies::validation::{CaseResult, ValidationReport, ValidationTable};
 use crate::report::csv::csv_text;
 use crate::report::{printable, trim_float};
 

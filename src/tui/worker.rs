@@ -18,10 +18,12 @@ use std::thread;
 use std::time::{Duration, Instant};
 
 use crate::model::assess::Assessment;
-use crate::model::sensitivity::{self, Sensitivity};
-use crate::model::simulate::{Response, Scenario, Simulator};
-use crate::model::sweep::{SweepCase, SweepPoint, SweepVariable};
-use crate::model::validation::{self, MeasuredCase, ModelOptions, ValidationReport};
+use crate::model::response::Response;
+use crate::model::scenario::Scenario;
+use crate::model::simulate::Simulator;
+use crate::model::studies::sensitivity::{self, Sensitivity};
+use crate::model::studies::sweep::{SweepCase, SweepPoint, SweepVariable};
+use crate::model::studies::validation::{self, MeasuredCase, ModelOptions, ValidationReport};
 use crate::model::vehicle::Vehicle;
 
 /// Name of the worker thread (the panic hook recognises it by this name).
@@ -544,7 +546,7 @@ impl<E: Send + 'static> Supervisor<E> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::bump::{Bump, ProfileMode};
+    use crate::model::road::{Bump, ProfileMode};
     use crate::presets;
 
     fn scenario() -> Scenario {
@@ -839,7 +841,8 @@ mod tests {
             .map(|i| 10.0 + 90.0 * i as f64 / (points - 1) as f64)
             .collect();
         let cases =
-            crate::model::sweep::scenarios(&scenario(), SweepVariable::Speed, &values).unwrap();
+            crate::model::studies::sweep::scenarios(&scenario(), SweepVariable::Speed, &values)
+                .unwrap();
         Request {
             generation,
             job: Job {

@@ -11,7 +11,7 @@ use std::ops::Add;
 
 use crate::model::contact::Wheel;
 use crate::model::halfcar::Signal;
-use crate::model::simulate::Response;
+use crate::model::response::Response;
 use crate::tui::app::App;
 use crate::tui::view::pane;
 

@@ -5,7 +5,7 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
-use crate::model::bump::{Bump, CircularSegment};
+use crate::model::road::{Bump, CircularSegment};
 use crate::tui::app::{App, EditTarget, Field, Focus};
 use crate::tui::view::{is_focused, pane};
 

@@ -7,7 +7,7 @@ use ratatui::style::Style;
 use ratatui::text::Line;
 use ratatui::widgets::{Chart, Dataset, GraphType, LegendPosition, Paragraph};
 
-use crate::model::sweep::SweepVariable;
+use crate::model::studies::sweep::SweepVariable;
 use crate::tui::app::App;
 use crate::tui::view::charts::{axis, line, padded_bounds, vehicle_style};
 use crate::tui::view::pane;

@@ -7,7 +7,7 @@ use ratatui::style::Style;
 use ratatui::text::Line;
 use ratatui::widgets::Paragraph;
 
-use crate::model::validation::ValidationReport;
+use crate::model::studies::validation::ValidationReport;
 use crate::report::trim_float;
 use crate::tui::app::App;
 use crate::tui::view::charts::{decimate, line, padded_bounds, shown_until, time_chart};

@@ -12,8 +12,10 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, require_finite, require_positive};
-use crate::model::bump::{Bump, ProfileMode};
-use crate::model::simulate::{Response, Scenario, Simulator};
+use crate::model::response::Response;
+use crate::model::road::bump::{Bump, ProfileMode};
+use crate::model::scenario::Scenario;
+use crate::model::simulate::Simulator;
 use crate::model::vehicle::Vehicle;
 
 /// One measured case of a validation table: a bump at a speed, the measured peak |vertical
@@ -100,7 +102,7 @@ impl MeasuredCase {
                 ),
             ));
         }
-        crate::model::simulate::check_speed_kmh("speed_kmh", self.speed_kmh)?;
+        crate::model::scenario::check_speed_kmh("speed_kmh", self.speed_kmh)?;
         require_positive("measured_mps2", self.measured_mps2, "m/s²")?;
         require_positive("paper_simulated_mps2", self.paper_simulated_mps2, "m/s²")?;
         require_finite("paper_printed_error_pct", self.paper_printed_error_pct)?;

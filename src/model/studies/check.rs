@@ -11,11 +11,12 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result, at_least, num, require_positive};
-use crate::model::bump::{Bump, ProfileMode};
 use crate::model::comfort::ComfortBand;
 use crate::model::contact::{TyreContact, Wheel};
+use crate::model::road::bump::{Bump, ProfileMode};
 use crate::model::safety::WarningKind;
-use crate::model::simulate::{MAX_SPEED_KMH, Scenario, Simulator, check_speed_kmh};
+use crate::model::scenario::{MAX_SPEED_KMH, Scenario, check_speed_kmh};
+use crate::model::simulate::Simulator;
 use crate::model::vehicle::{GRAVITY_MPS2, Vehicle};
 
 /// Discomfort limit on the peak vertical acceleration, in g (BRRC).
@@ -198,7 +199,7 @@ pub fn check_vehicle_with_progress(
     scenario.tyre_contact = criteria.tyre_contact;
     let mut speeds = Vec::new();
     for speed_kmh in criteria.speeds_kmh() {
-        scenario.speed_mps = crate::model::simulate::kmh_to_mps(speed_kmh);
+        scenario.speed_mps = crate::model::scenario::kmh_to_mps(speed_kmh);
         let response = simulator.simulate(&scenario)?;
         let assessment = simulator.assess(vehicle, &response);
         assessment.check_finite()?;

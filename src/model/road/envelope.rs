@@ -10,12 +10,10 @@
 //! (a grey-scale dilation of h by a half-disc). It is off by default: the paper's model has a
 //! point contact.
 //!
-//! Also here: the profile a scenario feeds the model ([`Scenario::road_profile`]) and the raw and
-//! effective profiles side by side for a plot ([`Scenario::profile_plot`]).
+//! A scenario turns it on with `enveloping` ([`crate::model::scenario::Scenario::road_profile`]).
 
 use crate::error::{Error, Result, require_positive};
-use crate::model::bump::RoadProfile;
-use crate::model::simulate::Scenario;
+use crate::model::road::surface::RoadProfile;
 
 /// Largest tyre radius the filter accepts (m): the largest car, truck and agricultural tyres
 /// stay below it.
@@ -193,88 +191,5 @@ impl RoadProfile for EnvelopedProfile {
     /// A maximum of slope-S functions has slope at most S.
     fn max_slope(&self) -> f64 {
         self.raw.max_slope()
-    }
-}
-
-/// The raw and the effective profile of a scenario on a common grid, for a plot.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ProfilePlot {
-    /// Distance along the road (m), 0 where the raw bump starts; from −r to L + r with
-    /// enveloping (the stretch where the tyre can touch the bump), 0 to L without.
-    pub x_m: Vec<f64>,
-    /// The bump's own profile (m).
-    pub raw_m: Vec<f64>,
-    /// The profile the model is fed (m): the enveloped one with enveloping on, else `raw_m`.
-    pub effective_m: Vec<f64>,
-    /// The tyre radius when enveloping is on.
-    pub tyre_radius_m: Option<f64>,
-}
-
-impl Scenario {
-    /// The road input the model is fed: the bump's profile in the scenario's mode, seen through
-    /// the vehicle's tyre (radius `tyre_radius_m`) when enveloping is on.
-    pub fn road_profile(&self) -> Result<Box<dyn RoadProfile>> {
-        let raw = self.bump.profile(self.profile)?;
-        if self.enveloping {
-            Ok(Box::new(EnvelopedProfile::new(
-                raw,
-                self.vehicle.tyre_radius_m,
-            )?))
-        } else {
-            Ok(raw)
-        }
-    }
-
-    /// The bump's own profile (before any enveloping) under the front and the rear wheel at the
-    /// times `t_s`, on the time axis of the response's `road_front_m` and `road_rear_m` (which
-    /// hold the effective profile), so the two can be drawn together.
-    pub fn raw_road_at(&self, t_s: &[f64]) -> Result<(Vec<f64>, Vec<f64>)> {
-        let raw = self.bump.profile(self.profile)?;
-        // The enveloped profile starts where the tyre first touches the bump, `lead` before it.
-        let lead = if self.enveloping {
-            EnvelopedProfile::new(self.bump.profile(self.profile)?, self.vehicle.tyre_radius_m)?
-                .lead_m()
-        } else {
-            0.0
-        };
-        let v = self.speed_mps;
-        let under = |behind: f64| -> Vec<f64> {
-            t_s.iter()
-                .map(|&t| raw.height_m(v * t - crate::model::simulate::LEAD_IN_M - lead - behind))
-                .collect()
-        };
-        Ok((under(0.0), under(self.vehicle.wheelbase_m)))
-    }
-
-    /// The raw and effective profiles at `points` evenly spaced positions (at least 2). Every
-    /// value is finite.
-    pub fn profile_plot(&self, points: usize) -> Result<ProfilePlot> {
-        let points = points.max(2);
-        let raw = self.bump.profile(self.profile)?;
-        let extent = raw.extent_m();
-        let enveloped = if self.enveloping {
-            Some(EnvelopedProfile::new(
-                self.bump.profile(self.profile)?,
-                self.vehicle.tyre_radius_m,
-            )?)
-        } else {
-            None
-        };
-        let margin = enveloped.as_ref().map_or(0.0, |e| e.radius_m());
-        let (from, to) = (-margin, extent + margin);
-        let x_m: Vec<f64> = (0..points)
-            .map(|i| from + (to - from) * i as f64 / (points - 1) as f64)
-            .collect();
-        let raw_m: Vec<f64> = x_m.iter().map(|&x| raw.height_m(x)).collect();
-        let effective_m = match &enveloped {
-            Some(e) => x_m.iter().map(|&x| e.height_at(x)).collect(),
-            None => raw_m.clone(),
-        };
-        Ok(ProfilePlot {
-            x_m,
-            raw_m,
-            effective_m,
-            tyre_radius_m: enveloped.map(|e| e.radius_m()),
-        })
     }
 }

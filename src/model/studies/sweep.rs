@@ -5,8 +5,10 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::model::metrics::Peaks;
-use crate::model::shapes::InputValue;
-use crate::model::simulate::{Response, Scenario, Simulator, kmh_to_mps};
+use crate::model::response::Response;
+use crate::model::road::inputs::InputValue;
+use crate::model::scenario::{Scenario, kmh_to_mps};
+use crate::model::simulate::Simulator;
 
 /// The input a sweep varies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -209,7 +211,7 @@ pub fn run(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::bump::{Bump, ProfileMode};
+    use crate::model::road::bump::{Bump, ProfileMode};
     use crate::presets;
 
     #[test]

@@ -8,8 +8,10 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::model::halfcar::Signal;
-use crate::model::simulate::{Response, Scenario, Simulator};
-use crate::model::sweep::SweepVariable;
+use crate::model::response::Response;
+use crate::model::scenario::Scenario;
+use crate::model::simulate::Simulator;
+use crate::model::studies::sweep::SweepVariable;
 use crate::model::vehicle::PARAMETERS;
 
 /// Largest relative step accepted (a parameter may move by at most ±90 %).

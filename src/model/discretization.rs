@@ -1,0 +1,414 @@
+//! The exact discretization of the half-car: the matrix exponential of an augmented matrix gives
+//! the discrete-time system for a road input that varies linearly between samples (first-order
+//! hold, as scipy's `cont2discrete(..., method="foh")`). Here too: the guard on the exponent
+//! that keeps the exponential finite and terminating, the one first-order-hold step shared with
+//! the unilateral contact model ([`foh_step`]), and the run of the discrete system with its
+//! AVX2 build.
+
+use nalgebra::{Const, DimMin, SMatrix, SVector};
+
+use crate::error::{Error, Result};
+use crate::model::halfcar::{
+    HalfCar, INPUTS, InputMatrix, STATES, State, StateMatrix, TRACKED, TrackedMatrix,
+};
+
+/// Samples per block of the free response (see [`Discretization::run`]).
+pub const FREE_BLOCK: usize = 32;
+const LIFTED_ROWS: usize = TRACKED * FREE_BLOCK;
+
+/// The discrete-time half-car for one time step:
+/// `x[k+1] = Φ x[k] + Γ₀ u[k] + Γ₁ u[k+1]`, `y[k] = C x[k]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Discretization {
+    /// Time step (s).
+    pub time_step_s: f64,
+    /// State transition Φ = e^{A·dt}.
+    pub phi: StateMatrix,
+    /// Weight of the input at the start of the step.
+    pub gamma0: InputMatrix,
+    /// Weight of the input at the end of the step.
+    pub gamma1: InputMatrix,
+    /// Output matrix C: rows in [`Signal`] order, then the bounce z_s.
+    pub output: TrackedMatrix,
+    /// Outputs of a block of [`FREE_BLOCK`] samples of free motion, `C Φʲ` for j = 0..B,
+    /// signal-major: row `signal·B + j`.
+    free_outputs: SMatrix<f64, LIFTED_ROWS, STATES>,
+    /// Φ^B, the transition over one block.
+    free_phi: StateMatrix,
+}
+
+const AUGMENTED: usize = STATES + 2 * INPUTS;
+
+impl Discretization {
+    /// Exact first-order-hold discretization of the half-car.
+    ///
+    /// With `u(t) = u[k] + (u[k+1] − u[k])·τ` on the step (τ ∈ [0, 1]), the augmented system
+    /// `d/dτ [x; u; Δu] = [[A·dt, B·dt, 0], [0, 0, I], [0, 0, 0]] · [x; u; Δu]` is autonomous,
+    /// and its exponential holds Φ, Γ₁' (weight of u[k]) and Γ₂' (weight of Δu). Then
+    /// Γ₀ = Γ₁' − Γ₂' and Γ₁ = Γ₂'.
+    ///
+    /// The step is [`FohStep::checked`]: the exponent is checked first ([`check_exponent`]) and
+    /// the result after, so that a vehicle and step whose motion cannot be resolved is an error,
+    /// never an endless computation or a NaN.
+    pub fn new(halfcar: &HalfCar, time_step_s: f64) -> Result<Self> {
+        let (a, b) = halfcar.state_space();
+        let FohStep {
+            phi,
+            gamma0,
+            gamma1,
+        } = FohStep::<INPUTS>::checked::<AUGMENTED>(&a, &b, time_step_s)?;
+        let output = halfcar.tracked_matrix(&a);
+
+        let mut free_outputs = SMatrix::<f64, LIFTED_ROWS, STATES>::zeros();
+        let mut power = StateMatrix::identity();
+        for j in 0..FREE_BLOCK {
+            let rows = output * power;
+            for signal in 0..TRACKED {
+                free_outputs.set_row(signal * FREE_BLOCK + j, &rows.row(signal));
+            }
+            power = phi * power;
+        }
+        check_exponential(free_outputs.as_slice())?;
+        Ok(Discretization {
+            time_step_s,
+            phi,
+            gamma0,
+            gamma1,
+            output,
+            free_outputs,
+            free_phi: power,
+        })
+    }
+
+    /// Runs the discrete system from the state `x0` over the sampled road inputs and returns the
+    /// tracked series: one `Vec` per [`Signal`], then the bounce z_s.
+    /// `road_front` and `road_rear` have equal lengths.
+    ///
+    /// Three phases, the same equations throughout: at rest before any input (the outputs are
+    /// exactly zero), the forced motion sample by sample, and once the road is flat again the
+    /// free motion in blocks of [`FREE_BLOCK`] samples, each block's outputs one matrix product
+    /// `[C; CΦ; …; CΦ^{B−1}]·x` and the state advanced by Φ^B. The blocks do a quarter of the
+    /// arithmetic of single steps and give the same numbers up to rounding.
+    pub fn run(&self, x0: State, road_front: &[f64], road_rear: &[f64]) -> [Vec<f64>; TRACKED] {
+        let mut outputs = Default::default();
+        self.run_into(x0, road_front, road_rear, &mut outputs);
+        outputs
+    }
+
+    /// [`Discretization::run`] into existing buffers, which are cleared first.
+    pub fn run_into(
+        &self,
+        x0: State,
+        road_front: &[f64],
+        road_rear: &[f64],
+        outputs: &mut [Vec<f64>; TRACKED],
+    ) {
+        with_wide_vectors(|| self.run_into_inline(x0, road_front, road_rear, outputs));
+    }
+
+    #[inline(always)]
+    fn run_into_inline(
+        &self,
+        x0: State,
+        road_front: &[f64],
+        road_rear: &[f64],
+        outputs: &mut [Vec<f64>; TRACKED],
+    ) {
+        assert_eq!(
+            road_front.len(),
+            road_rear.len(),
+            "one road sample per wheel and time"
+        );
+        let n = road_front.len();
+        for series in outputs.iter_mut() {
+            series.clear();
+            series.reserve(n);
+        }
+        let first_input = first_nonzero(road_front).min(first_nonzero(road_rear));
+        let flat_from = flat_after(road_front).max(flat_after(road_rear));
+        // Matrix–vector products are written as plain loops over column-major slices
+        // (`accumulate`) so that they inline into the AVX2 build.
+        let (phi, gamma0, gamma1) = (
+            self.phi.as_slice(),
+            self.gamma0.as_slice(),
+            self.gamma1.as_slice(),
+        );
+
+        // At rest until the step that ends on the first input sample (Γ₁ feeds u[k+1]).
+        let start = if x0.iter().all(|&v| v == 0.0) {
+            first_input.saturating_sub(1)
+        } else {
+            0
+        };
+        for series in outputs.iter_mut() {
+            series.resize(start, 0.0);
+        }
+        let mut x: [f64; STATES] = x0.into();
+        let mut k = start;
+        while k < flat_from {
+            self.push_outputs(&x, outputs);
+            let u0 = [road_front[k], road_rear[k]];
+            let u1 = if k + 1 < n {
+                [road_front[k + 1], road_rear[k + 1]]
+            } else {
+                [0.0; INPUTS]
+            };
+            let mut next = [0.0; STATES];
+            accumulate(&mut next, phi, &x);
+            accumulate(&mut next, gamma0, &u0);
+            accumulate(&mut next, gamma1, &u1);
+            x = next;
+            k += 1;
+        }
+        let (lifted, free_phi) = (self.free_outputs.as_slice(), self.free_phi.as_slice());
+        while k + FREE_BLOCK <= n {
+            for (signal, series) in outputs.iter_mut().enumerate() {
+                // Small enough to live in vector registers while the columns are summed.
+                let mut block = [0.0; FREE_BLOCK];
+                for (c, &xc) in x.iter().enumerate() {
+                    let start = c * LIFTED_ROWS + signal * FREE_BLOCK;
+                    for (y, &m) in block.iter_mut().zip(&lifted[start..start + FREE_BLOCK]) {
+                        *y += m * xc;
+                    }
+                }
+                series.extend_from_slice(&block);
+            }
+            let mut next = [0.0; STATES];
+            accumulate(&mut next, free_phi, &x);
+            x = next;
+            k += FREE_BLOCK;
+        }
+        while k < n {
+            self.push_outputs(&x, outputs);
+            let mut next = [0.0; STATES];
+            accumulate(&mut next, phi, &x);
+            x = next;
+            k += 1;
+        }
+    }
+
+    #[inline(always)]
+    fn push_outputs(&self, x: &[f64; STATES], outputs: &mut [Vec<f64>; TRACKED]) {
+        let mut y = [0.0; TRACKED];
+        accumulate(&mut y, self.output.as_slice(), x);
+        for (series, value) in outputs.iter_mut().zip(y) {
+            series.push(value);
+        }
+    }
+}
+
+/// One exact first-order-hold step of a linear system `ẋ = A x + B u` with `I` inputs, for an
+/// input linear in time across the step: `x⁺ = Φ x + Γ₀ u₀ + Γ₁ u₁`. The half-car
+/// ([`Discretization`]) and each contact state of the unilateral tyre
+/// ([`crate::model::contact`], with a third, constant input) are stepped by it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FohStep<const I: usize> {
+    /// State transition Φ = e^{A·h}.
+    pub phi: StateMatrix,
+    /// Weight of the input at the start of the step.
+    pub gamma0: SMatrix<f64, STATES, I>,
+    /// Weight of the input at the end of the step.
+    pub gamma1: SMatrix<f64, STATES, I>,
+}
+
+impl<const I: usize> FohStep<I> {
+    /// The augmented exponent `[[A·h, B·h, 0], [0, 0, I], [0, 0, 0]]`; `AUG` is `STATES + 2·I`.
+    fn exponent<const AUG: usize>(
+        a: &StateMatrix,
+        b: &SMatrix<f64, STATES, I>,
+        h: f64,
+    ) -> SMatrix<f64, AUG, AUG> {
+        const {
+            assert!(
+                AUG == STATES + 2 * I,
+                "the augmented size is STATES + 2 × inputs"
+            )
+        };
+        let mut m = SMatrix::<f64, AUG, AUG>::zeros();
+        m.fixed_view_mut::<STATES, STATES>(0, 0).copy_from(&(a * h));
+        m.fixed_view_mut::<STATES, I>(0, STATES).copy_from(&(b * h));
+        m.fixed_view_mut::<I, I>(STATES, STATES + I)
+            .fill_with_identity();
+        m
+    }
+
+    /// The step from its exponential: Φ, then Γ₁' (weight of u₀) and Γ₂' (weight of u₁ − u₀),
+    /// so Γ₀ = Γ₁' − Γ₂' and Γ₁ = Γ₂'.
+    fn from_exponential<const AUG: usize>(e: &SMatrix<f64, AUG, AUG>) -> Self {
+        let g1: SMatrix<f64, STATES, I> = e.fixed_view::<STATES, I>(0, STATES).into_owned();
+        let g2: SMatrix<f64, STATES, I> = e.fixed_view::<STATES, I>(0, STATES + I).into_owned();
+        FohStep {
+            phi: e.fixed_view::<STATES, STATES>(0, 0).into_owned(),
+            gamma0: g1 - g2,
+            gamma1: g2,
+        }
+    }
+
+    /// The exact step of length `h`, unchecked: for the partial steps of the unilateral tyre,
+    /// shorter than a step already [checked](FohStep::checked).
+    ///
+    /// With `u(t) = u₀ + (u₁ − u₀)·τ` on the step (τ ∈ [0, 1]), the augmented system
+    /// `d/dτ [x; u; Δu] = [[A·h, B·h, 0], [0, 0, I], [0, 0, 0]] · [x; u; Δu]` is autonomous, and
+    /// its exponential holds Φ and the input weights.
+    pub fn new<const AUG: usize>(a: &StateMatrix, b: &SMatrix<f64, STATES, I>, h: f64) -> Self
+    where
+        Const<AUG>: DimMin<Const<AUG>, Output = Const<AUG>>,
+    {
+        Self::from_exponential(&Self::exponent::<AUG>(a, b, h).exp())
+    }
+
+    /// [`FohStep::new`] with the exponent checked before its exponential is taken
+    /// ([`check_exponent`]) and the result after ([`check_exponential`]).
+    pub fn checked<const AUG: usize>(
+        a: &StateMatrix,
+        b: &SMatrix<f64, STATES, I>,
+        h: f64,
+    ) -> Result<Self>
+    where
+        Const<AUG>: DimMin<Const<AUG>, Output = Const<AUG>>,
+    {
+        let m = Self::exponent::<AUG>(a, b, h);
+        check_exponent(m.as_slice(), AUG, h)?;
+        let e = m.exp();
+        check_exponential(e.as_slice())?;
+        let step = Self::from_exponential(&e);
+        check_exponential(step.gamma0.as_slice())?;
+        Ok(step)
+    }
+
+    /// One step from `x` with the input `u0` at its start and `u1` at its end.
+    pub fn apply(&self, x: &State, u0: &SVector<f64, I>, u1: &SVector<f64, I>) -> State {
+        self.phi * x + self.gamma0 * u0 + self.gamma1 * u1
+    }
+}
+
+/// Largest 1-norm of an exponent `A·dt` handed to the matrix exponential.
+///
+/// nalgebra's `exp` scales the matrix down by 2^s until its norm is small, then squares s
+/// times; for a norm near 10⁴⁰ and above the scaling count overflows and the loop runs for
+/// ever. Far below that, each squaring also loses accuracy. With the vehicle parameters inside
+/// their plausibility bounds ([`crate::PARAMETERS`]) and the default step of 1 ms, the norm
+/// stays below about 2·10⁵; a coarser step set by hand for a slow crossing of a long bump can
+/// exceed this limit, and is then refused with the step that would do.
+pub const MAX_EXPONENT_NORM: f64 = 1e6;
+
+/// Checks an exponent (a column-major `n × n` matrix `A·dt`, augmented) before its
+/// exponential is taken: every entry finite and the 1-norm at most [`MAX_EXPONENT_NORM`].
+pub(crate) fn check_exponent(matrix: &[f64], n: usize, time_step_s: f64) -> Result<()> {
+    let mut norm: f64 = 0.0;
+    for column in matrix.chunks_exact(n) {
+        let sum: f64 = column.iter().map(|v| v.abs()).sum();
+        if !sum.is_finite() {
+            return Err(Error::numerical(
+                "the vehicle's equations of motion hold a number that is not finite; check its parameters",
+            ));
+        }
+        norm = norm.max(sum);
+    }
+    if norm > MAX_EXPONENT_NORM {
+        let at_most_s = time_step_s * MAX_EXPONENT_NORM / norm;
+        return Err(Error::input(
+            "time step",
+            format!(
+                "{} ms is too coarse for this vehicle's fastest motion (its equations over one step have norm {}, more than {}); use a time step of at most {} ms",
+                crate::error::num(time_step_s * 1e3),
+                crate::error::num(norm),
+                crate::error::num(MAX_EXPONENT_NORM),
+                crate::error::num(at_most_s * 1e3),
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Checks the result of a matrix exponential: every entry finite.
+pub(crate) fn check_exponential(matrix: &[f64]) -> Result<()> {
+    if matrix.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Error::numerical(
+            "the discrete-time model of this vehicle and time step is not finite; check the vehicle's parameters",
+        ))
+    }
+}
+
+/// Runs `work` compiled for AVX2 where the CPU has it, portable code elsewhere.
+///
+/// The simulation is dense small matrix–vector products and scans over long series, so vector
+/// width is most of its speed. `work` must be `#[inline(always)]` all the way down for the
+/// wide build to reach it. Both builds round identically: Rust never contracts `a·b + c` into
+/// a fused multiply–add on its own, and AVX2 alone changes only how many lanes run at once.
+#[inline(always)]
+fn with_wide_vectors<T>(work: impl FnOnce() -> T) -> T {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx2")]
+        fn wide<T>(work: impl FnOnce() -> T) -> T {
+            work()
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, as checked on the line above.
+            return unsafe { wide(work) };
+        }
+    }
+    work()
+}
+
+/// `acc += M·x` for a column-major matrix M with `R` rows and `x.len()` columns.
+#[inline(always)]
+fn accumulate<const R: usize>(acc: &mut [f64; R], matrix: &[f64], x: &[f64]) {
+    debug_assert_eq!(matrix.len(), R * x.len());
+    for (column, &xc) in matrix.chunks_exact(R).zip(x) {
+        for (a, &m) in acc.iter_mut().zip(column) {
+            *a += m * xc;
+        }
+    }
+}
+
+/// Index of the first non-zero sample, or the length when there is none.
+fn first_nonzero(values: &[f64]) -> usize {
+    values
+        .iter()
+        .position(|&v| v != 0.0)
+        .unwrap_or(values.len())
+}
+
+/// Index after the last non-zero sample (0 when there is none). Scans from the end in chunks,
+/// since the flat stretch after the bump is most of a run.
+fn flat_after(values: &[f64]) -> usize {
+    const CHUNK: usize = 16;
+    let mut end = values.len();
+    while end > 0 {
+        let start = end.saturating_sub(CHUNK);
+        let chunk = &values[start..end];
+        if chunk.iter().fold(false, |any, &v| any | (v != 0.0)) {
+            return start + chunk.iter().rposition(|&v| v != 0.0).map_or(0, |i| i + 1);
+        }
+        end = start;
+    }
+    0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::road::circular::CircularSegment;
+
+    #[test]
+    fn the_wide_vector_build_rounds_exactly_like_the_portable_one() {
+        let vehicle = crate::presets::vehicle("D").unwrap();
+        let d = Discretization::new(&HalfCar::new(&vehicle), 1e-3).unwrap();
+        let g = CircularSegment::new(0.9, 0.1).unwrap();
+        let front: Vec<f64> = (0..3001)
+            .map(|k| g.height_at(k as f64 * 1e-3 * 8.0 - 1.0))
+            .collect();
+        let rear: Vec<f64> = (0..3001)
+            .map(|k| g.height_at(k as f64 * 1e-3 * 8.0 - 3.7))
+            .collect();
+        let mut dispatched = Default::default();
+        d.run_into(State::zeros(), &front, &rear, &mut dispatched);
+        let mut portable = Default::default();
+        d.run_into_inline(State::zeros(), &front, &rear, &mut portable);
+        assert_eq!(dispatched, portable);
+    }
+}

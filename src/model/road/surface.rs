@@ -1,0 +1,32 @@
+//! What the simulator sees of a road: a [`RoadProfile`], the height under a wheel as a function
+//! of the distance it has travelled since it reached the bump. Every shape is one; the simulator
+//! never looks at a bump's shape.
+
+use std::fmt::Debug;
+
+/// A road profile as a wheel meets it: height above the road as a function of the distance `s`
+/// travelled along it, with `s = 0` where the wheel first touches the bump.
+pub trait RoadProfile: Debug + Send + Sync {
+    /// Distance over which the profile can be non-zero (m); the wheel is on the bump for
+    /// `extent_m() / v` seconds. Heights are zero for `s < 0` and `s > extent_m()`.
+    fn extent_m(&self) -> f64;
+    /// Height of the road surface under the wheel (m), zero off the bump.
+    fn height_m(&self, s: f64) -> f64;
+    /// The shortest stretch of the profile the time step must resolve (m): the simulator makes
+    /// a wheel's passage over it span at least
+    /// [`MIN_STEPS_ON_BUMP`](crate::model::scenario::MIN_STEPS_ON_BUMP) steps. The whole extent
+    /// for a single hump (the default); a flat-top's ramp.
+    fn shortest_feature_m(&self) -> f64 {
+        self.extent_m()
+    }
+    /// An upper bound on the slope |dh/ds| (infinite when unknown, the default). The tyre
+    /// enveloping filter uses it to narrow its search.
+    fn max_slope(&self) -> f64 {
+        f64::INFINITY
+    }
+    /// Distances where the slope jumps (corners), in increasing order; none by default. The
+    /// tyre enveloping filter evaluates the profile exactly there.
+    fn corners_m(&self) -> Vec<f64> {
+        Vec::new()
+    }
+}
