@@ -24,7 +24,7 @@ use serde::Deserialize;
 
 use crate::error::{Error, Result};
 use crate::model::road::Bump;
-use crate::model::road::{InputKind, InputValue, ProfileTable, RampShape, Shape};
+use crate::model::road::{InputKey, InputKind, InputValue, ProfileTable, RampShape, Shape};
 use crate::presets::{line_of_key, toml_error};
 
 /// The built-in bump presets, in listing order, with the text of their files.
@@ -159,26 +159,26 @@ struct BumpFile {
 }
 
 impl BumpFile {
-    fn length(&self, key: &str) -> Option<f64> {
+    fn length(&self, key: InputKey) -> Option<f64> {
         match key {
-            "length_m" => self.length_m,
-            "height_m" => self.height_m,
-            "ramp_length_m" => self.ramp_length_m,
-            "plateau_length_m" => self.plateau_length_m,
-            _ => None,
+            InputKey::LengthM => self.length_m,
+            InputKey::HeightM => self.height_m,
+            InputKey::RampLengthM => self.ramp_length_m,
+            InputKey::PlateauLengthM => self.plateau_length_m,
+            InputKey::RampShape | InputKey::File => None,
         }
     }
 
     /// The shape keys that are present.
-    fn present_keys(&self) -> Vec<&'static str> {
+    fn present_keys(&self) -> Vec<InputKey> {
         let mut keys = Vec::new();
         for (key, present) in [
-            ("length_m", self.length_m.is_some()),
-            ("height_m", self.height_m.is_some()),
-            ("ramp_length_m", self.ramp_length_m.is_some()),
-            ("plateau_length_m", self.plateau_length_m.is_some()),
-            ("ramp_shape", self.ramp_shape.is_some()),
-            ("file", self.file.is_some()),
+            (InputKey::LengthM, self.length_m.is_some()),
+            (InputKey::HeightM, self.height_m.is_some()),
+            (InputKey::RampLengthM, self.ramp_length_m.is_some()),
+            (InputKey::PlateauLengthM, self.plateau_length_m.is_some()),
+            (InputKey::RampShape, self.ramp_shape.is_some()),
+            (InputKey::File, self.file.is_some()),
         ] {
             if present {
                 keys.push(key);
@@ -205,12 +205,12 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
     for key in file.present_keys() {
         if !inputs.iter().any(|i| i.key == key) {
             return Err(at_key(
-                key,
+                key.as_str(),
                 format!("does not apply to a {} bump", shape.name()),
             ));
         }
     }
-    let missing = |key: &str| Error::File {
+    let missing = |key: InputKey| Error::File {
         path: path.to_path_buf(),
         line: None,
         message: format!("missing key `{key}`, required for a {} bump", shape.name()),
@@ -222,7 +222,7 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
             InputKind::Length { .. } => {
                 let v = file.length(input.key).ok_or_else(|| missing(input.key))?;
                 let v = input.check_length(v).map_err(|e| match e {
-                    Error::Input { message, .. } => at_key(input.key, message),
+                    Error::Input { message, .. } => at_key(input.key.as_str(), message),
                     other => other,
                 })?;
                 InputValue::Length(v)
@@ -233,7 +233,7 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
                     .as_deref()
                     .ok_or_else(|| missing(input.key))?;
                 let ramp = RampShape::from_name(name).map_err(|e| match e {
-                    Error::Input { message, .. } => at_key(input.key, message),
+                    Error::Input { message, .. } => at_key(input.key.as_str(), message),
                     other => other,
                 })?;
                 InputValue::Choice(ramp.name())
@@ -250,7 +250,7 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
             let key = inputs
                 .iter()
                 .find(|i| i.field == field)
-                .map_or(field.as_str(), |i| i.key);
+                .map_or(field.as_str(), |i| i.key.as_str());
             at_key(key, message)
         }
         other => other,

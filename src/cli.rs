@@ -15,7 +15,7 @@ use crate::model::assess::Assessment;
 use crate::model::contact::TyreContact;
 use crate::model::response::Response;
 use crate::model::road::{Bump, ProfileMode};
-use crate::model::road::{InputValue, RampShape, Shape};
+use crate::model::road::{InputKey, InputValue, RampShape, Shape};
 use crate::model::scenario::Scenario;
 use crate::model::simulate::Simulator;
 use crate::model::studies::check::{self as design_check, DesignCriteria};
@@ -347,17 +347,21 @@ impl ScenarioArgs {
     /// The bump from `--bump`, or from `--shape` and its inputs; every value is parsed and
     /// checked.
     pub fn bump(&self) -> Result<Bump> {
-        let given: Vec<(&str, bool)> = vec![
-            ("--shape", self.shape.is_some()),
-            ("--length", self.length.is_some()),
-            ("--height", self.height.is_some()),
-            ("--ramp-length", self.ramp_length.is_some()),
-            ("--plateau-length", self.plateau_length.is_some()),
-            ("--ramp-shape", self.ramp_shape.is_some()),
-            ("--profile-file", self.profile_file.is_some()),
+        let given: Vec<(InputKey, bool)> = vec![
+            (InputKey::LengthM, self.length.is_some()),
+            (InputKey::HeightM, self.height.is_some()),
+            (InputKey::RampLengthM, self.ramp_length.is_some()),
+            (InputKey::PlateauLengthM, self.plateau_length.is_some()),
+            (InputKey::RampShape, self.ramp_shape.is_some()),
+            (InputKey::File, self.profile_file.is_some()),
         ];
         if let Some(spec) = &self.bump {
-            if let Some((flag, _)) = given.iter().find(|(_, given)| *given) {
+            let shape_given = self.shape.is_some().then_some("--shape");
+            let input_given = given
+                .iter()
+                .find(|(_, given)| *given)
+                .map(|&(key, _)| flag(key));
+            if let Some(flag) = shape_given.or(input_given) {
                 return Err(Error::input(
                     "bump",
                     format!("--bump sets the whole bump; drop {flag} (or drop --bump)"),
@@ -371,10 +375,10 @@ impl ScenarioArgs {
             (None, None) => Shape::Circular,
         };
         // Flags that do not belong to the shape are an error rather than silently ignored.
-        for (flag, given) in &given[1..] {
-            let applies = shape.inputs().iter().any(|i| i.flag == *flag);
-            if *given && !applies {
-                let flags: Vec<&str> = shape.inputs().iter().map(|i| i.flag).collect();
+        for &(key, given) in &given {
+            if given && shape.input(key).is_none() {
+                let flags: Vec<&str> = shape.inputs().iter().map(|i| flag(i.key)).collect();
+                let flag = flag(key);
                 return Err(Error::input(
                     flag.trim_start_matches('-').replace('-', " "),
                     format!(
@@ -394,20 +398,21 @@ impl ScenarioArgs {
             })?;
             return bumps::load_profile_csv(path);
         }
-        let mut values: Vec<(&str, InputValue)> = Vec::new();
-        for (key, field, text) in [
-            ("length_m", "length", &self.length),
-            ("height_m", "height", &self.height),
-            ("ramp_length_m", "ramp length", &self.ramp_length),
-            ("plateau_length_m", "plateau length", &self.plateau_length),
+        let mut values: Vec<(InputKey, InputValue)> = Vec::new();
+        for (key, text) in [
+            (InputKey::LengthM, &self.length),
+            (InputKey::HeightM, &self.height),
+            (InputKey::RampLengthM, &self.ramp_length),
+            (InputKey::PlateauLengthM, &self.plateau_length),
         ] {
             if let Some(text) = text {
+                let field = shape.input(key).map_or(key.as_str(), |input| input.field);
                 values.push((key, InputValue::Length(units::parse_length_m(field, text)?)));
             }
         }
         if let Some(ramp) = self.ramp_shape {
             values.push((
-                "ramp_shape",
+                InputKey::RampShape,
                 InputValue::Choice(RampShape::from(ramp).name()),
             ));
         }
@@ -442,6 +447,36 @@ impl ScenarioArgs {
         scenario.time_step_s = self.model.options()?.time_step_s;
         scenario.validate()?;
         Ok(scenario)
+    }
+}
+
+/// The command-line flag of each shape input. The model names its inputs in its own words
+/// ([`InputKey`], and the field names in messages); these are the command line's.
+pub fn flag(key: InputKey) -> &'static str {
+    match key {
+        InputKey::LengthM => "--length",
+        InputKey::HeightM => "--height",
+        InputKey::RampLengthM => "--ramp-length",
+        InputKey::PlateauLengthM => "--plateau-length",
+        InputKey::RampShape => "--ramp-shape",
+        InputKey::File => "--profile-file",
+    }
+}
+
+/// The options of `bumpsim check`, by the name the model gives each design criterion.
+const CRITERIA_OPTIONS: [(&str, &str); 4] = [
+    ("design speed", "design-speed"),
+    ("legal speed", "legal-speed"),
+    ("speed step", "speed-step"),
+    ("discomfort limit", "discomfort-limit"),
+];
+
+/// An input error of the model, named as the command line's option `option` instead: the model
+/// names its inputs in its own words (`vehicle parameter`, `design speed`).
+fn as_option(error: Error, option: &str) -> Error {
+    match error {
+        Error::Input { message, .. } => Error::input(option, message),
+        other => other,
     }
 }
 
@@ -503,7 +538,7 @@ pub fn apply_overrides(vehicle: &mut Vehicle, overrides: &[String]) -> Result<()
             )
         })?;
         let key = key.trim();
-        Vehicle::parameter(key)?;
+        Vehicle::parameter(key).map_err(|e| as_option(e, "--set"))?;
         let value = units::parse_number(key, value)?;
         vehicle.set(key, value)?;
     }
@@ -603,8 +638,8 @@ fn execute(cli: Cli) -> Result<Output> {
         Some(Command::Sensitivity(args)) => sensitivity(&args),
         Some(Command::Validate(args)) => validate(&args),
         Some(Command::Bumps(args)) => Ok(Output::Text(match args.format {
-            ListFormat::Json => report::json::to_text(&report::bumps::json()),
-            ListFormat::Table => report::bumps::table(),
+            ListFormat::Json => report::json::to_text(&report::bumps::json(flag)),
+            ListFormat::Table => report::bumps::table(flag),
         })),
         Some(Command::Check(args)) => check(&args),
     }
@@ -1092,7 +1127,14 @@ fn check(args: &CheckArgs) -> Result<Output> {
     criteria.discomfort_limit_mps2 =
         units::parse_acceleration_mps2("discomfort-limit", &args.discomfort_limit)?;
     criteria.tyre_contact = args.tyre_contact.into();
-    criteria.validate()?;
+    criteria.validate().map_err(|e| match &e {
+        Error::Input { field, .. } => match CRITERIA_OPTIONS.iter().find(|(name, _)| name == field)
+        {
+            Some((_, option)) => as_option(e, option),
+            None => e,
+        },
+        _ => e,
+    })?;
     // The bump, profile and vehicles go through the same parser and checks as `run`.
     let scenario_args = ScenarioArgs {
         bump: None,

@@ -45,8 +45,8 @@ pub use model::halfcar::{HalfCar, Signal};
 pub use model::metrics::{Oscillation, Peak, Peaks};
 pub use model::response::{AppliedLowpass, Response};
 pub use model::road::{
-    Bump, CircularSegment, EnvelopedProfile, Geometry, InputKind, InputValue, ProfileMode,
-    RampShape, RoadProfile, Shape, ShapeInput,
+    Bump, CircularSegment, EnvelopedProfile, Geometry, InputKey, InputKind, InputValue,
+    ProfileMode, RampShape, RoadProfile, Shape, ShapeInput,
 };
 pub use model::safety::{Interval, Safety, SafetyWarning, TravelLimit, WarningKind, WheelSafety};
 pub use model::scenario::{ProfilePlot, Scenario, WheelEvents};

@@ -3,7 +3,8 @@
 
 use bumpsim::model::road::{CosineHump, FlatTop, Parabola, PointError, ProfileTable};
 use bumpsim::{
-    Bump, CircularSegment, InputKind, InputValue, ProfileMode, RampShape, RoadProfile, Shape,
+    Bump, CircularSegment, InputKey, InputKind, InputValue, ProfileMode, RampShape, RoadProfile,
+    Shape,
 };
 
 fn rel(a: f64, b: f64) -> f64 {
@@ -369,15 +370,18 @@ fn profile_tables_are_checked_point_by_point() {
 #[test]
 fn inputs_are_read_and_set_by_key_with_every_check() {
     let mut bump = Bump::default_of(Shape::FlatTop).unwrap();
-    assert_eq!(bump.input("ramp_length_m"), Some(InputValue::Length(2.5)));
     assert_eq!(
-        bump.input("ramp_shape"),
+        bump.input(InputKey::RampLengthM),
+        Some(InputValue::Length(2.5))
+    );
+    assert_eq!(
+        bump.input(InputKey::RampShape),
         Some(InputValue::Choice("straight"))
     );
-    assert_eq!(bump.input("length_m"), None);
-    bump.set_input("ramp_shape", InputValue::Choice("cosine"))
+    assert_eq!(bump.input(InputKey::LengthM), None);
+    bump.set_input(InputKey::RampShape, InputValue::Choice("cosine"))
         .unwrap();
-    bump.set_input("ramp_length_m", InputValue::Length(1.0))
+    bump.set_input(InputKey::RampLengthM, InputValue::Length(1.0))
         .unwrap();
     assert_eq!(
         bump,
@@ -391,17 +395,20 @@ fn inputs_are_read_and_set_by_key_with_every_check() {
     // A value that breaks a limit involving another input leaves the bump unchanged.
     let before = bump.clone();
     let err = bump
-        .set_input("ramp_length_m", InputValue::Length(0.05))
+        .set_input(InputKey::RampLengthM, InputValue::Length(0.05))
         .unwrap_err();
     assert!(err.to_string().contains("ramp length"), "{err}");
     assert_eq!(bump, before);
-    assert!(bump.set_input("length_m", InputValue::Length(3.0)).is_err());
     assert!(
-        bump.set_input("ramp_shape", InputValue::Choice("square"))
+        bump.set_input(InputKey::LengthM, InputValue::Length(3.0))
             .is_err()
     );
     assert!(
-        bump.set_input("plateau_length_m", InputValue::Length(-1.0))
+        bump.set_input(InputKey::RampShape, InputValue::Choice("square"))
+            .is_err()
+    );
+    assert!(
+        bump.set_input(InputKey::PlateauLengthM, InputValue::Length(-1.0))
             .is_err()
     );
     assert_eq!(bump, before);
@@ -410,8 +417,8 @@ fn inputs_are_read_and_set_by_key_with_every_check() {
     let short = Bump::from_inputs(
         Shape::Circular,
         &[
-            ("length_m", InputValue::Length(0.1)),
-            ("height_m", InputValue::Length(0.05)),
+            (InputKey::LengthM, InputValue::Length(0.1)),
+            (InputKey::HeightM, InputValue::Length(0.05)),
         ],
     )
     .unwrap();
@@ -427,7 +434,7 @@ fn inputs_are_read_and_set_by_key_with_every_check() {
     // Every declared input of every shape is readable, and ranges are stated.
     for shape in Shape::ALL {
         for input in shape.inputs() {
-            assert!(!input.range.is_empty() && input.flag.starts_with("--"));
+            assert!(!input.range.is_empty() && bumpsim::cli::flag(input.key).starts_with("--"));
             if let Some(bump) = Bump::default_of(shape) {
                 assert!(bump.input(input.key).is_some(), "{}", input.key);
             } else {

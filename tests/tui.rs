@@ -561,7 +561,10 @@ fn a_flat_top_with_enveloping_shows_the_bump_and_the_tyre_profile() {
 fn d_on_the_90cm_module(h: &mut Harness) {
     h.press(KeyCode::Down); // D
     h.press(KeyCode::Tab);
-    for (field, value) in [("length_m", "90cm"), ("height_m", "10cm")] {
+    for (field, value) in [
+        (bumpsim::InputKey::LengthM, "90cm"),
+        (bumpsim::InputKey::HeightM, "10cm"),
+    ] {
         while h.app.field != bumpsim::tui::app::Field::Dimension(field) {
             h.press(KeyCode::Down);
         }

@@ -324,7 +324,7 @@ impl Vehicle {
         PARAMETERS.iter().find(|p| p.key == key).ok_or_else(|| {
             let keys: Vec<&str> = PARAMETERS.iter().map(|p| p.key).collect();
             Error::input(
-                "--set",
+                "vehicle parameter",
                 format!(
                     "unknown vehicle parameter `{key}`; known keys: {}",
                     keys.join(", ")

@@ -8,11 +8,11 @@ use serde_json::{Value, json};
 
 use crate::bumps::builtin_bumps;
 use crate::model::road::ProfileMode;
-use crate::model::road::{InputKind, Shape};
+use crate::model::road::{InputKey, InputKind, Shape};
 use crate::report::{json::bump_value, trim_float};
 
-/// The readable list.
-pub fn table() -> String {
+/// The readable list; `flag` names each shape input as the command line takes it.
+pub fn table(flag: fn(InputKey) -> &'static str) -> String {
     let mut out = String::from("bump presets (bumpsim run --bump NAME)\n");
     let presets = builtin_bumps();
     let width = presets.iter().map(|p| p.name.len()).max().unwrap_or(0);
@@ -51,7 +51,9 @@ pub fn table() -> String {
             let _ = writeln!(
                 out,
                 "{:<10}   {:<17} {default}{}",
-                "", input.flag, input.range
+                "",
+                flag(input.key),
+                input.range
             );
         }
     }
@@ -60,8 +62,8 @@ pub fn table() -> String {
 
 /// `{ "presets": [...], "shapes": [...] }`: each preset with its name, description, source,
 /// design speed and bump (as in the run report); each shape with its inputs (key, flag, unit,
-/// default, range).
-pub fn json() -> Value {
+/// default, range), `flag` naming each input as the command line takes it.
+pub fn json(flag: fn(InputKey) -> &'static str) -> Value {
     let presets: Vec<Value> = builtin_bumps()
         .iter()
         .map(|p| {
@@ -83,7 +85,7 @@ pub fn json() -> Value {
                 .map(|input| {
                     let mut value = json!({
                         "key": input.key,
-                        "flag": input.flag,
+                        "flag": flag(input.key),
                         "unit": input.unit,
                         "range": input.range,
                     });

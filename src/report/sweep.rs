@@ -19,11 +19,7 @@ use crate::report::{describe_bump, describe_road, printable, trim_float};
 
 /// JSON/CSV key of a swept value (`speed_kmh`, `height_m`, `length_m`).
 fn value_key(variable: SweepVariable) -> &'static str {
-    match variable {
-        SweepVariable::Speed => "speed_kmh",
-        SweepVariable::Height => "height_m",
-        SweepVariable::Length => "length_m",
-    }
+    variable.input().map_or("speed_kmh", |key| key.as_str())
 }
 
 /// What writing a sweep as it is computed can fail with: a point that could not be computed,

@@ -14,7 +14,7 @@ use crate::model::contact::TyreContact;
 use crate::model::halfcar::Signal;
 use crate::model::response::Response;
 use crate::model::road::{Bump, ProfileMode};
-use crate::model::road::{InputKind, InputValue, Shape, ShapeInput};
+use crate::model::road::{InputKey, InputKind, InputValue, Shape, ShapeInput};
 use crate::model::scenario::{Scenario, mps_to_kmh};
 use crate::model::studies::sweep::{self, SweepRange, SweepVariable};
 use crate::model::studies::validation::{ModelOptions, ValidationTable};
@@ -112,7 +112,7 @@ pub enum Field {
     /// The bump's shape (or a CSV profile, typed).
     Shape,
     /// One of the shape's own inputs, by key (`length_m`, `height_m`, `ramp_length_m`, …).
-    Dimension(&'static str),
+    Dimension(InputKey),
     /// Vehicle speed.
     Speed,
     /// Exact arc or the paper's discretization (circular bumps).
@@ -131,7 +131,7 @@ impl Field {
         match self {
             Field::Preset => "preset",
             Field::Shape => "shape",
-            Field::Dimension(key) => shape_input(key).map_or(key, |input| input.field),
+            Field::Dimension(key) => shape_input(key).map_or(key.as_str(), |input| input.field),
             Field::Speed => "speed",
             Field::Profile => "profile",
             Field::Points => "points",
@@ -143,7 +143,7 @@ impl Field {
     /// (coarse, fine) step of a numeric field.
     fn steps(self) -> (f64, f64) {
         match self {
-            Field::Dimension("height_m") => (0.01, 0.001),
+            Field::Dimension(InputKey::HeightM) => (0.01, 0.001),
             Field::Dimension(_) => (0.1, 0.01),
             Field::Speed => (5.0, 1.0),
             _ => (1.0, 1.0),
@@ -152,7 +152,7 @@ impl Field {
 }
 
 /// The description of a shape input by key (the same key means the same input in every shape).
-fn shape_input(key: &str) -> Option<&'static ShapeInput> {
+fn shape_input(key: InputKey) -> Option<&'static ShapeInput> {
     Shape::ALL.iter().find_map(|shape| shape.input(key))
 }
 
@@ -456,7 +456,7 @@ impl App {
             vehicles,
             selected: default_index,
             inputs: Inputs::default(),
-            field: Field::Dimension("length_m"),
+            field: Field::Dimension(InputKey::LengthM),
             focus: Focus::Vehicles,
             editor: None,
             field_error: None,
@@ -1101,7 +1101,7 @@ impl App {
                     })
                 }
             },
-            Field::Dimension("file") => {
+            Field::Dimension(InputKey::File) => {
                 crate::bumps::load_profile_csv(std::path::Path::new(trimmed)).map(|bump| {
                     candidate.bump = bump;
                     candidate.preset = None;
@@ -1302,11 +1302,7 @@ pub fn scenario_for(vehicle: Vehicle, inputs: &Inputs) -> Result<Scenario, Error
 /// Whether the sweep view can vary this input of the bump (a flat-top has no single length;
 /// a measured profile neither length nor height).
 pub fn sweepable(variable: SweepVariable, bump: &Bump) -> bool {
-    match variable {
-        SweepVariable::Speed => true,
-        SweepVariable::Height => bump.input("height_m").is_some(),
-        SweepVariable::Length => bump.input("length_m").is_some(),
-    }
+    variable.input().is_none_or(|key| bump.input(key).is_some())
 }
 
 /// The values the sweep view runs over, for the current inputs: speed 10–100 km/h in 1 km/h
@@ -1324,7 +1320,7 @@ pub fn sweep_values(variable: SweepVariable, inputs: &Inputs) -> Result<Vec<f64>
             ),
         ));
     }
-    let limit = match inputs.bump.input("ramp_length_m") {
+    let limit = match inputs.bump.input(InputKey::RampLengthM) {
         Some(InputValue::Length(ramp)) => ramp,
         _ => inputs.bump.length_m() / 2.0,
     };
@@ -1454,7 +1450,7 @@ mod tests {
     fn an_invalid_typed_value_keeps_the_previous_one_and_says_why() {
         let mut app = app();
         app.focus = Focus::Inputs;
-        app.field = Field::Dimension("height_m");
+        app.field = Field::Dimension(InputKey::HeightM);
         app.handle_key(press(KeyCode::Enter));
         app.handle_key(press(KeyCode::Backspace));
         app.handle_key(press(KeyCode::Backspace));
@@ -1492,7 +1488,7 @@ mod tests {
             state: KeyEventState::NONE,
         });
         assert_eq!(app.inputs.speed_kmh, 54.0);
-        app.field = Field::Dimension("height_m");
+        app.field = Field::Dimension(InputKey::HeightM);
         app.handle_key(press(KeyCode::Char('+')));
         assert!((app.inputs.bump.height_m() - 0.07).abs() < 1e-12);
         for _ in 0..10 {
@@ -1582,7 +1578,7 @@ mod tests {
         let step = app.handle_key(press(KeyCode::Right)).unwrap();
         assert_eq!(step.job.analysis, None);
         // A new height changes the sweep.
-        app.field = Field::Dimension("height_m");
+        app.field = Field::Dimension(InputKey::HeightM);
         let step = app.handle_key(press(KeyCode::Right)).unwrap();
         assert!(step.job.analysis.is_some());
         let sensitivity = app.handle_key(press(KeyCode::Char('3'))).unwrap();
@@ -1625,7 +1621,10 @@ mod tests {
         assert_eq!(request.job.scenarios[0].bump.shape(), Shape::Parabolic);
         assert_eq!(
             app.inputs.fields()[2..4],
-            [Field::Dimension("length_m"), Field::Dimension("height_m")]
+            [
+                Field::Dimension(InputKey::LengthM),
+                Field::Dimension(InputKey::HeightM)
+            ]
         );
         assert!(
             !app.inputs.fields().contains(&Field::Profile),
@@ -1637,7 +1636,7 @@ mod tests {
         assert!(
             app.inputs
                 .fields()
-                .contains(&Field::Dimension("ramp_shape"))
+                .contains(&Field::Dimension(InputKey::RampShape))
         );
         // A preset by name, typed; then the next one with →.
         app.field = Field::Preset;

@@ -10,7 +10,7 @@ use crate::error::{Error, Result};
 use crate::model::road::circular::CircularSegment;
 use crate::model::road::cosine::CosineHump;
 use crate::model::road::flat_top::{FlatTop, RampShape};
-use crate::model::road::inputs::{InputKind, InputValue, Shape};
+use crate::model::road::inputs::{InputKey, InputKind, InputValue, Shape};
 use crate::model::road::limits::VERTICAL_SLOPE;
 use crate::model::road::parabolic::Parabola;
 use crate::model::road::profile::{ProfileTable, SharedTable};
@@ -181,27 +181,27 @@ impl Bump {
 
     /// The bump of a shape with every input at its default; `None` for a profile, which needs a file.
     pub fn default_of(shape: Shape) -> Option<Bump> {
-        let length = |key: &str| match shape.input(key).map(|i| i.kind) {
+        let length = |key: InputKey| match shape.input(key).map(|i| i.kind) {
             Some(InputKind::Length { default_m, .. }) => default_m,
             _ => f64::NAN,
         };
         match shape {
             Shape::Circular => Some(Bump::Circular {
-                length_m: length("length_m"),
-                height_m: length("height_m"),
+                length_m: length(InputKey::LengthM),
+                height_m: length(InputKey::HeightM),
             }),
             Shape::Parabolic => Some(Bump::Parabolic {
-                length_m: length("length_m"),
-                height_m: length("height_m"),
+                length_m: length(InputKey::LengthM),
+                height_m: length(InputKey::HeightM),
             }),
             Shape::Cosine => Some(Bump::Cosine {
-                length_m: length("length_m"),
-                height_m: length("height_m"),
+                length_m: length(InputKey::LengthM),
+                height_m: length(InputKey::HeightM),
             }),
             Shape::FlatTop => Some(Bump::FlatTop {
-                height_m: length("height_m"),
-                ramp_length_m: length("ramp_length_m"),
-                plateau_length_m: length("plateau_length_m"),
+                height_m: length(InputKey::HeightM),
+                ramp_length_m: length(InputKey::RampLengthM),
+                plateau_length_m: length(InputKey::PlateauLengthM),
                 ramp_shape: RampShape::Straight,
             }),
             Shape::Profile => None,
@@ -304,31 +304,35 @@ impl Bump {
 
     /// The value of one of the shape's inputs ([`Shape::inputs`]) by key, `None` when the shape
     /// has no such input.
-    pub fn input(&self, key: &str) -> Option<InputValue> {
+    pub fn input(&self, key: InputKey) -> Option<InputValue> {
+        use InputKey::{
+            File as FileKey, HeightM, LengthM, PlateauLengthM, RampLengthM,
+            RampShape as RampShapeKey,
+        };
         use InputValue::{Choice, File, Length};
         match (self, key) {
             (
                 Bump::Circular { length_m, .. }
                 | Bump::Parabolic { length_m, .. }
                 | Bump::Cosine { length_m, .. },
-                "length_m",
+                LengthM,
             ) => Some(Length(*length_m)),
             (
                 Bump::Circular { height_m, .. }
                 | Bump::Parabolic { height_m, .. }
                 | Bump::Cosine { height_m, .. }
                 | Bump::FlatTop { height_m, .. },
-                "height_m",
+                HeightM,
             ) => Some(Length(*height_m)),
-            (Bump::FlatTop { ramp_length_m, .. }, "ramp_length_m") => Some(Length(*ramp_length_m)),
+            (Bump::FlatTop { ramp_length_m, .. }, RampLengthM) => Some(Length(*ramp_length_m)),
             (
                 Bump::FlatTop {
                     plateau_length_m, ..
                 },
-                "plateau_length_m",
+                PlateauLengthM,
             ) => Some(Length(*plateau_length_m)),
-            (Bump::FlatTop { ramp_shape, .. }, "ramp_shape") => Some(Choice(ramp_shape.name())),
-            (Bump::Profile(table), "file") => Some(File(table.source.clone())),
+            (Bump::FlatTop { ramp_shape, .. }, RampShapeKey) => Some(Choice(ramp_shape.name())),
+            (Bump::Profile(table), FileKey) => Some(File(table.source.clone())),
             _ => None,
         }
     }
@@ -336,7 +340,7 @@ impl Bump {
     /// Sets one input by key after checking it and the whole bump; on error the bump is
     /// unchanged. A profile's points cannot be set here: load a file with
     /// [`crate::bumps::load_profile_csv`].
-    pub fn set_input(&mut self, key: &str, value: InputValue) -> Result<()> {
+    pub fn set_input(&mut self, key: InputKey, value: InputValue) -> Result<()> {
         let mut next = self.clone();
         next.write_input(key, value)?;
         next.validate()?;
@@ -347,7 +351,7 @@ impl Bump {
     /// A bump of the given shape from its inputs by key; inputs not given keep their defaults.
     /// The whole bump is checked once every input is in place, so the order does not matter.
     /// Not for a profile (load a file with [`crate::bumps::load_profile_csv`]).
-    pub fn from_inputs(shape: Shape, values: &[(&str, InputValue)]) -> Result<Bump> {
+    pub fn from_inputs(shape: Shape, values: &[(InputKey, InputValue)]) -> Result<Bump> {
         let mut bump = Bump::default_of(shape).ok_or_else(|| {
             Error::input(
                 "shape",
@@ -355,7 +359,7 @@ impl Bump {
             )
         })?;
         for (key, value) in values {
-            bump.write_input(key, value.clone())?;
+            bump.write_input(*key, value.clone())?;
         }
         bump.validate()?;
         Ok(bump)
@@ -363,10 +367,10 @@ impl Bump {
 
     /// Writes one input after checking it against its own range; limits that depend on other
     /// inputs are left to [`Bump::validate`].
-    fn write_input(&mut self, key: &str, value: InputValue) -> Result<()> {
+    fn write_input(&mut self, key: InputKey, value: InputValue) -> Result<()> {
         let shape = self.shape();
         let input = shape.input(key).ok_or_else(|| {
-            let keys: Vec<&str> = shape.inputs().iter().map(|i| i.key).collect();
+            let keys: Vec<&str> = shape.inputs().iter().map(|i| i.key.as_str()).collect();
             Error::input(
                 "bump",
                 format!(
@@ -384,21 +388,23 @@ impl Bump {
                         Bump::Circular { length_m, .. }
                         | Bump::Parabolic { length_m, .. }
                         | Bump::Cosine { length_m, .. },
-                        "length_m",
+                        InputKey::LengthM,
                     ) => *length_m = v,
                     (
                         Bump::Circular { height_m, .. }
                         | Bump::Parabolic { height_m, .. }
                         | Bump::Cosine { height_m, .. }
                         | Bump::FlatTop { height_m, .. },
-                        "height_m",
+                        InputKey::HeightM,
                     ) => *height_m = v,
-                    (Bump::FlatTop { ramp_length_m, .. }, "ramp_length_m") => *ramp_length_m = v,
+                    (Bump::FlatTop { ramp_length_m, .. }, InputKey::RampLengthM) => {
+                        *ramp_length_m = v
+                    }
                     (
                         Bump::FlatTop {
                             plateau_length_m, ..
                         },
-                        "plateau_length_m",
+                        InputKey::PlateauLengthM,
                     ) => *plateau_length_m = v,
                     _ => unreachable!("every length input of a shape is matched above"),
                 }

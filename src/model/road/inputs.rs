@@ -2,6 +2,10 @@
 //! line, a bump file) is generated from them: one [`ShapeInput`] per field, keyed by an
 //! [`InputKey`].
 
+use std::fmt;
+
+use serde::Serialize;
+
 use crate::error::{Error, Result, at_least, at_most, num, require_finite};
 use crate::model::road::flat_top::{MIN_RAMP_LENGTH_M, RampShape};
 use crate::model::road::limits::{
@@ -21,6 +25,65 @@ pub enum Shape {
     FlatTop,
     /// Points read from a file.
     Profile,
+}
+
+/// The key of a shape input: how the model, bump files and JSON name it. Written as text in
+/// one place only, [`InputKey::as_str`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum InputKey {
+    /// The length along the road of a hump (m).
+    LengthM,
+    /// The height of a hump's crest or a flat-top's plateau (m).
+    HeightM,
+    /// The length of each of a flat-top's ramps (m).
+    RampLengthM,
+    /// The length of a flat-top's plateau (m).
+    PlateauLengthM,
+    /// How a flat-top's ramps rise.
+    RampShape,
+    /// The file a profile's points come from.
+    File,
+}
+
+impl InputKey {
+    /// Every key, in the order the shapes list their inputs.
+    pub const ALL: [InputKey; 6] = [
+        InputKey::LengthM,
+        InputKey::HeightM,
+        InputKey::RampLengthM,
+        InputKey::PlateauLengthM,
+        InputKey::RampShape,
+        InputKey::File,
+    ];
+
+    /// The key as bump files and JSON reports write it (`ramp_length_m`).
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            InputKey::LengthM => "length_m",
+            InputKey::HeightM => "height_m",
+            InputKey::RampLengthM => "ramp_length_m",
+            InputKey::PlateauLengthM => "plateau_length_m",
+            InputKey::RampShape => "ramp_shape",
+            InputKey::File => "file",
+        }
+    }
+
+    /// The key written as `text` ([`InputKey::as_str`]), exactly.
+    pub fn from_text(text: &str) -> Option<InputKey> {
+        InputKey::ALL.into_iter().find(|key| key.as_str() == text)
+    }
+}
+
+impl fmt::Display for InputKey {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl Serialize for InputKey {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.as_str())
+    }
 }
 
 /// What a form field holds.
@@ -54,12 +117,12 @@ pub enum InputKind {
 /// One input of a shape, as a form shows it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ShapeInput {
-    /// Key in JSON reports and bump files (`ramp_length_m`), and for [`Bump::input`].
-    pub key: &'static str,
-    /// Name in messages (`ramp length`).
+    /// Key in JSON reports and bump files (`ramp_length_m`), and for
+    /// [`Bump::input`](crate::model::road::bump::Bump::input).
+    pub key: InputKey,
+    /// Name in messages and forms (`ramp length`); a front end maps it to its own words (the
+    /// command line to its flag, `--ramp-length`).
     pub field: &'static str,
-    /// The command-line flag (`--ramp-length`).
-    pub flag: &'static str,
     /// Unit for display (`m`, or empty).
     pub unit: &'static str,
     /// What the field holds, its default and its static range.
@@ -101,9 +164,8 @@ pub enum InputValue {
 }
 
 const fn length_input(
-    key: &'static str,
+    key: InputKey,
     field: &'static str,
-    flag: &'static str,
     default_m: f64,
     (min_m, max_m): (f64, f64),
     range: &'static str,
@@ -111,7 +173,6 @@ const fn length_input(
     ShapeInput {
         key,
         field,
-        flag,
         unit: "m",
         kind: InputKind::Length {
             default_m,
@@ -126,17 +187,15 @@ const fn length_input(
 /// Length and height of the humps, defaulting to the paper's 4 m × 6 cm example.
 const HUMP_INPUTS: &[ShapeInput] = &[
     length_input(
-        "length_m",
+        InputKey::LengthM,
         "length",
-        "--length",
         4.0,
         (MIN_BUMP_LENGTH_M, MAX_BUMP_LENGTH_M),
         "from 0.05 m to 200 m",
     ),
     length_input(
-        "height_m",
+        InputKey::HeightM,
         "height",
-        "--height",
         0.06,
         (MIN_BUMP_HEIGHT_M, MAX_BUMP_HEIGHT_M),
         "from 0.001 m to 1 m, and at most length/2",
@@ -147,33 +206,29 @@ const HUMP_INPUTS: &[ShapeInput] = &[
 /// (Orden FOM/3053/2008: 10 cm high, 4 m plateau, 2.5 m straight ramps).
 const FLAT_TOP_INPUTS: &[ShapeInput] = &[
     length_input(
-        "height_m",
+        InputKey::HeightM,
         "height",
-        "--height",
         0.10,
         (MIN_BUMP_HEIGHT_M, MAX_BUMP_HEIGHT_M),
         "from 0.001 m to 1 m, and at most the ramp length",
     ),
     length_input(
-        "ramp_length_m",
+        InputKey::RampLengthM,
         "ramp length",
-        "--ramp-length",
         2.5,
         (MIN_RAMP_LENGTH_M, MAX_BUMP_LENGTH_M / 2.0),
         "from 0.01 m to 100 m, and at least the height",
     ),
     length_input(
-        "plateau_length_m",
+        InputKey::PlateauLengthM,
         "plateau length",
-        "--plateau-length",
         4.0,
         (0.0, MAX_BUMP_LENGTH_M),
         "from 0 m to 200 m, the whole flat-top at most 200 m",
     ),
     ShapeInput {
-        key: "ramp_shape",
+        key: InputKey::RampShape,
         field: "ramp shape",
-        flag: "--ramp-shape",
         unit: "",
         kind: InputKind::Choice {
             options: RampShape::NAMES,
@@ -184,9 +239,8 @@ const FLAT_TOP_INPUTS: &[ShapeInput] = &[
 ];
 
 const PROFILE_INPUTS: &[ShapeInput] = &[ShapeInput {
-    key: "file",
+    key: InputKey::File,
     field: "profile file",
-    flag: "--profile-file",
     unit: "",
     kind: InputKind::File,
     range: "a CSV file of x,height pairs in metres, x increasing, starting and ending at height 0",
@@ -202,7 +256,7 @@ impl Shape {
         Shape::Profile,
     ];
 
-    /// The name used on the command line (`--shape`), in files and in JSON (`"shape"`).
+    /// The name used in files, in JSON (`"shape"`) and on the command line.
     pub fn name(self) -> &'static str {
         match self {
             Shape::Circular => "circular",
@@ -234,7 +288,7 @@ impl Shape {
     }
 
     /// One input by key.
-    pub fn input(self, key: &str) -> Option<&'static ShapeInput> {
+    pub fn input(self, key: InputKey) -> Option<&'static ShapeInput> {
         self.inputs().iter().find(|i| i.key == key)
     }
 

@@ -26,7 +26,7 @@ pub use circular::CircularSegment;
 pub use cosine::CosineHump;
 pub use envelope::{EnvelopedProfile, MAX_TYRE_RADIUS_M};
 pub use flat_top::{FlatTop, MIN_RAMP_LENGTH_M, RampShape};
-pub use inputs::{InputKind, InputValue, Shape, ShapeInput};
+pub use inputs::{InputKey, InputKind, InputValue, Shape, ShapeInput};
 pub use limits::{
     MAX_BUMP_HEIGHT_M, MAX_BUMP_LENGTH_M, MIN_BUMP_HEIGHT_M, MIN_BUMP_LENGTH_M, VERTICAL_SLOPE,
 };

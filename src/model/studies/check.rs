@@ -55,13 +55,14 @@ impl DesignCriteria {
         }
     }
 
-    /// Checks every value; the first problem is returned, naming the option.
+    /// Checks every value; the first problem is returned, naming the criterion (`design speed`,
+    /// `legal speed`, `speed step`, `discomfort limit`).
     pub fn validate(&self) -> Result<()> {
-        check_speed_kmh("design-speed", self.design_speed_kmh)?;
-        check_speed_kmh("legal-speed", self.legal_speed_kmh)?;
+        check_speed_kmh("design speed", self.design_speed_kmh)?;
+        check_speed_kmh("legal speed", self.legal_speed_kmh)?;
         if !at_least(self.legal_speed_kmh, self.design_speed_kmh) {
             return Err(Error::input(
-                "legal-speed",
+                "legal speed",
                 format!(
                     "{} km/h is below the design speed; it must be at least {} km/h and at most {MAX_SPEED_KMH} km/h",
                     num(self.legal_speed_kmh),
@@ -69,11 +70,11 @@ impl DesignCriteria {
                 ),
             ));
         }
-        require_positive("speed-step", self.speed_step_kmh, "km/h")?;
+        require_positive("speed step", self.speed_step_kmh, "km/h")?;
         let count = self.legal_speed_kmh / self.speed_step_kmh;
         if count > MAX_CHECKED_SPEEDS as f64 {
             return Err(Error::input(
-                "speed-step",
+                "speed step",
                 format!(
                     "{} km/h would check {count:.0} speeds; it must be at least {} km/h (at most {MAX_CHECKED_SPEEDS} speeds)",
                     self.speed_step_kmh,
@@ -81,7 +82,7 @@ impl DesignCriteria {
                 ),
             ));
         }
-        require_positive("discomfort-limit", self.discomfort_limit_mps2, "m/s²")?;
+        require_positive("discomfort limit", self.discomfort_limit_mps2, "m/s²")?;
         Ok(())
     }
 
@@ -273,7 +274,7 @@ mod tests {
         criteria.legal_speed_kmh = 20.0;
         let err = criteria.validate().unwrap_err().to_string();
         assert!(
-            err.contains("legal-speed") && err.contains("at least 30"),
+            err.contains("legal speed") && err.contains("at least 30"),
             "{err}"
         );
         let mut criteria = DesignCriteria::new(30.0);
@@ -283,7 +284,7 @@ mod tests {
                 .validate()
                 .unwrap_err()
                 .to_string()
-                .contains("speed-step")
+                .contains("speed step")
         );
         criteria.speed_step_kmh = 1e-4;
         assert!(
@@ -291,14 +292,14 @@ mod tests {
                 .validate()
                 .unwrap_err()
                 .to_string()
-                .contains("speed-step")
+                .contains("speed step")
         );
         assert!(
             DesignCriteria::new(-5.0)
                 .validate()
                 .unwrap_err()
                 .to_string()
-                .contains("design-speed")
+                .contains("design speed")
         );
         assert!(DesignCriteria::new(30.0).validate().is_ok());
     }

@@ -6,7 +6,7 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::model::metrics::Peaks;
 use crate::model::response::Response;
-use crate::model::road::inputs::InputValue;
+use crate::model::road::inputs::{InputKey, InputValue};
 use crate::model::scenario::{Scenario, kmh_to_mps};
 use crate::model::simulate::Simulator;
 
@@ -39,6 +39,15 @@ impl SweepVariable {
         }
     }
 
+    /// The bump input this variable sets; `None` for the speed.
+    pub fn input(self) -> Option<InputKey> {
+        match self {
+            SweepVariable::Speed => None,
+            SweepVariable::Height => Some(InputKey::HeightM),
+            SweepVariable::Length => Some(InputKey::LengthM),
+        }
+    }
+
     /// Unit of the swept values.
     pub fn unit(self) -> &'static str {
         match self {
@@ -59,12 +68,11 @@ impl SweepVariable {
     /// A copy of the scenario with the variable set to `value` (km/h or m), checked.
     pub fn apply(self, scenario: &Scenario, value: f64) -> Result<Scenario> {
         let mut out = scenario.clone();
-        match self {
-            SweepVariable::Speed => out.speed_mps = kmh_to_mps(value),
+        match self.input() {
+            None => out.speed_mps = kmh_to_mps(value),
             // The shape checks the new dimension (a flat-top has no single length to set, a
             // measured profile neither length nor height).
-            SweepVariable::Height => out.bump.set_input("height_m", InputValue::Length(value))?,
-            SweepVariable::Length => out.bump.set_input("length_m", InputValue::Length(value))?,
+            Some(key) => out.bump.set_input(key, InputValue::Length(value))?,
         }
         out.validate()?;
         Ok(out)
