@@ -1,6 +1,6 @@
 //! The command line: argument definitions, turning arguments into scenarios, and dispatch.
 //!
-//! Values are taken as text and parsed by [`crate::units`], so that the command line, the
+//! Values are taken as text and parsed by `crate::units`, so that the command line, the
 //! terminal UI and vehicle files share one set of parsers and one style of error message.
 
 use std::io::{IsTerminal, Write};

@@ -19,22 +19,35 @@
 //! assert!(!assessment.safety.any_airborne());
 //! ```
 
+//!
+//! The root re-exports what a caller needs to build a scenario, run it and read the result; the
+//! layers of the model ([`model`]) hold the rest: [`model::road`] (every bump shape and its
+//! inputs), [`model::studies`] (sweep, sensitivity, validation, design check), the half-car's
+//! equations ([`model::halfcar`], [`model::discretization`]) and their limits
+//! ([`model::scenario`]). Running many scenarios on threads ([`batch`]) stays outside the pure
+//! model, as do files ([`presets`], [`bumps`], [`files`]) and the two front ends ([`cli`],
+//! [`tui`]).
+
+// The pure model.
+pub mod error;
+mod finite;
+pub mod model;
+
+// Files, threads and the front ends over the model.
 pub mod batch;
 pub mod bumps;
 pub mod cli;
-pub mod error;
 pub mod files;
-pub mod finite;
 #[doc(hidden)]
 pub mod fuzzing;
-pub mod model;
 pub mod presets;
 pub mod progress;
-pub mod reference;
-pub mod report;
+mod reference;
+mod report;
 pub mod tui;
-pub mod units;
+mod units;
 
+// The scenario, its run and its result.
 pub use error::{Error, Result};
 pub use model::assess::{Assessment, assess};
 pub use model::comfort::{Comfort, ComfortBand, ComfortReaction, WkFilter};

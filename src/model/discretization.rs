@@ -2,7 +2,7 @@
 //! the discrete-time system for a road input that varies linearly between samples (first-order
 //! hold, as scipy's `cont2discrete(..., method="foh")`). Here too: the guard on the exponent
 //! that keeps the exponential finite and terminating, the one first-order-hold step shared with
-//! the unilateral contact model ([`foh_step`]), and the run of the discrete system with its
+//! the unilateral contact model ([`FohStep`]), and the run of the discrete system with its
 //! AVX2 build.
 
 use nalgebra::{Const, DimMin, SMatrix, SVector};
@@ -28,7 +28,7 @@ pub struct Discretization {
     pub gamma0: InputMatrix,
     /// Weight of the input at the end of the step.
     pub gamma1: InputMatrix,
-    /// Output matrix C: rows in [`Signal`] order, then the bounce z_s.
+    /// Output matrix C: rows in [`Signal`](crate::model::halfcar::Signal) order, then the bounce z_s.
     pub output: TrackedMatrix,
     /// Outputs of a block of [`FREE_BLOCK`] samples of free motion, `C Φʲ` for j = 0..B,
     /// signal-major: row `signal·B + j`.
@@ -44,10 +44,11 @@ impl Discretization {
     ///
     /// With `u(t) = u[k] + (u[k+1] − u[k])·τ` on the step (τ ∈ [0, 1]), the augmented system
     /// `d/dτ [x; u; Δu] = [[A·dt, B·dt, 0], [0, 0, I], [0, 0, 0]] · [x; u; Δu]` is autonomous,
-    /// and its exponential holds Φ, Γ₁' (weight of u[k]) and Γ₂' (weight of Δu). Then
+    /// and its exponential holds Φ, Γ₁' (weight of `u[k]`) and Γ₂' (weight of Δu). Then
     /// Γ₀ = Γ₁' − Γ₂' and Γ₁ = Γ₂'.
     ///
-    /// The step is [`FohStep::checked`]: the exponent is checked first ([`check_exponent`]) and
+    /// The step is [`FohStep::checked`]: the exponent is checked first (its norm against
+    /// [`MAX_EXPONENT_NORM`]) and
     /// the result after, so that a vehicle and step whose motion cannot be resolved is an error,
     /// never an endless computation or a NaN.
     pub fn new(halfcar: &HalfCar, time_step_s: f64) -> Result<Self> {
@@ -81,7 +82,7 @@ impl Discretization {
     }
 
     /// Runs the discrete system from the state `x0` over the sampled road inputs and returns the
-    /// tracked series: one `Vec` per [`Signal`], then the bounce z_s.
+    /// tracked series: one `Vec` per [`Signal`](crate::model::halfcar::Signal), then the bounce z_s.
     /// `road_front` and `road_rear` have equal lengths.
     ///
     /// Three phases, the same equations throughout: at rest before any input (the outputs are
@@ -200,7 +201,7 @@ impl Discretization {
 /// One exact first-order-hold step of a linear system `ẋ = A x + B u` with `I` inputs, for an
 /// input linear in time across the step: `x⁺ = Φ x + Γ₀ u₀ + Γ₁ u₁`. The half-car
 /// ([`Discretization`]) and each contact state of the unilateral tyre
-/// ([`crate::model::contact`], with a third, constant input) are stepped by it.
+/// (with a third, constant input) are stepped by it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FohStep<const I: usize> {
     /// State transition Φ = e^{A·h}.
@@ -258,7 +259,7 @@ impl<const I: usize> FohStep<I> {
     }
 
     /// [`FohStep::new`] with the exponent checked before its exponential is taken
-    /// ([`check_exponent`]) and the result after ([`check_exponential`]).
+    /// (its norm at most [`MAX_EXPONENT_NORM`]) and the result after (every entry finite).
     pub fn checked<const AUG: usize>(
         a: &StateMatrix,
         b: &SMatrix<f64, STATES, I>,

@@ -15,18 +15,18 @@
 //! vehicle     road/                                   what is driven over what
 //! ```
 
-pub mod assess;
+pub(crate) mod assess;
 pub mod comfort;
-pub mod contact;
+pub(crate) mod contact;
 pub mod discretization;
-pub mod filter;
+pub(crate) mod filter;
 pub mod halfcar;
 pub mod metrics;
-pub mod response;
+pub(crate) mod response;
 pub mod road;
 pub mod safety;
 pub mod scenario;
-pub mod simulate;
+pub(crate) mod simulate;
 pub mod studies;
 pub mod tyre;
 pub mod vehicle;

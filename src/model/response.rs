@@ -10,7 +10,7 @@ use crate::model::metrics::{self, Oscillation, Peak, Peaks};
 use crate::model::scenario::WheelEvents;
 
 /// The simulated response: time series of the four signals and the road under each wheel,
-/// sampled every `time_step_s` from t = 0 (at rest, front wheel [`LEAD_IN_M`] before the bump).
+/// sampled every `time_step_s` from t = 0 (at rest, front wheel [`LEAD_IN_M`](crate::model::scenario::LEAD_IN_M) before the bump).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Response {
     /// Sample spacing (s).
@@ -31,7 +31,7 @@ pub struct Response {
     pub road_rear_m: Vec<f64>,
     /// Bounce z_s of the centre of gravity from static equilibrium, up (m). With the
     /// compressions and the pitch it places the wheels, and so gives the tyre loads (see
-    /// [`crate::model::assess`]).
+    /// [`crate::assess`]).
     pub bounce_m: Vec<f64>,
     /// The tyre model the run used.
     pub tyre_contact: TyreContact,
@@ -55,7 +55,7 @@ impl Response {
         self.t_s.len()
     }
 
-    /// True when there are no samples (never for a response from [`simulate`]).
+    /// True when there are no samples (never for a response from [`crate::simulate`]).
     pub fn is_empty(&self) -> bool {
         self.t_s.is_empty()
     }

@@ -4,7 +4,7 @@
 //! static share of the weight plus its stiffness times the change of its deflection:
 //! `F = F₀ + k₂·(z_r − z_u)`, with `z_r` the road under the wheel and `z_u` the wheel. The
 //! paper's linear tyre lets `F` go negative (the road pulling the wheel down); a real tyre
-//! cannot pull, so a negative `F` means the wheel has left the road (see [`crate::model::contact`]).
+//! cannot pull, so a negative `F` means the wheel has left the road (see [`crate::TyreContact`]).
 
 use crate::model::contact::TyreContact;
 use crate::model::response::Response;

@@ -96,7 +96,7 @@ pub enum AxleSide {
 /// The ranges are wide enough for anything from a motorcycle to a 40 t truck or a 12 m bus,
 /// and narrow enough that the model's matrices stay well conditioned: inside them the fastest
 /// motion (a 1 kg wheel on a 10⁸ N/m tyre) keeps the matrix exponential's exponent below
-/// about 2·10⁵ at the default 1 ms step (see [`crate::model::simulate::MAX_EXPONENT_NORM`]).
+/// about 2·10⁵ at the default 1 ms step (see [`crate::model::discretization::MAX_EXPONENT_NORM`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bound {
     /// Smallest value allowed.

@@ -133,7 +133,7 @@ pub struct ShapeInput {
 
 impl ShapeInput {
     /// Checks a candidate length against this input's static range (limits that depend on other
-    /// fields are checked by [`Bump::validate`]).
+    /// fields are checked by [`Bump::validate`](crate::model::road::bump::Bump::validate)).
     pub fn check_length(&self, value_m: f64) -> Result<f64> {
         require_finite(self.field, value_m)?;
         if let InputKind::Length { min_m, max_m, .. } = self.kind
