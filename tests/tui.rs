@@ -527,7 +527,7 @@ fn validation_view_shows_table_3_and_the_selected_case() {
     };
     // The same numbers as the library's evaluation of the embedded table.
     let table = bumpsim::presets::paper_table3().unwrap();
-    let expected = bumpsim::model::validation::evaluate(
+    let expected = bumpsim::model::studies::validation::evaluate(
         &table.rows,
         &bumpsim::presets::vehicle("D").unwrap(),
         &Default::default(),
@@ -570,10 +570,7 @@ fn a_flat_top_with_enveloping_shows_the_bump_and_the_tyre_profile() {
     for _ in 0..3 {
         h.press(KeyCode::Right); // parabolic, cosine, flat-top
     }
-    assert_eq!(
-        h.app.inputs.values.bump.shape(),
-        bumpsim::model::shapes::Shape::FlatTop
-    );
+    assert_eq!(h.app.inputs.values.bump.shape(), bumpsim::Shape::FlatTop);
     while h.app.inputs.field != bumpsim::tui::app::Field::Enveloping {
         h.press(KeyCode::Down);
     }
@@ -596,7 +593,10 @@ fn a_flat_top_with_enveloping_shows_the_bump_and_the_tyre_profile() {
 fn d_on_the_90cm_module(h: &mut Harness) {
     h.press(KeyCode::Down); // D
     h.press(KeyCode::Tab);
-    for (field, value) in [("length_m", "90cm"), ("height_m", "10cm")] {
+    for (field, value) in [
+        (bumpsim::InputKey::LengthM, "90cm"),
+        (bumpsim::InputKey::HeightM, "10cm"),
+    ] {
         while h.app.inputs.field != bumpsim::tui::app::Field::Dimension(field) {
             h.press(KeyCode::Down);
         }

@@ -13,8 +13,8 @@ pub mod validation;
 
 pub use crate::format::{printable, trim_float};
 
-use crate::model::bump::{Bump, ProfileMode};
-use crate::model::simulate::Scenario;
+use crate::model::road::{Bump, ProfileMode};
+use crate::model::scenario::Scenario;
 use crate::presets;
 use crate::reference::{self, Table2Row};
 

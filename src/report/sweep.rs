@@ -11,19 +11,15 @@ use serde_json::{Value, json};
 use crate::batch::SweepRow;
 use crate::error::{Error, Result};
 use crate::model::halfcar::Signal;
-use crate::model::sensitivity::{Sensitivity, SensitivityRow};
-use crate::model::simulate::Scenario;
-use crate::model::sweep::{SweepPoint, SweepVariable};
+use crate::model::scenario::Scenario;
+use crate::model::studies::sensitivity::{Sensitivity, SensitivityRow};
+use crate::model::studies::sweep::{SweepPoint, SweepVariable};
 use crate::report::csv::csv_text;
 use crate::report::{describe_bump, describe_road, printable, trim_float};
 
 /// JSON/CSV key of a swept value (`speed_kmh`, `height_m`, `length_m`).
 fn value_key(variable: SweepVariable) -> &'static str {
-    match variable {
-        SweepVariable::Speed => "speed_kmh",
-        SweepVariable::Height => "height_m",
-        SweepVariable::Length => "length_m",
-    }
+    variable.input().map_or("speed_kmh", |key| key.as_str())
 }
 
 /// What writing a sweep as it is computed can fail with: a point that could not be computed,
@@ -368,8 +364,8 @@ pub fn sensitivity_csv(analysis: &Sensitivity, signal: Signal) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::bump::{Bump, ProfileMode};
     use crate::model::metrics::Peaks;
+    use crate::model::road::{Bump, ProfileMode};
     use crate::presets;
     use std::rc::Rc;
 

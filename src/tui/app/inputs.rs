@@ -3,10 +3,11 @@
 
 use crate::bumps::BumpPreset;
 use crate::error::Error;
-use crate::model::bump::{Bump, ProfileMode};
 use crate::model::contact::TyreContact;
-use crate::model::shapes::{InputKind, InputValue, Shape, ShapeInput};
-use crate::model::simulate::{Scenario, mps_to_kmh};
+use crate::model::road::InputKey;
+use crate::model::road::{Bump, ProfileMode};
+use crate::model::road::{InputKind, InputValue, Shape, ShapeInput};
+use crate::model::scenario::{Scenario, mps_to_kmh};
 use crate::model::vehicle::Vehicle;
 use crate::tui::app::editor::{Editor, Typed};
 use crate::tui::app::{Effect, position, step_index};
@@ -23,7 +24,7 @@ pub enum Field {
     /// The bump's shape (or a CSV profile, typed).
     Shape,
     /// One of the shape's own inputs, by key (`length_m`, `height_m`, `ramp_length_m`, …).
-    Dimension(&'static str),
+    Dimension(InputKey),
     /// Vehicle speed.
     Speed,
     /// Exact arc or the paper's discretization (circular bumps).
@@ -42,7 +43,7 @@ impl Field {
         match self {
             Field::Preset => "preset",
             Field::Shape => "shape",
-            Field::Dimension(key) => shape_input(key).map_or(key, |input| input.field),
+            Field::Dimension(key) => shape_input(key).map_or(key.as_str(), |input| input.field),
             Field::Speed => "speed",
             Field::Profile => "profile",
             Field::Points => "points",
@@ -54,7 +55,7 @@ impl Field {
     /// (coarse, fine) step of a numeric field.
     fn steps(self) -> (f64, f64) {
         match self {
-            Field::Dimension("height_m") => (0.01, 0.001),
+            Field::Dimension(InputKey::HeightM) => (0.01, 0.001),
             Field::Dimension(_) => (0.1, 0.01),
             Field::Speed => (5.0, 1.0),
             _ => (1.0, 1.0),
@@ -75,7 +76,7 @@ impl Field {
 }
 
 /// The description of a shape input by key (the same key means the same input in every shape).
-fn shape_input(key: &str) -> Option<&'static ShapeInput> {
+fn shape_input(key: InputKey) -> Option<&'static ShapeInput> {
     Shape::ALL.iter().find_map(|shape| shape.input(key))
 }
 
@@ -223,7 +224,7 @@ impl Default for InputsPane {
     fn default() -> Self {
         InputsPane {
             values: Inputs::default(),
-            field: Field::Dimension("length_m"),
+            field: Field::Dimension(InputKey::LengthM),
             editor: None,
             error: None,
             presets: crate::bumps::builtin_bumps(),
@@ -478,7 +479,7 @@ impl InputsPane {
                     })
                 }
             },
-            Field::Dimension("file") => {
+            Field::Dimension(InputKey::File) => {
                 crate::bumps::load_profile_csv(std::path::Path::new(trimmed)).map(|bump| {
                     candidate.bump = bump;
                     candidate.preset = None;

@@ -60,7 +60,7 @@ use std::path::PathBuf;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use crate::error::Error;
-use crate::model::simulate::Scenario;
+use crate::model::scenario::Scenario;
 use crate::model::vehicle::Vehicle;
 use crate::tui::keys::{self, Action, Scope};
 use crate::tui::theme::Theme;

@@ -1,6 +1,6 @@
 //! The sensitivity tab: the relative step each input of the selected scenario moves by.
 
-use crate::model::simulate::Scenario;
+use crate::model::scenario::Scenario;
 use crate::tui::app::Effect;
 use crate::tui::keys::Action;
 use crate::tui::worker::Analysis;

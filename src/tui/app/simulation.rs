@@ -3,7 +3,8 @@
 //! charts show. The peaks pane and the status line read them too.
 
 use crate::model::assess::Assessment;
-use crate::model::simulate::{Response, Scenario};
+use crate::model::response::Response;
+use crate::model::scenario::Scenario;
 use crate::tui::app::Effect;
 use crate::tui::keys::Action;
 

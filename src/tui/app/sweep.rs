@@ -1,10 +1,11 @@
 //! The sweep tab: which input its peak is drawn against, and the cases that sweep needs.
 
 use crate::error::Error;
-use crate::model::bump::Bump;
-use crate::model::shapes::InputValue;
-use crate::model::simulate::Scenario;
-use crate::model::sweep::{self, SweepRange, SweepVariable};
+use crate::model::road::Bump;
+use crate::model::road::InputKey;
+use crate::model::road::InputValue;
+use crate::model::scenario::Scenario;
+use crate::model::studies::sweep::{self, SweepRange, SweepVariable};
 use crate::tui::app::inputs::Inputs;
 use crate::tui::app::{Effect, next};
 use crate::tui::keys::Action;
@@ -69,8 +70,8 @@ impl Sweep {
 pub fn sweepable(variable: SweepVariable, bump: &Bump) -> bool {
     match variable {
         SweepVariable::Speed => true,
-        SweepVariable::Height => bump.input("height_m").is_some(),
-        SweepVariable::Length => bump.input("length_m").is_some(),
+        SweepVariable::Height => bump.input(InputKey::HeightM).is_some(),
+        SweepVariable::Length => bump.input(InputKey::LengthM).is_some(),
     }
 }
 
@@ -89,7 +90,7 @@ pub fn sweep_values(variable: SweepVariable, inputs: &Inputs) -> Result<Vec<f64>
             ),
         ));
     }
-    let limit = match inputs.bump.input("ramp_length_m") {
+    let limit = match inputs.bump.input(InputKey::RampLengthM) {
         Some(InputValue::Length(ramp)) => ramp,
         _ => inputs.bump.length_m() / 2.0,
     };
@@ -142,7 +143,7 @@ mod tests {
     #[test]
     fn the_next_variable_skips_what_the_bump_lacks() {
         let flat_top = Bump::PAPER_EXAMPLE
-            .with_shape(crate::model::shapes::Shape::FlatTop)
+            .with_shape(crate::model::road::Shape::FlatTop)
             .unwrap();
         let mut sweep = Sweep::default();
         assert_eq!(

@@ -4,7 +4,7 @@
 use std::time::Duration;
 
 use crate::error::Error;
-use crate::model::simulate::Scenario;
+use crate::model::scenario::Scenario;
 use crate::tui::worker::{Analysis, Job, JobResult, Outcome, Request};
 
 /// A duration for the status line, in seconds to a tenth: "2", "0.2", "12.5".

@@ -2,10 +2,11 @@
 //! does with the worker's answers.
 
 use super::*;
-use crate::model::bump::Bump;
-use crate::model::shapes::Shape;
+use crate::model::road::Bump;
+use crate::model::road::InputKey;
+use crate::model::road::Shape;
 use crate::model::simulate::Simulator;
-use crate::model::sweep::SweepVariable;
+use crate::model::studies::sweep::SweepVariable;
 use crate::model::vehicle::PARAMETERS;
 use crate::presets;
 use crate::tui::worker::{Analysis, AnalysisResult};
@@ -66,7 +67,7 @@ fn q_quits_but_is_text_while_typing() {
 fn an_invalid_typed_value_keeps_the_previous_one_and_says_why() {
     let mut app = app();
     app.focus = Focus::Inputs;
-    app.inputs.field = Field::Dimension("height_m");
+    app.inputs.field = Field::Dimension(InputKey::HeightM);
     app.handle_key(press(KeyCode::Enter));
     app.handle_key(press(KeyCode::Backspace));
     app.handle_key(press(KeyCode::Backspace));
@@ -104,7 +105,7 @@ fn steps_are_per_field_and_refused_out_of_range() {
         state: KeyEventState::NONE,
     });
     assert_eq!(app.inputs.values.speed_kmh, 54.0);
-    app.inputs.field = Field::Dimension("height_m");
+    app.inputs.field = Field::Dimension(InputKey::HeightM);
     app.handle_key(press(KeyCode::Char('+')));
     assert!((app.inputs.values.bump.height_m() - 0.07).abs() < 1e-12);
     for _ in 0..10 {
@@ -200,7 +201,7 @@ fn tabs_ask_for_their_analysis_once() {
     let step = app.handle_key(press(KeyCode::Right)).unwrap();
     assert_eq!(step.job.analysis, None);
     // A new height changes the sweep.
-    app.inputs.field = Field::Dimension("height_m");
+    app.inputs.field = Field::Dimension(InputKey::HeightM);
     let step = app.handle_key(press(KeyCode::Right)).unwrap();
     assert!(step.job.analysis.is_some());
     let sensitivity = app.handle_key(press(KeyCode::Char('3'))).unwrap();
@@ -224,7 +225,10 @@ fn shapes_presets_and_the_tyre_are_inputs_too() {
     assert_eq!(request.job.scenarios[0].bump.shape(), Shape::Parabolic);
     assert_eq!(
         app.inputs.values.fields()[2..4],
-        [Field::Dimension("length_m"), Field::Dimension("height_m")]
+        [
+            Field::Dimension(InputKey::LengthM),
+            Field::Dimension(InputKey::HeightM)
+        ]
     );
     assert!(
         !app.inputs.values.fields().contains(&Field::Profile),
@@ -237,7 +241,7 @@ fn shapes_presets_and_the_tyre_are_inputs_too() {
         app.inputs
             .values
             .fields()
-            .contains(&Field::Dimension("ramp_shape"))
+            .contains(&Field::Dimension(InputKey::RampShape))
     );
     // A preset by name, typed; then the next one with →.
     app.inputs.field = Field::Preset;

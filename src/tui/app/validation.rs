@@ -2,8 +2,8 @@
 //! low-pass applied to the simulated acceleration.
 
 use crate::error::Error;
-use crate::model::bump::ProfileMode;
-use crate::model::validation::{ModelOptions, ValidationTable};
+use crate::model::road::ProfileMode;
+use crate::model::studies::validation::{ModelOptions, ValidationTable};
 use crate::model::vehicle::Vehicle;
 use crate::presets;
 use crate::tui::app::{Effect, next, step_index};

@@ -5,7 +5,7 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
-use crate::model::bump::{Bump, CircularSegment};
+use crate::model::road::{Bump, CircularSegment};
 use crate::tui::app::{Field, InputsPane};
 use crate::tui::theme::Theme;
 use crate::tui::view::pane;

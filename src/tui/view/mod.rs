@@ -38,7 +38,7 @@ use ratatui::style::Style;
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Borders, Paragraph, Wrap};
 
-use crate::model::simulate::Scenario;
+use crate::model::scenario::Scenario;
 use crate::tui::app::{App, Focus, Overlay, Tab, Vehicles};
 use crate::tui::theme::Theme;
 

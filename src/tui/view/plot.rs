@@ -8,7 +8,7 @@ use ratatui::widgets::{Axis, Chart, Dataset, GraphType, LegendPosition};
 
 use std::ops::Add;
 
-use crate::model::simulate::Response;
+use crate::model::response::Response;
 use crate::tui::theme::Theme;
 
 /// A chart against time from 0 to `t_end` with the legend top right, shown only when it takes

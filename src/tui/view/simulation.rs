@@ -8,7 +8,7 @@ use ratatui::widgets::{Dataset, GraphType, Paragraph};
 
 use crate::model::contact::Wheel;
 use crate::model::halfcar::Signal;
-use crate::model::simulate::Response;
+use crate::model::response::Response;
 use crate::tui::app::{Simulation, Vehicles};
 use crate::tui::theme::Theme;
 use crate::tui::view::plot::{

@@ -8,7 +8,7 @@ use ratatui::text::Line;
 use ratatui::widgets::Paragraph;
 
 use crate::format::trim_float;
-use crate::model::validation::ValidationReport;
+use crate::model::studies::validation::ValidationReport;
 use crate::tui::app::{Studies, Validation};
 use crate::tui::theme::Theme;
 use crate::tui::view::pane;

@@ -11,11 +11,12 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result, at_least, num, require_positive};
-use crate::model::bump::{Bump, ProfileMode};
 use crate::model::comfort::ComfortBand;
 use crate::model::contact::{TyreContact, Wheel};
+use crate::model::road::bump::{Bump, ProfileMode};
 use crate::model::safety::WarningKind;
-use crate::model::simulate::{MAX_SPEED_KMH, Scenario, Simulator, check_speed_kmh};
+use crate::model::scenario::{MAX_SPEED_KMH, Scenario, check_speed_kmh};
+use crate::model::simulate::Simulator;
 use crate::model::vehicle::{GRAVITY_MPS2, Vehicle};
 
 /// Discomfort limit on the peak vertical acceleration, in g (BRRC).
@@ -54,13 +55,14 @@ impl DesignCriteria {
         }
     }
 
-    /// Checks every value; the first problem is returned, naming the option.
+    /// Checks every value; the first problem is returned, naming the criterion (`design speed`,
+    /// `legal speed`, `speed step`, `discomfort limit`).
     pub fn validate(&self) -> Result<()> {
-        check_speed_kmh("design-speed", self.design_speed_kmh)?;
-        check_speed_kmh("legal-speed", self.legal_speed_kmh)?;
+        check_speed_kmh("design speed", self.design_speed_kmh)?;
+        check_speed_kmh("legal speed", self.legal_speed_kmh)?;
         if !at_least(self.legal_speed_kmh, self.design_speed_kmh) {
             return Err(Error::input(
-                "legal-speed",
+                "legal speed",
                 format!(
                     "{} km/h is below the design speed; it must be at least {} km/h and at most {MAX_SPEED_KMH} km/h",
                     crate::error::num_apart(self.legal_speed_kmh, self.design_speed_kmh),
@@ -68,11 +70,11 @@ impl DesignCriteria {
                 ),
             ));
         }
-        require_positive("speed-step", self.speed_step_kmh, "km/h")?;
+        require_positive("speed step", self.speed_step_kmh, "km/h")?;
         let count = self.legal_speed_kmh / self.speed_step_kmh;
         if count > MAX_CHECKED_SPEEDS as f64 {
             return Err(Error::input(
-                "speed-step",
+                "speed step",
                 format!(
                     "{} km/h would check {count:.0} speeds; it must be at least {} km/h (at most {MAX_CHECKED_SPEEDS} speeds)",
                     self.speed_step_kmh,
@@ -80,7 +82,7 @@ impl DesignCriteria {
                 ),
             ));
         }
-        require_positive("discomfort-limit", self.discomfort_limit_mps2, "m/s²")?;
+        require_positive("discomfort limit", self.discomfort_limit_mps2, "m/s²")?;
         Ok(())
     }
 
@@ -198,7 +200,7 @@ pub fn check_vehicle_with_progress(
     scenario.tyre_contact = criteria.tyre_contact;
     let mut speeds = Vec::new();
     for speed_kmh in criteria.speeds_kmh() {
-        scenario.speed_mps = crate::model::simulate::kmh_to_mps(speed_kmh);
+        scenario.speed_mps = crate::model::scenario::kmh_to_mps(speed_kmh);
         let response = simulator.simulate(&scenario)?;
         let assessment = simulator.assess(vehicle, &response);
         assessment.check_finite()?;
@@ -272,7 +274,7 @@ mod tests {
         criteria.legal_speed_kmh = 20.0;
         let err = criteria.validate().unwrap_err().to_string();
         assert!(
-            err.contains("legal-speed") && err.contains("at least 30"),
+            err.contains("legal speed") && err.contains("at least 30"),
             "{err}"
         );
         let mut criteria = DesignCriteria::new(30.0);
@@ -282,7 +284,7 @@ mod tests {
                 .validate()
                 .unwrap_err()
                 .to_string()
-                .contains("speed-step")
+                .contains("speed step")
         );
         criteria.speed_step_kmh = 1e-4;
         assert!(
@@ -290,14 +292,14 @@ mod tests {
                 .validate()
                 .unwrap_err()
                 .to_string()
-                .contains("speed-step")
+                .contains("speed step")
         );
         assert!(
             DesignCriteria::new(-5.0)
                 .validate()
                 .unwrap_err()
                 .to_string()
-                .contains("design-speed")
+                .contains("design speed")
         );
         assert!(DesignCriteria::new(30.0).validate().is_ok());
     }
