@@ -6,7 +6,7 @@ use std::fmt;
 
 use serde::Serialize;
 
-use crate::error::{Error, Result, at_least, at_most, num, require_finite};
+use crate::error::{Error, Result, at_least, at_most, require_finite};
 use crate::model::road::flat_top::{MIN_RAMP_LENGTH_M, RampShape};
 use crate::model::road::limits::{
     MAX_BUMP_HEIGHT_M, MAX_BUMP_LENGTH_M, MIN_BUMP_HEIGHT_M, MIN_BUMP_LENGTH_M,
