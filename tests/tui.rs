@@ -131,17 +131,24 @@ fn help_overlay_lists_every_binding() {
     h.press(KeyCode::Char('?'));
     // Everything there is to see, scrolling down to the end.
     let mut text = h.text();
-    for _ in 0..20 {
+    for _ in 0..40 {
         h.press(KeyCode::Down);
         text.push_str(&h.text());
     }
     // Long descriptions wrap: their first three words share a line with the keys.
+    // The key column is as wide as the widest key label, plus two spaces.
+    let width = bumpsim::tui::keys::BINDINGS
+        .iter()
+        .map(|b| b.keys_label().chars().count())
+        .max()
+        .unwrap()
+        + 2;
     for binding in bumpsim::tui::keys::BINDINGS {
         let start: Vec<&str> = binding.help.split_whitespace().take(3).collect();
-        let line = format!("{:<11}{}", binding.keys_label(), start.join(" "));
+        let line = format!("{:<width$}{}", binding.keys_label(), start.join(" "));
         assert!(text.contains(&line), "help lacks `{line}`:\n{text}");
     }
-    for _ in 0..20 {
+    for _ in 0..40 {
         h.press(KeyCode::Up);
     }
     insta::assert_snapshot!("help_120x40", h.frame());
@@ -226,7 +233,7 @@ fn an_invalid_entry_shows_its_message_in_place() {
         "the previous value stays"
     );
     let text = h.text();
-    assert!(text.contains("3m▏"), "{text}");
+    assert!(text.contains("3m"), "{text}");
     assert!(text.contains("invalid height"), "{text}");
     insta::assert_snapshot!("invalid_height_100x30", h.frame());
 }

@@ -68,6 +68,23 @@ pub enum Action {
     SmallerStep,
     /// Larger sensitivity step.
     LargerStep,
+    /// Go back: return the focus to the vehicle list (Esc outside text entry and overlays;
+    /// it never quits).
+    Back,
+    /// Move the typing cursor one character left.
+    CursorLeft,
+    /// Move the typing cursor one character right.
+    CursorRight,
+    /// Move the typing cursor to the start.
+    CursorStart,
+    /// Move the typing cursor to the end.
+    CursorEnd,
+    /// Delete the character under the cursor.
+    DeleteForward,
+    /// Delete everything before the cursor.
+    DeleteToStart,
+    /// Delete the word before the cursor.
+    DeleteWord,
 }
 
 /// Where a binding applies.
@@ -175,11 +192,18 @@ pub const BINDINGS: &[Binding] = &[
         hint: None,
     },
     Binding {
-        keys: &[ch('q'), key(KeyCode::Esc)],
+        keys: &[ch('q')],
         action: Action::Quit,
         scope: Scope::Global,
         help: "quit",
         hint: Some("quit"),
+    },
+    Binding {
+        keys: &[key(KeyCode::Esc)],
+        action: Action::Back,
+        scope: Scope::Global,
+        help: "back to the vehicle list (Esc closes and cancels; it never quits)",
+        hint: None,
     },
     Binding {
         keys: &[ch('?')],
@@ -327,6 +351,55 @@ pub const BINDINGS: &[Binding] = &[
         scope: Scope::Editing,
         help: "cancel; the previous value stays",
         hint: Some("cancel"),
+    },
+    Binding {
+        keys: &[key(KeyCode::Left)],
+        action: Action::CursorLeft,
+        scope: Scope::Editing,
+        help: "move the cursor left (the first key typed replaces the whole value)",
+        hint: None,
+    },
+    Binding {
+        keys: &[key(KeyCode::Right)],
+        action: Action::CursorRight,
+        scope: Scope::Editing,
+        help: "move the cursor right",
+        hint: None,
+    },
+    Binding {
+        keys: &[key(KeyCode::Home), ctrl('a')],
+        action: Action::CursorStart,
+        scope: Scope::Editing,
+        help: "move the cursor to the start",
+        hint: None,
+    },
+    Binding {
+        keys: &[key(KeyCode::End), ctrl('e')],
+        action: Action::CursorEnd,
+        scope: Scope::Editing,
+        help: "move the cursor to the end",
+        hint: None,
+    },
+    Binding {
+        keys: &[key(KeyCode::Delete)],
+        action: Action::DeleteForward,
+        scope: Scope::Editing,
+        help: "delete the character under the cursor",
+        hint: None,
+    },
+    Binding {
+        keys: &[ctrl('u')],
+        action: Action::DeleteToStart,
+        scope: Scope::Editing,
+        help: "delete everything before the cursor",
+        hint: None,
+    },
+    Binding {
+        keys: &[ctrl('w')],
+        action: Action::DeleteWord,
+        scope: Scope::Editing,
+        help: "delete the word before the cursor",
+        hint: None,
     },
     Binding {
         keys: &[ctrl('s')],

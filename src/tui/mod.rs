@@ -66,17 +66,21 @@ pub fn run(options: Options) -> io::Result<()> {
     // Before raw mode, so that no signal can leave the terminal unrestored.
     let signals = SignalHandlers::install(events.clone())?;
     let mut terminal = ratatui::try_init()?;
+    // Pasted text arrives as one event, typed into the value being edited.
+    let _ = execute!(io::stdout(), event::EnableBracketedPaste);
     install_panic_hook();
     let result = event_loop(&mut terminal, &mut app, events, &inbox, &signals.received);
     match result {
         Ok(Exit::Signal(signal)) => {
             // As `ratatui::restore` and dropping the terminal do, but silent: after a hang-up
             // there may be no terminal left to restore, nor anyone to tell.
+            let _ = execute!(io::stdout(), event::DisableBracketedPaste);
             let _ = ratatui::try_restore();
             let _ = execute!(io::stdout(), cursor::Show);
             die_by(signal)
         }
         result => {
+            let _ = execute!(io::stdout(), event::DisableBracketedPaste);
             ratatui::restore();
             drop(signals);
             result.map(|_| ())
@@ -204,6 +208,7 @@ fn handle(event: Event, app: &mut App, worker: &Worker) -> io::Result<bool> {
             }
             Ok(true)
         }
+        Event::Terminal(TerminalEvent::Paste(text)) => Ok(app.paste(&text)),
         Event::Terminal(TerminalEvent::Resize(..)) => Ok(true),
         Event::Terminal(_) => Ok(false),
         Event::Worker(message) => {

@@ -63,6 +63,16 @@ impl Field {
     }
 
     /// Whether Enter steps to the next choice instead of opening an editor.
+    /// Whether the field holds a number that can be typed straight away (a digit opens its
+    /// editor with that digit).
+    pub fn takes_digits(self) -> bool {
+        matches!(self, Field::Speed | Field::Points)
+            || matches!(self, Field::Dimension(key) if matches!(
+                shape_input(key).map(|i| i.kind),
+                Some(InputKind::Length { .. })
+            ))
+    }
+
     fn cycles(self) -> bool {
         match self {
             Field::Profile | Field::Enveloping | Field::Contact => true,
@@ -248,6 +258,18 @@ impl InputsPane {
             .as_ref()
             .and_then(|e| e.error.clone())
             .or_else(|| self.error.clone())
+    }
+
+    /// Starts typing a new value for the selected field with `first` (a digit or a decimal
+    /// point typed while the field is selected): the number typed replaces the value, and the
+    /// key never reaches a binding (so `3` here is text, not the sensitivity view). False when
+    /// the field does not take numbers.
+    pub fn begin_typing(&mut self, first: char) -> bool {
+        if self.editor.is_some() || !self.field.takes_digits() {
+            return false;
+        }
+        self.editor = Some(Editor::typed(first));
+        true
     }
 
     /// Applies an action of the inputs scope. Every new value is checked as a scenario with

@@ -311,14 +311,46 @@ impl App {
             self.should_quit = true;
             return None;
         }
+        let digit = match key.code {
+            KeyCode::Char(c)
+                if (c.is_ascii_digit() || c == '.')
+                    && !key.modifiers.contains(KeyModifiers::CONTROL) =>
+            {
+                Some(c)
+            }
+            _ => None,
+        };
         let effect = if self.is_typing() {
             self.type_key(key)
+        } else if let Some(c) = digit
+            && self.overlay.is_none()
+            && self.focus == Focus::Inputs
+            && self.inputs.begin_typing(c)
+        {
+            // A number typed on a numeric field is its new value, not a view switch.
+            Effect::NONE
         } else {
             let binding = keys::binding_for(&key, &self.scopes())?;
             self.notice = None;
             self.dispatch(binding.scope, binding.action)
         };
         self.follow(effect)
+    }
+
+    /// Inserts pasted text into the value being typed; returns whether anything changed (a
+    /// paste outside text entry is ignored, never read as keys).
+    pub fn paste(&mut self, text: &str) -> bool {
+        if let Some(editor) = self.inputs.editor.as_mut() {
+            editor.insert(text);
+            return true;
+        }
+        if let Some(Overlay::Form(form)) = &mut self.overlay
+            && let Some(editor) = form.editor.as_mut()
+        {
+            editor.insert(text);
+            return true;
+        }
+        false
     }
 
     /// Gives a key to the editor that is open.
@@ -399,6 +431,7 @@ impl App {
                 return Effect::RECOMPUTE;
             }
             Action::MarkCategories => return self.vehicles.mark_categories(),
+            Action::Back => self.focus = Focus::Vehicles,
             _ => {}
         }
         Effect::NONE

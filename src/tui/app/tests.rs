@@ -53,7 +53,8 @@ fn q_quits_but_is_text_while_typing() {
     assert!(app.inputs.editor.is_some());
     type_text(&mut app, "q");
     assert!(!app.should_quit);
-    assert_eq!(app.inputs.editor.as_ref().unwrap().text, "4q");
+    // The value opens selected: the first key typed replaces it.
+    assert_eq!(app.inputs.editor.as_ref().unwrap().text, "q");
     app.handle_key(press(KeyCode::Esc));
     assert!(
         app.inputs.editor.is_none() && !app.should_quit,
@@ -204,6 +205,11 @@ fn tabs_ask_for_their_analysis_once() {
     app.inputs.field = Field::Dimension(InputKey::HeightM);
     let step = app.handle_key(press(KeyCode::Right)).unwrap();
     assert!(step.job.analysis.is_some());
+    // A digit on a numeric field is typed, not a view switch; from the vehicle list it is.
+    assert_eq!(app.handle_key(press(KeyCode::Char('3'))), None);
+    assert_eq!(app.inputs.editor.as_ref().unwrap().text, "3");
+    app.handle_key(press(KeyCode::Esc));
+    app.focus = Focus::Vehicles;
     let sensitivity = app.handle_key(press(KeyCode::Char('3'))).unwrap();
     assert!(
         matches!(sensitivity.job.analysis, Some(Analysis::Sensitivity { step, .. }) if step == 0.1)
@@ -361,4 +367,40 @@ fn ctrl_s_saves_the_custom_vehicle_into_the_directory() {
             .iter()
             .any(|e| e.vehicle.name == "C-custom" && e.origin == Origin::File(path.clone()))
     );
+}
+
+#[test]
+fn esc_goes_back_and_never_quits() {
+    // Tab Enter Esc Esc used to leave the app: Esc cancels the edit, then returns to the list.
+    let mut app = app();
+    app.handle_key(press(KeyCode::Tab));
+    assert_eq!(app.focus, Focus::Inputs);
+    app.handle_key(press(KeyCode::Enter));
+    app.handle_key(press(KeyCode::Esc));
+    assert!(app.inputs.editor.is_none() && !app.should_quit);
+    app.handle_key(press(KeyCode::Esc));
+    assert!(!app.should_quit);
+    assert_eq!(app.focus, Focus::Vehicles);
+    app.handle_key(press(KeyCode::Esc));
+    assert!(!app.should_quit);
+    app.handle_key(press(KeyCode::Char('q')));
+    assert!(app.should_quit);
+}
+
+#[test]
+fn typing_over_the_speed_replaces_it() {
+    let mut app = app();
+    app.focus = Focus::Inputs;
+    app.inputs.field = Field::Speed;
+    // `30` typed on the speed field: 30 km/h, not 5030 and not the sensitivity view.
+    type_text(&mut app, "30");
+    let request = app.handle_key(press(KeyCode::Enter)).unwrap();
+    assert!((request.job.scenarios[0].speed_kmh() - 30.0).abs() < 1e-9);
+    assert_eq!(app.tab, crate::tui::app::Tab::Simulation);
+    // Enter on the field opens its value selected: typing replaces it too.
+    app.handle_key(press(KeyCode::Enter));
+    type_text(&mut app, "45");
+    let request = app.handle_key(press(KeyCode::Enter)).unwrap();
+    assert!((request.job.scenarios[0].speed_kmh() - 45.0).abs() < 1e-9);
+    assert_eq!(app.tab, crate::tui::app::Tab::Simulation);
 }

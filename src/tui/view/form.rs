@@ -37,29 +37,28 @@ pub fn render(frame: &mut Frame, form: &Form, vehicles: &Vehicles, theme: &Theme
                 }
             };
             let editing = form.editor.as_ref().filter(|_| row == form.row);
-            let (value, style) = match editing {
-                Some(editor) => (format!("{}▏", printable(&editor.text)), theme.editing),
-                None if row == form.row => (
+            let value = match editing {
+                Some(editor) => super::editor_spans(editor, theme),
+                None if row == form.row => vec![Span::styled(
                     printable(&row_text(vehicle, row)).into_owned(),
                     theme.selected,
-                ),
-                None => (
+                )],
+                None => vec![Span::styled(
                     printable(&row_text(vehicle, row)).into_owned(),
                     ratatui::style::Style::default(),
-                ),
+                )],
             };
-            Line::from(vec![
-                Span::styled(format!("{label:<label_width$}"), theme.dim),
-                Span::styled(value, style),
-                Span::styled(
-                    if unit.is_empty() {
-                        String::new()
-                    } else {
-                        format!(" {unit}")
-                    },
-                    theme.dim,
-                ),
-            ])
+            let mut spans = vec![Span::styled(format!("{label:<label_width$}"), theme.dim)];
+            spans.extend(value);
+            spans.push(Span::styled(
+                if unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {unit}")
+                },
+                theme.dim,
+            ));
+            Line::from(spans)
         })
         .collect();
     lines.push(Line::default());

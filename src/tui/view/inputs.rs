@@ -39,11 +39,8 @@ pub fn render(frame: &mut Frame, inputs: &InputsPane, theme: &Theme, focused: bo
         .map(|field| {
             let selected = inputs.field == field;
             let editing = inputs.editor.as_ref().filter(|_| selected);
-            let (value, style) = match editing {
-                Some(editor) => (
-                    format!("{}▏", crate::format::printable(&editor.text)),
-                    theme.editing,
-                ),
+            let value = match editing {
+                Some(editor) => super::editor_spans(editor, theme),
                 None => {
                     // A preset's name and a profile's file name come from files.
                     let mut text =
@@ -58,13 +55,15 @@ pub fn render(frame: &mut Frame, inputs: &InputsPane, theme: &Theme, focused: bo
                         (true, false) => theme.selected_unfocused,
                         _ => ratatui::style::Style::default(),
                     };
-                    (text, style)
+                    vec![Span::styled(text, style)]
                 }
             };
-            Line::from(vec![
-                Span::styled(format!("{:<label_width$}", field.label()), theme.dim),
-                Span::styled(value, style),
-            ])
+            let mut spans = vec![Span::styled(
+                format!("{:<label_width$}", field.label()),
+                theme.dim,
+            )];
+            spans.extend(value);
+            Line::from(spans)
         })
         .collect();
     match inputs.message() {

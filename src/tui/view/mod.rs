@@ -200,6 +200,33 @@ fn asciify(buffer: &mut Buffer) {
     }
 }
 
+/// The text being typed, in the editing style: all of it reversed while it is still selected
+/// (the first key typed replaces it), else the character under the cursor reversed.
+fn editor_spans(
+    editor: &crate::tui::app::editor::Editor,
+    theme: &Theme,
+) -> Vec<ratatui::text::Span<'static>> {
+    use ratatui::style::Modifier;
+    use ratatui::text::Span;
+    let reversed = theme.editing.add_modifier(Modifier::REVERSED);
+    if editor.selected {
+        let text = crate::format::printable(&editor.text).into_owned();
+        return vec![
+            Span::styled(text, reversed),
+            Span::styled("▏", theme.editing),
+        ];
+    }
+    let (before, under, after) = editor.split_at_cursor();
+    vec![
+        Span::styled(
+            crate::format::printable(&before).into_owned(),
+            theme.editing,
+        ),
+        Span::styled(crate::format::printable(&under).into_owned(), reversed),
+        Span::styled(crate::format::printable(&after).into_owned(), theme.editing),
+    ]
+}
+
 /// Greedy word wrap to `width` columns; a word longer than a line is cut.
 pub fn wrap_words(text: &str, width: usize) -> Vec<String> {
     let width = width.max(1);
