@@ -26,6 +26,7 @@ use crate::presets;
 use crate::progress::Progress;
 use crate::report;
 use crate::report::sweep::StreamError;
+use crate::report::types::RunReport;
 use crate::units;
 
 /// Exit status for bad input (as clap uses for bad arguments).
@@ -672,31 +673,14 @@ fn run(args: &RunArgs) -> Result<Output> {
             text.push_str(&report::safety::run_table(&response, &assessment));
             text
         }
-        Format::Json => report::json::to_text(&with_preset(
-            run_value(&scenario, &response, &assessment),
-            &args.scenario,
+        Format::Json => report::json::to_text(&RunReport::new(
+            &scenario,
+            &response,
+            &assessment,
+            args.scenario.bump.as_deref(),
         )),
         Format::Csv => report::csv::series(&response),
     }))
-}
-
-/// Adds `bump.preset`: the `--bump` name or file, `null` without one.
-fn with_preset(mut value: serde_json::Value, args: &ScenarioArgs) -> serde_json::Value {
-    if let Some(bump) = value.get_mut("bump").and_then(|b| b.as_object_mut()) {
-        bump.insert("preset".into(), serde_json::json!(args.bump));
-    }
-    value
-}
-
-/// The JSON object of one run, with its safety and comfort.
-fn run_value(
-    scenario: &Scenario,
-    response: &Response,
-    assessment: &Assessment,
-) -> serde_json::Value {
-    let mut value = report::json::run_value(scenario, response);
-    report::safety::extend_run_value(&mut value, response, assessment);
-    value
 }
 
 fn compare(args: &CompareArgs) -> Result<Output> {
@@ -767,11 +751,12 @@ fn compare(args: &CompareArgs) -> Result<Output> {
             text
         }
         Format::Json => {
-            let array = assessed(results)
+            let assessed = assessed(results);
+            let reports = assessed
                 .iter()
-                .map(|(s, r, a)| with_preset(run_value(s, r, a), &args.scenario))
+                .map(|(s, r, a)| RunReport::new(s, r, a, args.scenario.bump.as_deref()))
                 .collect::<Vec<_>>();
-            report::json::to_text(&serde_json::Value::Array(array))
+            report::json::to_text(&reports)
         }
         Format::Csv => report::csv::peaks(&results),
     }))

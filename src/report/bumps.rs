@@ -9,7 +9,8 @@ use serde_json::{Value, json};
 use crate::bumps::builtin_bumps;
 use crate::model::road::ProfileMode;
 use crate::model::road::{InputKey, InputKind, Shape};
-use crate::report::{json::bump_value, trim_float};
+use crate::report::trim_float;
+use crate::report::types::BumpReport;
 
 /// The readable list; `flag` names each shape input as the command line takes it.
 pub fn table(flag: fn(InputKey) -> &'static str) -> String {
@@ -72,7 +73,7 @@ pub fn json(flag: fn(InputKey) -> &'static str) -> Value {
                 "description": p.description,
                 "source": p.source,
                 "design_speed_kmh": p.design_speed_kmh,
-                "bump": bump_value(&p.bump, ProfileMode::Exact),
+                "bump": BumpReport::new(&p.bump, ProfileMode::Exact),
             })
         })
         .collect();

@@ -220,7 +220,7 @@ pub fn value(
         })
         .collect();
     json!({
-        "bump": crate::report::json::bump_value(bump, profile),
+        "bump": crate::report::types::BumpReport::new(bump, profile),
         "design_speed_kmh": criteria.design_speed_kmh,
         "legal_speed_kmh": criteria.legal_speed_kmh,
         "speed_step_kmh": criteria.speed_step_kmh,

@@ -9,6 +9,7 @@ pub mod json;
 pub mod safety;
 pub mod sweep;
 pub mod table;
+pub mod types;
 pub mod validation;
 
 pub use crate::format::{printable, trim_float};

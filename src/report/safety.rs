@@ -1,86 +1,13 @@
-//! Safety and comfort for the command line: the `tyre_contact`, `safety` and `comfort` keys of
-//! the JSON report, and the sections of the readable tables.
+//! Safety and comfort for the command line: the sections of the readable tables (the JSON keys
+//! are [`crate::report::types::SafetyReport`] and [`crate::report::types::ComfortReport`]).
 
 use std::fmt::Write;
-
-use serde_json::{Value, json};
 
 use crate::model::assess::Assessment;
 use crate::model::contact::TyreContact;
 use crate::model::response::Response;
-use crate::model::safety::{Interval, TravelLimit, WheelSafety};
+use crate::model::safety::{TravelLimit, WheelSafety};
 use crate::model::scenario::Scenario;
-
-fn intervals(list: &[Interval]) -> Value {
-    Value::Array(list.iter().map(|i| json!([i.start_s, i.end_s])).collect())
-}
-
-fn travel(limit: &TravelLimit) -> Value {
-    json!({
-        "hit": limit.hit(),
-        "travel_m": limit.travel_m,
-        "peak_m": limit.peak.value,
-        "peak_time_s": limit.peak.time_s,
-        "margin_m": limit.margin_m,
-        "first_hit_s": limit.first_hit_s(),
-        "intervals_s": intervals(&limit.exceeded),
-    })
-}
-
-/// The `safety` object.
-pub fn safety_value(assessment: &Assessment) -> Value {
-    let s = &assessment.safety;
-    let (f, r) = (&s.front, &s.rear);
-    json!({
-        "tyre_contact": s.tyre_contact.name(),
-        "front_static_load_n": f.static_load_n,
-        "rear_static_load_n": r.static_load_n,
-        "front_min_load_n": f.min_load.value,
-        "rear_min_load_n": r.min_load.value,
-        "front_min_load_time_s": f.min_load.time_s,
-        "rear_min_load_time_s": r.min_load.time_s,
-        "front_max_load_n": f.max_load.value,
-        "rear_max_load_n": r.max_load.value,
-        "front_min_load_ratio": f.min_load_ratio,
-        "rear_min_load_ratio": r.min_load_ratio,
-        "front_max_load_ratio": f.max_load_ratio,
-        "rear_max_load_ratio": r.max_load_ratio,
-        "front_airborne_s": f.airborne_s,
-        "rear_airborne_s": r.airborne_s,
-        "front_airborne_intervals_s": intervals(&f.airborne),
-        "rear_airborne_intervals_s": intervals(&r.airborne),
-        "front_bump_stop": travel(&f.bump_stop),
-        "rear_bump_stop": travel(&r.bump_stop),
-        "front_rebound_stop": travel(&f.rebound_stop),
-        "rear_rebound_stop": travel(&r.rebound_stop),
-        "warnings": s.warnings().iter().map(|w| w.to_string()).collect::<Vec<_>>(),
-    })
-}
-
-/// The `comfort` object.
-pub fn comfort_value(assessment: &Assessment) -> Value {
-    let c = &assessment.comfort;
-    json!({
-        "weighted_rms_mps2": c.weighted_rms_mps2,
-        "mtvv_mps2": c.mtvv.value,
-        "mtvv_time_s": c.mtvv.time_s,
-        "vdv": c.vdv,
-        "crest_factor": c.crest_factor,
-        "weighted_peak_mps2": c.weighted_peak.value,
-        "duration_s": c.duration_s,
-        "band": c.band.to_string(),
-        "band_measure": "mtvv",
-    })
-}
-
-/// Adds `tyre_contact`, `safety` and `comfort` to a `bumpsim run` JSON object.
-pub fn extend_run_value(value: &mut Value, response: &Response, assessment: &Assessment) {
-    if let Some(object) = value.as_object_mut() {
-        object.insert("tyre_contact".into(), json!(response.tyre_contact.name()));
-        object.insert("safety".into(), safety_value(assessment));
-        object.insert("comfort".into(), comfort_value(assessment));
-    }
-}
 
 fn ratio_at(w: &WheelSafety, min: bool) -> String {
     let (ratio, peak) = if min {

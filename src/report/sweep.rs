@@ -189,7 +189,7 @@ impl<I: Iterator<Item = Result<SweepRow>>> Serialize for JsonDocument<'_, I> {
         map.serialize_entry("unit", self.variable.unit())?;
         map.serialize_entry(
             "bump",
-            &base.map(|s| crate::report::json::bump_value(&s.bump, s.profile)),
+            &base.map(|s| crate::report::types::BumpReport::new(&s.bump, s.profile)),
         )?;
         map.serialize_entry(
             "speed_kmh",
@@ -327,7 +327,7 @@ pub fn sensitivity_json(scenario: &Scenario, analysis: &Sensitivity, signal: Sig
     }
     json!({
         "vehicle": scenario.vehicle.name,
-        "bump": crate::report::json::bump_value(&scenario.bump, scenario.profile),
+        "bump": crate::report::types::BumpReport::new(&scenario.bump, scenario.profile),
         "speed_kmh": scenario.speed_kmh(),
         "step_pct": analysis.step * 100.0,
         "sorted_by": signal.peak_key(),
@@ -484,7 +484,7 @@ mod tests {
         let whole = json!({
             "variable": "height",
             "unit": "m",
-            "bump": crate::report::json::bump_value(&bases[0].bump, bases[0].profile),
+            "bump": crate::report::types::BumpReport::new(&bases[0].bump, bases[0].profile),
             "speed_kmh": bases[0].speed_kmh(),
             "vehicles": ["A", "E"],
             "rows": rows

@@ -1,0 +1,365 @@
+//! The machine interface as types: what `bumpsim run --format json` and `bumpsim compare
+//! --format json` print (SPEC §6), one `#[derive(Serialize)]` struct per object.
+//!
+//! Fields are in the order the keys are printed (serde keeps a struct's order), so the order
+//! of a struct is part of the interface: add fields, never reorder or rename them. A key that
+//! is printed as `null` is an `Option` without `skip_serializing_if`; a key that some reports
+//! omit has `skip_serializing_if`.
+
+use serde::Serialize;
+
+use crate::model::assess::Assessment;
+use crate::model::metrics::{Oscillation, Peaks};
+use crate::model::response::Response;
+use crate::model::road::{Bump, Geometry, ProfileMode};
+use crate::model::safety::{Interval, TravelLimit, WheelSafety};
+use crate::model::scenario::{Scenario, WheelEvents};
+use crate::model::vehicle::Vehicle;
+use crate::reference::Table2Row;
+
+/// One value per peak signal, under the signal's key (`peaks`, `peak_times_s`,
+/// `paper_table2`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SignalValues {
+    pub vertical_acceleration_mps2: f64,
+    pub pitch_deg: f64,
+    pub front_compression_m: f64,
+    pub rear_compression_m: f64,
+}
+
+impl SignalValues {
+    /// The four peak values.
+    pub fn peaks(p: &Peaks) -> SignalValues {
+        SignalValues {
+            vertical_acceleration_mps2: p.vertical_acceleration.value,
+            pitch_deg: p.pitch.value,
+            front_compression_m: p.front_compression.value,
+            rear_compression_m: p.rear_compression.value,
+        }
+    }
+
+    /// The times of the four peaks (s).
+    pub fn peak_times(p: &Peaks) -> SignalValues {
+        SignalValues {
+            vertical_acceleration_mps2: p.vertical_acceleration.time_s,
+            pitch_deg: p.pitch.time_s,
+            front_compression_m: p.front_compression.time_s,
+            rear_compression_m: p.rear_compression.time_s,
+        }
+    }
+
+    /// The paper's Table 2 row.
+    pub fn table2(row: &Table2Row) -> SignalValues {
+        SignalValues {
+            vertical_acceleration_mps2: row.vertical_acceleration_mps2,
+            pitch_deg: row.pitch_deg,
+            front_compression_m: row.front_compression_m,
+            rear_compression_m: row.rear_compression_m,
+        }
+    }
+}
+
+/// The vehicle with its derived axle positions beside every parameter.
+#[derive(Debug, Clone, Serialize)]
+pub struct VehicleReport<'a> {
+    #[serde(flatten)]
+    pub vehicle: &'a Vehicle,
+    pub cg_to_front_axle_m: f64,
+    pub cg_to_rear_axle_m: f64,
+}
+
+impl<'a> VehicleReport<'a> {
+    pub fn new(vehicle: &'a Vehicle) -> VehicleReport<'a> {
+        VehicleReport {
+            vehicle,
+            cg_to_front_axle_m: vehicle.cg_to_front_axle_m(),
+            cg_to_rear_axle_m: vehicle.cg_to_rear_axle_m(),
+        }
+    }
+}
+
+/// The bump's shape and dimensions (its own keys, `"shape"` first), with the derived geometry
+/// and the profile mode. Every shape has `length_m` and `height_m`, `area_m2` and `max_slope`;
+/// the circular bump adds `radius_m` and `alpha_deg`.
+#[derive(Debug, Clone, Serialize)]
+pub struct BumpReport<'a> {
+    #[serde(flatten)]
+    pub bump: &'a Bump,
+    /// Only for shapes whose own keys do not include it (a flat-top, a profile).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    /// Only for shapes whose own keys do not include it (a profile).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub height_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub radius_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub alpha_deg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub area_m2: Option<f64>,
+    /// `"exact"` or `"paper"`.
+    pub profile: &'static str,
+    /// The paper's segments per half; `null` for the exact profile.
+    pub points_per_half: Option<u32>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_slope: Option<f64>,
+}
+
+impl<'a> BumpReport<'a> {
+    pub fn new(bump: &'a Bump, profile: ProfileMode) -> BumpReport<'a> {
+        let (has_length, has_height) = match bump {
+            Bump::Circular { .. } | Bump::Parabolic { .. } | Bump::Cosine { .. } => (true, true),
+            Bump::FlatTop { .. } => (false, true),
+            Bump::Profile(_) => (false, false),
+        };
+        let geometry = bump.geometry().ok();
+        let circular = match &geometry {
+            Some(Geometry::Circular(g)) => Some(g),
+            _ => None,
+        };
+        let (profile, points_per_half) = profile_mode(profile);
+        BumpReport {
+            bump,
+            length_m: (!has_length).then(|| bump.length_m()),
+            height_m: (!has_height).then(|| bump.height_m()),
+            radius_m: circular.map(|g| g.radius_m),
+            alpha_deg: circular.map(|g| g.alpha_deg()),
+            area_m2: geometry.as_ref().map(Geometry::area_m2),
+            profile,
+            points_per_half,
+            max_slope: geometry.as_ref().map(Geometry::max_slope),
+        }
+    }
+}
+
+/// A profile mode as its JSON name and its segments per half (`None` for the exact profile).
+pub fn profile_mode(profile: ProfileMode) -> (&'static str, Option<u32>) {
+    match profile {
+        ProfileMode::Exact => ("exact", None),
+        ProfileMode::Paper { points_per_half } => ("paper", Some(points_per_half)),
+    }
+}
+
+/// The `bump` object of a run: the [`BumpReport`], whether the tyre enveloping filter is on
+/// (with the tyre radius when it is), and the preset the bump came from.
+#[derive(Debug, Clone, Serialize)]
+pub struct RoadReport<'a> {
+    #[serde(flatten)]
+    pub bump: BumpReport<'a>,
+    pub enveloping: bool,
+    pub tyre_radius_m: Option<f64>,
+    /// The `--bump` name or file; `null` without one.
+    pub preset: Option<&'a str>,
+}
+
+/// The low-pass applied to the vertical acceleration: its cutoff, and the peak as simulated,
+/// before filtering. `peaks`, `peak_times_s` and `oscillation` then describe the filtered
+/// acceleration.
+#[derive(Debug, Clone, Serialize)]
+pub struct LowpassReport {
+    pub cutoff_hz: f64,
+    pub filter: &'static str,
+    pub signal: &'static str,
+    pub unfiltered_vertical_acceleration_mps2: f64,
+    pub unfiltered_peak_time_s: f64,
+}
+
+impl LowpassReport {
+    /// The low-pass of a response, `None` when there is none.
+    pub fn new(response: &Response) -> Option<LowpassReport> {
+        response.lowpass.as_ref().map(|applied| LowpassReport {
+            cutoff_hz: applied.cutoff_hz,
+            filter: crate::model::filter::LOWPASS_DESCRIPTION,
+            signal: "vertical_acceleration_mps2",
+            unfiltered_vertical_acceleration_mps2: applied.unfiltered_peak.value,
+            unfiltered_peak_time_s: applied.unfiltered_peak.time_s,
+        })
+    }
+}
+
+/// Stretches of time as `[start_s, end_s]` pairs.
+#[derive(Debug, Clone)]
+pub struct Intervals<'a>(pub &'a [Interval]);
+
+impl Serialize for Intervals<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.0.iter().map(|i| [i.start_s, i.end_s]))
+    }
+}
+
+/// A suspension stop: whether it was struck, the travel to it and how close the wheel came.
+#[derive(Debug, Clone, Serialize)]
+pub struct TravelReport<'a> {
+    pub hit: bool,
+    pub travel_m: f64,
+    pub peak_m: f64,
+    pub peak_time_s: f64,
+    pub margin_m: f64,
+    pub first_hit_s: Option<f64>,
+    pub intervals_s: Intervals<'a>,
+}
+
+impl<'a> TravelReport<'a> {
+    pub fn new(limit: &'a TravelLimit) -> TravelReport<'a> {
+        TravelReport {
+            hit: limit.hit(),
+            travel_m: limit.travel_m,
+            peak_m: limit.peak.value,
+            peak_time_s: limit.peak.time_s,
+            margin_m: limit.margin_m,
+            first_hit_s: limit.first_hit_s(),
+            intervals_s: Intervals(&limit.exceeded),
+        }
+    }
+}
+
+/// The `safety` object: tyre loads, wheels off the road and suspension stops, front and rear.
+#[derive(Debug, Clone, Serialize)]
+pub struct SafetyReport<'a> {
+    pub tyre_contact: &'static str,
+    pub front_static_load_n: f64,
+    pub rear_static_load_n: f64,
+    pub front_min_load_n: f64,
+    pub rear_min_load_n: f64,
+    pub front_min_load_time_s: f64,
+    pub rear_min_load_time_s: f64,
+    pub front_max_load_n: f64,
+    pub rear_max_load_n: f64,
+    pub front_min_load_ratio: f64,
+    pub rear_min_load_ratio: f64,
+    pub front_max_load_ratio: f64,
+    pub rear_max_load_ratio: f64,
+    pub front_airborne_s: f64,
+    pub rear_airborne_s: f64,
+    pub front_airborne_intervals_s: Intervals<'a>,
+    pub rear_airborne_intervals_s: Intervals<'a>,
+    pub front_bump_stop: TravelReport<'a>,
+    pub rear_bump_stop: TravelReport<'a>,
+    pub front_rebound_stop: TravelReport<'a>,
+    pub rear_rebound_stop: TravelReport<'a>,
+    pub warnings: Vec<String>,
+}
+
+impl<'a> SafetyReport<'a> {
+    pub fn new(assessment: &'a Assessment) -> SafetyReport<'a> {
+        let s = &assessment.safety;
+        let (f, r): (&WheelSafety, &WheelSafety) = (&s.front, &s.rear);
+        SafetyReport {
+            tyre_contact: s.tyre_contact.name(),
+            front_static_load_n: f.static_load_n,
+            rear_static_load_n: r.static_load_n,
+            front_min_load_n: f.min_load.value,
+            rear_min_load_n: r.min_load.value,
+            front_min_load_time_s: f.min_load.time_s,
+            rear_min_load_time_s: r.min_load.time_s,
+            front_max_load_n: f.max_load.value,
+            rear_max_load_n: r.max_load.value,
+            front_min_load_ratio: f.min_load_ratio,
+            rear_min_load_ratio: r.min_load_ratio,
+            front_max_load_ratio: f.max_load_ratio,
+            rear_max_load_ratio: r.max_load_ratio,
+            front_airborne_s: f.airborne_s,
+            rear_airborne_s: r.airborne_s,
+            front_airborne_intervals_s: Intervals(&f.airborne),
+            rear_airborne_intervals_s: Intervals(&r.airborne),
+            front_bump_stop: TravelReport::new(&f.bump_stop),
+            rear_bump_stop: TravelReport::new(&r.bump_stop),
+            front_rebound_stop: TravelReport::new(&f.rebound_stop),
+            rear_rebound_stop: TravelReport::new(&r.rebound_stop),
+            warnings: s.warnings().iter().map(|w| w.to_string()).collect(),
+        }
+    }
+}
+
+/// The `comfort` object: ISO 2631-1 measures of the weighted vertical acceleration.
+#[derive(Debug, Clone, Serialize)]
+pub struct ComfortReport {
+    pub weighted_rms_mps2: f64,
+    pub mtvv_mps2: f64,
+    pub mtvv_time_s: f64,
+    pub vdv: f64,
+    pub crest_factor: f64,
+    pub weighted_peak_mps2: f64,
+    pub duration_s: f64,
+    pub band: String,
+    /// The measure the band is read from: `"mtvv"`.
+    pub band_measure: &'static str,
+}
+
+impl ComfortReport {
+    pub fn new(assessment: &Assessment) -> ComfortReport {
+        let c = &assessment.comfort;
+        ComfortReport {
+            weighted_rms_mps2: c.weighted_rms_mps2,
+            mtvv_mps2: c.mtvv.value,
+            mtvv_time_s: c.mtvv.time_s,
+            vdv: c.vdv,
+            crest_factor: c.crest_factor,
+            weighted_peak_mps2: c.weighted_peak.value,
+            duration_s: c.duration_s,
+            band: c.band.to_string(),
+            band_measure: "mtvv",
+        }
+    }
+}
+
+/// What `bumpsim run --format json` prints for one simulated scenario (and `bumpsim compare
+/// --format json` for each vehicle, in an array).
+#[derive(Debug, Clone, Serialize)]
+pub struct RunReport<'a> {
+    pub vehicle: VehicleReport<'a>,
+    pub bump: RoadReport<'a>,
+    pub speed_kmh: f64,
+    pub speed_mps: f64,
+    pub time_step_s: f64,
+    pub samples: usize,
+    pub duration_s: f64,
+    pub wheel_events_s: &'a WheelEvents,
+    pub peaks: SignalValues,
+    pub peak_times_s: SignalValues,
+    /// `null` when no low-pass was applied.
+    pub lowpass: Option<LowpassReport>,
+    pub oscillation: &'a Oscillation,
+    /// The paper's values, when the scenario is the one its Table 2 was computed for.
+    pub paper_table2: Option<SignalValues>,
+    pub tyre_contact: &'static str,
+    pub safety: SafetyReport<'a>,
+    pub comfort: ComfortReport,
+}
+
+impl<'a> RunReport<'a> {
+    /// The report of one run: its scenario, the response (low-passed when asked for), the
+    /// assessment of the response as simulated, and the preset the bump came from.
+    pub fn new(
+        scenario: &'a Scenario,
+        response: &'a Response,
+        assessment: &'a Assessment,
+        preset: Option<&'a str>,
+    ) -> RunReport<'a> {
+        RunReport {
+            vehicle: VehicleReport::new(&scenario.vehicle),
+            bump: RoadReport {
+                bump: BumpReport::new(&scenario.bump, scenario.profile),
+                enveloping: scenario.enveloping,
+                tyre_radius_m: scenario
+                    .enveloping
+                    .then_some(scenario.vehicle.tyre_radius_m),
+                preset,
+            },
+            speed_kmh: scenario.speed_kmh(),
+            speed_mps: scenario.speed_mps,
+            time_step_s: response.time_step_s,
+            samples: response.len(),
+            duration_s: response.t_s.last().copied().unwrap_or(0.0),
+            wheel_events_s: &response.events,
+            peaks: SignalValues::peaks(&response.peaks),
+            peak_times_s: SignalValues::peak_times(&response.peaks),
+            lowpass: LowpassReport::new(response),
+            oscillation: &response.oscillation,
+            paper_table2: super::paper_table2_row(scenario).map(|row| SignalValues::table2(&row)),
+            tyre_contact: response.tyre_contact.name(),
+            safety: SafetyReport::new(assessment),
+            comfort: ComfortReport::new(assessment),
+        }
+    }
+}
