@@ -26,7 +26,7 @@ use crate::presets;
 use crate::progress::Progress;
 use crate::report;
 use crate::report::sweep::StreamError;
-use crate::report::types::RunReport;
+use crate::report::types::{CheckReport, RunReport, ValidationJson};
 use crate::units;
 
 /// Exit status for bad input (as clap uses for bad arguments).
@@ -1024,7 +1024,7 @@ fn validate(args: &ValidateArgs) -> Result<Output> {
     report.check_finite()?;
     Ok(Output::Text(match args.format {
         Format::Table => report::validation::table(&table, &report),
-        Format::Json => report::json::to_text(&report::validation::json_value(&table, &report)),
+        Format::Json => report::json::to_text(&ValidationJson::new(&table, &report)),
         Format::Csv => report::validation::csv(&report),
     }))
 }
@@ -1197,7 +1197,7 @@ fn check(args: &CheckArgs) -> Result<Output> {
     let text = match args.format {
         CheckFormat::Table => report::check::table(&bump, profile, &criteria, &checks),
         CheckFormat::Json => {
-            report::json::to_text(&report::check::value(&bump, profile, &criteria, &checks))
+            report::json::to_text(&CheckReport::new(&bump, profile, &criteria, &checks))
         }
     };
     Ok(Output::Verdict(text, passed))

@@ -3,8 +3,6 @@
 
 use std::fmt::Write;
 
-use serde_json::{Value, json};
-
 use crate::model::contact::Wheel;
 use crate::model::road::{Bump, ProfileMode};
 use crate::model::safety::WarningKind;
@@ -172,63 +170,6 @@ pub fn table(
         );
     }
     out
-}
-
-fn speed_value(s: &SpeedResult) -> Value {
-    json!({
-        "speed_kmh": s.speed_kmh,
-        "peak_vertical_acceleration_mps2": s.peak_acceleration_mps2,
-        "mtvv_mps2": s.mtvv_mps2,
-        "comfort_band": s.band.to_string(),
-        "front_airborne_s": s.airborne_s[0],
-        "rear_airborne_s": s.airborne_s[1],
-        "front_min_load_ratio": s.min_load_ratio[0],
-        "rear_min_load_ratio": s.min_load_ratio[1],
-        "stop_margin_m": s.stop_margin_m,
-        "stop_strike": s.worst_stop.map(|(wheel, kind, excess)| json!({
-            "wheel": wheel.name(),
-            "stop": match kind { WarningKind::ReboundStop => "rebound", _ => "bump" },
-            "beyond_m": excess,
-        })),
-    })
-}
-
-/// The JSON report.
-pub fn value(
-    bump: &Bump,
-    profile: ProfileMode,
-    criteria: &DesignCriteria,
-    checks: &[VehicleCheck],
-) -> Value {
-    let vehicles: Vec<Value> = checks
-        .iter()
-        .map(|c| {
-            json!({
-                "name": c.vehicle,
-                "pass": c.passes(),
-                "comfortable_at_design_speed": c.comfortable_at_design_speed,
-                "unpleasant_at_legal_speed": c.unpleasant_at_legal_speed,
-                "wheels_stay_on_the_road": c.wheels_stay_on_the_road(),
-                "suspension_within_travel": c.suspension_within_travel(),
-                "discomfort_from_kmh": c.discomfort_from_kmh,
-                "lift_off_from_kmh": c.lift_off_from_kmh,
-                "stop_strike_from_kmh": c.stop_strike_from_kmh,
-                "at_design_speed": speed_value(&c.at_design_speed),
-                "at_legal_speed": speed_value(&c.at_legal_speed),
-                "speeds": c.speeds.iter().map(speed_value).collect::<Vec<_>>(),
-            })
-        })
-        .collect();
-    json!({
-        "bump": crate::report::types::BumpReport::new(bump, profile),
-        "design_speed_kmh": criteria.design_speed_kmh,
-        "legal_speed_kmh": criteria.legal_speed_kmh,
-        "speed_step_kmh": criteria.speed_step_kmh,
-        "discomfort_limit_mps2": criteria.discomfort_limit_mps2,
-        "tyre_contact": criteria.tyre_contact.name(),
-        "pass": checks.iter().all(VehicleCheck::passes),
-        "vehicles": vehicles,
-    })
 }
 
 /// The record of a speed the check ran at (every speed it reports comes from its own list).

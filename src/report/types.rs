@@ -1,5 +1,5 @@
-//! The machine interface as types: what `bumpsim run --format json` and `bumpsim compare
-//! --format json` print (SPEC §6), one `#[derive(Serialize)]` struct per object.
+//! The machine interface as types: what `bumpsim run`, `compare`, `check` and `validate` print
+//! with `--format json` (SPEC §6), one `#[derive(Serialize)]` struct per object.
 //!
 //! Fields are in the order the keys are printed (serde keeps a struct's order), so the order
 //! of a struct is part of the interface: add fields, never reorder or rename them. A key that
@@ -12,8 +12,10 @@ use crate::model::assess::Assessment;
 use crate::model::metrics::{Oscillation, Peaks};
 use crate::model::response::Response;
 use crate::model::road::{Bump, Geometry, ProfileMode};
-use crate::model::safety::{Interval, TravelLimit, WheelSafety};
+use crate::model::safety::{Interval, TravelLimit, WarningKind, WheelSafety};
 use crate::model::scenario::{Scenario, WheelEvents};
+use crate::model::studies::check::{DesignCriteria, SpeedResult, VehicleCheck};
+use crate::model::studies::validation::{CaseResult, ValidationReport, ValidationTable};
 use crate::model::vehicle::Vehicle;
 use crate::reference::Table2Row;
 
@@ -362,4 +364,262 @@ impl<'a> RunReport<'a> {
             comfort: ComfortReport::new(assessment),
         }
     }
+}
+
+/// What `bumpsim check --format json` prints: the bump, the criteria, the overall verdict and
+/// one [`VehicleCheckReport`] per vehicle.
+#[derive(Debug, Clone, Serialize)]
+pub struct CheckReport<'a> {
+    pub bump: BumpReport<'a>,
+    pub design_speed_kmh: f64,
+    pub legal_speed_kmh: f64,
+    pub speed_step_kmh: f64,
+    pub discomfort_limit_mps2: f64,
+    pub tyre_contact: &'static str,
+    /// Every check passes for every vehicle.
+    pub pass: bool,
+    pub vehicles: Vec<VehicleCheckReport<'a>>,
+}
+
+impl<'a> CheckReport<'a> {
+    pub fn new(
+        bump: &'a Bump,
+        profile: ProfileMode,
+        criteria: &DesignCriteria,
+        checks: &'a [VehicleCheck],
+    ) -> CheckReport<'a> {
+        CheckReport {
+            bump: BumpReport::new(bump, profile),
+            design_speed_kmh: criteria.design_speed_kmh,
+            legal_speed_kmh: criteria.legal_speed_kmh,
+            speed_step_kmh: criteria.speed_step_kmh,
+            discomfort_limit_mps2: criteria.discomfort_limit_mps2,
+            tyre_contact: criteria.tyre_contact.name(),
+            pass: checks.iter().all(VehicleCheck::passes),
+            vehicles: checks.iter().map(VehicleCheckReport::new).collect(),
+        }
+    }
+}
+
+/// One vehicle's design check: each verdict, the speeds where a limit is first crossed, and the
+/// record of every speed checked.
+#[derive(Debug, Clone, Serialize)]
+pub struct VehicleCheckReport<'a> {
+    pub name: &'a str,
+    pub pass: bool,
+    pub comfortable_at_design_speed: bool,
+    pub unpleasant_at_legal_speed: bool,
+    pub wheels_stay_on_the_road: bool,
+    pub suspension_within_travel: bool,
+    pub discomfort_from_kmh: Option<f64>,
+    pub lift_off_from_kmh: Option<f64>,
+    pub stop_strike_from_kmh: Option<f64>,
+    pub at_design_speed: SpeedCheckReport,
+    pub at_legal_speed: SpeedCheckReport,
+    pub speeds: Vec<SpeedCheckReport>,
+}
+
+impl<'a> VehicleCheckReport<'a> {
+    pub fn new(c: &'a VehicleCheck) -> VehicleCheckReport<'a> {
+        VehicleCheckReport {
+            name: &c.vehicle,
+            pass: c.passes(),
+            comfortable_at_design_speed: c.comfortable_at_design_speed,
+            unpleasant_at_legal_speed: c.unpleasant_at_legal_speed,
+            wheels_stay_on_the_road: c.wheels_stay_on_the_road(),
+            suspension_within_travel: c.suspension_within_travel(),
+            discomfort_from_kmh: c.discomfort_from_kmh,
+            lift_off_from_kmh: c.lift_off_from_kmh,
+            stop_strike_from_kmh: c.stop_strike_from_kmh,
+            at_design_speed: SpeedCheckReport::new(&c.at_design_speed),
+            at_legal_speed: SpeedCheckReport::new(&c.at_legal_speed),
+            speeds: c.speeds.iter().map(SpeedCheckReport::new).collect(),
+        }
+    }
+}
+
+/// One speed of a design check.
+#[derive(Debug, Clone, Serialize)]
+pub struct SpeedCheckReport {
+    pub speed_kmh: f64,
+    pub peak_vertical_acceleration_mps2: f64,
+    pub mtvv_mps2: f64,
+    pub comfort_band: String,
+    pub front_airborne_s: f64,
+    pub rear_airborne_s: f64,
+    pub front_min_load_ratio: f64,
+    pub rear_min_load_ratio: f64,
+    pub stop_margin_m: f64,
+    /// The worst stop struck; `null` when none is.
+    pub stop_strike: Option<StopStrikeReport>,
+}
+
+impl SpeedCheckReport {
+    pub fn new(s: &SpeedResult) -> SpeedCheckReport {
+        SpeedCheckReport {
+            speed_kmh: s.speed_kmh,
+            peak_vertical_acceleration_mps2: s.peak_acceleration_mps2,
+            mtvv_mps2: s.mtvv_mps2,
+            comfort_band: s.band.to_string(),
+            front_airborne_s: s.airborne_s[0],
+            rear_airborne_s: s.airborne_s[1],
+            front_min_load_ratio: s.min_load_ratio[0],
+            rear_min_load_ratio: s.min_load_ratio[1],
+            stop_margin_m: s.stop_margin_m,
+            stop_strike: s.worst_stop.map(|(wheel, kind, excess)| StopStrikeReport {
+                wheel: wheel.name(),
+                stop: match kind {
+                    WarningKind::ReboundStop => "rebound",
+                    _ => "bump",
+                },
+                beyond_m: excess,
+            }),
+        }
+    }
+}
+
+/// A suspension stop struck: which wheel, which stop (`"bump"` or `"rebound"`), how far beyond.
+#[derive(Debug, Clone, Serialize)]
+pub struct StopStrikeReport {
+    pub wheel: &'static str,
+    pub stop: &'static str,
+    pub beyond_m: f64,
+}
+
+/// What `bumpsim validate --format json` prints: the table's provenance, the vehicle and
+/// options, one [`CaseReport`] per case and the summary.
+#[derive(Debug, Clone, Serialize)]
+pub struct ValidationJson<'a> {
+    pub table: TableSource<'a>,
+    pub vehicle: &'a Vehicle,
+    pub profile: &'static str,
+    pub points_per_half: Option<u32>,
+    pub time_step_s: Option<f64>,
+    pub lowpass: Option<LowpassSetting>,
+    pub error_definition: &'static str,
+    pub peak_count_definition: String,
+    pub rows: Vec<CaseReport<'a>>,
+    pub summary: SummaryReport,
+}
+
+impl<'a> ValidationJson<'a> {
+    pub fn new(table: &'a ValidationTable, report: &'a ValidationReport) -> ValidationJson<'a> {
+        let (profile, points_per_half) = profile_mode(report.options.profile);
+        let s = &report.summary;
+        ValidationJson {
+            table: TableSource {
+                title: &table.title,
+                source: &table.source,
+                measurement: &table.measurement,
+                vehicle: &table.vehicle,
+            },
+            vehicle: &report.vehicle,
+            profile,
+            points_per_half,
+            time_step_s: report.options.time_step_s,
+            lowpass: report.options.lowpass_hz.map(|cutoff_hz| LowpassSetting {
+                cutoff_hz,
+                filter: crate::model::filter::LOWPASS_DESCRIPTION,
+                signal: "vertical_acceleration_mps2",
+            }),
+            error_definition: super::validation::ERROR_DEFINITION,
+            peak_count_definition: super::validation::peak_count_definition(),
+            rows: report.rows.iter().map(CaseReport::new).collect(),
+            summary: SummaryReport {
+                rows: report.rows.len(),
+                mean_abs_error_pct: s.mean_abs_error_pct,
+                max_abs_error_pct: s.max_abs_error_pct,
+                paper_mean_abs_error_pct: s.paper_mean_abs_error_pct,
+                paper_max_abs_error_pct: s.paper_max_abs_error_pct,
+            },
+        }
+    }
+}
+
+/// Where a validation table comes from.
+#[derive(Debug, Clone, Serialize)]
+pub struct TableSource<'a> {
+    pub title: &'a str,
+    pub source: &'a str,
+    pub measurement: &'a str,
+    pub vehicle: &'a str,
+}
+
+/// A low-pass asked for (the cutoff, the filter and the signal it applies to).
+#[derive(Debug, Clone, Serialize)]
+pub struct LowpassSetting {
+    pub cutoff_hz: f64,
+    pub filter: &'static str,
+    pub signal: &'static str,
+}
+
+/// One measured case beside our simulation and the paper's.
+#[derive(Debug, Clone, Serialize)]
+pub struct CaseReport<'a> {
+    pub bump: &'a str,
+    pub height_cm: f64,
+    pub length_cm: f64,
+    pub height_m: f64,
+    pub length_m: f64,
+    pub speed_kmh: f64,
+    pub time_step_s: f64,
+    pub samples: usize,
+    pub simulated_mps2: f64,
+    pub simulated_time_s: f64,
+    pub unfiltered_simulated_mps2: Option<f64>,
+    pub paper_simulated_mps2: f64,
+    pub measured_mps2: f64,
+    pub error_pct: f64,
+    pub paper_error_pct: f64,
+    pub paper_printed_error_pct: f64,
+    pub peak_count: usize,
+    pub front_peak_count: usize,
+    pub rear_peak_count: usize,
+    pub paper_front_peak_count: Option<usize>,
+    pub paper_rear_peak_count: Option<usize>,
+    pub band_mps2: f64,
+    pub settling_time_s: Option<f64>,
+}
+
+impl<'a> CaseReport<'a> {
+    pub fn new(row: &'a CaseResult) -> CaseReport<'a> {
+        let case = &row.case;
+        let response = &row.response;
+        let o = &response.oscillation;
+        CaseReport {
+            bump: &case.bump,
+            height_cm: case.height_cm,
+            length_cm: case.length_cm,
+            height_m: row.scenario.bump.height_m(),
+            length_m: row.scenario.bump.length_m(),
+            speed_kmh: case.speed_kmh,
+            time_step_s: response.time_step_s,
+            samples: response.len(),
+            simulated_mps2: row.simulated_mps2,
+            simulated_time_s: response.peaks.vertical_acceleration.time_s,
+            unfiltered_simulated_mps2: response.lowpass.as_ref().map(|a| a.unfiltered_peak.value),
+            paper_simulated_mps2: case.paper_simulated_mps2,
+            measured_mps2: case.measured_mps2,
+            error_pct: row.error_pct,
+            paper_error_pct: row.paper_error_pct,
+            paper_printed_error_pct: case.paper_printed_error_pct,
+            peak_count: o.peak_count,
+            front_peak_count: o.front_peak_count,
+            rear_peak_count: o.rear_peak_count,
+            paper_front_peak_count: case.paper_front_peak_count,
+            paper_rear_peak_count: case.paper_rear_peak_count,
+            band_mps2: o.band_mps2,
+            settling_time_s: o.settling_time_s,
+        }
+    }
+}
+
+/// The errors over every case, ours and the paper's.
+#[derive(Debug, Clone, Serialize)]
+pub struct SummaryReport {
+    pub rows: usize,
+    pub mean_abs_error_pct: f64,
+    pub max_abs_error_pct: f64,
+    pub paper_mean_abs_error_pct: f64,
+    pub paper_max_abs_error_pct: f64,
 }

@@ -2,8 +2,6 @@
 
 use std::fmt::Write;
 
-use serde_json::{Value, json};
-
 use crate::model::filter::LOWPASS_DESCRIPTION;
 use crate::model::metrics::SETTLING_BAND;
 use crate::model::road::ProfileMode;
@@ -197,74 +195,6 @@ fn push_wrapped(out: &mut String, label: &str, text: &str) {
     }
     out.push_str(line.trim_end());
     out.push('\n');
-}
-
-/// The JSON report: the table's provenance, the vehicle and options, one object per case and
-/// the summary.
-pub fn json_value(table: &ValidationTable, report: &ValidationReport) -> Value {
-    let rows: Vec<Value> = report.rows.iter().map(row_value).collect();
-    let (profile, points_per_half) = match report.options.profile {
-        ProfileMode::Exact => ("exact", None),
-        ProfileMode::Paper { points_per_half } => ("paper", Some(points_per_half)),
-    };
-    json!({
-        "table": {
-            "title": table.title,
-            "source": table.source,
-            "measurement": table.measurement,
-            "vehicle": table.vehicle,
-        },
-        "vehicle": report.vehicle,
-        "profile": profile,
-        "points_per_half": points_per_half,
-        "time_step_s": report.options.time_step_s,
-        "lowpass": report.options.lowpass_hz.map(|hz| json!({
-            "cutoff_hz": hz,
-            "filter": LOWPASS_DESCRIPTION,
-            "signal": "vertical_acceleration_mps2",
-        })),
-        "error_definition": ERROR_DEFINITION,
-        "peak_count_definition": peak_count_definition(),
-        "rows": rows,
-        "summary": {
-            "rows": report.rows.len(),
-            "mean_abs_error_pct": report.summary.mean_abs_error_pct,
-            "max_abs_error_pct": report.summary.max_abs_error_pct,
-            "paper_mean_abs_error_pct": report.summary.paper_mean_abs_error_pct,
-            "paper_max_abs_error_pct": report.summary.paper_max_abs_error_pct,
-        },
-    })
-}
-
-fn row_value(row: &CaseResult) -> Value {
-    let case = &row.case;
-    let response = &row.response;
-    let o = &response.oscillation;
-    json!({
-        "bump": case.bump,
-        "height_cm": case.height_cm,
-        "length_cm": case.length_cm,
-        "height_m": row.scenario.bump.height_m(),
-        "length_m": row.scenario.bump.length_m(),
-        "speed_kmh": case.speed_kmh,
-        "time_step_s": response.time_step_s,
-        "samples": response.len(),
-        "simulated_mps2": row.simulated_mps2,
-        "simulated_time_s": response.peaks.vertical_acceleration.time_s,
-        "unfiltered_simulated_mps2": response.lowpass.as_ref().map(|a| a.unfiltered_peak.value),
-        "paper_simulated_mps2": case.paper_simulated_mps2,
-        "measured_mps2": case.measured_mps2,
-        "error_pct": row.error_pct,
-        "paper_error_pct": row.paper_error_pct,
-        "paper_printed_error_pct": case.paper_printed_error_pct,
-        "peak_count": o.peak_count,
-        "front_peak_count": o.front_peak_count,
-        "rear_peak_count": o.rear_peak_count,
-        "paper_front_peak_count": case.paper_front_peak_count,
-        "paper_rear_peak_count": case.paper_rear_peak_count,
-        "band_mps2": o.band_mps2,
-        "settling_time_s": o.settling_time_s,
-    })
 }
 
 /// Columns of `bumpsim validate --format csv`.
