@@ -19,6 +19,16 @@ use crate::model::scenario::Scenario;
 use crate::presets;
 use crate::reference::{self, Table2Row};
 
+/// A closing line for tables computed with `--lowpass`.
+pub fn lowpass_note(lowpass_hz: Option<f64>) -> String {
+    lowpass_hz.map_or(String::new(), |hz| {
+        format!(
+            "\nvertical acceleration low-passed at {} Hz (zero-phase 2nd-order Butterworth) before its peak\n",
+            trim_float(hz)
+        )
+    })
+}
+
 /// A short description of the bump and how it is fed to the model, e.g.
 /// `circular 4 m × 0.06 m (R 33.363 m, α 3.436°), exact profile`.
 pub fn describe_bump(bump: &Bump, profile: ProfileMode) -> String {

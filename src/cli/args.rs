@@ -1,38 +1,22 @@
-//! The command line: argument definitions, turning arguments into scenarios, and dispatch.
+//! The command line's arguments: their clap definitions, and their parsing into the model's
+//! values (scenarios, profile modes, overrides, ranges).
 //!
 //! Values are taken as text and parsed by `crate::units`, so that the command line, the
 //! terminal UI and vehicle files share one set of parsers and one style of error message.
 
-use std::io::{IsTerminal, Write};
-use std::process::ExitCode;
-
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use crate::batch;
 use crate::bumps;
 use crate::error::{Error, Result};
-use crate::model::assess::Assessment;
 use crate::model::contact::TyreContact;
-use crate::model::response::Response;
 use crate::model::road::{Bump, ProfileMode};
 use crate::model::road::{InputKey, InputValue, RampShape, Shape};
 use crate::model::scenario::Scenario;
-use crate::model::simulate::Simulator;
-use crate::model::studies::check::{self as design_check, DesignCriteria};
 use crate::model::studies::sweep::{SweepRange, SweepVariable};
-use crate::model::studies::validation::{self, ModelOptions};
+use crate::model::studies::validation::ModelOptions;
 use crate::model::vehicle::Vehicle;
 use crate::presets;
-use crate::progress::Progress;
-use crate::report;
-use crate::report::sweep::StreamError;
-use crate::report::types::{CheckReport, RunReport, ValidationJson};
 use crate::units;
-
-/// Exit status for bad input (as clap uses for bad arguments).
-pub const EXIT_BAD_INPUT: u8 = 2;
-/// Exit status when the output cannot be written.
-pub const EXIT_IO: u8 = 1;
 
 const ABOUT: &str = "Predicts what a speed bump does to a vehicle: a circular bump from its length and height (or a parabolic, cosine, flat-top or measured one), a 4-degree-of-freedom half-car model (bounce, pitch, front and rear wheel), and the paper's vehicle categories A, C, D and E.";
 
@@ -462,7 +446,7 @@ pub fn flag(key: InputKey) -> &'static str {
 }
 
 /// The options of `bumpsim check`, by the name the model gives each design criterion.
-const CRITERIA_OPTIONS: [(&str, &str); 4] = [
+pub(crate) const CRITERIA_OPTIONS: [(&str, &str); 4] = [
     ("design speed", "design-speed"),
     ("legal speed", "legal-speed"),
     ("speed step", "speed-step"),
@@ -471,7 +455,7 @@ const CRITERIA_OPTIONS: [(&str, &str); 4] = [
 
 /// An input error of the model, named as the command line's option `option` instead: the model
 /// names its inputs in its own words (`vehicle parameter`, `design speed`).
-fn as_option(error: Error, option: &str) -> Error {
+pub(crate) fn as_option(error: Error, option: &str) -> Error {
     match error {
         Error::Input { message, .. } => Error::input(option, message),
         other => other,
@@ -516,16 +500,6 @@ pub fn parse_lowpass(text: Option<&str>) -> Result<Option<f64>> {
     .transpose()
 }
 
-/// A closing line for tables computed with `--lowpass`.
-fn lowpass_note(lowpass_hz: Option<f64>) -> String {
-    lowpass_hz.map_or(String::new(), |hz| {
-        format!(
-            "\nvertical acceleration low-passed at {} Hz (zero-phase 2nd-order Butterworth) before its peak\n",
-            report::trim_float(hz)
-        )
-    })
-}
-
 /// Applies `--set key=value` overrides in order; the first bad one is an error.
 pub fn apply_overrides(vehicle: &mut Vehicle, overrides: &[String]) -> Result<()> {
     for item in overrides {
@@ -543,109 +517,9 @@ pub fn apply_overrides(vehicle: &mut Vehicle, overrides: &[String]) -> Result<()
     Ok(())
 }
 
-/// What a command prints.
-enum Output {
-    Text(String),
-    /// A report and whether every check passed (exit status 0, else 1).
-    Verdict(String, bool),
-    /// Output written as it is computed (a sweep), so that it never has to be held whole.
-    Stream(StreamWriter),
-}
-
-/// Writes a command's output to the given writer as it is computed.
-type StreamWriter = Box<dyn FnOnce(&mut dyn Write) -> std::result::Result<(), StreamError>>;
-
-/// Exit status of `bumpsim check` when a check fails.
-pub const EXIT_CHECK_FAILED: u8 = 1;
-
-/// Parses the process arguments, runs the command and returns the exit status.
-pub fn main() -> ExitCode {
-    let cli = Cli::parse();
-    match execute(cli) {
-        Ok(Output::Text(text)) => write_stdout(&text),
-        Ok(Output::Stream(write)) => write_stream(write),
-        Ok(Output::Verdict(text, passed)) => match write_stdout(&text) {
-            status if status != ExitCode::SUCCESS => status,
-            _ if passed => ExitCode::SUCCESS,
-            _ => ExitCode::from(EXIT_CHECK_FAILED),
-        },
-        Err(error) => {
-            eprintln!("bumpsim: {}", crate::report::printable(&error.to_string()));
-            ExitCode::from(EXIT_BAD_INPUT)
-        }
-    }
-}
-
-/// `~/.config/bumpsim/vehicles` or the platform's equivalent.
-pub fn default_vehicles_dir() -> Option<std::path::PathBuf> {
-    dirs::config_dir().map(|dir| dir.join("bumpsim").join("vehicles"))
-}
-
-fn write_stdout(text: &str) -> ExitCode {
-    let mut stdout = std::io::stdout().lock();
-    match stdout
-        .write_all(text.as_bytes())
-        .and_then(|()| stdout.flush())
-    {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => output_failed(e),
-    }
-}
-
-/// Runs a streamed command into stdout. A scenario that fails part-way is reported like bad
-/// input (exit status 2), after the rows before it.
-fn write_stream(write: StreamWriter) -> ExitCode {
-    match write(&mut std::io::stdout().lock()) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(StreamError::Simulation(error)) => {
-            eprintln!("bumpsim: {error}");
-            ExitCode::from(EXIT_BAD_INPUT)
-        }
-        Err(StreamError::Output(e)) => output_failed(e),
-    }
-}
-
-fn output_failed(e: std::io::Error) -> ExitCode {
-    // A reader that stopped early (`| head`) is not an error worth a message.
-    if e.kind() == std::io::ErrorKind::BrokenPipe {
-        return ExitCode::SUCCESS;
-    }
-    eprintln!("bumpsim: cannot write the output: {e}");
-    ExitCode::from(EXIT_IO)
-}
-
-fn execute(cli: Cli) -> Result<Output> {
-    match cli.command {
-        None if std::io::stdout().is_terminal() && std::io::stdin().is_terminal() => {
-            let options = crate::tui::app::Options {
-                vehicles_dir: cli.vehicles_dir.or_else(default_vehicles_dir),
-                ascii: cli.ascii,
-                no_color: crate::tui::theme::Theme::no_color_requested(),
-            };
-            crate::tui::run(options).map_err(|e| Error::input("terminal", e.to_string()))?;
-            Ok(Output::Text(String::new()))
-        }
-        // Not a terminal (a pipe, a script): the default scenario as text.
-        None => {
-            let args = RunArgs::parse_from_defaults();
-            run(&args)
-        }
-        Some(Command::Run(args)) => run(&args),
-        Some(Command::Compare(args)) => compare(&args),
-        Some(Command::Sweep(args)) => sweep(&args),
-        Some(Command::Sensitivity(args)) => sensitivity(&args),
-        Some(Command::Validate(args)) => validate(&args),
-        Some(Command::Bumps(args)) => Ok(Output::Text(match args.format {
-            ListFormat::Json => report::json::to_text(&report::bumps::json(flag)),
-            ListFormat::Table => report::bumps::table(flag),
-        })),
-        Some(Command::Check(args)) => check(&args),
-    }
-}
-
 impl RunArgs {
     /// The arguments of a plain `bumpsim run`: the default scenario.
-    fn parse_from_defaults() -> RunArgs {
+    pub(crate) fn parse_from_defaults() -> RunArgs {
         #[derive(Parser)]
         struct Wrapper {
             #[command(flatten)]
@@ -653,113 +527,6 @@ impl RunArgs {
         }
         Wrapper::parse_from(["bumpsim"]).run
     }
-}
-
-fn run(args: &RunArgs) -> Result<Output> {
-    let scenario = args.scenario.scenario(&args.vehicle)?;
-    let mut simulator = Simulator::new();
-    let mut response = simulator.simulate(&scenario)?;
-    // Safety and comfort from the acceleration as simulated (ISO 2631-1 weights it itself);
-    // the low-pass, when asked for, then applies to the peaks only.
-    let assessment = simulator.assess(&scenario.vehicle, &response);
-    assessment.check_finite()?;
-    if let Some(cutoff_hz) = args.scenario.lowpass_hz()? {
-        response.apply_lowpass(cutoff_hz)?;
-    }
-    response.check_finite()?;
-    Ok(Output::Text(match args.format {
-        Format::Table => {
-            let mut text = report::table::run(&scenario, &response);
-            text.push_str(&report::safety::run_table(&response, &assessment));
-            text
-        }
-        Format::Json => report::json::to_text(&RunReport::new(
-            &scenario,
-            &response,
-            &assessment,
-            args.scenario.bump.as_deref(),
-        )),
-        Format::Csv => report::csv::series(&response),
-    }))
-}
-
-fn compare(args: &CompareArgs) -> Result<Output> {
-    let specs: Vec<&str> = args
-        .vehicles
-        .iter()
-        .map(|v| v.trim())
-        .filter(|v| !v.is_empty())
-        .collect();
-    if specs.is_empty() {
-        return Err(Error::input(
-            "vehicles",
-            "the list is empty; name at least one category or file",
-        ));
-    }
-    batch::check_vehicle_count("--vehicles", specs.len())?;
-    let lowpass_hz = args.scenario.lowpass_hz()?;
-    let scenarios = specs
-        .iter()
-        .map(|spec| args.scenario.scenario(spec))
-        .collect::<Result<Vec<_>>>()?;
-    let (mut units, mut samples) = (0.0, 0);
-    for scenario in &scenarios {
-        units += batch::work_units(scenario, lowpass_hz)?;
-        samples += scenario.run_timing()?.samples;
-    }
-    let advice = "compare fewer vehicles at a time (--vehicles)";
-    batch::check_work("compare", units, advice)?;
-    batch::check_held_samples("compare", samples, advice)?;
-    let progress = Progress::new("compare", scenarios.len());
-    // One vehicle per core; the first failure in the list's order is the one reported.
-    let runs = {
-        use rayon::prelude::*;
-        scenarios
-            .into_par_iter()
-            .map_init(Simulator::new, |simulator, scenario| {
-                let mut response = simulator.simulate(&scenario)?;
-                let assessment = simulator.assess(&scenario.vehicle, &response);
-                assessment.check_finite()?;
-                if let Some(cutoff_hz) = lowpass_hz {
-                    response.apply_lowpass(cutoff_hz)?;
-                }
-                response.check_finite()?;
-                progress.inc(1);
-                Ok((scenario, response, assessment))
-            })
-            .collect::<Vec<Result<_>>>()
-    };
-    drop(progress);
-    let (mut results, mut assessments) = (Vec::new(), Vec::new());
-    for run in runs {
-        let (scenario, response, assessment) = run?;
-        results.push((scenario, response));
-        assessments.push(assessment);
-    }
-    // Each response is held once (they can be long): moved, not copied, into what a format needs.
-    let assessed = |results: Vec<(Scenario, Response)>| -> Vec<(Scenario, Response, Assessment)> {
-        results
-            .into_iter()
-            .zip(assessments)
-            .map(|((s, r), a)| (s, r, a))
-            .collect()
-    };
-    Ok(Output::Text(match args.format {
-        Format::Table => {
-            let mut text = report::table::compare(&results);
-            text.push_str(&report::safety::compare_table(&assessed(results)));
-            text
-        }
-        Format::Json => {
-            let assessed = assessed(results);
-            let reports = assessed
-                .iter()
-                .map(|(s, r, a)| RunReport::new(s, r, a, args.scenario.bump.as_deref()))
-                .collect::<Vec<_>>();
-            report::json::to_text(&reports)
-        }
-        Format::Csv => report::csv::peaks(&results),
-    }))
 }
 
 /// `bumpsim sweep`.
@@ -816,7 +583,7 @@ pub enum PeakArg {
 }
 
 impl PeakArg {
-    fn signal(self) -> crate::model::halfcar::Signal {
+    pub(crate) fn signal(self) -> crate::model::halfcar::Signal {
         use crate::model::halfcar::Signal;
         match self {
             PeakArg::VerticalAcceleration => Signal::VerticalAcceleration,
@@ -829,7 +596,7 @@ impl PeakArg {
 
 /// Finds the one input given as `start:stop:step` and returns the arguments with that input
 /// set to its start, the variable and its values.
-fn split_range(args: &ScenarioArgs) -> Result<(ScenarioArgs, SweepVariable, Vec<f64>)> {
+pub(crate) fn split_range(args: &ScenarioArgs) -> Result<(ScenarioArgs, SweepVariable, Vec<f64>)> {
     let ranged: Vec<SweepVariable> = SweepVariable::ALL
         .into_iter()
         .filter(|v| range_text(args, *v).contains(':'))
@@ -890,143 +657,14 @@ fn range_text(args: &ScenarioArgs, variable: SweepVariable) -> &str {
     }
 }
 
-fn sweep(args: &SweepArgs) -> Result<Output> {
-    let specs: Vec<String> = match (&args.vehicle, args.vehicles.is_empty()) {
-        (Some(one), _) => vec![one.clone()],
-        (None, false) => args
-            .vehicles
-            .iter()
-            .map(|v| v.trim().to_string())
-            .filter(|v| !v.is_empty())
-            .collect(),
-        (None, true) => vec!["D".to_string()],
-    };
-    if specs.is_empty() {
-        return Err(Error::input(
-            "vehicles",
-            "the list is empty; name at least one category or file",
-        ));
-    }
-    // The sizes are checked before any vehicle or point is built.
-    batch::check_vehicle_count("--vehicles", specs.len())?;
-    let (base_args, variable, values) = split_range(&args.scenario)?;
-    batch::check_sweep_size(specs.len(), variable, values.len())?;
-    let bases = specs
-        .iter()
-        .map(|spec| base_args.scenario(spec))
-        .collect::<Result<Vec<_>>>()?;
-    let plan = batch::SweepPlan {
-        bases,
-        variable,
-        values,
-        lowpass_hz: args.scenario.lowpass_hz()?,
-    };
-    // Every point is checked before the first row is written, so bad input prints nothing.
-    let units = plan.check()?;
-    batch::check_work(
-        "sweep",
-        units,
-        &format!(
-            "use fewer vehicles (--vehicles) or fewer points (a coarser --{} step)",
-            variable.name()
-        ),
-    )?;
-    let format = args.format;
-    Ok(Output::Stream(Box::new(move |out| {
-        write_sweep(&plan, format, out)
-    })))
-}
-
-/// Writes a sweep as it is computed, a chunk of rows at a time, with its progress on stderr.
-fn write_sweep(
-    plan: &batch::SweepPlan,
-    format: Format,
-    out: &mut dyn Write,
-) -> std::result::Result<(), StreamError> {
-    let progress = Progress::new("sweep", plan.len());
-    // Buffered inside the bar's writer, so the bar is lifted once per 64 KiB, not per row.
-    let mut out = std::io::BufWriter::with_capacity(1 << 16, progress.writer(out));
-    let on_done = |n| progress.inc(n);
-    let mut rows = plan.rows(batch::CHUNK_SCENARIOS, &on_done).peekable();
-    // The first chunk is computed before anything is written: a sweep that fits in one chunk
-    // prints all or nothing.
-    if let Some(Err(_)) = rows.peek()
-        && let Some(Err(e)) = rows.next()
-    {
-        return Err(StreamError::Simulation(e));
-    }
-    let (variable, bases) = (plan.variable, plan.bases.as_slice());
-    let written = match format {
-        Format::Table => report::sweep::write_table(&mut out, variable, bases, rows)
-            .and_then(|()| Ok(out.write_all(lowpass_note(plan.lowpass_hz).as_bytes())?)),
-        Format::Json => report::sweep::write_json(&mut out, variable, bases, rows, plan.lowpass_hz),
-        Format::Csv => report::sweep::write_csv(&mut out, variable, bases, rows),
-    };
-    // The rows before a failure stand.
-    let flushed = out.flush();
-    written?;
-    Ok(flushed?)
-}
-
 /// A step written as `10%` or `0.1`.
-fn parse_step(text: &str) -> Result<f64> {
+pub(crate) fn parse_step(text: &str) -> Result<f64> {
     let trimmed = text.trim();
     let value = match trimmed.strip_suffix('%') {
         Some(percent) => units::parse_number("step", percent)? / 100.0,
         None => units::parse_number("step", trimmed)?,
     };
     crate::model::studies::sensitivity::check_step(value)
-}
-
-fn sensitivity(args: &SensitivityArgs) -> Result<Output> {
-    use crate::model::studies::sensitivity;
-    let step = parse_step(&args.step)?;
-    let scenario = args.scenario.scenario(&args.vehicle)?;
-    let lowpass_hz = args.scenario.lowpass_hz()?;
-    // Every moved scenario costs about what the base does.
-    let count = sensitivity::scenario_count();
-    batch::check_work(
-        "sensitivity",
-        batch::work_units(&scenario, lowpass_hz)? * count as f64,
-        "simulate fewer time steps (a higher --speed or a shorter bump) or drop --enveloping",
-    )?;
-    let progress = Progress::new("sensitivity", count);
-    let analysis = sensitivity::analyse_with_progress(
-        &mut Simulator::new(),
-        &scenario,
-        step,
-        lowpass_hz,
-        &mut || progress.inc(1),
-    )?;
-    drop(progress);
-    crate::finite::ensure_finite("the sensitivity analysis", &analysis)?;
-    let signal = args.sort_by.signal();
-    Ok(Output::Text(match args.format {
-        Format::Table => {
-            report::sweep::sensitivity_table(&scenario, &analysis, signal)
-                + &lowpass_note(lowpass_hz)
-        }
-        Format::Json => {
-            let mut value = report::sweep::sensitivity_json(&scenario, &analysis, signal);
-            value["lowpass_hz"] = serde_json::json!(lowpass_hz);
-            report::json::to_text(&value)
-        }
-        Format::Csv => report::sweep::sensitivity_csv(&analysis, signal),
-    }))
-}
-
-fn validate(args: &ValidateArgs) -> Result<Output> {
-    let table = presets::paper_table3()?;
-    let mut vehicle = presets::resolve_vehicle(args.vehicle.as_deref().unwrap_or(&table.vehicle))?;
-    apply_overrides(&mut vehicle, &args.model.overrides)?;
-    let options = args.model.options()?;
-    let report = validation::evaluate(&table.rows, &vehicle, &options, &mut Simulator::new())?;
-    report.check_finite()?;
-    Ok(Output::Text(match args.format {
-        Format::Table => report::validation::table(&table, &report),
-        Format::Json => report::json::to_text(&ValidationJson::new(&table, &report)),
-        Format::Csv => report::validation::csv(&report),
-    }))
 }
 
 /// `bumpsim check`.
@@ -1092,113 +730,4 @@ pub enum CheckFormat {
     Table,
     /// One JSON document.
     Json,
-}
-
-fn check(args: &CheckArgs) -> Result<Output> {
-    let speed_kmh = |field: &str, text: &str| -> Result<f64> {
-        Ok(crate::model::scenario::mps_to_kmh(units::parse_speed_mps(
-            field, text,
-        )?))
-    };
-    let design_speed_kmh = speed_kmh("design-speed", &args.design_speed)?;
-    let mut criteria = DesignCriteria::new(design_speed_kmh);
-    if let Some(text) = &args.legal_speed {
-        criteria.legal_speed_kmh = speed_kmh("legal-speed", text)?;
-    }
-    criteria.speed_step_kmh = speed_kmh("speed-step", &args.speed_step)?;
-    criteria.discomfort_limit_mps2 =
-        units::parse_acceleration_mps2("discomfort-limit", &args.discomfort_limit)?;
-    criteria.tyre_contact = args.tyre_contact.into();
-    criteria.validate().map_err(|e| match &e {
-        Error::Input { field, .. } => match CRITERIA_OPTIONS.iter().find(|(name, _)| name == field)
-        {
-            Some((_, option)) => as_option(e, option),
-            None => e,
-        },
-        _ => e,
-    })?;
-    // The bump, profile and vehicles go through the same parser and checks as `run`.
-    let scenario_args = ScenarioArgs {
-        bump: None,
-        shape: None,
-        length: Some(args.length.clone()),
-        height: Some(args.height.clone()),
-        ramp_length: None,
-        plateau_length: None,
-        ramp_shape: None,
-        profile_file: None,
-        enveloping: false,
-        speed: args.design_speed.clone(),
-        model: ModelArgs {
-            profile: args.profile,
-            points: args.points.clone(),
-            time_step: None,
-            overrides: args.overrides.clone(),
-            lowpass: None,
-        },
-        tyre_contact: args.tyre_contact,
-    };
-    let specs: Vec<&str> = args
-        .vehicles
-        .iter()
-        .map(|v| v.trim())
-        .filter(|v| !v.is_empty())
-        .collect();
-    if specs.is_empty() {
-        return Err(Error::input(
-            "vehicles",
-            "the list is empty; name at least one category or file",
-        ));
-    }
-    batch::check_vehicle_count("--vehicles", specs.len())?;
-    let scenarios = specs
-        .iter()
-        .map(|spec| scenario_args.scenario(spec))
-        .collect::<Result<Vec<_>>>()?;
-    let speeds = criteria.speeds_kmh();
-    let mut units = 0.0;
-    for scenario in &scenarios {
-        let mut at = scenario.clone();
-        for &kmh in &speeds {
-            at.speed_mps = crate::model::scenario::kmh_to_mps(kmh);
-            units += batch::work_units(&at, None)?;
-        }
-    }
-    batch::check_work(
-        "check",
-        units,
-        "check fewer vehicles (--vehicles) or fewer speeds (a coarser --speed-step)",
-    )?;
-    let progress = Progress::new("check", scenarios.len() * speeds.len());
-    // One vehicle per core; the first failure in the list's order is the one reported.
-    let checks = {
-        use rayon::prelude::*;
-        scenarios
-            .par_iter()
-            .map_init(Simulator::new, |simulator, s| {
-                design_check::check_vehicle_with_progress(
-                    simulator,
-                    &s.vehicle,
-                    s.bump.clone(),
-                    s.profile,
-                    &criteria,
-                    &|| progress.inc(1),
-                )
-            })
-            .collect::<Vec<_>>()
-    }
-    .into_iter()
-    .collect::<Result<Vec<_>>>()?;
-    drop(progress);
-    // No verdict from a number that is not one.
-    crate::finite::ensure_finite("the design check", &checks)?;
-    let passed = checks.iter().all(|c| c.passes());
-    let (bump, profile) = (scenarios[0].bump.clone(), scenarios[0].profile);
-    let text = match args.format {
-        CheckFormat::Table => report::check::table(&bump, profile, &criteria, &checks),
-        CheckFormat::Json => {
-            report::json::to_text(&CheckReport::new(&bump, profile, &criteria, &checks))
-        }
-    };
-    Ok(Output::Verdict(text, passed))
 }

@@ -1,0 +1,385 @@
+//! One function per subcommand: each turns its parsed arguments into a study, runs it and
+//! hands back what to print, formatted by `crate::report`.
+
+use std::io::Write;
+
+use super::args::*;
+use crate::batch;
+use crate::error::{Error, Result};
+use crate::model::assess::Assessment;
+use crate::model::response::Response;
+use crate::model::scenario::Scenario;
+use crate::model::simulate::Simulator;
+use crate::model::studies::check::{self as design_check, DesignCriteria};
+use crate::model::studies::validation;
+use crate::presets;
+use crate::progress::Progress;
+use crate::report;
+use crate::report::sweep::StreamError;
+use crate::report::types::{CheckReport, RunReport, ValidationJson};
+use crate::units;
+
+/// What a command prints.
+pub(super) enum Output {
+    Text(String),
+    /// A report and whether every check passed (exit status 0, else 1).
+    Verdict(String, bool),
+    /// Output written as it is computed (a sweep), so that it never has to be held whole.
+    Stream(StreamWriter),
+}
+
+/// Writes a command's output to the given writer as it is computed.
+pub(super) type StreamWriter =
+    Box<dyn FnOnce(&mut dyn Write) -> std::result::Result<(), StreamError>>;
+
+pub(super) fn run(args: &RunArgs) -> Result<Output> {
+    let scenario = args.scenario.scenario(&args.vehicle)?;
+    let mut simulator = Simulator::new();
+    let mut response = simulator.simulate(&scenario)?;
+    // Safety and comfort from the acceleration as simulated (ISO 2631-1 weights it itself);
+    // the low-pass, when asked for, then applies to the peaks only.
+    let assessment = simulator.assess(&scenario.vehicle, &response);
+    assessment.check_finite()?;
+    if let Some(cutoff_hz) = args.scenario.lowpass_hz()? {
+        response.apply_lowpass(cutoff_hz)?;
+    }
+    response.check_finite()?;
+    Ok(Output::Text(match args.format {
+        Format::Table => {
+            let mut text = report::table::run(&scenario, &response);
+            text.push_str(&report::safety::run_table(&response, &assessment));
+            text
+        }
+        Format::Json => report::json::to_text(&RunReport::new(
+            &scenario,
+            &response,
+            &assessment,
+            args.scenario.bump.as_deref(),
+        )),
+        Format::Csv => report::csv::series(&response),
+    }))
+}
+
+pub(super) fn compare(args: &CompareArgs) -> Result<Output> {
+    let specs: Vec<&str> = args
+        .vehicles
+        .iter()
+        .map(|v| v.trim())
+        .filter(|v| !v.is_empty())
+        .collect();
+    if specs.is_empty() {
+        return Err(Error::input(
+            "vehicles",
+            "the list is empty; name at least one category or file",
+        ));
+    }
+    batch::check_vehicle_count("--vehicles", specs.len())?;
+    let lowpass_hz = args.scenario.lowpass_hz()?;
+    let scenarios = specs
+        .iter()
+        .map(|spec| args.scenario.scenario(spec))
+        .collect::<Result<Vec<_>>>()?;
+    let (mut units, mut samples) = (0.0, 0);
+    for scenario in &scenarios {
+        units += batch::work_units(scenario, lowpass_hz)?;
+        samples += scenario.run_timing()?.samples;
+    }
+    let advice = "compare fewer vehicles at a time (--vehicles)";
+    batch::check_work("compare", units, advice)?;
+    batch::check_held_samples("compare", samples, advice)?;
+    let progress = Progress::new("compare", scenarios.len());
+    // One vehicle per core; the first failure in the list's order is the one reported.
+    let runs = {
+        use rayon::prelude::*;
+        scenarios
+            .into_par_iter()
+            .map_init(Simulator::new, |simulator, scenario| {
+                let mut response = simulator.simulate(&scenario)?;
+                let assessment = simulator.assess(&scenario.vehicle, &response);
+                assessment.check_finite()?;
+                if let Some(cutoff_hz) = lowpass_hz {
+                    response.apply_lowpass(cutoff_hz)?;
+                }
+                response.check_finite()?;
+                progress.inc(1);
+                Ok((scenario, response, assessment))
+            })
+            .collect::<Vec<Result<_>>>()
+    };
+    drop(progress);
+    let (mut results, mut assessments) = (Vec::new(), Vec::new());
+    for run in runs {
+        let (scenario, response, assessment) = run?;
+        results.push((scenario, response));
+        assessments.push(assessment);
+    }
+    // Each response is held once (they can be long): moved, not copied, into what a format needs.
+    let assessed = |results: Vec<(Scenario, Response)>| -> Vec<(Scenario, Response, Assessment)> {
+        results
+            .into_iter()
+            .zip(assessments)
+            .map(|((s, r), a)| (s, r, a))
+            .collect()
+    };
+    Ok(Output::Text(match args.format {
+        Format::Table => {
+            let mut text = report::table::compare(&results);
+            text.push_str(&report::safety::compare_table(&assessed(results)));
+            text
+        }
+        Format::Json => {
+            let assessed = assessed(results);
+            let reports = assessed
+                .iter()
+                .map(|(s, r, a)| RunReport::new(s, r, a, args.scenario.bump.as_deref()))
+                .collect::<Vec<_>>();
+            report::json::to_text(&reports)
+        }
+        Format::Csv => report::csv::peaks(&results),
+    }))
+}
+
+pub(super) fn sweep(args: &SweepArgs) -> Result<Output> {
+    let specs: Vec<String> = match (&args.vehicle, args.vehicles.is_empty()) {
+        (Some(one), _) => vec![one.clone()],
+        (None, false) => args
+            .vehicles
+            .iter()
+            .map(|v| v.trim().to_string())
+            .filter(|v| !v.is_empty())
+            .collect(),
+        (None, true) => vec!["D".to_string()],
+    };
+    if specs.is_empty() {
+        return Err(Error::input(
+            "vehicles",
+            "the list is empty; name at least one category or file",
+        ));
+    }
+    // The sizes are checked before any vehicle or point is built.
+    batch::check_vehicle_count("--vehicles", specs.len())?;
+    let (base_args, variable, values) = split_range(&args.scenario)?;
+    batch::check_sweep_size(specs.len(), variable, values.len())?;
+    let bases = specs
+        .iter()
+        .map(|spec| base_args.scenario(spec))
+        .collect::<Result<Vec<_>>>()?;
+    let plan = batch::SweepPlan {
+        bases,
+        variable,
+        values,
+        lowpass_hz: args.scenario.lowpass_hz()?,
+    };
+    // Every point is checked before the first row is written, so bad input prints nothing.
+    let units = plan.check()?;
+    batch::check_work(
+        "sweep",
+        units,
+        &format!(
+            "use fewer vehicles (--vehicles) or fewer points (a coarser --{} step)",
+            variable.name()
+        ),
+    )?;
+    let format = args.format;
+    Ok(Output::Stream(Box::new(move |out| {
+        write_sweep(&plan, format, out)
+    })))
+}
+
+/// Writes a sweep as it is computed, a chunk of rows at a time, with its progress on stderr.
+fn write_sweep(
+    plan: &batch::SweepPlan,
+    format: Format,
+    out: &mut dyn Write,
+) -> std::result::Result<(), StreamError> {
+    let progress = Progress::new("sweep", plan.len());
+    // Buffered inside the bar's writer, so the bar is lifted once per 64 KiB, not per row.
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, progress.writer(out));
+    let on_done = |n| progress.inc(n);
+    let mut rows = plan.rows(batch::CHUNK_SCENARIOS, &on_done).peekable();
+    // The first chunk is computed before anything is written: a sweep that fits in one chunk
+    // prints all or nothing.
+    if let Some(Err(_)) = rows.peek()
+        && let Some(Err(e)) = rows.next()
+    {
+        return Err(StreamError::Simulation(e));
+    }
+    let (variable, bases) = (plan.variable, plan.bases.as_slice());
+    let written = match format {
+        Format::Table => report::sweep::write_table(&mut out, variable, bases, rows)
+            .and_then(|()| Ok(out.write_all(report::lowpass_note(plan.lowpass_hz).as_bytes())?)),
+        Format::Json => report::sweep::write_json(&mut out, variable, bases, rows, plan.lowpass_hz),
+        Format::Csv => report::sweep::write_csv(&mut out, variable, bases, rows),
+    };
+    // The rows before a failure stand.
+    let flushed = out.flush();
+    written?;
+    Ok(flushed?)
+}
+
+pub(super) fn sensitivity(args: &SensitivityArgs) -> Result<Output> {
+    use crate::model::studies::sensitivity;
+    let step = parse_step(&args.step)?;
+    let scenario = args.scenario.scenario(&args.vehicle)?;
+    let lowpass_hz = args.scenario.lowpass_hz()?;
+    // Every moved scenario costs about what the base does.
+    let count = sensitivity::scenario_count();
+    batch::check_work(
+        "sensitivity",
+        batch::work_units(&scenario, lowpass_hz)? * count as f64,
+        "simulate fewer time steps (a higher --speed or a shorter bump) or drop --enveloping",
+    )?;
+    let progress = Progress::new("sensitivity", count);
+    let analysis = sensitivity::analyse_with_progress(
+        &mut Simulator::new(),
+        &scenario,
+        step,
+        lowpass_hz,
+        &mut || progress.inc(1),
+    )?;
+    drop(progress);
+    crate::finite::ensure_finite("the sensitivity analysis", &analysis)?;
+    let signal = args.sort_by.signal();
+    Ok(Output::Text(match args.format {
+        Format::Table => {
+            report::sweep::sensitivity_table(&scenario, &analysis, signal)
+                + &report::lowpass_note(lowpass_hz)
+        }
+        Format::Json => {
+            let mut value = report::sweep::sensitivity_json(&scenario, &analysis, signal);
+            value["lowpass_hz"] = serde_json::json!(lowpass_hz);
+            report::json::to_text(&value)
+        }
+        Format::Csv => report::sweep::sensitivity_csv(&analysis, signal),
+    }))
+}
+
+pub(super) fn bumps(args: &BumpsArgs) -> Output {
+    Output::Text(match args.format {
+        ListFormat::Json => report::json::to_text(&report::bumps::json(flag)),
+        ListFormat::Table => report::bumps::table(flag),
+    })
+}
+
+pub(super) fn validate(args: &ValidateArgs) -> Result<Output> {
+    let table = presets::paper_table3()?;
+    let mut vehicle = presets::resolve_vehicle(args.vehicle.as_deref().unwrap_or(&table.vehicle))?;
+    apply_overrides(&mut vehicle, &args.model.overrides)?;
+    let options = args.model.options()?;
+    let report = validation::evaluate(&table.rows, &vehicle, &options, &mut Simulator::new())?;
+    report.check_finite()?;
+    Ok(Output::Text(match args.format {
+        Format::Table => report::validation::table(&table, &report),
+        Format::Json => report::json::to_text(&ValidationJson::new(&table, &report)),
+        Format::Csv => report::validation::csv(&report),
+    }))
+}
+
+pub(super) fn check(args: &CheckArgs) -> Result<Output> {
+    let speed_kmh = |field: &str, text: &str| -> Result<f64> {
+        Ok(crate::model::scenario::mps_to_kmh(units::parse_speed_mps(
+            field, text,
+        )?))
+    };
+    let design_speed_kmh = speed_kmh("design-speed", &args.design_speed)?;
+    let mut criteria = DesignCriteria::new(design_speed_kmh);
+    if let Some(text) = &args.legal_speed {
+        criteria.legal_speed_kmh = speed_kmh("legal-speed", text)?;
+    }
+    criteria.speed_step_kmh = speed_kmh("speed-step", &args.speed_step)?;
+    criteria.discomfort_limit_mps2 =
+        units::parse_acceleration_mps2("discomfort-limit", &args.discomfort_limit)?;
+    criteria.tyre_contact = args.tyre_contact.into();
+    criteria.validate().map_err(|e| match &e {
+        Error::Input { field, .. } => match CRITERIA_OPTIONS.iter().find(|(name, _)| name == field)
+        {
+            Some((_, option)) => as_option(e, option),
+            None => e,
+        },
+        _ => e,
+    })?;
+    // The bump, profile and vehicles go through the same parser and checks as `run`.
+    let scenario_args = ScenarioArgs {
+        bump: None,
+        shape: None,
+        length: Some(args.length.clone()),
+        height: Some(args.height.clone()),
+        ramp_length: None,
+        plateau_length: None,
+        ramp_shape: None,
+        profile_file: None,
+        enveloping: false,
+        speed: args.design_speed.clone(),
+        model: ModelArgs {
+            profile: args.profile,
+            points: args.points.clone(),
+            time_step: None,
+            overrides: args.overrides.clone(),
+            lowpass: None,
+        },
+        tyre_contact: args.tyre_contact,
+    };
+    let specs: Vec<&str> = args
+        .vehicles
+        .iter()
+        .map(|v| v.trim())
+        .filter(|v| !v.is_empty())
+        .collect();
+    if specs.is_empty() {
+        return Err(Error::input(
+            "vehicles",
+            "the list is empty; name at least one category or file",
+        ));
+    }
+    batch::check_vehicle_count("--vehicles", specs.len())?;
+    let scenarios = specs
+        .iter()
+        .map(|spec| scenario_args.scenario(spec))
+        .collect::<Result<Vec<_>>>()?;
+    let speeds = criteria.speeds_kmh();
+    let mut units = 0.0;
+    for scenario in &scenarios {
+        let mut at = scenario.clone();
+        for &kmh in &speeds {
+            at.speed_mps = crate::model::scenario::kmh_to_mps(kmh);
+            units += batch::work_units(&at, None)?;
+        }
+    }
+    batch::check_work(
+        "check",
+        units,
+        "check fewer vehicles (--vehicles) or fewer speeds (a coarser --speed-step)",
+    )?;
+    let progress = Progress::new("check", scenarios.len() * speeds.len());
+    // One vehicle per core; the first failure in the list's order is the one reported.
+    let checks = {
+        use rayon::prelude::*;
+        scenarios
+            .par_iter()
+            .map_init(Simulator::new, |simulator, s| {
+                design_check::check_vehicle_with_progress(
+                    simulator,
+                    &s.vehicle,
+                    s.bump.clone(),
+                    s.profile,
+                    &criteria,
+                    &|| progress.inc(1),
+                )
+            })
+            .collect::<Vec<_>>()
+    }
+    .into_iter()
+    .collect::<Result<Vec<_>>>()?;
+    drop(progress);
+    // No verdict from a number that is not one.
+    crate::finite::ensure_finite("the design check", &checks)?;
+    let passed = checks.iter().all(|c| c.passes());
+    let (bump, profile) = (scenarios[0].bump.clone(), scenarios[0].profile);
+    let text = match args.format {
+        CheckFormat::Table => report::check::table(&bump, profile, &criteria, &checks),
+        CheckFormat::Json => {
+            report::json::to_text(&CheckReport::new(&bump, profile, &criteria, &checks))
+        }
+    };
+    Ok(Output::Verdict(text, passed))
+}
