@@ -11,6 +11,7 @@ use crate::model::response::Response;
 use crate::model::scenario::Scenario;
 use crate::model::simulate::Simulator;
 use crate::model::studies::check::{self as design_check, DesignCriteria};
+use crate::model::studies::run::{Run, RunOutcome};
 use crate::model::studies::validation;
 use crate::presets;
 use crate::progress::Progress;
@@ -33,17 +34,15 @@ pub(super) type StreamWriter =
     Box<dyn FnOnce(&mut dyn Write) -> std::result::Result<(), StreamError>>;
 
 pub(super) fn run(args: &RunArgs) -> Result<Output> {
-    let scenario = args.scenario.scenario(&args.vehicle)?;
-    let mut simulator = Simulator::new();
-    let mut response = simulator.simulate(&scenario)?;
-    // Safety and comfort from the acceleration as simulated (ISO 2631-1 weights it itself);
-    // the low-pass, when asked for, then applies to the peaks only.
-    let assessment = simulator.assess(&scenario.vehicle, &response);
-    assessment.check_finite()?;
-    if let Some(cutoff_hz) = args.scenario.lowpass_hz()? {
-        response.apply_lowpass(cutoff_hz)?;
-    }
-    response.check_finite()?;
+    let run = Run {
+        scenario: args.scenario.scenario(&args.vehicle)?,
+        lowpass_hz: args.scenario.lowpass_hz()?,
+    };
+    let RunOutcome {
+        scenario,
+        response,
+        assessment,
+    } = run.run(&mut Simulator::new())?;
     Ok(Output::Text(match args.format {
         Format::Table => {
             let mut text = report::table::run(&scenario, &response);
@@ -94,15 +93,13 @@ pub(super) fn compare(args: &CompareArgs) -> Result<Output> {
         scenarios
             .into_par_iter()
             .map_init(Simulator::new, |simulator, scenario| {
-                let mut response = simulator.simulate(&scenario)?;
-                let assessment = simulator.assess(&scenario.vehicle, &response);
-                assessment.check_finite()?;
-                if let Some(cutoff_hz) = lowpass_hz {
-                    response.apply_lowpass(cutoff_hz)?;
+                let outcome = Run {
+                    scenario,
+                    lowpass_hz,
                 }
-                response.check_finite()?;
+                .run(simulator)?;
                 progress.inc(1);
-                Ok((scenario, response, assessment))
+                Ok((outcome.scenario, outcome.response, outcome.assessment))
             })
             .collect::<Vec<Result<_>>>()
     };

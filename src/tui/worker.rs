@@ -21,6 +21,7 @@ use crate::model::assess::Assessment;
 use crate::model::response::Response;
 use crate::model::scenario::Scenario;
 use crate::model::simulate::Simulator;
+use crate::model::studies::run::Run;
 use crate::model::studies::sensitivity::{self, Sensitivity};
 use crate::model::studies::sweep::{SweepCase, SweepPoint, SweepVariable};
 use crate::model::studies::validation::{self, MeasuredCase, ModelOptions, ValidationReport};
@@ -153,11 +154,24 @@ pub fn compute(
     job: &Job,
     progress: Progress,
 ) -> Result<Option<JobResult>, String> {
-    let responses = job
+    // Every number the screen shows is finite, or the status line says why there is none: a
+    // verdict is never drawn from a NaN. The same study as `bumpsim run`, without a low-pass.
+    let runs = job
         .scenarios
         .iter()
-        .map(|s| simulator.simulate(s).map_err(|e| e.to_string()))
+        .map(|scenario| {
+            Run {
+                scenario: scenario.clone(),
+                lowpass_hz: None,
+            }
+            .run(simulator)
+            .map_err(|e| e.to_string())
+        })
         .collect::<Result<Vec<_>, _>>()?;
+    let (responses, assessments) = runs
+        .into_iter()
+        .map(|run| (run.response, run.assessment))
+        .unzip();
     let analysis = match &job.analysis {
         None => None,
         Some(Analysis::Sweep { cases, .. }) => {
@@ -201,18 +215,6 @@ pub fn compute(
             Some(AnalysisResult::Sensitivity(analysis))
         }
     };
-    // Every number the screen shows is finite, or the status line says why there is none: a
-    // verdict is never drawn from a NaN.
-    let assessments = job
-        .scenarios
-        .iter()
-        .zip(&responses)
-        .map(|(scenario, response)| {
-            let assessment = simulator.assess(&scenario.vehicle, response);
-            assessment.check_finite().map(|()| assessment)
-        })
-        .collect::<crate::Result<Vec<_>>>()
-        .map_err(|e| e.to_string())?;
     Ok(Some(JobResult {
         assessments,
         responses,
