@@ -93,6 +93,19 @@ pub enum Command {
     /// no wheel off the road or suspension stop struck up to it. Exit status 0 when every check
     /// passes for every vehicle, 1 when one fails.
     Check(CheckArgs),
+    /// Print a completion script for a shell to stdout, e.g.
+    /// `bumpsim completions bash > ~/.local/share/bash-completion/completions/bumpsim`.
+    Completions {
+        /// The shell the script is for.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff) to stdout, e.g. `bumpsim man | man -l -` or
+    /// `bumpsim man run > bumpsim-run.1`.
+    Man {
+        /// Print this subcommand's page (bumpsim-run(1), …) instead of bumpsim(1).
+        subcommand: Option<String>,
+    },
 }
 
 /// Output formats.
@@ -605,7 +618,49 @@ fn execute(cli: Cli) -> Result<Output> {
             ListFormat::Table => report::bumps::table(),
         })),
         Some(Command::Check(args)) => check(&args),
+        Some(Command::Completions { shell }) => generated(Some(shell), None),
+        Some(Command::Man { subcommand }) => generated(None, subcommand.as_deref()),
     }
+}
+
+/// `bumpsim completions SHELL` (with a shell) and `bumpsim man [SUBCOMMAND]` (without):
+/// generated from the argument definitions above, so they list what the parser accepts.
+fn generated(shell: Option<clap_complete::Shell>, subcommand: Option<&str>) -> Result<Output> {
+    use clap::CommandFactory;
+    let mut command = Cli::command();
+    let mut out = Vec::new();
+    if let Some(shell) = shell {
+        clap_complete::generate(shell, &mut command, "bumpsim", &mut out);
+    } else {
+        // `help` has no page of its own; built, the subcommands carry their page names
+        // (bumpsim-run) and usage (bumpsim run).
+        let mut command = command.disable_help_subcommand(true);
+        command.build();
+        let page = match subcommand {
+            None => command,
+            Some(name) => match command.find_subcommand(name) {
+                Some(sub) => sub.clone(),
+                None => {
+                    let names: Vec<&str> =
+                        command.get_subcommands().map(|s| s.get_name()).collect();
+                    return Err(Error::input(
+                        "subcommand",
+                        format!(
+                            "`{name}` has no manual page; the pages are {}",
+                            names.join(", ")
+                        ),
+                    ));
+                }
+            },
+        };
+        clap_mangen::Man::new(page)
+            .source(concat!("bumpsim ", env!("CARGO_PKG_VERSION")))
+            .render(&mut out)
+            .map_err(|e| Error::input("man", e.to_string()))?;
+    }
+    String::from_utf8(out)
+        .map(Output::Text)
+        .map_err(|e| Error::input("man", e.to_string()))
 }
 
 impl RunArgs {
