@@ -1,11 +1,12 @@
-//! The README's table of limits is the code's: every parameter range and bump bound it states
-//! is checked here against the constants the checks use.
+//! The table of limits (in docs/limits.md, once the README's) is the code's: every parameter
+//! range and bump bound it states is checked here against the constants the checks use.
 
 use bumpsim::PARAMETERS;
 use bumpsim::error::num;
 
+/// The page of limits, docs/limits.md.
 fn readme() -> String {
-    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap()
+    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/limits.md")).unwrap()
 }
 
 /// The README row for a vehicle parameter.
@@ -25,7 +26,7 @@ fn the_readme_states_every_parameter_range_as_the_code_checks_it() {
     let readme = readme();
     for parameter in PARAMETERS {
         let row = parameter_row(parameter);
-        assert!(readme.contains(&row), "README lacks the row\n{row}");
+        assert!(readme.contains(&row), "docs/limits.md lacks the row\n{row}");
     }
 }
 
@@ -67,6 +68,9 @@ fn the_readme_states_the_bump_speed_and_sample_limits() {
             bumpsim::files::MAX_FILE_BYTES / (1024 * 1024)
         ),
     ] {
-        assert!(readme.contains(&fragment), "README lacks `{fragment}`");
+        assert!(
+            readme.contains(&fragment),
+            "docs/limits.md lacks `{fragment}`"
+        );
     }
 }

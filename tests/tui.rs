@@ -325,12 +325,30 @@ fn rendering_every_size_from_tiny_to_large_never_panics() {
 }
 
 #[test]
-fn the_readme_key_table_lists_every_binding() {
-    let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+fn the_key_table_in_docs_tui_lists_every_binding() {
+    let page =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/tui.md")).unwrap();
     for binding in bumpsim::tui::keys::BINDINGS {
         let row = format!("| `{}` | {} |", binding.keys_label(), binding.help);
-        assert!(readme.contains(&row), "README lacks the row {row}");
+        assert!(page.contains(&row), "docs/tui.md lacks the row {row}");
+    }
+}
+
+#[test]
+fn the_front_page_shows_ten_keys_each_a_binding() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let rows: Vec<String> = bumpsim::tui::keys::BINDINGS
+        .iter()
+        .map(|binding| format!("| `{}` | {} |", binding.keys_label(), binding.help))
+        .collect();
+    let shown: Vec<&str> = readme
+        .lines()
+        .filter(|line| line.starts_with("| `"))
+        .collect();
+    assert_eq!(shown.len(), 10, "{shown:#?}");
+    for line in shown {
+        assert!(rows.iter().any(|row| row == line), "not a binding: {line}");
     }
 }
 

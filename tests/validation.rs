@@ -152,7 +152,7 @@ fn model_options_reach_every_row() {
     }
 }
 
-/// Peaks counted from the definition in the README, written out plainly: split the signal
+/// Peaks counted from the definition in docs/model-and-validation.md, written out plainly: split the signal
 /// (zeros dropped) into runs of one sign; a run whose largest |value| exceeds 5 % of the overall
 /// peak is one peak, the front wheel's if that value comes before the rear wheel reaches the bump.
 fn count_lobes(response: &Response) -> (usize, usize) {
@@ -543,13 +543,16 @@ fn help_lists_validate_and_the_lowpass() {
 }
 
 #[test]
-fn the_readme_shows_the_validation_table_as_printed() {
-    let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+fn the_model_page_shows_the_validation_table_as_printed() {
+    let readme = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/model-and-validation.md"
+    ))
+    .unwrap();
     let marker = "$ bumpsim validate\n";
     let start = readme
         .find(marker)
-        .expect("README shows `bumpsim validate`")
+        .expect("docs/model-and-validation.md shows `bumpsim validate`")
         + marker.len();
     let end = start + readme[start..].find("```").unwrap();
     assert_eq!(&readme[start..end], stdout_of(&["validate"]));
