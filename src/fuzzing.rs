@@ -137,7 +137,7 @@ fn same_vehicle(a: &Vehicle, b: &Vehicle) -> bool {
 
 /// A bump file: an accepted bump validates and its road profile is finite over its extent.
 ///
-/// A profile bump reads its CSV from beside the file; only names that stay in [`BUMP_DIR`]
+/// A profile bump reads its CSV from beside the file; only names that stay in `BUMP_DIR`
 /// are tried, so the fuzzer cannot make the check read `/dev/zero` or a FIFO.
 pub fn check_bump_toml(data: &[u8]) {
     let text = text(data);

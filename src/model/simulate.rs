@@ -415,10 +415,10 @@ impl Discretization {
     ///
     /// With `u(t) = u[k] + (u[k+1] − u[k])·τ` on the step (τ ∈ [0, 1]), the augmented system
     /// `d/dτ [x; u; Δu] = [[A·dt, B·dt, 0], [0, 0, I], [0, 0, 0]] · [x; u; Δu]` is autonomous,
-    /// and its exponential holds Φ, Γ₁' (weight of u[k]) and Γ₂' (weight of Δu). Then
+    /// and its exponential holds Φ, Γ₁' (weight of `u[k]`) and Γ₂' (weight of Δu). Then
     /// Γ₀ = Γ₁' − Γ₂' and Γ₁ = Γ₂'.
     ///
-    /// The exponent is checked first ([`check_exponent`]) and the result after, so that a
+    /// The exponent is checked first (`check_exponent`) and the result after, so that a
     /// vehicle and step whose motion cannot be resolved is an error, never an endless
     /// computation or a NaN.
     pub fn new(halfcar: &HalfCar, time_step_s: f64) -> Result<Self> {

@@ -1,4 +1,4 @@
-//! Colours and emphasis. With `NO_COLOR` set (https://no-color.org) every distinction is made
+//! Colours and emphasis. With `NO_COLOR` set (<https://no-color.org>) every distinction is made
 //! with bold, underline and reverse video instead, so focus and selection stay visible.
 
 use ratatui::style::{Color, Modifier, Style};
