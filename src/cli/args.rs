@@ -80,6 +80,19 @@ pub enum Command {
     /// no wheel off the road or suspension stop struck up to it. Exit status 0 when every check
     /// passes for every vehicle, 1 when one fails.
     Check(CheckArgs),
+    /// Print a completion script for a shell to stdout, e.g.
+    /// `bumpsim completions bash > ~/.local/share/bash-completion/completions/bumpsim`.
+    Completions {
+        /// The shell the script is for.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff) to stdout, e.g. `bumpsim man | man -l -` or
+    /// `bumpsim man run > bumpsim-run.1`.
+    Man {
+        /// Print this subcommand's page (bumpsim-run(1), …) instead of bumpsim(1).
+        subcommand: Option<String>,
+    },
 }
 
 /// Output formats.

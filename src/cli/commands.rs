@@ -380,3 +380,46 @@ pub(super) fn check(args: &CheckArgs) -> Result<Output> {
     };
     Ok(Output::Verdict(text, passed))
 }
+
+/// `bumpsim completions SHELL` (with a shell) and `bumpsim man [SUBCOMMAND]` (without):
+/// generated from the argument definitions, so they list what the parser accepts.
+pub(super) fn generated(
+    shell: Option<clap_complete::Shell>,
+    subcommand: Option<&str>,
+) -> Result<Output> {
+    use clap::CommandFactory;
+    let mut command = Cli::command();
+    let mut out = Vec::new();
+    if let Some(shell) = shell {
+        clap_complete::generate(shell, &mut command, "bumpsim", &mut out);
+    } else {
+        // `help` has no page of its own; built, the subcommands carry their page names
+        // (bumpsim-run) and usage (bumpsim run).
+        let mut command = command.disable_help_subcommand(true);
+        command.build();
+        let page = match subcommand {
+            None => command,
+            Some(name) => match command.find_subcommand(name) {
+                Some(sub) => sub.clone(),
+                None => {
+                    let names: Vec<&str> =
+                        command.get_subcommands().map(|s| s.get_name()).collect();
+                    return Err(Error::input(
+                        "subcommand",
+                        format!(
+                            "`{name}` has no manual page; the pages are {}",
+                            names.join(", ")
+                        ),
+                    ));
+                }
+            },
+        };
+        clap_mangen::Man::new(page)
+            .source(concat!("bumpsim ", env!("CARGO_PKG_VERSION")))
+            .render(&mut out)
+            .map_err(|e| Error::input("man", e.to_string()))?;
+    }
+    String::from_utf8(out)
+        .map(Output::Text)
+        .map_err(|e| Error::input("man", e.to_string()))
+}

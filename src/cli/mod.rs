@@ -103,5 +103,7 @@ fn execute(cli: Cli) -> Result<Output> {
         Some(Command::Validate(args)) => validate(&args),
         Some(Command::Bumps(args)) => Ok(bumps(&args)),
         Some(Command::Check(args)) => check(&args),
+        Some(Command::Completions { shell }) => generated(Some(shell), None),
+        Some(Command::Man { subcommand }) => generated(None, subcommand.as_deref()),
     }
 }
