@@ -60,19 +60,7 @@ pub(super) fn run(args: &RunArgs) -> Result<Output> {
 }
 
 pub(super) fn compare(args: &CompareArgs) -> Result<Output> {
-    let specs: Vec<&str> = args
-        .vehicles
-        .iter()
-        .map(|v| v.trim())
-        .filter(|v| !v.is_empty())
-        .collect();
-    if specs.is_empty() {
-        return Err(Error::input(
-            "vehicles",
-            "the list is empty; name at least one category or file",
-        ));
-    }
-    batch::check_vehicle_count("--vehicles", specs.len())?;
+    let specs = vehicle_specs(&args.vehicles)?;
     let lowpass_hz = args.scenario.lowpass_hz()?;
     let scenarios = specs
         .iter()
@@ -316,19 +304,7 @@ pub(super) fn check(args: &CheckArgs) -> Result<Output> {
         },
         tyre_contact: args.tyre_contact,
     };
-    let specs: Vec<&str> = args
-        .vehicles
-        .iter()
-        .map(|v| v.trim())
-        .filter(|v| !v.is_empty())
-        .collect();
-    if specs.is_empty() {
-        return Err(Error::input(
-            "vehicles",
-            "the list is empty; name at least one category or file",
-        ));
-    }
-    batch::check_vehicle_count("--vehicles", specs.len())?;
+    let specs = vehicle_specs(&args.vehicles)?;
     let scenarios = specs
         .iter()
         .map(|spec| scenario_args.scenario(spec))
@@ -422,4 +398,22 @@ pub(super) fn generated(
     String::from_utf8(out)
         .map(Output::Text)
         .map_err(|e| Error::input("man", e.to_string()))
+}
+
+/// The non-empty entries of a `--vehicles` list, refused when there are none or more than the
+/// command may simulate.
+fn vehicle_specs(list: &[String]) -> Result<Vec<&str>> {
+    let specs: Vec<&str> = list
+        .iter()
+        .map(|v| v.trim())
+        .filter(|v| !v.is_empty())
+        .collect();
+    if specs.is_empty() {
+        return Err(Error::input(
+            "vehicles",
+            "the list is empty; name at least one category or file",
+        ));
+    }
+    batch::check_vehicle_count("--vehicles", specs.len())?;
+    Ok(specs)
 }
