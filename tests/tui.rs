@@ -428,6 +428,12 @@ fn three_vehicles_overlaid_at_120x40_and_80x24() {
                 "{row}"
             );
         }
+        // The list marks the compared vehicles (A and E) with a dot in their chart colour (at
+        // 80×24 the list scrolls and shows A only).
+        let names: &[&str] = if w == 120 { &["A", "E"] } else { &["A"] };
+        for name in names {
+            assert!(text.contains(&format!("│• {name}   ")), "{text}");
+        }
         insta::assert_snapshot!(format!("three_vehicles_{w}x{hgt}"), h.frame());
     }
 }
@@ -901,7 +907,7 @@ fn control_characters_in_a_vehicle_file_are_shown_escaped() {
     let mut h = with_vehicles_dir(120, 40, dir.path());
     let text = h.text();
     assert!(text.contains("+bad\\u{1b}[2J\\u{7} "), "{text}");
-    assert!(text.contains("rings\\u{7} the bell"), "{text}");
+    assert!(text.contains("rings\\u{7} the"), "{text}");
     // Selected, its name heads the peaks.
     while h.app.vehicle().name != v.name {
         h.press(KeyCode::Down);
