@@ -3,30 +3,9 @@
 //! are printed with their control characters escaped.
 
 use std::path::{Path, PathBuf};
-use std::time::Duration;
 
 mod common;
-use common::{bumpsim, stdout_of};
-
-/// Longer than any refusal takes by far: only a run that hangs reaches it.
-const HANG_GUARD: Duration = Duration::from_secs(30);
-
-/// Like `common::assert_rejected`, but the run is killed if it does not end (a hang fails the
-/// test instead of stalling the suite).
-fn assert_refused(args: &[&str], expected: &[&str]) {
-    let output = bumpsim().args(args).timeout(HANG_GUARD).output().unwrap();
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
-    assert!(output.stdout.is_empty(), "{args:?}");
-    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    for fragment in expected {
-        assert!(
-            stderr.contains(fragment),
-            "{args:?}: `{fragment}` missing from {stderr}"
-        );
-    }
-}
+use common::{HANG_GUARD, assert_rejected, bumpsim, stdout_of};
 
 fn mkfifo(path: &Path) {
     let status = std::process::Command::new("mkfifo")
@@ -56,23 +35,23 @@ fn pipes() -> (tempfile::TempDir, PathBuf, PathBuf, PathBuf) {
 fn a_named_pipe_is_refused_at_once_wherever_a_file_is_read() {
     let (_dir, vehicle, bump, profile) = pipes();
     let pipe = "is not a regular file (a named pipe)";
-    assert_refused(
+    assert_rejected(
         &["run", "--vehicle", text(&vehicle)],
         &[text(&vehicle), "cannot read the vehicle file", pipe],
     );
-    assert_refused(
+    assert_rejected(
         &["run", "--bump", text(&bump)],
         &[text(&bump), "cannot read the bump file", pipe],
     );
-    assert_refused(
+    assert_rejected(
         &["run", "--profile-file", text(&profile)],
         &[text(&profile), "cannot read the profile file", pipe],
     );
-    assert_refused(
+    assert_rejected(
         &["compare", "--vehicles", &format!("C,{}", text(&vehicle))],
         &[text(&vehicle), pipe],
     );
-    assert_refused(
+    assert_rejected(
         &["validate", "--vehicle", text(&vehicle)],
         &[text(&vehicle), pipe],
     );
@@ -87,7 +66,7 @@ fn a_profile_named_by_a_bump_file_is_checked_the_same_way() {
         "name = \"m\"\ndescription = \"d\"\nsource = \"s\"\nshape = \"profile\"\nfile = \"profile.csv\"\n",
     )
     .unwrap();
-    assert_refused(
+    assert_rejected(
         &["run", "--bump", text(&bump)],
         &["profile.csv", "cannot read the profile file", "named pipe"],
     );
@@ -97,15 +76,15 @@ fn a_profile_named_by_a_bump_file_is_checked_the_same_way() {
 #[test]
 fn a_device_is_refused_instead_of_read_until_memory_runs_out() {
     let device = "is not a regular file (a character device)";
-    assert_refused(
+    assert_rejected(
         &["run", "--vehicle", "/dev/zero"],
         &["/dev/zero: cannot read the vehicle file", device],
     );
-    assert_refused(
+    assert_rejected(
         &["run", "--bump", "/dev/zero"],
         &["/dev/zero: cannot read the bump file", device],
     );
-    assert_refused(
+    assert_rejected(
         &["run", "--profile-file", "/dev/zero"],
         &["/dev/zero: cannot read the profile file", device],
     );
@@ -113,7 +92,7 @@ fn a_device_is_refused_instead_of_read_until_memory_runs_out() {
     let dir = tempfile::tempdir().unwrap();
     let link = dir.path().join("car.toml");
     std::os::unix::fs::symlink("/dev/zero", &link).unwrap();
-    assert_refused(&["run", "--vehicle", text(&link)], &[text(&link), device]);
+    assert_rejected(&["run", "--vehicle", text(&link)], &[text(&link), device]);
 }
 
 #[test]
@@ -125,7 +104,7 @@ fn a_file_over_the_size_limit_is_refused_with_its_size() {
         .unwrap()
         .set_len(bumpsim::files::MAX_FILE_BYTES * 3)
         .unwrap();
-    assert_refused(
+    assert_rejected(
         &["run", "--profile-file", text(&big)],
         &[
             text(&big),
@@ -134,7 +113,7 @@ fn a_file_over_the_size_limit_is_refused_with_its_size() {
     );
     let big_vehicle = dir.path().join("big.toml");
     std::fs::rename(&big, &big_vehicle).unwrap();
-    assert_refused(
+    assert_rejected(
         &["run", "--vehicle", text(&big_vehicle)],
         &["cannot read the vehicle file: it is 12.0 MiB"],
     );
@@ -145,7 +124,7 @@ fn a_directory_is_refused_by_name() {
     let dir = tempfile::tempdir().unwrap();
     let folder = dir.path().join("folder.toml");
     std::fs::create_dir(&folder).unwrap();
-    assert_refused(
+    assert_rejected(
         &["run", "--vehicle", text(&folder)],
         &[text(&folder), "is not a regular file (a directory)"],
     );
@@ -239,7 +218,7 @@ fn control_characters_in_a_profile_file_name_are_escaped() {
     // An error message naming such a file is escaped too, and stays on one line.
     let broken = dir.path().join("two\nlines\u{1b}.csv");
     std::fs::write(&broken, "0,0\n1,x\n").unwrap();
-    assert_refused(
+    assert_rejected(
         &["run", "--profile-file", text(&broken)],
         &["two\\nlines\\u{1b}.csv:2:"],
     );

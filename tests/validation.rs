@@ -6,7 +6,7 @@ use bumpsim::{Bump, Lowpass, ProfileMode, Response, Scenario, Simulator, presets
 use serde_json::Value;
 
 mod common;
-use common::{bumpsim, json_of, stdout_of};
+use common::{assert_rejected, bumpsim, json_of, stdout_of};
 
 /// A number read back from JSON equals `expected` (serde_json's default float parser can be one
 /// unit in the last place off the shortest text it prints).
@@ -410,22 +410,6 @@ fn validate_takes_the_vehicle_and_model_options_of_run() {
     }
     let table = stdout_of(&["validate", "--lowpass", "20"]);
     assert!(table.contains("low-passed at 20 Hz") && table.contains("unfiltered"));
-}
-
-/// Bad input: exit status 2, nothing on stdout, one line on stderr with every fragment.
-fn assert_rejected(args: &[&str], expected: &[&str]) {
-    let output = bumpsim().args(args).output().unwrap();
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
-    assert!(output.stdout.is_empty(), "{args:?}");
-    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    for fragment in expected {
-        assert!(
-            stderr.contains(fragment),
-            "{args:?}: `{fragment}` missing from {stderr}"
-        );
-    }
 }
 
 #[test]

@@ -26,10 +26,14 @@ pub fn json_of(args: &[&str]) -> Value {
     serde_json::from_str(&stdout_of(args)).unwrap()
 }
 
+/// A run that takes longer than this has stopped making progress (a hang detector, not a
+/// speed target): the test fails instead of stalling the suite.
+pub const HANG_GUARD: std::time::Duration = std::time::Duration::from_secs(30);
+
 /// Runs bumpsim with bad input: exit status 2, nothing on stdout, one line on stderr that
-/// contains every `expected` fragment, and no panic.
+/// contains every `expected` fragment, and no panic; within [`HANG_GUARD`].
 pub fn assert_rejected(args: &[&str], expected: &[&str]) {
-    let output = bumpsim().args(args).output().unwrap();
+    let output = bumpsim().args(args).timeout(HANG_GUARD).output().unwrap();
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
     assert!(output.stdout.is_empty(), "{args:?}");
