@@ -11,7 +11,7 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result, at_least, num, require_positive};
-use crate::model::comfort::ComfortBand;
+use crate::model::comfort::{ComfortBand, ComfortReaction};
 use crate::model::contact::{TyreContact, Wheel};
 use crate::model::road::bump::{Bump, ProfileMode};
 use crate::model::safety::WarningKind;
@@ -28,6 +28,18 @@ pub const DEFAULT_SPEED_STEP_KMH: f64 = 1.0;
 /// Most speeds one check may simulate per vehicle.
 pub const MAX_CHECKED_SPEEDS: usize = 2000;
 
+/// Up to which speed the check demands that no wheel leaves the road and no stop is struck.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SafetySpeed {
+    /// At every speed up to the legal speed: a driver at the legal speed keeps grip (the
+    /// default of `check`).
+    Legal,
+    /// At the design speed only: drivers above it are meant to be punished, and the design is
+    /// judged where it is meant to be crossed (the default of `design`).
+    Design,
+}
+
 /// What the check demands.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct DesignCriteria {
@@ -41,6 +53,12 @@ pub struct DesignCriteria {
     pub discomfort_limit_mps2: f64,
     /// The tyre model.
     pub tyre_contact: TyreContact,
+    /// Up to which speed safety is demanded.
+    pub safety_speed: SafetySpeed,
+    /// How "unpleasant at the legal speed" is judged: `None`, the peak acceleration beyond the
+    /// discomfort limit (BRRC); a reaction, the ISO 2631-1 Annex C reaction to the MTVV at the
+    /// legal speed reaching at least it.
+    pub legal_reaction: Option<ComfortReaction>,
 }
 
 impl DesignCriteria {
@@ -52,6 +70,16 @@ impl DesignCriteria {
             speed_step_kmh: DEFAULT_SPEED_STEP_KMH,
             discomfort_limit_mps2: DEFAULT_DISCOMFORT_LIMIT_G * GRAVITY_MPS2,
             tyre_contact: TyreContact::Linear,
+            safety_speed: SafetySpeed::Legal,
+            legal_reaction: None,
+        }
+    }
+
+    /// The highest speed at which safety is demanded (km/h).
+    pub fn safety_limit_kmh(&self) -> f64 {
+        match self.safety_speed {
+            SafetySpeed::Legal => self.legal_speed_kmh,
+            SafetySpeed::Design => self.design_speed_kmh,
         }
     }
 
@@ -86,12 +114,14 @@ impl DesignCriteria {
         Ok(())
     }
 
-    /// The speeds checked: every step up to the legal speed, with the design and legal speeds
+    /// The speeds checked: every step up to the speed safety is demanded at (the legal speed,
+    /// or the design speed with [`SafetySpeed::Design`]), with the design and legal speeds
     /// themselves, in rising order.
     pub fn speeds_kmh(&self) -> Vec<f64> {
+        let top = self.safety_limit_kmh();
         let mut speeds: Vec<f64> = (1..)
             .map(|i| i as f64 * self.speed_step_kmh)
-            .take_while(|&v| v < self.legal_speed_kmh - 1e-9)
+            .take_while(|&v| v < top - 1e-9)
             .collect();
         speeds.push(self.design_speed_kmh);
         speeds.push(self.legal_speed_kmh);
@@ -144,25 +174,26 @@ pub struct VehicleCheck {
     pub at_legal_speed: SpeedResult,
     /// Peak acceleration at the design speed within the discomfort limit.
     pub comfortable_at_design_speed: bool,
-    /// Peak acceleration at the legal speed beyond the discomfort limit.
+    /// Peak acceleration at the legal speed beyond the discomfort limit (or, with
+    /// [`DesignCriteria::legal_reaction`], the MTVV's reaction reaching it).
     pub unpleasant_at_legal_speed: bool,
     /// The lowest speed checked above the design speed whose peak exceeds the limit.
     pub discomfort_from_kmh: Option<f64>,
-    /// The lowest speed at which a wheel left the road.
+    /// The lowest speed, up to the safety limit, at which a wheel left the road.
     pub lift_off_from_kmh: Option<f64>,
-    /// The lowest speed at which a suspension stop was struck.
+    /// The lowest speed, up to the safety limit, at which a suspension stop was struck.
     pub stop_strike_from_kmh: Option<f64>,
     /// Every speed checked, in rising order.
     pub speeds: Vec<SpeedResult>,
 }
 
 impl VehicleCheck {
-    /// True when no wheel left the road up to the legal speed.
+    /// True when no wheel left the road up to the safety limit.
     pub fn wheels_stay_on_the_road(&self) -> bool {
         self.lift_off_from_kmh.is_none()
     }
 
-    /// True when no stop was struck up to the legal speed.
+    /// True when no stop was struck up to the safety limit.
     pub fn suspension_within_travel(&self) -> bool {
         self.stop_strike_from_kmh.is_none()
     }
@@ -237,17 +268,23 @@ pub fn check_vehicle_with_progress(
     let limit = criteria.discomfort_limit_mps2;
     let first =
         |test: &dyn Fn(&SpeedResult) -> bool| speeds.iter().find(|s| test(s)).map(|s| s.speed_kmh);
+    let safety_limit = criteria.safety_limit_kmh() + 1e-9;
     Ok(VehicleCheck {
         vehicle: vehicle.name.clone(),
         at_design_speed,
         at_legal_speed,
         comfortable_at_design_speed: at_design_speed.peak_acceleration_mps2 <= limit,
-        unpleasant_at_legal_speed: at_legal_speed.peak_acceleration_mps2 > limit,
+        unpleasant_at_legal_speed: match criteria.legal_reaction {
+            None => at_legal_speed.peak_acceleration_mps2 > limit,
+            Some(reaction) => at_legal_speed.band.to >= reaction,
+        },
         discomfort_from_kmh: first(&|s| {
             s.speed_kmh > criteria.design_speed_kmh && s.peak_acceleration_mps2 > limit
         }),
-        lift_off_from_kmh: first(&|s| !s.airborne_wheels().is_empty()),
-        stop_strike_from_kmh: first(&|s| s.worst_stop.is_some()),
+        lift_off_from_kmh: first(&|s| {
+            s.speed_kmh <= safety_limit && !s.airborne_wheels().is_empty()
+        }),
+        stop_strike_from_kmh: first(&|s| s.speed_kmh <= safety_limit && s.worst_stop.is_some()),
         speeds,
     })
 }
@@ -266,6 +303,9 @@ mod tests {
         );
         criteria.speed_step_kmh = 10.0;
         assert_eq!(criteria.speeds_kmh(), vec![10.0, 20.0, 30.0, 40.0, 50.0]);
+        // Safety at the design speed only: the grid stops there, the legal speed is kept.
+        criteria.safety_speed = SafetySpeed::Design;
+        assert_eq!(criteria.speeds_kmh(), vec![10.0, 20.0, 30.0, 50.0]);
     }
 
     #[test]

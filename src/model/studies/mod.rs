@@ -6,6 +6,7 @@
 //! imports a study.
 
 pub mod check;
+pub mod design;
 pub mod run;
 pub mod sensitivity;
 pub mod sweep;
