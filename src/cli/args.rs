@@ -80,6 +80,12 @@ pub enum Command {
     /// no wheel off the road or suspension stop struck up to it. Exit status 0 when every check
     /// passes for every vehicle, 1 when one fails.
     Check(CheckArgs),
+    /// Design a bump for a target speed: search one or two dimensions of a bump family (given
+    /// as min:max:step) for the designs that are comfortable at the design speed, unpleasant at
+    /// the legal speed and safe, for every vehicle of a fleet (cars to calm, buses and
+    /// emergency vehicles to let through); prints the recommendation and the feasible designs
+    /// with their margins. Exit status 0 when a design is feasible, 1 when none is.
+    Design(super::design::DesignArgs),
     /// Print a completion script for a shell to stdout, e.g.
     /// `bumpsim completions bash > ~/.local/share/bash-completion/completions/bumpsim`.
     Completions {

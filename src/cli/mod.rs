@@ -4,6 +4,7 @@
 
 mod args;
 mod commands;
+mod design;
 
 pub use args::*;
 
@@ -103,6 +104,7 @@ fn execute(cli: Cli) -> Result<Output> {
         Some(Command::Validate(args)) => validate(&args),
         Some(Command::Bumps(args)) => Ok(bumps(&args)),
         Some(Command::Check(args)) => check(&args),
+        Some(Command::Design(args)) => design::design(&args),
         Some(Command::Completions { shell }) => generated(Some(shell), None),
         Some(Command::Man { subcommand }) => generated(None, subcommand.as_deref()),
     }

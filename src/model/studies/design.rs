@@ -464,6 +464,20 @@ impl DesignRequest {
         criteria
     }
 
+    /// The speeds one member is simulated at over each design (km/h).
+    pub fn member_speeds_kmh(&self, role: Role) -> Vec<f64> {
+        self.member_criteria(role).speeds_kmh()
+    }
+
+    /// The valid design of the grid with the largest free values (the longest, tallest), for
+    /// estimating the work of a search; `None` when no combination is a valid bump.
+    pub fn largest_bump(&self) -> Option<Bump> {
+        self.grid()
+            .iter()
+            .rev()
+            .find_map(|values| self.bump_at(values))
+    }
+
     /// The designs that would be simulated and the scenarios (vehicle × speed) each needs:
     /// what a front end uses to estimate the work before starting.
     pub fn size(&self) -> (usize, usize) {

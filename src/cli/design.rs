@@ -1,0 +1,330 @@
+//! `bumpsim design`: the arguments, their parsing into a [`DesignRequest`], and the command.
+
+use clap::{Args, ValueEnum};
+
+use super::args::{ContactArg, RampArg, ShapeArg};
+use super::commands::Output;
+use crate::batch;
+use crate::error::{Error, Result};
+use crate::model::comfort::ComfortReaction;
+use crate::model::road::ProfileMode;
+use crate::model::road::inputs::{InputKey, Shape};
+use crate::model::scenario::{Scenario, kmh_to_mps, mps_to_kmh};
+use crate::model::studies::check::SafetySpeed;
+use crate::model::studies::design::{self, DesignRequest, FreeDimension, Member, Role};
+use crate::model::studies::sweep::SweepRange;
+use crate::progress::Progress;
+use crate::units;
+
+/// `bumpsim design`.
+#[derive(Debug, Clone, Args)]
+pub struct DesignArgs {
+    /// The bump family; a measured profile has no dimensions to design.
+    #[arg(long, value_enum, default_value_t = ShapeArg::FlatTop, value_name = "SHAPE")]
+    pub shape: ShapeArg,
+    /// A flat-top's ramp shape.
+    #[arg(long, value_enum, default_value_t = RampArg::Straight)]
+    pub ramp_shape: RampArg,
+    /// Height: one value (fixed) or min:max:step (searched); metres unless a unit is given (5cm:10cm:1cm).
+    #[arg(long, value_name = "H|MIN:MAX:STEP", allow_hyphen_values = true)]
+    pub height: Option<String>,
+    /// Length of a circular, parabolic or cosine hump: a value or min:max:step.
+    #[arg(long, value_name = "L|MIN:MAX:STEP", allow_hyphen_values = true)]
+    pub length: Option<String>,
+    /// A flat-top's ramp length: a value or min:max:step.
+    #[arg(long, value_name = "L|MIN:MAX:STEP", allow_hyphen_values = true)]
+    pub ramp_length: Option<String>,
+    /// A flat-top's plateau length: a value or min:max:step.
+    #[arg(long, value_name = "L|MIN:MAX:STEP", allow_hyphen_values = true)]
+    pub plateau_length: Option<String>,
+    /// The speed the bump is designed for; km/h unless a unit is given.
+    #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
+    pub design_speed: String,
+    /// The legal speed of the road; default the design speed + 20 km/h.
+    #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
+    pub legal_speed: Option<String>,
+    /// Vehicles to calm (categories or files): comfortable at the design speed, punished at the legal speed.
+    #[arg(
+        long,
+        value_name = "LIST",
+        value_delimiter = ',',
+        default_value = "A,C,D,E"
+    )]
+    pub vehicles: Vec<String>,
+    /// A vehicle that must get through comfortably (a bus on its route): VEHICLE or VEHICLE@SPEED (default the design speed); repeatable.
+    #[arg(long, value_name = "VEHICLE[@SPEED]")]
+    pub through: Vec<String>,
+    /// An emergency vehicle and the speed it must cross comfortably to keep its delay small: VEHICLE@SPEED; repeatable.
+    #[arg(long, value_name = "VEHICLE@SPEED")]
+    pub emergency: Vec<String>,
+    /// Discomfort limit on the peak vertical acceleration at the comfort speed; m/s² unless g is given.
+    #[arg(
+        long,
+        value_name = "ACCEL",
+        default_value = "0.5g",
+        allow_hyphen_values = true
+    )]
+    pub discomfort_limit: String,
+    /// How the legal speed must punish: an ISO 2631-1 reaction the MTVV must reach (uncomfortable, very-uncomfortable, ...) or `peak` for the peak beyond the discomfort limit (as `check`).
+    #[arg(long, value_name = "REACTION|peak", default_value = "uncomfortable")]
+    pub legal_reaction: String,
+    /// Up to which speed no wheel may leave the road and no stop be struck: each vehicle's comfort speed, or the legal speed (as `check`).
+    #[arg(long, value_enum, default_value_t = SafeUpTo::Design)]
+    pub safe_up_to: SafeUpTo,
+    /// Spacing of the speeds checked for safety; km/h unless a unit is given.
+    #[arg(
+        long,
+        value_name = "SPEED",
+        default_value = "1",
+        allow_hyphen_values = true
+    )]
+    pub speed_step: String,
+    /// Tyre model.
+    #[arg(long, value_enum, default_value_t = ContactArg::Linear)]
+    pub tyre_contact: ContactArg,
+    /// Feasible designs listed in the table, best first (0 lists them all).
+    #[arg(long, value_name = "N", default_value = "10")]
+    pub top: String,
+    /// Output: a readable report, one JSON document, or CSV with one row per design. Exit status 0 when a design is feasible, 1 when none is.
+    #[arg(long, value_enum, default_value_t = DesignFormat::Table)]
+    pub format: DesignFormat,
+}
+
+/// `--safe-up-to`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SafeUpTo {
+    /// Each vehicle's comfort speed (the design speed for the calmed vehicles).
+    Design,
+    /// The legal speed.
+    Legal,
+}
+
+/// Output formats of `bumpsim design`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DesignFormat {
+    /// A readable report.
+    Table,
+    /// One JSON document.
+    Json,
+    /// One row per design.
+    Csv,
+}
+
+/// A reaction by its Annex C words, with `-` or `_` for the spaces (`very-uncomfortable`).
+pub fn parse_reaction(field: &str, text: &str) -> Result<Option<ComfortReaction>> {
+    let words = text.trim().replace(['-', '_'], " ").to_lowercase();
+    if words == "peak" {
+        return Ok(None);
+    }
+    ComfortReaction::ALL
+        .into_iter()
+        .find(|r| r.label() == words)
+        .map(Some)
+        .ok_or_else(|| {
+            let names: Vec<String> = ComfortReaction::ALL
+                .iter()
+                .map(|r| r.label().replace(' ', "-"))
+                .collect();
+            Error::input(
+                field,
+                format!(
+                    "`{text}` is not a reaction; give peak or one of {}",
+                    names.join(", ")
+                ),
+            )
+        })
+}
+
+/// A dimension: one value, or `min:max:step` (inclusive).
+enum DimensionText {
+    Fixed(f64),
+    Free(FreeDimension),
+}
+
+fn parse_dimension(flag: &str, key: InputKey, text: &str) -> Result<DimensionText> {
+    let parts: Vec<&str> = text.split(':').collect();
+    match parts.as_slice() {
+        [one] => Ok(DimensionText::Fixed(units::parse_length_m(flag, one)?)),
+        [min, max, step] => {
+            let range = SweepRange {
+                start: units::parse_length_m(flag, min)?,
+                stop: units::parse_length_m(flag, max)?,
+                step: units::parse_length_m(flag, step)?,
+            };
+            let values = range.values(flag)?;
+            if values.len() > design::MAX_STEPS_PER_DIMENSION {
+                return Err(Error::input(
+                    flag,
+                    format!(
+                        "`{text}` has {} values; at most {} (a larger step)",
+                        values.len(),
+                        design::MAX_STEPS_PER_DIMENSION
+                    ),
+                ));
+            }
+            Ok(DimensionText::Free(FreeDimension {
+                key,
+                min: values[0],
+                max: *values.last().expect("a range has a value"),
+                steps: values.len(),
+            }))
+        }
+        _ => Err(Error::input(
+            flag,
+            format!("`{text}` is neither a value nor min:max:step (e.g. 0.05:0.10:0.01)"),
+        )),
+    }
+}
+
+fn speed_kmh(flag: &str, text: &str) -> Result<f64> {
+    Ok(mps_to_kmh(units::parse_speed_mps(flag, text)?))
+}
+
+/// `VEHICLE@SPEED`, the speed optional when `required` is false.
+fn vehicle_at(flag: &str, text: &str, required: bool) -> Result<(String, Option<f64>)> {
+    match text.rsplit_once('@') {
+        Some((vehicle, speed)) => Ok((vehicle.trim().to_string(), Some(speed_kmh(flag, speed)?))),
+        None if required => Err(Error::input(
+            flag,
+            format!("`{text}` has no speed; write VEHICLE@SPEED (fire-engine@30)"),
+        )),
+        None => Ok((text.trim().to_string(), None)),
+    }
+}
+
+impl DesignArgs {
+    /// The request these arguments describe, checked.
+    pub fn request(&self) -> Result<DesignRequest> {
+        let shape: Shape = self.shape.into();
+        let mut fixed = Vec::new();
+        let mut free = Vec::new();
+        for (flag, key, text) in [
+            ("height", InputKey::HeightM, &self.height),
+            ("length", InputKey::LengthM, &self.length),
+            ("ramp-length", InputKey::RampLengthM, &self.ramp_length),
+            (
+                "plateau-length",
+                InputKey::PlateauLengthM,
+                &self.plateau_length,
+            ),
+        ] {
+            let Some(text) = text else { continue };
+            if shape.input(key).is_none() {
+                return Err(Error::input(
+                    flag,
+                    format!("a {} bump has no {flag}", shape.name()),
+                ));
+            }
+            match parse_dimension(flag, key, text)? {
+                DimensionText::Fixed(v) => fixed.push((key, v)),
+                DimensionText::Free(d) => free.push(d),
+            }
+        }
+        if free.is_empty() || free.len() > 2 {
+            return Err(Error::input(
+                "design",
+                format!(
+                    "{} dimensions given as min:max:step; search one or two (e.g. --height 0.05:0.10:0.01 --ramp-length 0.5:3:0.5)",
+                    free.len()
+                ),
+            ));
+        }
+        let design_speed_kmh = speed_kmh("design-speed", &self.design_speed)?;
+        let mut criteria = DesignRequest::criteria_for(design_speed_kmh);
+        if let Some(text) = &self.legal_speed {
+            criteria.legal_speed_kmh = speed_kmh("legal-speed", text)?;
+        }
+        criteria.speed_step_kmh = speed_kmh("speed-step", &self.speed_step)?;
+        criteria.discomfort_limit_mps2 =
+            units::parse_acceleration_mps2("discomfort-limit", &self.discomfort_limit)?;
+        criteria.tyre_contact = self.tyre_contact.into();
+        criteria.legal_reaction = parse_reaction("legal-reaction", &self.legal_reaction)?;
+        criteria.safety_speed = match self.safe_up_to {
+            SafeUpTo::Design => SafetySpeed::Design,
+            SafeUpTo::Legal => SafetySpeed::Legal,
+        };
+        let mut fleet = Vec::new();
+        for spec in self
+            .vehicles
+            .iter()
+            .map(|v| v.trim())
+            .filter(|v| !v.is_empty())
+        {
+            fleet.push(Member {
+                vehicle: crate::presets::resolve_vehicle(spec)?,
+                role: Role::Calmed,
+            });
+        }
+        for text in &self.through {
+            let (spec, kmh) = vehicle_at("through", text, false)?;
+            fleet.push(Member {
+                vehicle: crate::presets::resolve_vehicle(&spec)?,
+                role: Role::Through {
+                    comfortable_kmh: kmh,
+                },
+            });
+        }
+        for text in &self.emergency {
+            let (spec, kmh) = vehicle_at("emergency", text, true)?;
+            fleet.push(Member {
+                vehicle: crate::presets::resolve_vehicle(&spec)?,
+                role: Role::Emergency {
+                    response_kmh: kmh.expect("required"),
+                },
+            });
+        }
+        batch::check_vehicle_count("--vehicles, --through and --emergency", fleet.len())?;
+        let request = DesignRequest {
+            shape,
+            ramp_shape: self.ramp_shape.into(),
+            fixed,
+            free,
+            fleet,
+            criteria,
+            profile: ProfileMode::Exact,
+        };
+        request.validate()?;
+        Ok(request)
+    }
+}
+
+/// Runs `bumpsim design`.
+pub(super) fn design(args: &DesignArgs) -> Result<Output> {
+    let request = args.request()?;
+    let top = units::parse_count("top", &args.top, 0, u32::MAX)? as usize;
+    // The work, estimated as for a check: every design and vehicle at every speed checked,
+    // priced with the largest bump of the grid at each speed.
+    let (designs, speeds) = request.size();
+    let mut units = 0.0;
+    if let Some(bump) = request.largest_bump() {
+        for member in &request.fleet {
+            let mut scenario = Scenario::new(
+                member.vehicle.clone(),
+                bump.clone(),
+                request.profile,
+                request.criteria.design_speed_kmh,
+            );
+            for kmh in request.member_speeds_kmh(member.role) {
+                scenario.speed_mps = kmh_to_mps(kmh);
+                units += batch::work_units(&scenario, None)? * designs as f64;
+            }
+        }
+    }
+    batch::check_work(
+        "design",
+        units,
+        "search fewer designs (larger steps), fewer vehicles, or a coarser --speed-step",
+    )?;
+    let progress = Progress::new("design", designs * request.fleet.len());
+    let _ = speeds;
+    let outcome = design::design(&request, &|| progress.inc(1))?;
+    drop(progress);
+    crate::finite::ensure_finite("the design", &outcome)?;
+    let feasible = outcome.recommended.is_some();
+    let text = match args.format {
+        DesignFormat::Table => crate::report::design::table(&request, &outcome, top),
+        DesignFormat::Json => crate::report::design::json(&request, &outcome)?,
+        DesignFormat::Csv => crate::report::design::csv(&request, &outcome),
+    };
+    Ok(Output::Verdict(text, feasible))
+}
