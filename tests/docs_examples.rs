@@ -623,6 +623,23 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
             "--vehicles",
             "D",
         ],
+        &[
+            "design",
+            "--shape",
+            "cosine",
+            "--length",
+            "3:4:1",
+            "--height",
+            "0.08",
+            "--design-speed",
+            "30",
+            "--vehicles",
+            "C",
+            "--through",
+            "D",
+            "--emergency",
+            "E@40",
+        ],
     ];
     let names = code_names(&page);
     let mut missing = std::collections::BTreeMap::new();
@@ -631,7 +648,11 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
         all.extend(["--format", "json"]);
         // `check` exits with 1 when a check fails; its report is printed all the same.
         let output = common::bumpsim().args(&all).output().unwrap();
-        assert!(output.status.code() != Some(2), "{all:?}");
+        assert!(
+            output.status.code() != Some(2),
+            "{all:?}: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
         let document: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
         let mut keys = BTreeSet::new();
         json_keys(&document, &mut keys);
@@ -651,11 +672,27 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
         &["sweep", "--vehicles", "C", "--length", "2:4:2"],
         &["sensitivity"],
         &["validate"],
+        &[
+            "design",
+            "--height",
+            "0.06:0.08:0.02",
+            "--ramp-length",
+            "1:2:1",
+            "--plateau-length",
+            "4",
+            "--design-speed",
+            "30",
+            "--vehicles",
+            "C",
+        ],
     ];
     for args in csv_commands {
         let mut all: Vec<&str> = args.to_vec();
         all.extend(["--format", "csv"]);
-        let out = common::stdout_of(&all);
+        // `design` exits with 1 when nothing is feasible; its report is printed all the same.
+        let output = common::bumpsim().args(&all).output().unwrap();
+        assert!(output.status.code() != Some(2), "{all:?}");
+        let out = String::from_utf8(output.stdout).unwrap();
         let header = out.lines().next().unwrap();
         for column in header.split(',') {
             if !names.contains(column) {

@@ -7,6 +7,7 @@
 
 pub mod check;
 pub mod design;
+pub mod map;
 pub mod run;
 pub mod sensitivity;
 pub mod sweep;
