@@ -62,7 +62,7 @@ impl MapInput {
             MapInput::Bump(key) => {
                 if scenario.bump.shape().input(key).is_none() {
                     return Err(Error::input(
-                        &self.name(),
+                        self.name(),
                         format!(
                             "a {} bump has no such dimension",
                             scenario.bump.shape().name()
@@ -256,7 +256,7 @@ pub fn check_axes(x: &MapAxis, y: &MapAxis) -> Result<()> {
     for axis in [x, y] {
         if axis.values.is_empty() || axis.values.len() > MAX_AXIS_VALUES {
             return Err(Error::input(
-                &axis.input.name(),
+                axis.input.name(),
                 format!(
                     "{} values; an axis has 1 to {MAX_AXIS_VALUES}",
                     axis.values.len()
@@ -306,7 +306,7 @@ pub fn map(base: &Scenario, x: MapAxis, y: MapAxis, on_cell: &(dyn Fn() + Sync))
             MapInput::Bump(key) => {
                 let input = shape.input(key).ok_or_else(|| {
                     Error::input(
-                        &axis.input.name(),
+                        axis.input.name(),
                         format!("a {} bump has no such dimension", shape.name()),
                     )
                 })?;
