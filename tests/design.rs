@@ -6,7 +6,7 @@ mod common;
 
 use bumpsim::model::studies::check::check_vehicle;
 use bumpsim::model::studies::design::{DesignRequest, FreeDimension, Member, Role, design};
-use bumpsim::{Bump, ProfileMode, RampShape, Simulator, presets};
+use bumpsim::{Bump, ProfileMode, RampShape, Scenario, Simulator, presets};
 use common::{assert_rejected, bumpsim};
 use serde_json::Value;
 
@@ -110,7 +110,12 @@ fn every_feasible_design_passes_the_check_it_was_found_with() {
         ],
         fleet,
         criteria,
-        profile: ProfileMode::Exact,
+        template: Scenario::new(
+            presets::vehicle("C").unwrap(),
+            Bump::PAPER_EXAMPLE,
+            ProfileMode::Exact,
+            40.0,
+        ),
     };
     let outcome = design(&request, &|| {}).unwrap();
     assert!(outcome.recommended.is_some(), "{}", outcome.reason);
@@ -122,14 +127,8 @@ fn every_feasible_design_passes_the_check_it_was_found_with() {
                 c.design_speed_kmh = response_kmh;
                 c.legal_speed_kmh = c.legal_speed_kmh.max(response_kmh);
             }
-            let check = check_vehicle(
-                &mut simulator,
-                &m.vehicle,
-                d.bump.clone(),
-                request.profile,
-                &c,
-            )
-            .unwrap();
+            let check =
+                check_vehicle(&mut simulator, &request.scenario(m, d.bump.clone()), &c).unwrap();
             match m.role {
                 Role::Calmed => check.passes(),
                 _ => {

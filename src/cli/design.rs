@@ -2,12 +2,12 @@
 
 use clap::{Args, ValueEnum};
 
-use super::args::{ContactArg, RampArg, ShapeArg};
+use super::args::{ContactArg, Context, ModelArgs, RampArg, ShapeArg, apply_overrides};
 use super::commands::Output;
 use crate::batch;
 use crate::error::{Error, Result};
 use crate::model::comfort::ComfortReaction;
-use crate::model::road::ProfileMode;
+use crate::model::road::Bump;
 use crate::model::road::inputs::{InputKey, Shape};
 use crate::model::scenario::{Scenario, kmh_to_mps, mps_to_kmh};
 use crate::model::studies::check::SafetySpeed;
@@ -79,9 +79,15 @@ pub struct DesignArgs {
         allow_hyphen_values = true
     )]
     pub speed_step: String,
-    /// Tyre model.
+    /// Tyre model: the paper's linear tyre, or one that cannot pull.
     #[arg(long, value_enum, default_value_t = ContactArg::Linear)]
     pub tyre_contact: ContactArg,
+    /// See the road through the tyre (rigid-circle enveloping) instead of the paper's point contact.
+    #[arg(long)]
+    pub enveloping: bool,
+    /// Road input, time step, parameter overrides (applied to every vehicle) and low-pass.
+    #[command(flatten)]
+    pub model: ModelArgs,
     /// Feasible designs listed in the table, best first (0 lists them all).
     #[arg(long, value_name = "N", default_value = "10")]
     pub top: String,
@@ -194,7 +200,7 @@ fn vehicle_at(flag: &str, text: &str, required: bool) -> Result<(String, Option<
 
 impl DesignArgs {
     /// The request these arguments describe, checked.
-    pub fn request(&self) -> Result<DesignRequest> {
+    pub fn request(&self, context: &Context) -> Result<DesignRequest> {
         let shape: Shape = self.shape.into();
         let mut fixed = Vec::new();
         let mut free = Vec::new();
@@ -237,11 +243,17 @@ impl DesignArgs {
         criteria.speed_step_kmh = speed_kmh("speed-step", &self.speed_step)?;
         criteria.discomfort_limit_mps2 =
             units::parse_acceleration_mps2("discomfort-limit", &self.discomfort_limit)?;
-        criteria.tyre_contact = self.tyre_contact.into();
+        let options = self.model.options()?;
+        criteria.lowpass_hz = options.lowpass_hz;
         criteria.legal_reaction = parse_reaction("legal-reaction", &self.legal_reaction)?;
         criteria.safety_speed = match self.safe_up_to {
             SafeUpTo::Design => SafetySpeed::Design,
             SafeUpTo::Legal => SafetySpeed::Legal,
+        };
+        let vehicle = |spec: &str| -> Result<crate::model::vehicle::Vehicle> {
+            let mut vehicle = context.vehicle(spec)?;
+            apply_overrides(&mut vehicle, &self.model.overrides)?;
+            Ok(vehicle)
         };
         let mut fleet = Vec::new();
         for spec in self
@@ -251,14 +263,14 @@ impl DesignArgs {
             .filter(|v| !v.is_empty())
         {
             fleet.push(Member {
-                vehicle: crate::presets::resolve_vehicle(spec)?,
+                vehicle: vehicle(spec)?,
                 role: Role::Calmed,
             });
         }
         for text in &self.through {
             let (spec, kmh) = vehicle_at("through", text, false)?;
             fleet.push(Member {
-                vehicle: crate::presets::resolve_vehicle(&spec)?,
+                vehicle: vehicle(&spec)?,
                 role: Role::Through {
                     comfortable_kmh: kmh,
                 },
@@ -267,13 +279,29 @@ impl DesignArgs {
         for text in &self.emergency {
             let (spec, kmh) = vehicle_at("emergency", text, true)?;
             fleet.push(Member {
-                vehicle: crate::presets::resolve_vehicle(&spec)?,
+                vehicle: vehicle(&spec)?,
                 role: Role::Emergency {
                     response_kmh: kmh.expect("required"),
                 },
             });
         }
         batch::check_vehicle_count("--vehicles, --through and --emergency", fleet.len())?;
+        let Some(first) = fleet.first() else {
+            return Err(Error::input(
+                "vehicles",
+                "no vehicle given; name at least one with --vehicles, --through or --emergency",
+            ));
+        };
+        // The model options of every run; its vehicle, bump and speed are replaced.
+        let mut template = Scenario::new(
+            first.vehicle.clone(),
+            Bump::PAPER_EXAMPLE,
+            options.profile,
+            design_speed_kmh,
+        );
+        template.enveloping = self.enveloping;
+        template.tyre_contact = self.tyre_contact.into();
+        template.time_step_s = options.time_step_s;
         let request = DesignRequest {
             shape,
             ramp_shape: self.ramp_shape.into(),
@@ -281,7 +309,7 @@ impl DesignArgs {
             free,
             fleet,
             criteria,
-            profile: ProfileMode::Exact,
+            template,
         };
         request.validate()?;
         Ok(request)
@@ -289,8 +317,8 @@ impl DesignArgs {
 }
 
 /// Runs `bumpsim design`.
-pub(super) fn design(args: &DesignArgs) -> Result<Output> {
-    let request = args.request()?;
+pub(super) fn design(args: &DesignArgs, context: &Context) -> Result<Output> {
+    let request = args.request(context)?;
     let top = units::parse_count("top", &args.top, 0, u32::MAX)? as usize;
     // The work, estimated as for a check: every design and vehicle at every speed checked,
     // priced with the largest bump of the grid at each speed.
@@ -298,12 +326,7 @@ pub(super) fn design(args: &DesignArgs) -> Result<Output> {
     let mut units = 0.0;
     if let Some(bump) = request.largest_bump() {
         for member in &request.fleet {
-            let mut scenario = Scenario::new(
-                member.vehicle.clone(),
-                bump.clone(),
-                request.profile,
-                request.criteria.design_speed_kmh,
-            );
+            let mut scenario = request.scenario(member, bump.clone());
             for kmh in request.member_speeds_kmh(member.role) {
                 scenario.speed_mps = kmh_to_mps(kmh);
                 units += batch::work_units(&scenario, None)? * designs as f64;

@@ -32,7 +32,8 @@ fn dimension_name(d: &FreeDimension) -> String {
     d.key.as_str().trim_end_matches("_m").replace('_', " ")
 }
 
-fn criteria_lines(out: &mut String, criteria: &DesignCriteria) {
+fn criteria_lines(out: &mut String, request: &DesignRequest) {
+    let criteria = &request.criteria;
     let (design, legal) = (
         trim_float(criteria.design_speed_kmh),
         trim_float(criteria.legal_speed_kmh),
@@ -63,7 +64,7 @@ fn criteria_lines(out: &mut String, criteria: &DesignCriteria) {
             SafetySpeed::Design => "each vehicle's comfort speed",
             SafetySpeed::Legal => "the legal speed (or a vehicle's own speed above it)",
         },
-        criteria.tyre_contact.name()
+        request.template.tyre_contact.name()
     );
 }
 
@@ -74,14 +75,22 @@ fn opt_kmh(v: Option<f64>) -> String {
 fn vehicle_table(out: &mut String, vehicles: &[MemberResult]) {
     let _ = writeln!(
         out,
-        "  {:<14} {:<22} {:>11} {:>11} {:>10} {:>9} {:>10} {:>10}  fails",
-        "vehicle", "role", "peak comf.", "peak legal", "MTVV legal", "min load", "lift-off", "stop"
+        "  {:<14} {:<22} {:>11} {:>11} {:>10} {:>9} {:>10} {:>10} {:>13}  fails",
+        "vehicle",
+        "role",
+        "peak comf.",
+        "peak legal",
+        "MTVV legal",
+        "min load",
+        "lift-off",
+        "stop",
+        "comfortable ≤"
     );
     for v in vehicles {
         let fails: Vec<&str> = v.fails.iter().map(|c| c.describe()).collect();
         let _ = writeln!(
             out,
-            "  {:<14} {:<22} {:>11} {:>11} {:>10} {:>9} {:>10} {:>10}  {}",
+            "  {:<14} {:<22} {:>11} {:>11} {:>10} {:>9} {:>10} {:>10} {:>13}  {}",
             printable(&v.vehicle),
             role_text(v.role),
             format!("{:.2} m/s²", v.peak_at_comfort_speed_mps2),
@@ -90,12 +99,26 @@ fn vehicle_table(out: &mut String, vehicles: &[MemberResult]) {
             format!("{:.0} %", v.min_load_ratio * 100.0),
             opt_kmh(v.lift_off_from_kmh),
             opt_kmh(v.stop_strike_from_kmh),
+            comfortable_up_to(v),
             if fails.is_empty() {
                 "none".to_string()
             } else {
                 fails.join("; ")
             }
         );
+    }
+}
+
+/// The speed up to which the crossing is comfortable and safe, from the crossing speeds.
+fn comfortable_up_to(v: &MemberResult) -> String {
+    use crate::model::studies::crossing::Crossing;
+    let Some(c) = v.crossings.as_ref() else {
+        return "-".to_string();
+    };
+    match c.comfortable_up_to.crossing {
+        Crossing::At { from_kmh, .. } => format!("{from_kmh:.1} km/h"),
+        Crossing::BelowRange => format!("< {} km/h", trim_float(c.range_kmh[0])),
+        Crossing::NeverInRange => format!("> {} km/h", trim_float(c.range_kmh[1])),
     }
 }
 
@@ -165,14 +188,14 @@ pub fn table(request: &DesignRequest, outcome: &DesignOutcome, top: usize) -> St
         .map(|m| format!("{} ({})", printable(&m.vehicle.name), role_text(m.role)))
         .collect();
     let _ = writeln!(out, "fleet     {}", fleet.join(", "));
-    criteria_lines(&mut out, &request.criteria);
+    criteria_lines(&mut out, request);
     let feasible = outcome.feasible_ranked();
     match outcome.recommendation() {
         Some(best) => {
             let _ = writeln!(
                 out,
                 "\nrecommended  {}",
-                describe_bump(&best.bump, request.profile)
+                describe_bump(&best.bump, request.template.profile)
             );
             let _ = writeln!(out, "  why: {}", outcome.reason);
             vehicle_table(&mut out, &best.vehicles);
@@ -315,7 +338,7 @@ pub fn json(request: &DesignRequest, outcome: &DesignOutcome) -> Result<String> 
             .designs
             .iter()
             .map(|d| DesignJson {
-                bump: BumpReport::new(&d.bump, request.profile),
+                bump: BumpReport::new(&d.bump, request.template.profile),
                 values: &d.values,
                 feasible: d.feasible,
                 pareto: d.pareto,

@@ -34,12 +34,13 @@ use serde::Serialize;
 
 use crate::error::{Error, Result, num};
 use crate::model::comfort::ComfortReaction;
-use crate::model::road::bump::{Bump, ProfileMode};
+use crate::model::road::bump::Bump;
 use crate::model::road::flat_top::RampShape;
 use crate::model::road::inputs::{InputKey, InputValue, Shape};
-use crate::model::scenario::check_speed_kmh;
+use crate::model::scenario::{Scenario, check_speed_kmh};
 use crate::model::simulate::Simulator;
 use crate::model::studies::check::{DesignCriteria, SafetySpeed, VehicleCheck, check_vehicle};
+use crate::model::studies::crossing::{self, CrossingSpeeds, SpeedRange};
 use crate::model::vehicle::Vehicle;
 
 /// The reaction a calmed vehicle must reach at the legal speed by default: "uncomfortable"
@@ -138,11 +139,12 @@ pub struct DesignRequest {
     pub free: Vec<FreeDimension>,
     /// The fleet, at least one vehicle.
     pub fleet: Vec<Member>,
-    /// Design and legal speeds, speed step, discomfort limit, tyre model and the speed safety
-    /// is demanded up to, as for `check`. [`DesignRequest::criteria_for`] gives the defaults.
+    /// Design and legal speeds, speed step, discomfort limit and the speed safety is demanded
+    /// up to, as for `check`. [`DesignRequest::criteria_for`] gives the defaults.
     pub criteria: DesignCriteria,
-    /// How the bump is turned into a road profile.
-    pub profile: ProfileMode,
+    /// The model options of every run (profile mode, tyre contact, enveloping, time step):
+    /// its vehicle, bump and speed are replaced by each member, design and speed checked.
+    pub template: Scenario,
 }
 
 /// A criterion of the design, in the order reports list them.
@@ -206,6 +208,9 @@ pub struct MemberResult {
     pub min_load_ratio: f64,
     /// The criteria this vehicle fails.
     pub fails: Vec<Criterion>,
+    /// The speeds at which each criterion first fails, bisected to 0.1 km/h over
+    /// [`crossing_range`]; for the designs on the Pareto front only (`None` for the others).
+    pub crossings: Option<CrossingSpeeds>,
 }
 
 /// The margins of a design: each a fraction, positive when met.
@@ -464,6 +469,16 @@ impl DesignRequest {
         criteria
     }
 
+    /// The run of one member over one design (at the design speed; the check sets each speed).
+    pub fn scenario(&self, member: &Member, bump: Bump) -> Scenario {
+        Scenario {
+            vehicle: member.vehicle.clone(),
+            bump,
+            speed_mps: crate::model::scenario::kmh_to_mps(self.criteria.design_speed_kmh),
+            ..self.template.clone()
+        }
+    }
+
     /// The speeds one member is simulated at over each design (km/h).
     pub fn member_speeds_kmh(&self, role: Role) -> Vec<f64> {
         self.member_criteria(role).speeds_kmh()
@@ -523,6 +538,22 @@ fn member_result(member: &Member, criteria: &DesignCriteria, check: &VehicleChec
             .flat_map(|s| s.min_load_ratio)
             .fold(f64::INFINITY, f64::min),
         fails,
+        crossings: None,
+    }
+}
+
+/// The speeds over which the crossing speeds of the returned designs are found: from 5 km/h to
+/// 20 km/h above the legal speed (or the fastest comfort speed), in steps of 2.5 km/h.
+pub fn crossing_range(request: &DesignRequest) -> SpeedRange {
+    let top = request
+        .fleet
+        .iter()
+        .map(|m| request.member_criteria(m.role).legal_speed_kmh)
+        .fold(request.criteria.legal_speed_kmh, f64::max);
+    SpeedRange {
+        from_kmh: 5.0,
+        to_kmh: (top + 20.0).min(crate::model::scenario::MAX_SPEED_KMH),
+        step_kmh: 2.5,
     }
 }
 
@@ -581,12 +612,12 @@ pub fn design(request: &DesignRequest, on_check: &(dyn Fn() + Sync)) -> Result<D
         .par_iter()
         .map_init(Simulator::new, |simulator, &(d, m)| {
             let member = &request.fleet[m];
-            let criteria = request.member_criteria(member.role);
+            let mut criteria = request.member_criteria(member.role);
+            // The scan's own brackets are enough to judge; the designs returned are refined.
+            criteria.find_crossings = false;
             let check = check_vehicle(
                 simulator,
-                &member.vehicle,
-                candidates[d].1.clone(),
-                request.profile,
+                &request.scenario(member, candidates[d].1.clone()),
                 &criteria,
             );
             on_check();
@@ -619,6 +650,29 @@ pub fn design(request: &DesignRequest, on_check: &(dyn Fn() + Sync)) -> Result<D
             .iter()
             .any(|&j| j != i && dominates(&designs[j].margins, &designs[i].margins));
         designs[i].pareto = !dominated;
+    }
+    // The crossing speeds of every vehicle over the designs on the Pareto front.
+    let range = crossing_range(request);
+    let refine: Vec<(usize, usize)> = (0..designs.len())
+        .filter(|&d| designs[d].pareto)
+        .flat_map(|d| (0..fleet).map(move |m| (d, m)))
+        .collect();
+    let found = refine
+        .par_iter()
+        .map_init(Simulator::new, |simulator, &(d, m)| {
+            crossing::crossing_speeds(
+                simulator,
+                &request.scenario(&request.fleet[m], designs[d].bump.clone()),
+                request.criteria.lowpass_hz,
+                &range,
+                request.criteria.discomfort_limit_mps2,
+                request.criteria.crossing_tolerance_kmh,
+                &mut || {},
+            )
+        })
+        .collect::<Vec<_>>();
+    for (&(d, m), crossings) in refine.iter().zip(found) {
+        designs[d].vehicles[m].crossings = Some(crossings?);
     }
     let blockers: Vec<Blocker> = Criterion::ALL
         .into_iter()
@@ -774,6 +828,7 @@ fn infeasible_reason(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::road::bump::ProfileMode;
     use crate::model::scenario::Scenario;
     use crate::model::scenario::kmh_to_mps;
     use crate::presets;
@@ -806,8 +861,12 @@ mod tests {
                 speed_step_kmh: 5.0,
                 ..DesignRequest::criteria_for(design)
             },
-            profile: ProfileMode::Exact,
+            template: template(),
         }
+    }
+
+    fn template() -> Scenario {
+        Scenario::new(car("C"), Bump::PAPER_EXAMPLE, ProfileMode::Exact, 30.0)
     }
 
     #[test]
@@ -838,9 +897,7 @@ mod tests {
             for member in &request.fleet {
                 let check = check_vehicle(
                     &mut simulator,
-                    &member.vehicle,
-                    d.bump.clone(),
-                    request.profile,
+                    &request.scenario(member, d.bump.clone()),
                     &request.criteria,
                 )
                 .unwrap();
@@ -864,9 +921,7 @@ mod tests {
             let member = d.vehicles.iter().position(|v| !v.fails.is_empty()).unwrap();
             let check = check_vehicle(
                 &mut simulator,
-                &request.fleet[member].vehicle,
-                d.bump.clone(),
-                request.profile,
+                &request.scenario(&request.fleet[member], d.bump.clone()),
                 &request.criteria,
             )
             .unwrap();
@@ -931,7 +986,7 @@ mod tests {
         let outcome = design(&request, &|| {}).unwrap();
         // Its comfort is read at 60 km/h: the peak equals a run at 60 km/h.
         let d = &outcome.designs[0];
-        let mut scenario = Scenario::new(car("E"), d.bump.clone(), request.profile, 60.0);
+        let mut scenario = Scenario::new(car("E"), d.bump.clone(), ProfileMode::Exact, 60.0);
         scenario.speed_mps = kmh_to_mps(60.0);
         let response = Simulator::new().simulate(&scenario).unwrap();
         assert_eq!(
@@ -988,7 +1043,7 @@ mod tests {
                 role: Role::Calmed,
             }],
             criteria: DesignRequest::criteria_for(30.0),
-            profile: ProfileMode::Exact,
+            template: template(),
         };
         let outcome = design(&request, &|| {}).unwrap();
         assert_eq!(outcome.designs.len() + outcome.skipped, 4);

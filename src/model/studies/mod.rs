@@ -6,6 +6,7 @@
 //! imports a study.
 
 pub mod check;
+pub mod crossing;
 pub mod design;
 pub mod map;
 pub mod run;
