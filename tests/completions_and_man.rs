@@ -42,6 +42,7 @@ fn the_parser_has_the_subcommands_the_docs_name() {
             "bumps",
             "check",
             "design",
+            "map",
             "completions",
             "man"
         ]

@@ -87,6 +87,10 @@ pub enum Command {
     /// emergency vehicles to let through); prints the recommendation and the feasible designs
     /// with their margins. Exit status 0 when a design is feasible, 1 when none is.
     Design(super::design::DesignArgs),
+    /// A metric (peak acceleration, pitch, compressions, MTVV, ISO reaction, least tyre load,
+    /// time off the road) over a grid of two inputs (--x and --y, e.g. speed=10:80:5 and
+    /// height=3cm:12cm:1cm) for one vehicle, computed on every core: the design space whole.
+    Map(super::map::MapArgs),
     /// Print a completion script for a shell to stdout, e.g.
     /// `bumpsim completions bash > ~/.local/share/bash-completion/completions/bumpsim`.
     Completions {

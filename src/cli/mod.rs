@@ -5,6 +5,7 @@
 mod args;
 mod commands;
 mod design;
+mod map;
 
 pub use args::*;
 
@@ -108,6 +109,7 @@ fn execute(cli: Cli) -> Result<Output> {
         Some(Command::Bumps(args)) => Ok(bumps(&args)),
         Some(Command::Check(args)) => check(&args, &context),
         Some(Command::Design(args)) => design::design(&args, &context),
+        Some(Command::Map(args)) => map::map(&args, &context),
         Some(Command::Completions { shell }) => generated(Some(shell), None),
         Some(Command::Man { subcommand }) => generated(None, subcommand.as_deref()),
     }

@@ -7,6 +7,7 @@ pub mod check;
 pub mod csv;
 pub mod design;
 pub mod json;
+pub mod map;
 pub mod safety;
 pub mod sweep;
 pub mod table;

@@ -16,6 +16,7 @@ use crate::model::comfort::ComfortBand;
 use crate::model::road::inputs::InputValue;
 use crate::model::scenario::{Scenario, kmh_to_mps};
 use crate::model::simulate::Simulator;
+use crate::model::studies::run::{Run, RunOutcome};
 use crate::model::studies::sweep::SweepVariable;
 
 /// Most values along one axis of a map.
@@ -290,8 +291,15 @@ pub fn cell_scenario(
     Ok(Some(scenario))
 }
 
-/// Computes a map on every core, calling `on_cell` after each cell (from any thread).
-pub fn map(base: &Scenario, x: MapAxis, y: MapAxis, on_cell: &(dyn Fn() + Sync)) -> Result<Map> {
+/// Computes a map on every core, calling `on_cell` after each cell (from any thread); with
+/// `lowpass_hz` the peak acceleration is read through the low-pass, as `run --lowpass` does.
+pub fn map(
+    base: &Scenario,
+    lowpass_hz: Option<f64>,
+    x: MapAxis,
+    y: MapAxis,
+    on_cell: &(dyn Fn() + Sync),
+) -> Result<Map> {
     check_axes(&x, &y)?;
     // Each value within its own range (an error naming it); what is left to refuse is a
     // combination (a height above L/2), which is an empty cell.
@@ -328,7 +336,7 @@ pub fn map(base: &Scenario, x: MapAxis, y: MapAxis, on_cell: &(dyn Fn() + Sync))
         .map_init(Simulator::new, |simulator, scenario| {
             let cell = match scenario {
                 None => Ok(None),
-                Some(s) => simulate_cell(simulator, s).map(Some),
+                Some(s) => simulate_cell(simulator, s, lowpass_hz).map(Some),
             };
             on_cell();
             cell
@@ -348,10 +356,20 @@ pub fn map(base: &Scenario, x: MapAxis, y: MapAxis, on_cell: &(dyn Fn() + Sync))
     })
 }
 
-fn simulate_cell(simulator: &mut Simulator, scenario: &Scenario) -> Result<MapCell> {
-    let response = simulator.simulate(scenario)?;
-    let assessment = simulator.assess(&scenario.vehicle, &response);
-    assessment.check_finite()?;
+fn simulate_cell(
+    simulator: &mut Simulator,
+    scenario: &Scenario,
+    lowpass_hz: Option<f64>,
+) -> Result<MapCell> {
+    let RunOutcome {
+        response,
+        assessment,
+        ..
+    } = Run {
+        scenario: scenario.clone(),
+        lowpass_hz,
+    }
+    .run(simulator)?;
     let safety = &assessment.safety;
     let stop_struck = safety
         .warnings()
@@ -399,7 +417,7 @@ mod tests {
             input: MapInput::Bump(InputKey::HeightM),
             values: vec![0.05, 0.08, 0.1],
         };
-        let m = map(&base(), x.clone(), y.clone(), &|| {}).unwrap();
+        let m = map(&base(), None, x.clone(), y.clone(), &|| {}).unwrap();
         assert_eq!(m.cells.len(), 3);
         for j in 0..3 {
             for i in 0..2 {
@@ -429,7 +447,7 @@ mod tests {
             input: MapInput::Bump(InputKey::HeightM),
             values: vec![0.06, 0.2],
         };
-        let m = map(&base(), x, y, &|| {}).unwrap();
+        let m = map(&base(), None, x, y, &|| {}).unwrap();
         assert!(
             m.cells[1][0].is_none(),
             "0.2 m cannot stand on a 0.1 m chord"
@@ -454,7 +472,7 @@ mod tests {
             values: vec![1.0],
         };
         assert!(
-            map(&base(), a, b, &|| {})
+            map(&base(), None, a, b, &|| {})
                 .unwrap_err()
                 .to_string()
                 .contains("no such dimension")
