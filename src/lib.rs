@@ -37,6 +37,7 @@ pub mod model;
 pub mod batch;
 pub mod bumps;
 pub mod cli;
+pub mod config;
 pub mod files;
 mod format;
 #[doc(hidden)]

@@ -48,9 +48,25 @@ pub struct Cli {
     /// output is not a terminal.
     #[command(subcommand)]
     pub command: Option<Command>,
-    /// Terminal UI: draw with plain ASCII (for terminals or locales without UTF-8).
-    #[arg(long, global = false)]
+    /// Terminal UI: draw with plain ASCII [default: when the locale is not UTF-8 or TERM is
+    /// linux, vt100, vt220 or dumb].
+    #[arg(long, conflicts_with = "unicode")]
     pub ascii: bool,
+    /// Terminal UI: draw with Unicode (braille curves, box lines) whatever the locale says.
+    #[arg(long)]
+    pub unicode: bool,
+    /// Terminal UI: take mouse clicks and the wheel (hold Shift to select text in most
+    /// terminals then).
+    #[arg(long)]
+    pub mouse: bool,
+    /// Terminal UI: start from the defaults and the configuration, not the last session (which
+    /// is still saved on quit).
+    #[arg(long)]
+    pub fresh: bool,
+    /// Terminal UI: the configuration file [default: $BUMPSIM_CONFIG, else the platform's
+    /// config directory, e.g. ~/.config/bumpsim/config.toml].
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<std::path::PathBuf>,
     /// Terminal UI: directory of user vehicle files, listed beside the categories and where
     /// the vehicle form saves [default: the platform's config directory, e.g. ~/.config/bumpsim/vehicles].
     #[arg(long, value_name = "DIR")]

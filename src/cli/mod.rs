@@ -47,6 +47,43 @@ pub fn default_vehicles_dir() -> Option<std::path::PathBuf> {
     dirs::config_dir().map(|dir| dir.join("bumpsim").join("vehicles"))
 }
 
+/// The terminal UI's options: the command line over the configuration file over what the
+/// terminal and the locale say.
+fn tui_options(cli: Cli) -> Result<crate::tui::app::Options> {
+    let vehicles_dir = cli.vehicles_dir.or_else(default_vehicles_dir);
+    // A file named by --config or BUMPSIM_CONFIG must exist; the platform's need not.
+    let (path, explicit) = match cli.config {
+        Some(path) => (Some(path), true),
+        None => (
+            crate::config::default_path(),
+            std::env::var_os(crate::config::CONFIG_ENV).is_some_and(|v| !v.is_empty()),
+        ),
+    };
+    let settings = match path {
+        Some(path) => crate::config::load(&path, explicit, vehicles_dir.as_deref())?,
+        None => crate::config::Settings::default(),
+    };
+    let ascii = if cli.ascii {
+        true
+    } else if cli.unicode {
+        false
+    } else {
+        settings
+            .ascii
+            .unwrap_or_else(crate::tui::theme::ascii_detected)
+    };
+    Ok(crate::tui::app::Options {
+        vehicles_dir,
+        ascii,
+        no_color: crate::tui::theme::Theme::no_color_requested(),
+        palette: settings.palette,
+        mouse: cli.mouse || settings.mouse,
+        state_dir: crate::tui::session::default_dir(),
+        fresh: cli.fresh,
+        settings,
+    })
+}
+
 fn write_stdout(text: &str) -> ExitCode {
     let mut stdout = std::io::stdout().lock();
     match stdout
@@ -83,11 +120,7 @@ fn output_failed(e: std::io::Error) -> ExitCode {
 fn execute(cli: Cli) -> Result<Output> {
     match cli.command {
         None if std::io::stdout().is_terminal() && std::io::stdin().is_terminal() => {
-            let options = crate::tui::app::Options {
-                vehicles_dir: cli.vehicles_dir.or_else(default_vehicles_dir),
-                ascii: cli.ascii,
-                no_color: crate::tui::theme::Theme::no_color_requested(),
-            };
+            let options = tui_options(cli)?;
             crate::tui::run(options).map_err(|e| Error::input("terminal", e.to_string()))?;
             Ok(Output::Text(String::new()))
         }

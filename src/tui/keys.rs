@@ -85,6 +85,15 @@ pub enum Action {
     DeleteToStart,
     /// Delete the word before the cursor.
     DeleteWord,
+    /// Set the selected input back to its default.
+    ResetField,
+    /// Set the whole scenario back to the defaults: vehicle, bump, speed, model options, no
+    /// marks.
+    ResetScenario,
+    /// Keep what is unsaved (apply the typed value, save the custom vehicle), then quit.
+    SaveAndQuit,
+    /// Quit and let the unsaved edits go.
+    QuitDiscarding,
 }
 
 /// Where a binding applies.
@@ -112,6 +121,8 @@ pub enum Scope {
     Validation,
     /// The simulation view is shown.
     Simulation,
+    /// Quitting would lose unsaved edits: the app asks first.
+    Quit,
 }
 
 impl Scope {
@@ -129,8 +140,25 @@ impl Scope {
             Scope::Sensitivity => "Sensitivity view",
             Scope::Validation => "Validation view",
             Scope::Simulation => "Simulation view",
+            Scope::Quit => "Quitting with unsaved edits",
         }
     }
+
+    /// Every scope, in the order the help lists them.
+    pub const ALL: [Scope; 12] = [
+        Scope::Global,
+        Scope::Vehicles,
+        Scope::Inputs,
+        Scope::Editing,
+        Scope::Simulation,
+        Scope::Sweep,
+        Scope::Sensitivity,
+        Scope::Validation,
+        Scope::Form,
+        Scope::Overwrite,
+        Scope::Quit,
+        Scope::Help,
+    ];
 }
 
 /// One key combination.
@@ -188,14 +216,14 @@ pub const BINDINGS: &[Binding] = &[
         keys: &[ctrl('c')],
         action: Action::Quit,
         scope: Scope::Global,
-        help: "quit (also while typing)",
+        help: "quit (also while typing); asks first when there are unsaved edits",
         hint: None,
     },
     Binding {
         keys: &[ch('q')],
         action: Action::Quit,
         scope: Scope::Global,
-        help: "quit",
+        help: "quit; asks first when there are unsaved edits",
         hint: Some("quit"),
     },
     Binding {
@@ -269,6 +297,13 @@ pub const BINDINGS: &[Binding] = &[
         hint: Some("compare all"),
     },
     Binding {
+        keys: &[ch('R')],
+        action: Action::ResetScenario,
+        scope: Scope::Global,
+        help: "reset the scenario: the default vehicle, bump, speed and model options, no marks (the custom vehicle stays)",
+        hint: None,
+    },
+    Binding {
         keys: &[key(KeyCode::Up), ch('k')],
         action: Action::Up,
         scope: Scope::Vehicles,
@@ -337,6 +372,13 @@ pub const BINDINGS: &[Binding] = &[
         scope: Scope::Inputs,
         help: "type a value (6cm, 30km/h, 13.9m/s; a preset or file name on preset and shape); toggles profile, tyre, ramp shape",
         hint: Some("type"),
+    },
+    Binding {
+        keys: &[ch('r')],
+        action: Action::ResetField,
+        scope: Scope::Inputs,
+        help: "reset the field to its default (preset or shape: the default bump)",
+        hint: Some("reset"),
     },
     Binding {
         keys: &[key(KeyCode::Enter)],
@@ -519,6 +561,27 @@ pub const BINDINGS: &[Binding] = &[
         scope: Scope::Validation,
         help: "low-pass the simulated acceleration: off, 30, 20, 10 Hz",
         hint: Some("filter"),
+    },
+    Binding {
+        keys: &[ch('s'), ch('y')],
+        action: Action::SaveAndQuit,
+        scope: Scope::Quit,
+        help: "save and quit: apply the typed value, save the custom vehicle to its file",
+        hint: Some("save and quit"),
+    },
+    Binding {
+        keys: &[ch('d'), ctrl('c')],
+        action: Action::QuitDiscarding,
+        scope: Scope::Quit,
+        help: "discard and quit: the unsaved edits are lost (Ctrl-C twice quits at once)",
+        hint: Some("discard and quit"),
+    },
+    Binding {
+        keys: &[key(KeyCode::Esc), ch('n')],
+        action: Action::Close,
+        scope: Scope::Quit,
+        help: "cancel: stay in bumpsim",
+        hint: Some("cancel"),
     },
     Binding {
         keys: &[key(KeyCode::Esc), ch('q'), ch('?')],

@@ -12,6 +12,7 @@
 
 pub mod app;
 pub mod keys;
+pub mod session;
 pub mod theme;
 pub mod view;
 pub mod worker;
@@ -68,21 +69,39 @@ pub fn run(options: Options) -> io::Result<()> {
     let mut terminal = ratatui::try_init()?;
     // Pasted text arrives as one event, typed into the value being edited.
     let _ = execute!(io::stdout(), event::EnableBracketedPaste);
+    // The mouse only when asked for: taking it disables the terminal's own text selection.
+    if app.mouse {
+        let _ = execute!(io::stdout(), event::EnableMouseCapture);
+    }
     install_panic_hook();
     let result = event_loop(&mut terminal, &mut app, events, &inbox, &signals.received);
+    let leave = |app: &App| {
+        if app.mouse {
+            let _ = execute!(io::stdout(), event::DisableMouseCapture);
+        }
+        let _ = execute!(io::stdout(), event::DisableBracketedPaste);
+    };
+    // The session is kept however the app ends (a hang-up included): it is the way back.
+    let saved = app.save_session();
     match result {
         Ok(Exit::Signal(signal)) => {
             // As `ratatui::restore` and dropping the terminal do, but silent: after a hang-up
             // there may be no terminal left to restore, nor anyone to tell.
-            let _ = execute!(io::stdout(), event::DisableBracketedPaste);
+            leave(&app);
             let _ = ratatui::try_restore();
             let _ = execute!(io::stdout(), cursor::Show);
             die_by(signal)
         }
         result => {
-            let _ = execute!(io::stdout(), event::DisableBracketedPaste);
+            leave(&app);
             ratatui::restore();
             drop(signals);
+            if let Some(Err(error)) = saved {
+                eprintln!(
+                    "bumpsim: the session was not saved: {}",
+                    crate::format::printable(&error.to_string())
+                );
+            }
             result.map(|_| ())
         }
     }
@@ -209,6 +228,18 @@ fn handle(event: Event, app: &mut App, worker: &Worker) -> io::Result<bool> {
             Ok(true)
         }
         Event::Terminal(TerminalEvent::Paste(text)) => Ok(app.paste(&text)),
+        Event::Terminal(TerminalEvent::Mouse(mouse)) => {
+            let size = ratatui::crossterm::terminal::size()?;
+            let area = ratatui::layout::Rect::new(0, 0, size.0, size.1);
+            let Some(areas) = view::Areas::new(area, app) else {
+                return Ok(false);
+            };
+            let (changed, request) = app.handle_mouse(mouse, &areas);
+            if let Some(request) = request {
+                worker.submit(request);
+            }
+            Ok(changed)
+        }
         Event::Terminal(TerminalEvent::Resize(..)) => Ok(true),
         Event::Terminal(_) => Ok(false),
         Event::Worker(message) => {

@@ -24,6 +24,8 @@ pub struct Editor {
     pub cursor: usize,
     /// The whole text is selected (just opened): typing replaces it.
     pub selected: bool,
+    /// The text it opened on, to tell whether anything was typed.
+    pub original: String,
 }
 
 /// What a key does to an editor.
@@ -42,11 +44,17 @@ impl Editor {
     pub fn new(text: String) -> Editor {
         let cursor = text.chars().count();
         Editor {
+            original: text.clone(),
             text,
             error: None,
             cursor,
             selected: true,
         }
+    }
+
+    /// Whether the text differs from the value it opened on (something typed, not applied).
+    pub fn changed(&self) -> bool {
+        self.text != self.original
     }
 
     /// An editor that starts empty with `first` typed (a digit typed on a field that is not

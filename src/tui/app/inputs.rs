@@ -227,6 +227,8 @@ pub struct InputsPane {
     pub error: Option<String>,
     /// The built-in bump presets, in the order the preset row cycles through them.
     pub presets: Vec<BumpPreset>,
+    /// What a reset goes back to: the default scenario, or the configuration's.
+    pub defaults: Inputs,
 }
 
 impl Default for InputsPane {
@@ -238,6 +240,7 @@ impl Default for InputsPane {
             editor: None,
             error: None,
             presets: crate::bumps::builtin_bumps(),
+            defaults: Inputs::default(),
         }
     }
 }
@@ -292,6 +295,7 @@ impl InputsPane {
                 };
                 self.step_field(step, vehicle)
             }
+            Action::ResetField => self.reset_field(vehicle),
             Action::Edit if self.field.cycles() => self.step_field(1.0, vehicle),
             Action::Edit => {
                 self.editor = Some(Editor::new(self.values.edit_text(self.field)));
@@ -451,6 +455,70 @@ impl InputsPane {
         match self.adopt(candidate, vehicle) {
             Ok(()) => Effect::RECOMPUTE,
             Err(_) => Effect::NONE,
+        }
+    }
+
+    /// Sets the selected field back to its default ([`InputsPane::defaults`], else the shape's
+    /// own default); the preset and shape rows take the default bump. Refused, with its
+    /// message, when the default does not fit the other inputs (a default height on a short
+    /// bump).
+    fn reset_field(&mut self, vehicle: &Vehicle) -> Effect {
+        let mut candidate = self.values.clone();
+        let defaults = &self.defaults;
+        match self.field {
+            Field::Preset | Field::Shape => candidate.bump = defaults.bump.clone(),
+            Field::Dimension(key) => {
+                let shape = candidate.bump.shape();
+                let value = if defaults.bump.shape() == shape {
+                    defaults.bump.input(key)
+                } else {
+                    match shape.input(key).map(|input| input.kind) {
+                        Some(InputKind::Length { default_m, .. }) => {
+                            Some(InputValue::Length(default_m))
+                        }
+                        Some(InputKind::Choice { default, .. }) => {
+                            Some(InputValue::Choice(default))
+                        }
+                        _ => None,
+                    }
+                };
+                // A profile's file has no default: pick another preset or shape instead.
+                let Some(value) = value.filter(|v| !matches!(v, InputValue::File(_))) else {
+                    return Effect::NONE;
+                };
+                if let Err(error) = candidate.bump.set_input(key, value) {
+                    self.error = Some(error.to_string());
+                    return Effect::NONE;
+                }
+            }
+            Field::Speed => candidate.speed_kmh = defaults.speed_kmh,
+            Field::Profile => candidate.paper_profile = defaults.paper_profile,
+            Field::Points => candidate.points = defaults.points,
+            Field::Enveloping => candidate.enveloping = defaults.enveloping,
+            Field::Contact => candidate.tyre_contact = defaults.tyre_contact,
+        }
+        candidate.preset = if candidate.bump == defaults.bump {
+            defaults.preset.clone()
+        } else if candidate.bump == self.values.bump {
+            candidate.preset.clone()
+        } else {
+            None
+        };
+        match self.adopt(candidate, vehicle) {
+            Ok(()) => Effect::RECOMPUTE,
+            Err(_) => Effect::NONE,
+        }
+    }
+
+    /// Sets every input back to its default, closing an editor.
+    pub fn reset_all(&mut self) {
+        self.values = self.defaults.clone();
+        self.editor = None;
+        self.error = None;
+        let fields = self.values.fields();
+        if !fields.contains(&self.field) {
+            // The first of the bump's own inputs (fields start with preset and shape).
+            self.field = fields.get(2).copied().unwrap_or(Field::Preset);
         }
     }
 

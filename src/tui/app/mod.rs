@@ -47,6 +47,9 @@ pub mod editor;
 pub mod form;
 pub mod help;
 pub mod inputs;
+mod mouse;
+mod persist;
+pub mod quit;
 pub mod sensitivity;
 pub mod simulation;
 pub mod studies;
@@ -59,16 +62,19 @@ use std::path::PathBuf;
 
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
+use crate::config::{Settings, VehicleSource};
 use crate::error::Error;
 use crate::model::scenario::Scenario;
 use crate::model::vehicle::Vehicle;
 use crate::tui::keys::{self, Action, Scope};
-use crate::tui::theme::Theme;
+use crate::tui::session::{self, VehicleRef};
+use crate::tui::theme::{Palette, Theme};
 use crate::tui::worker::{Message, Outcome, Request};
 
 pub use form::{Form, OverwritePrompt};
 pub use help::Help;
 pub use inputs::{Field, Inputs, InputsPane};
+pub use quit::QuitPrompt;
 pub use sensitivity::{SENSITIVITY_STEPS, Sensitivity};
 pub use simulation::Simulation;
 pub use studies::Studies;
@@ -86,6 +92,18 @@ pub struct Options {
     pub ascii: bool,
     /// Monochrome theme.
     pub no_color: bool,
+    /// The colour palette (dark or light background).
+    pub palette: Palette,
+    /// Take mouse clicks and the wheel.
+    pub mouse: bool,
+    /// The configuration file's scenario (its vehicle, bump and speed): what the app starts on
+    /// without a session and what a reset goes back to. Its other settings are the caller's.
+    pub settings: Settings,
+    /// The directory of the session file, restored on start (unless `fresh`) and written on
+    /// quit; `None` does neither.
+    pub state_dir: Option<PathBuf>,
+    /// Start from the defaults and the configuration, not from the last session.
+    pub fresh: bool,
 }
 
 /// The pane that has keyboard focus.
@@ -241,15 +259,45 @@ pub struct App {
     pub theme: Theme,
     /// Set when the user asked to quit.
     pub should_quit: bool,
+    /// Quitting would lose unsaved edits: the question, until it is answered.
+    pub quit: Option<QuitPrompt>,
+    /// The vehicle a reset selects: the configuration's, else category C.
+    pub default_vehicle: VehicleRef,
+    /// Where the session is written on quit.
+    pub state_dir: Option<PathBuf>,
+    /// Mouse clicks and the wheel are taken.
+    pub mouse: bool,
 }
 
 impl App {
-    /// The app on the default scenario: category C, 4 m × 6 cm, 50 km/h.
+    /// The app on the last session's state (see [`Options::state_dir`]), else on the
+    /// configuration's scenario, else on the default one: category C, 4 m × 6 cm, 50 km/h.
     pub fn new(options: Options) -> App {
-        let (vehicles, notice) = Vehicles::load(options.vehicles_dir);
-        App {
+        let (mut vehicles, notice) = Vehicles::load(options.vehicles_dir);
+        let mut inputs = InputsPane::default();
+        let settings = options.settings;
+        if let Some(preset) = settings.bump {
+            inputs.values.bump = preset.bump;
+            inputs.values.preset = Some(preset.name);
+        }
+        if let Some(kmh) = settings.speed_kmh {
+            inputs.values.speed_kmh = kmh;
+        }
+        inputs.defaults = inputs.values.clone();
+        inputs.reset_all();
+        if let Some((source, vehicle)) = settings.vehicle {
+            let index = match source {
+                VehicleSource::Category(name) => vehicles.find(&VehicleRef::Category(name)),
+                VehicleSource::File(path) => Some(vehicles.file_entry(path, vehicle)),
+            };
+            if let Some(index) = index {
+                vehicles.selected = index;
+            }
+        }
+        let default_vehicle = vehicles.reference(vehicles.selected);
+        let mut app = App {
             vehicles,
-            inputs: InputsPane::default(),
+            inputs,
             simulation: Simulation::default(),
             sweep: Sweep::default(),
             sensitivity: Sensitivity::default(),
@@ -260,9 +308,53 @@ impl App {
             tab: Tab::Simulation,
             overlay: None,
             notice,
-            theme: Theme::new(options.no_color, options.ascii),
+            theme: Theme::with_palette(options.palette, options.no_color, options.ascii),
             should_quit: false,
+            quit: None,
+            default_vehicle,
+            state_dir: options.state_dir,
+            mouse: options.mouse,
+        };
+        if let Some(dir) = app.state_dir.clone()
+            && !options.fresh
+        {
+            let restored = match session::load(&dir) {
+                Ok(Some(session)) => {
+                    let problems = app.restore(session);
+                    (!problems.is_empty()).then(|| Notice {
+                        text: format!(
+                            "last session restored but for {} (no longer valid)",
+                            problems.join(", ")
+                        ),
+                        is_error: true,
+                    })
+                }
+                Ok(None) => None,
+                Err(error) => Some(Notice {
+                    text: format!("last session not restored: {error}"),
+                    is_error: true,
+                }),
+            };
+            app.add_notice(restored);
         }
+        app
+    }
+
+    /// Shows a notice after the one already in the status line.
+    fn add_notice(&mut self, notice: Option<Notice>) {
+        self.notice = match (self.notice.take(), notice) {
+            (Some(first), Some(second)) => Some(Notice {
+                text: format!("{} · {}", first.text, second.text),
+                is_error: first.is_error || second.is_error,
+            }),
+            (first, second) => second.or(first),
+        };
+    }
+
+    /// Writes the session file (when there is a directory for it); returns where, or why not.
+    pub fn save_session(&self) -> Option<Result<PathBuf, Error>> {
+        let dir = self.state_dir.as_ref()?;
+        Some(session::save(dir, &self.session()))
     }
 
     /// The selected vehicle.
@@ -290,6 +382,9 @@ impl App {
 
     /// The scopes whose bindings apply now, most specific first.
     pub fn scopes(&self) -> Vec<Scope> {
+        if self.quit.is_some() {
+            return vec![Scope::Quit];
+        }
         if self.is_typing() {
             return vec![Scope::Editing];
         }
@@ -306,10 +401,16 @@ impl App {
         if key.kind != KeyEventKind::Press {
             return None;
         }
-        // Ctrl-C quits from anywhere, even while typing.
+        // Ctrl-C quits from anywhere, even while typing (asking first if that would lose
+        // something; twice, at once).
         if key.code == KeyCode::Char('c') && key.modifiers.contains(KeyModifiers::CONTROL) {
-            self.should_quit = true;
+            self.request_quit();
             return None;
+        }
+        if self.quit.is_some() {
+            let binding = keys::binding_for(&key, &[Scope::Quit])?;
+            let effect = self.answer_quit(binding.action);
+            return self.follow(effect);
         }
         let digit = match key.code {
             KeyCode::Char(c)
@@ -391,6 +492,7 @@ impl App {
                 Some(Overlay::Help(help)) => help.handle(action),
                 _ => Effect::NONE,
             },
+            Scope::Quit => self.answer_quit(action),
             // Typing never reaches the bindings (see `type_key`).
             Scope::Editing => Effect::NONE,
         }
@@ -399,7 +501,8 @@ impl App {
     /// The bindings that work anywhere outside text entry and overlays.
     fn handle_global(&mut self, action: Action) -> Effect {
         match action {
-            Action::Quit => self.should_quit = true,
+            Action::Quit => self.request_quit(),
+            Action::ResetScenario => return self.reset_scenario(),
             Action::Help => self.overlay = Some(Overlay::Help(Help::default())),
             Action::FocusNext | Action::FocusPrevious => {
                 self.focus = match self.focus {
@@ -435,6 +538,23 @@ impl App {
             _ => {}
         }
         Effect::NONE
+    }
+
+    /// Sets the scenario back to the defaults (the configuration's, else the built-in ones):
+    /// the vehicle, the inputs, no marks. The custom vehicle and the view stay.
+    fn reset_scenario(&mut self) -> Effect {
+        self.inputs.reset_all();
+        if let Some(index) = self.vehicles.find(&self.default_vehicle) {
+            self.vehicles.selected = index;
+        }
+        self.vehicles.marked.iter_mut().for_each(|m| *m = false);
+        Effect {
+            recompute: true,
+            ..Effect::notice(Notice {
+                text: "scenario reset to the defaults".into(),
+                is_error: false,
+            })
+        }
     }
 
     /// Does what an effect asks; returns the request it calls for, if any.

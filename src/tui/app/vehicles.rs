@@ -8,6 +8,7 @@ use crate::model::vehicle::Vehicle;
 use crate::presets;
 use crate::tui::app::{Effect, Notice, step_index};
 use crate::tui::keys::Action;
+use crate::tui::session::VehicleRef;
 
 /// Where a vehicle in the list comes from.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,6 +41,9 @@ pub struct Vehicles {
     pub marked: Vec<bool>,
     /// Directory of user vehicle files; `None` disables reading and saving them.
     pub dir: Option<PathBuf>,
+    /// The custom vehicle as it was last copied, saved or restored: it has unsaved edits when
+    /// it differs from this (`None`: edits that are in no file, restored from a session).
+    pub custom_baseline: Option<Vehicle>,
 }
 
 impl Vehicles {
@@ -84,11 +88,13 @@ impl Vehicles {
             origin: Origin::Custom,
         });
         let marked = vec![false; entries.len()];
+        let custom_baseline = entries.last().map(|e| e.vehicle.clone());
         let vehicles = Vehicles {
             entries,
             selected: default_index,
             marked,
             dir,
+            custom_baseline,
         };
         (vehicles, notice)
     }
@@ -163,6 +169,7 @@ impl Vehicles {
             let mut copy = source.clone();
             copy.name = format!("{}-custom", source.name);
             copy.description = format!("{}, edited", source.description);
+            self.custom_baseline = Some(copy.clone());
             self.entries[custom].vehicle = copy;
             self.selected = custom;
         }
@@ -186,6 +193,9 @@ impl Vehicles {
     /// Lists a vehicle just written to `path`: in place of the entry of that file, or as a new
     /// one before the custom vehicle, which stays selected.
     pub fn add_saved(&mut self, path: PathBuf, vehicle: Vehicle) {
+        if self.entries[self.custom_index()].vehicle == vehicle {
+            self.custom_baseline = Some(vehicle.clone());
+        }
         let entry = VehicleEntry {
             vehicle,
             origin: Origin::File(path),
@@ -199,5 +209,74 @@ impl Vehicles {
                 self.selected = self.custom_index();
             }
         }
+    }
+}
+
+/// Naming and finding entries across runs (the session, the configuration), and the custom
+/// vehicle's unsaved edits.
+impl Vehicles {
+    /// The index of the custom vehicle (always the last entry).
+    pub fn custom(&self) -> usize {
+        self.custom_index()
+    }
+
+    /// Whether the custom vehicle has edits that are in no file.
+    pub fn custom_unsaved(&self) -> bool {
+        self.custom_baseline.as_ref() != Some(&self.entries[self.custom_index()].vehicle)
+    }
+
+    /// The custom vehicle's name in the list: marked `(edited)` while it has unsaved edits, and
+    /// `(copy)` otherwise, so that it never reads like the file it was saved to.
+    pub fn display_name(&self, index: usize) -> String {
+        let entry = &self.entries[index];
+        match entry.origin {
+            Origin::Custom if self.custom_unsaved() => format!("{} (edited)", entry.vehicle.name),
+            Origin::Custom => format!("{} (copy)", entry.vehicle.name),
+            _ => entry.vehicle.name.clone(),
+        }
+    }
+
+    /// How a session names the entry at `index`.
+    pub fn reference(&self, index: usize) -> VehicleRef {
+        let entry = &self.entries[index];
+        match &entry.origin {
+            Origin::Builtin => VehicleRef::Category(entry.vehicle.name.clone()),
+            Origin::File(path) => VehicleRef::File(path.clone()),
+            Origin::Custom => VehicleRef::Custom,
+        }
+    }
+
+    /// The entry a session's reference names, if it is in the list.
+    pub fn find(&self, reference: &VehicleRef) -> Option<usize> {
+        self.entries
+            .iter()
+            .position(|entry| match (reference, &entry.origin) {
+                (VehicleRef::Category(name), Origin::Builtin) => entry.vehicle.name == *name,
+                (VehicleRef::File(path), Origin::File(own)) => path == own,
+                (VehicleRef::Custom, Origin::Custom) => true,
+                _ => false,
+            })
+    }
+
+    /// The entry of a vehicle file, listed before the custom vehicle if it is not yet (a file
+    /// outside the vehicles directory, named in the configuration).
+    pub fn file_entry(&mut self, path: PathBuf, vehicle: Vehicle) -> usize {
+        if let Some(i) = self.find(&VehicleRef::File(path.clone())) {
+            return i;
+        }
+        let at = self.custom_index();
+        let selected_custom = self.selected == at;
+        self.entries.insert(
+            at,
+            VehicleEntry {
+                vehicle,
+                origin: Origin::File(path),
+            },
+        );
+        self.marked.insert(at, false);
+        if selected_custom || self.selected > at {
+            self.selected += 1;
+        }
+        at
     }
 }

@@ -24,6 +24,65 @@ pub struct StatusLine<'a> {
 
 /// Draws the status line.
 pub fn render_status(frame: &mut Frame, line: &StatusLine, theme: &Theme, area: Rect) {
+    let mut spans = status_spans(line, theme);
+    let left_width: usize = spans.iter().map(|s| s.content.chars().count()).sum();
+    let width = usize::from(area.width);
+    if let Some((letters, tabs_width)) = tabs_fit(left_width, width) {
+        spans.push(Span::raw(" ".repeat(width - left_width - tabs_width)));
+        for (i, tab) in Tab::ALL.iter().enumerate() {
+            let style = if *tab == line.tab {
+                theme.selected
+            } else {
+                theme.dim
+            };
+            spans.push(Span::styled(tab_label(i, *tab, letters), style));
+            spans.push(Span::raw(" "));
+        }
+    }
+    frame.render_widget(Paragraph::new(Line::from(spans)), area);
+}
+
+/// The tab whose name is at `column` of the status line (0 at its left end), for a click.
+pub fn tab_at(line: &StatusLine, theme: &Theme, width: u16, column: u16) -> Option<Tab> {
+    let left_width: usize = status_spans(line, theme)
+        .iter()
+        .map(|s| s.content.chars().count())
+        .sum();
+    let width = usize::from(width);
+    let (letters, tabs_width) = tabs_fit(left_width, width)?;
+    let mut start = width - tabs_width;
+    for (i, tab) in Tab::ALL.iter().enumerate() {
+        let end = start + tab_label(i, *tab, letters).chars().count();
+        if (start..end).contains(&usize::from(column)) {
+            return Some(*tab);
+        }
+        start = end + 1;
+    }
+    None
+}
+
+/// A tab as the status line names it: its key and as many letters of its name as fit.
+fn tab_label(index: usize, tab: Tab, letters: usize) -> String {
+    let name: String = tab.title().chars().take(letters).collect();
+    format!("{} {name}", index + 1).trim_end().to_string()
+}
+
+/// The tabs, right-aligned, with the number that shows each: full names, else their first
+/// letters, else the numbers alone; `(letters, width)` of the first that fits beside the
+/// status text, `None` when none does.
+fn tabs_fit(left_width: usize, width: usize) -> Option<(usize, usize)> {
+    [usize::MAX, 5, 0].into_iter().find_map(|letters| {
+        let tabs_width: usize = Tab::ALL
+            .iter()
+            .enumerate()
+            .map(|(i, tab)| tab_label(i, *tab, letters).chars().count() + 1)
+            .sum();
+        (left_width + tabs_width < width).then_some((letters, tabs_width))
+    })
+}
+
+/// The status text: the worker's state, then the notice.
+fn status_spans<'a>(line: &StatusLine, theme: &Theme) -> Vec<Span<'a>> {
     let sync = line.sync;
     let mut spans = match (&sync.status, sync.progress) {
         (Status::Computing, Some((done, total))) => {
@@ -72,33 +131,7 @@ pub fn render_status(frame: &mut Frame, line: &StatusLine, theme: &Theme, area: 
             style,
         ));
     }
-    // The tabs, right-aligned, with the number that shows each: full names, else their first
-    // letters, else the numbers alone.
-    let left_width: usize = spans.iter().map(|s| s.content.chars().count()).sum();
-    let width = usize::from(area.width);
-    for letters in [usize::MAX, 5, 0] {
-        let mut tabs = Vec::new();
-        for (i, tab) in Tab::ALL.iter().enumerate() {
-            let style = if *tab == line.tab {
-                theme.selected
-            } else {
-                theme.dim
-            };
-            let name: String = tab.title().chars().take(letters).collect();
-            tabs.push(Span::styled(
-                format!("{} {name}", i + 1).trim_end().to_string(),
-                style,
-            ));
-            tabs.push(Span::raw(" "));
-        }
-        let tabs_width: usize = tabs.iter().map(|s| s.content.chars().count()).sum();
-        if left_width + tabs_width < width {
-            spans.push(Span::raw(" ".repeat(width - left_width - tabs_width)));
-            spans.extend(tabs);
-            break;
-        }
-    }
-    frame.render_widget(Paragraph::new(Line::from(spans)), area);
+    spans
 }
 
 /// Draws the hints for the keys that work now, as many as fit.

@@ -9,19 +9,7 @@ use crate::tui::keys::{BINDINGS, Scope};
 use crate::tui::theme::Theme;
 use crate::tui::view::{pane, wrap_words};
 
-const SCOPES: [Scope; 11] = [
-    Scope::Global,
-    Scope::Vehicles,
-    Scope::Inputs,
-    Scope::Editing,
-    Scope::Simulation,
-    Scope::Sweep,
-    Scope::Sensitivity,
-    Scope::Validation,
-    Scope::Form,
-    Scope::Overwrite,
-    Scope::Help,
-];
+const SCOPES: [Scope; 12] = Scope::ALL;
 
 /// Width of the keys column.
 fn keys_width() -> usize {

@@ -19,12 +19,13 @@
 //!  keys: ↑/k ↓/j select · Tab focus · ? help · q quit
 //! ```
 
-mod footer;
+pub mod footer;
 mod form;
 mod help;
 mod inputs;
 mod peaks;
 mod plot;
+mod quit;
 mod sensitivity;
 mod simulation;
 mod sweep;
@@ -47,12 +48,31 @@ pub const MIN_WIDTH: u16 = 60;
 /// Smallest terminal the layout works in.
 pub const MIN_HEIGHT: u16 = 20;
 
-/// Draws the whole screen.
-pub fn render(frame: &mut Frame, app: &App) {
-    let area = frame.area();
-    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
-        render_too_small(frame, area);
-    } else {
+/// Where the panes are on a screen of a given size: what the views draw into and what a mouse
+/// click is matched against.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Areas {
+    /// The vehicle list.
+    pub vehicles: Rect,
+    /// The bump and speed inputs.
+    pub inputs: Rect,
+    /// The peaks panel.
+    pub peaks: Rect,
+    /// The tab on the right (the four charts of the simulation view).
+    pub right: Rect,
+    /// The status line, with the tabs at its right end.
+    pub status: Rect,
+    /// The key hints.
+    pub keys: Rect,
+}
+
+impl Areas {
+    /// The layout of a screen of `area` for the state of `app`; `None` when the screen is
+    /// smaller than [`MIN_WIDTH`] × [`MIN_HEIGHT`].
+    pub fn new(area: Rect, app: &App) -> Option<Areas> {
+        if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+            return None;
+        }
         let [main, status, keys] = Layout::vertical([
             Constraint::Min(0),
             Constraint::Length(1),
@@ -67,12 +87,57 @@ pub fn render(frame: &mut Frame, app: &App) {
         let short = left.height < 26;
         let vehicle_rows = (app.vehicles.entries.len() as u16 + 2)
             .clamp(4, (left.height / if short { 4 } else { 3 }).max(4));
-        let [vehicle_area, inputs_area, peaks_area] = Layout::vertical([
+        let [vehicles, inputs, peaks] = Layout::vertical([
             Constraint::Length(vehicle_rows),
             Constraint::Length(inputs::height(&app.inputs, left.width, short)),
             Constraint::Min(0),
         ])
         .areas(left);
+        Some(Areas {
+            vehicles,
+            inputs,
+            peaks,
+            right,
+            status,
+            keys,
+        })
+    }
+
+    /// The four charts of the simulation view, in the order of its grid (acceleration, pitch,
+    /// front, rear).
+    pub fn charts(&self) -> [Rect; 4] {
+        let [top, bottom] =
+            Layout::vertical([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(self.right);
+        let [a, b] =
+            Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(top);
+        let [c, d] =
+            Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(bottom);
+        [a, b, c, d]
+    }
+}
+
+/// Draws the whole screen.
+pub fn render(frame: &mut Frame, app: &App) {
+    let area = frame.area();
+    match Areas::new(area, app) {
+        None => render_too_small(frame, area),
+        Some(areas) => render_screen(frame, app, &areas),
+    }
+    if app.theme.ascii {
+        asciify(frame.buffer_mut());
+    }
+}
+
+fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
+    let Areas {
+        vehicles: vehicle_area,
+        inputs: inputs_area,
+        peaks: peaks_area,
+        right,
+        status,
+        keys,
+    } = *areas;
+    {
         let theme = &app.theme;
         let focused = |focus| app.overlay.is_none() && app.focus == focus;
         vehicles::render(
@@ -110,12 +175,7 @@ pub fn render(frame: &mut Frame, app: &App) {
                 validation::render(frame, &app.validation, &app.studies, theme, right)
             }
         }
-        let line = footer::StatusLine {
-            sync: &app.sync,
-            simulation: &app.simulation,
-            notice: app.notice.as_ref(),
-            tab: app.tab,
-        };
+        let line = status_line(app);
         footer::render_status(frame, &line, theme, status);
         footer::render_keys(frame, &app.scopes(), theme, keys);
         match &app.overlay {
@@ -123,9 +183,9 @@ pub fn render(frame: &mut Frame, app: &App) {
             Some(Overlay::Form(form)) => form::render(frame, form, &app.vehicles, theme),
             None => {}
         }
-    }
-    if app.theme.ascii {
-        asciify(frame.buffer_mut());
+        if let Some(prompt) = &app.quit {
+            quit::render(frame, prompt, theme);
+        }
     }
 }
 
@@ -145,6 +205,21 @@ fn render_too_small(frame: &mut Frame, area: Rect) {
         Paragraph::new(text).wrap(Wrap { trim: true }).centered(),
         box_area,
     );
+}
+
+/// What the status line reports for the state of `app`.
+pub fn status_line(app: &App) -> footer::StatusLine<'_> {
+    footer::StatusLine {
+        sync: &app.sync,
+        simulation: &app.simulation,
+        notice: app.notice.as_ref(),
+        tab: app.tab,
+    }
+}
+
+/// The tab named at column `x` of the status line in `area`, for a click.
+pub fn tab_at(line: &footer::StatusLine, theme: &Theme, area: Rect, x: u16) -> Option<Tab> {
+    footer::tab_at(line, theme, area.width, x.checked_sub(area.x)?)
 }
 
 /// A pane's block: its title, and a bold border when it has focus.

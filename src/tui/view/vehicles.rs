@@ -33,7 +33,7 @@ pub fn render(frame: &mut Frame, vehicles: &Vehicles, theme: &Theme, focused: bo
             };
             ListItem::new(Line::from(vec![
                 mark,
-                Span::raw(format!("{tag}{:<3} ", printable(&entry.vehicle.name))),
+                Span::raw(format!("{tag}{:<3} ", printable(&vehicles.display_name(i)))),
                 Span::styled(
                     printable(&entry.vehicle.description).into_owned(),
                     theme.dim,
