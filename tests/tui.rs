@@ -1005,3 +1005,516 @@ fn six_compared_vehicles_each_show_their_verdict() {
     assert!(text.contains("│✗D  "), "{text}");
     insta::assert_snapshot!("compare_with_lift_off_120x40", h.frame());
 }
+
+// Quitting, resetting, the session, the mouse and the ASCII fallback.
+
+use bumpsim::tui::app::Focus;
+use bumpsim::tui::session::{self, Session};
+use ratatui::crossterm::event::{MouseButton, MouseEvent, MouseEventKind};
+use ratatui::layout::Rect;
+
+/// The app with a session directory of its own (never the user's).
+fn with_state_dir(width: u16, height: u16, state: &std::path::Path, fresh: bool) -> Harness {
+    Harness::with_options(
+        width,
+        height,
+        Options {
+            state_dir: Some(state.to_path_buf()),
+            fresh,
+            ..Options::default()
+        },
+    )
+}
+
+/// Opens the form on a copy of C and types a new sprung mass, applied.
+fn edit_custom(h: &mut Harness) {
+    h.press(KeyCode::Char('e'));
+    for _ in 0..4 {
+        h.press(KeyCode::Down); // sprung mass
+    }
+    h.press(KeyCode::Enter);
+    h.type_text("1200");
+    h.press(KeyCode::Enter);
+    assert_eq!(h.app.vehicle().sprung_mass_kg, 1200.0);
+}
+
+#[test]
+fn quitting_with_nothing_unsaved_is_immediate() {
+    let mut h = Harness::new(80, 24);
+    h.press(KeyCode::Char('q'));
+    assert!(h.app.should_quit && h.app.quit.is_none());
+    let mut h = Harness::new(80, 24);
+    // A field opened for typing but left as it was loses nothing either.
+    h.press(KeyCode::Tab);
+    h.press(KeyCode::Enter);
+    h.press_with(KeyCode::Char('c'), KeyModifiers::CONTROL);
+    assert!(h.app.should_quit);
+}
+
+#[test]
+fn a_typed_value_not_applied_is_asked_about_and_can_be_kept() {
+    for size in [(80, 24), (100, 30)] {
+        let mut h = Harness::new(size.0, size.1);
+        h.press(KeyCode::Tab);
+        h.press(KeyCode::Down);
+        h.press(KeyCode::Down); // speed
+        h.type_text("35");
+        h.press_with(KeyCode::Char('c'), KeyModifiers::CONTROL);
+        assert!(!h.app.should_quit, "Ctrl-C asks first");
+        let prompt = h.app.quit.clone().expect("the prompt");
+        assert_eq!(prompt.unsaved.len(), 1);
+        assert!(prompt.unsaved[0].contains("`35`"), "{prompt:?}");
+        let name = format!("quit_prompt_typed_{}x{}", size.0, size.1);
+        insta::assert_snapshot!(name, h.frame());
+        // Esc stays, with the typing intact; `s` applies it and quits.
+        h.press(KeyCode::Esc);
+        assert!(h.app.quit.is_none() && !h.app.should_quit);
+        assert_eq!(h.app.inputs.editor.as_ref().unwrap().text, "35");
+        h.press_with(KeyCode::Char('c'), KeyModifiers::CONTROL);
+        h.press(KeyCode::Char('s'));
+        assert!(h.app.should_quit);
+        assert!((h.app.inputs.values.speed_kmh - 35.0).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn an_edited_vehicle_is_asked_about_then_saved_or_discarded() {
+    let dir = tempfile::tempdir().unwrap();
+    for size in [(80, 24), (100, 30)] {
+        let mut h = with_vehicles_dir(size.0, size.1, dir.path());
+        edit_custom(&mut h);
+        h.press(KeyCode::Esc); // close the form
+        h.press(KeyCode::Char('q'));
+        let prompt = h.app.quit.clone().expect("q asks first");
+        assert!(prompt.unsaved[0].contains("C-custom"), "{prompt:?}");
+        let name = format!("quit_prompt_vehicle_{}x{}", size.0, size.1);
+        insta::assert_snapshot!(name, h.frame());
+        // Keys of the main screen do nothing while it asks.
+        h.press(KeyCode::Char('2'));
+        assert_eq!(h.app.tab, bumpsim::tui::app::Tab::Simulation);
+        h.press(KeyCode::Char('d'));
+        assert!(h.app.should_quit, "d discards and quits");
+        assert!(!dir.path().join("C-custom.toml").exists());
+    }
+    let mut h = with_vehicles_dir(100, 30, dir.path());
+    edit_custom(&mut h);
+    h.press(KeyCode::Char('q')); // closes the form
+    h.press(KeyCode::Char('q'));
+    h.press(KeyCode::Char('s'));
+    assert!(h.app.should_quit, "s saves and quits");
+    let saved = bumpsim::presets::load_vehicle_file(&dir.path().join("C-custom.toml")).unwrap();
+    assert_eq!(saved.sprung_mass_kg, 1200.0);
+    // Ctrl-C twice quits at once.
+    let mut h = with_vehicles_dir(100, 30, tempfile::tempdir().unwrap().path());
+    edit_custom(&mut h);
+    h.press_with(KeyCode::Char('c'), KeyModifiers::CONTROL);
+    assert!(!h.app.should_quit);
+    h.press_with(KeyCode::Char('c'), KeyModifiers::CONTROL);
+    assert!(h.app.should_quit);
+}
+
+#[test]
+fn save_and_quit_stays_when_the_file_exists_or_cannot_be_written() {
+    let dir = tempfile::tempdir().unwrap();
+    plant_c_custom(dir.path());
+    let mut h = with_vehicles_dir(100, 30, dir.path());
+    edit_custom(&mut h);
+    h.press(KeyCode::Char('q')); // closes the form
+    h.press(KeyCode::Char('q'));
+    h.press(KeyCode::Char('s'));
+    assert!(
+        !h.app.should_quit,
+        "an existing file is never replaced unasked"
+    );
+    assert!(h.app.form().and_then(|f| f.prompt.as_ref()).is_some());
+    assert!(h.app.notice.as_ref().unwrap().text.starts_with("not quit"));
+    // No vehicles directory: nothing to save to, so it says so and stays.
+    let mut h = Harness::new(100, 30);
+    edit_custom(&mut h);
+    h.press(KeyCode::Esc);
+    h.press(KeyCode::Char('q'));
+    h.press(KeyCode::Char('s'));
+    assert!(!h.app.should_quit);
+    let notice = h.app.notice.clone().unwrap();
+    assert!(
+        notice.is_error && notice.text.contains("vehicles directory"),
+        "{notice:?}"
+    );
+}
+
+#[test]
+fn the_working_copy_never_reads_like_its_saved_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = with_vehicles_dir(100, 30, dir.path());
+    edit_custom(&mut h);
+    h.press(KeyCode::Esc);
+    assert!(h.text().contains("*C-custom (edited)"), "{}", h.text());
+    h.press(KeyCode::Char('e'));
+    ctrl_s(&mut h);
+    h.press(KeyCode::Esc);
+    let text = h.text();
+    assert!(text.contains("+C-custom compact"), "{text}");
+    assert!(text.contains("*C-custom (copy)"), "{text}");
+    assert!(h.app.unsaved().is_empty(), "saved: nothing to ask about");
+}
+
+#[test]
+fn r_resets_a_field_and_shift_r_the_scenario() {
+    let mut h = Harness::new(100, 30);
+    h.press(KeyCode::Down); // D
+    h.press(KeyCode::Char(' ')); // mark D
+    h.press(KeyCode::Tab);
+    h.press(KeyCode::Right); // length 4.1 m
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Right); // height 7 cm
+    h.press(KeyCode::Char('r'));
+    let values = &h.app.inputs.values;
+    assert_eq!(values.bump.height_m(), 0.06, "the height is back");
+    assert!(
+        (values.bump.length_m() - 4.1).abs() < 1e-9,
+        "the length stays"
+    );
+    h.press(KeyCode::Down); // speed
+    h.press(KeyCode::Left);
+    h.press(KeyCode::Char('R'));
+    assert_eq!(h.app.inputs.values, bumpsim::tui::app::Inputs::default());
+    assert_eq!(h.app.vehicle().name, "C");
+    assert!(h.app.vehicles.marked.iter().all(|m| !m));
+    assert_eq!(h.app.simulation.shown.len(), 1, "recomputed");
+}
+
+#[test]
+fn the_session_is_restored_as_it_was_left() {
+    let state = tempfile::tempdir().unwrap();
+    let mut h = with_state_dir(100, 30, state.path(), false);
+    edit_custom(&mut h);
+    h.press(KeyCode::Esc);
+    h.press(KeyCode::Up); // E
+    h.press(KeyCode::Char(' '));
+    h.press(KeyCode::Up); // D
+    h.press(KeyCode::Tab);
+    h.press(KeyCode::Up); // shape
+    h.press(KeyCode::Right); // parabolic
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Down); // speed
+    h.type_text("42");
+    h.press(KeyCode::Enter);
+    h.press(KeyCode::Esc); // back to the list: digits switch views there
+    h.press(KeyCode::Char('3'));
+    h.press(KeyCode::Char(']'));
+    h.press(KeyCode::Tab);
+    let before = h.app.session();
+    let path = h.app.save_session().unwrap().unwrap();
+    assert_eq!(path, state.path().join(session::FILE_NAME));
+    let h2 = with_state_dir(100, 30, state.path(), false);
+    assert_eq!(h2.app.notice, None, "restored without a complaint");
+    assert_eq!(h2.app.session(), before);
+    assert_eq!(h2.app.vehicle().name, "D");
+    assert!((h2.app.inputs.values.speed_kmh - 42.0).abs() < 1e-9);
+    assert_eq!(h2.app.tab, bumpsim::tui::app::Tab::Sensitivity);
+    assert_eq!(h2.app.focus, Focus::Inputs);
+    assert!(
+        h2.app.vehicles.custom_unsaved(),
+        "the unsaved edits are still unsaved"
+    );
+    // --fresh starts from the defaults, and the file stays for the next start.
+    let fresh = with_state_dir(100, 30, state.path(), true);
+    assert_eq!(fresh.app.vehicle().name, "C");
+    assert_eq!(
+        fresh.app.inputs.values,
+        bumpsim::tui::app::Inputs::default()
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert_eq!(Session::parse(&text, &path).unwrap(), before);
+}
+
+#[test]
+fn a_corrupt_or_unreadable_session_is_reported_and_ignored() {
+    let state = tempfile::tempdir().unwrap();
+    let path = state.path().join(session::FILE_NAME);
+    for text in [
+        "version = 1\nselected = [",
+        "version = 99\n",
+        "\u{0}\u{1}garbage",
+        "",
+    ] {
+        std::fs::write(&path, text).unwrap();
+        let mut h = with_state_dir(100, 30, state.path(), false);
+        let notice = h.app.notice.clone().expect("said in the status line");
+        assert!(notice.is_error, "{notice:?}");
+        assert!(notice.text.contains("session.toml"), "{notice:?}");
+        assert_eq!(h.app.inputs.values, bumpsim::tui::app::Inputs::default());
+        assert!(h.text().contains("last session ignored"));
+    }
+    // A directory where the file should be is unreadable too; quitting still works.
+    std::fs::remove_file(&path).unwrap();
+    std::fs::create_dir(&path).unwrap();
+    let mut h = with_state_dir(80, 24, state.path(), false);
+    assert!(
+        h.app
+            .notice
+            .as_ref()
+            .unwrap()
+            .text
+            .contains("not a regular file")
+    );
+    h.press(KeyCode::Char('q'));
+    assert!(h.app.should_quit);
+    assert!(
+        h.app.save_session().unwrap().is_err(),
+        "reported, not a panic"
+    );
+}
+
+#[test]
+fn a_session_value_that_no_longer_fits_is_dropped_and_the_rest_restored() {
+    let state = tempfile::tempdir().unwrap();
+    let h = with_state_dir(100, 30, state.path(), false);
+    let mut stale = h.app.session();
+    stale.selected = session::VehicleRef::File("/nowhere/gone.toml".into());
+    stale.scenario.speed_kmh = 900.0;
+    stale.view.tab = "sweep".into();
+    session::save(state.path(), &stale).unwrap();
+    let h = with_state_dir(100, 30, state.path(), false);
+    let notice = h.app.notice.clone().unwrap();
+    assert!(notice.text.contains("gone.toml"), "{notice:?}");
+    assert!(notice.text.contains("speed"), "{notice:?}");
+    assert_eq!(h.app.vehicle().name, "C");
+    assert_eq!(h.app.inputs.values.speed_kmh, 50.0);
+    assert_eq!(
+        h.app.tab,
+        bumpsim::tui::app::Tab::Sweep,
+        "the rest is restored"
+    );
+}
+
+#[test]
+fn the_configuration_sets_the_start_and_what_a_reset_goes_back_to() {
+    let dir = tempfile::tempdir().unwrap();
+    let config = dir.path().join("config.toml");
+    let settings = bumpsim::config::parse(
+        "vehicle = \"E\"\nbump = \"es-crossing-30\"\nspeed = \"20 km/h\"\n",
+        &config,
+        None,
+    )
+    .unwrap();
+    let mut h = Harness::with_options(
+        100,
+        30,
+        Options {
+            settings,
+            ..Options::default()
+        },
+    );
+    assert_eq!(h.app.vehicle().name, "E");
+    assert_eq!(
+        h.app.inputs.values.preset.as_deref(),
+        Some("es-crossing-30")
+    );
+    assert_eq!(h.app.inputs.values.speed_kmh, 20.0);
+    h.press(KeyCode::Up);
+    h.press(KeyCode::Tab);
+    h.press(KeyCode::Right);
+    h.press(KeyCode::Char('R'));
+    assert_eq!(h.app.vehicle().name, "E");
+    assert_eq!(h.app.inputs.values.speed_kmh, 20.0);
+    assert_eq!(
+        h.app.inputs.values.preset.as_deref(),
+        Some("es-crossing-30")
+    );
+}
+
+fn mouse(kind: MouseEventKind, column: u16, row: u16) -> MouseEvent {
+    MouseEvent {
+        kind,
+        column,
+        row,
+        modifiers: KeyModifiers::NONE,
+    }
+}
+
+fn with_mouse(width: u16, height: u16) -> Harness {
+    Harness::with_options(
+        width,
+        height,
+        Options {
+            mouse: true,
+            ..Options::default()
+        },
+    )
+}
+
+impl Harness {
+    fn areas(&self) -> view::Areas {
+        let size = self.terminal.backend().buffer().area;
+        view::Areas::new(Rect::new(0, 0, size.width, size.height), &self.app).unwrap()
+    }
+
+    fn mouse(&mut self, kind: MouseEventKind, column: u16, row: u16) -> bool {
+        let areas = self.areas();
+        let (changed, request) = self.app.handle_mouse(mouse(kind, column, row), &areas);
+        self.run(request);
+        changed
+    }
+
+    fn click(&mut self, column: u16, row: u16) -> bool {
+        self.mouse(MouseEventKind::Down(MouseButton::Left), column, row)
+    }
+}
+
+#[test]
+fn without_mouse_the_mouse_does_nothing() {
+    let mut h = Harness::new(100, 30);
+    let areas = h.areas();
+    assert!(!h.click(areas.vehicles.x + 3, areas.vehicles.y + 1));
+    assert_eq!(h.app.vehicle().name, "C");
+}
+
+#[test]
+fn a_click_selects_a_vehicle_a_field_and_a_tab() {
+    for (width, height) in [(80, 24), (100, 30)] {
+        let mut h = with_mouse(width, height);
+        let areas = h.areas();
+        // The first row inside the list's border is A.
+        assert!(h.click(areas.vehicles.x + 3, areas.vehicles.y + 1));
+        assert_eq!(h.app.vehicle().name, "A");
+        assert_eq!(h.app.simulation.selected().unwrap().0.vehicle.name, "A");
+        // A click on the border or below the last entry selects nothing new.
+        h.click(areas.vehicles.x + 3, areas.vehicles.y);
+        assert_eq!(h.app.vehicle().name, "A");
+        // The inputs: the row of the speed.
+        let fields = h.app.inputs.values.fields();
+        let speed = fields
+            .iter()
+            .position(|f| *f == bumpsim::tui::app::Field::Speed)
+            .unwrap();
+        h.click(areas.inputs.x + 2, areas.inputs.y + 1 + speed as u16);
+        assert_eq!(h.app.focus, Focus::Inputs);
+        assert_eq!(h.app.inputs.field, bumpsim::tui::app::Field::Speed);
+        // The wheel steps the selected value.
+        h.mouse(
+            MouseEventKind::ScrollUp,
+            areas.inputs.x + 2,
+            areas.inputs.y + 2,
+        );
+        assert_eq!(h.app.inputs.values.speed_kmh, 55.0);
+        h.mouse(
+            MouseEventKind::ScrollDown,
+            areas.inputs.x + 2,
+            areas.inputs.y + 2,
+        );
+        h.mouse(
+            MouseEventKind::ScrollDown,
+            areas.inputs.x + 2,
+            areas.inputs.y + 2,
+        );
+        assert_eq!(h.app.inputs.values.speed_kmh, 45.0);
+        // The wheel over the list moves the selection.
+        h.mouse(
+            MouseEventKind::ScrollDown,
+            areas.vehicles.x + 2,
+            areas.vehicles.y + 2,
+        );
+        assert_eq!(h.app.vehicle().name, "C");
+        assert_eq!(h.app.focus, Focus::Vehicles);
+        // The tabs at the right of the status line: find "Sweep" (or its number) on screen.
+        let buffer = h.frame().buffer().clone();
+        let status: String = (0..width)
+            .map(|x| buffer[(x, areas.status.y)].symbol().to_string())
+            .collect();
+        let at = status.find("2 Sw").expect("the tabs are shown") as u16;
+        h.click(at + 2, areas.status.y);
+        assert_eq!(h.app.tab, bumpsim::tui::app::Tab::Sweep);
+        h.click(0, areas.status.y);
+        assert_eq!(h.app.tab, bumpsim::tui::app::Tab::Sweep, "not on a tab");
+    }
+}
+
+#[test]
+fn a_click_on_a_scrolled_list_picks_the_row_drawn_there() {
+    // At 80×24 the list shows two vehicles at a time; with the custom one selected the list
+    // is scrolled to its end.
+    let mut h = with_mouse(80, 24);
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Down); // custom
+    let areas = h.areas();
+    let visible = (areas.vehicles.height - 2) as usize;
+    let text = h.text();
+    let first_shown = h.app.vehicles.entries.len() - visible;
+    let name = &h.app.vehicles.entries[first_shown].vehicle.name.clone();
+    assert!(text.contains(&format!("  {name}  ")), "{text}");
+    h.click(areas.vehicles.x + 3, areas.vehicles.y + 1);
+    assert_eq!(&h.app.vehicle().name, name);
+}
+
+#[test]
+fn the_wheel_scrolls_the_help_and_clicks_never_drop_typing() {
+    let mut h = with_mouse(80, 24);
+    h.press(KeyCode::Char('?'));
+    h.mouse(MouseEventKind::ScrollDown, 40, 12);
+    h.mouse(MouseEventKind::ScrollDown, 40, 12);
+    match &h.app.overlay {
+        Some(bumpsim::tui::app::Overlay::Help(help)) => assert_eq!(help.offset, 2),
+        other => panic!("{other:?}"),
+    }
+    h.press(KeyCode::Esc);
+    h.press(KeyCode::Tab);
+    h.type_text("7");
+    let areas = h.areas();
+    assert!(!h.click(areas.vehicles.x + 3, areas.vehicles.y + 1));
+    assert_eq!(h.app.inputs.editor.as_ref().unwrap().text, "7");
+    assert_eq!(h.app.vehicle().name, "C");
+}
+
+#[test]
+fn a_click_on_a_chart_reaches_the_chart_hook() {
+    let mut h = with_mouse(100, 30);
+    let areas = h.areas();
+    let charts = areas.charts();
+    // The four charts tile the right of the screen.
+    assert_eq!(charts[0].x, areas.right.x);
+    assert_eq!(charts[3].right(), areas.right.right());
+    assert_eq!(charts[3].bottom(), areas.right.bottom());
+    let [_, pitch, ..] = charts;
+    h.click(pitch.x + pitch.width / 2, pitch.y + 3);
+    assert_eq!(h.app.vehicle().name, "C", "a chart is not a list");
+    assert_eq!(h.app.focus, Focus::Vehicles);
+    assert_eq!(h.app.tab, bumpsim::tui::app::Tab::Simulation);
+}
+
+/// A locale without UTF-8 draws in ASCII: the detection, then the frames.
+#[test]
+fn ascii_fallback_80x24_and_100x30() {
+    use bumpsim::tui::theme::ascii_from_env;
+    assert!(ascii_from_env(None, None, Some("C"), Some("xterm")));
+    assert!(ascii_from_env(
+        None,
+        None,
+        Some("en_GB.UTF-8"),
+        Some("linux")
+    ));
+    assert!(!ascii_from_env(
+        None,
+        None,
+        Some("en_GB.UTF-8"),
+        Some("xterm")
+    ));
+    for (width, height) in [(80, 24), (100, 30)] {
+        let mut h = Harness::with_options(
+            width,
+            height,
+            Options {
+                ascii: ascii_from_env(None, None, Some("POSIX"), Some("vt100")),
+                ..Options::default()
+            },
+        );
+        three_vehicles(&mut h);
+        let text = h.text();
+        assert!(text.is_ascii(), "{text}");
+        insta::assert_snapshot!(format!("ascii_three_vehicles_{width}x{height}"), h.frame());
+        h.press(KeyCode::Char('q'));
+        assert!(h.app.should_quit);
+    }
+}

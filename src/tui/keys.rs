@@ -378,7 +378,7 @@ pub const BINDINGS: &[Binding] = &[
         action: Action::ResetField,
         scope: Scope::Inputs,
         help: "reset the field to its default (preset or shape: the default bump)",
-        hint: Some("reset"),
+        hint: None,
     },
     Binding {
         keys: &[key(KeyCode::Enter)],

@@ -331,7 +331,7 @@ impl App {
                 }
                 Ok(None) => None,
                 Err(error) => Some(Notice {
-                    text: format!("last session not restored: {error}"),
+                    text: format!("last session ignored: {error}"),
                     is_error: true,
                 }),
             };

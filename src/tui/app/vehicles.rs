@@ -225,14 +225,25 @@ impl Vehicles {
         self.custom_baseline.as_ref() != Some(&self.entries[self.custom_index()].vehicle)
     }
 
-    /// The custom vehicle's name in the list: marked `(edited)` while it has unsaved edits, and
-    /// `(copy)` otherwise, so that it never reads like the file it was saved to.
+    /// A vehicle's name in the list. The custom vehicle is marked `(edited)` while it has
+    /// unsaved edits, and `(copy)` when another entry has its name (the file it was just saved
+    /// to), so that the working copy never reads like a file.
     pub fn display_name(&self, index: usize) -> String {
         let entry = &self.entries[index];
-        match entry.origin {
-            Origin::Custom if self.custom_unsaved() => format!("{} (edited)", entry.vehicle.name),
-            Origin::Custom => format!("{} (copy)", entry.vehicle.name),
-            _ => entry.vehicle.name.clone(),
+        let name = &entry.vehicle.name;
+        if entry.origin != Origin::Custom {
+            return name.clone();
+        }
+        if self.custom_unsaved() {
+            format!("{name} (edited)")
+        } else if self
+            .entries
+            .iter()
+            .any(|e| e.origin != Origin::Custom && e.vehicle.name == *name)
+        {
+            format!("{name} (copy)")
+        } else {
+            name.clone()
         }
     }
 
