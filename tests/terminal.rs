@@ -35,6 +35,12 @@ struct Tui {
 
 impl Tui {
     fn start() -> Tui {
+        Tui::start_with(&[], &[])
+    }
+
+    /// With more arguments and environment variables; the session and the configuration are
+    /// in the fresh home (`state/`, `config/`), never the user's.
+    fn start_with(args: &[&str], env: &[(&str, &str)]) -> Tui {
         let home = tempfile::tempdir().unwrap();
         let vehicles = home.path().join("vehicles");
         std::fs::create_dir(&vehicles).unwrap();
@@ -45,9 +51,14 @@ impl Tui {
             // A core dump after SIGQUIT (where core files are enabled) lands here.
             .current_dir(home.path())
             .env("HOME", home.path())
-            .env("XDG_CONFIG_HOME", home.path())
+            .env("XDG_CONFIG_HOME", home.path().join("config"))
+            .env("XDG_STATE_HOME", home.path())
+            .env("BUMPSIM_STATE_DIR", home.path().join("state"))
             .env("TERM", "xterm-256color")
-            .env_remove("NO_COLOR");
+            .env_remove("BUMPSIM_CONFIG")
+            .env_remove("NO_COLOR")
+            .args(args)
+            .envs(env.iter().copied());
         let process = PtyProcess::spawn(command).unwrap();
         let mut reader = process.get_raw_handle().unwrap();
         let master = process.get_raw_handle().unwrap();
@@ -144,6 +155,9 @@ fn assert_restored_and_ended_by(signal: Signal) {
         tui.printable()
     );
     assert!(tui.is_canonical(), "raw mode is off after {signal}");
+    // The session is kept on a hang-up or a kill as on a quit.
+    let session = tui._home.path().join("state").join("session.toml");
+    assert!(session.is_file(), "no session written after {signal}");
     match tui.process.wait().unwrap() {
         WaitStatus::Signaled(_, by, _) => assert_eq!(by, signal),
         WaitStatus::Exited(_, code) => assert_eq!(code, 128 + signal as i32, "after {signal}"),
@@ -195,4 +209,57 @@ fn quitting_with_q_restores_the_terminal_and_exits_with_success() {
         tui.process.wait().unwrap(),
         WaitStatus::Exited(_, 0)
     ));
+}
+
+/// The session is written on quit into the state directory (BUMPSIM_STATE_DIR).
+#[test]
+fn quitting_writes_the_session_into_the_state_directory() {
+    use std::io::Write;
+    let mut tui = Tui::start();
+    assert!(tui.wait_for(END_OF_FRAME), "{}", tui.printable());
+    tui.master.write_all(b"k").unwrap(); // A
+    tui.master.write_all(b"q").unwrap();
+    assert!(tui.wait_for_end(), "still running: {}", tui.printable());
+    assert!(matches!(
+        tui.process.wait().unwrap(),
+        WaitStatus::Exited(_, 0)
+    ));
+    let session = tui._home.path().join("state").join("session.toml");
+    let text = std::fs::read_to_string(&session).expect("the session is written on quit");
+    assert!(text.contains("category = \"A\""), "{text}");
+    // The platform's own state directory (here, the fresh home) is left alone.
+    assert!(!tui._home.path().join("bumpsim").exists());
+}
+
+/// A configuration error stops bumpsim before it takes the terminal, naming the key and line.
+#[test]
+fn a_bad_configuration_is_refused_with_its_key_and_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let config = dir.path().join("config.toml");
+    std::fs::write(&config, "mouse = true\nvehicel = \"C\"\n").unwrap();
+    let mut tui = Tui::start_with(&["--config", config.to_str().unwrap()], &[]);
+    assert!(tui.wait_for_end(), "still running: {}", tui.printable());
+    let text = String::from_utf8_lossy(&tui.seen).into_owned();
+    assert!(text.contains("config.toml:2:"), "{text}");
+    assert!(text.contains("vehicel"), "{text}");
+    assert!(matches!(
+        tui.process.wait().unwrap(),
+        WaitStatus::Exited(_, 2)
+    ));
+}
+
+/// The mouse is taken only with --mouse, and given back on quit.
+#[test]
+fn the_mouse_is_taken_only_when_asked_for() {
+    use std::io::Write;
+    const MOUSE_ON: &[u8] = b"\x1b[?1000h";
+    const MOUSE_OFF: &[u8] = b"\x1b[?1000l";
+    for (args, wanted) in [(&[][..], false), (&["--mouse"][..], true)] {
+        let mut tui = Tui::start_with(args, &[]);
+        assert!(tui.wait_for(END_OF_FRAME), "{}", tui.printable());
+        tui.master.write_all(b"q").unwrap();
+        assert!(tui.wait_for_end(), "{}", tui.printable());
+        assert_eq!(contains(&tui.seen, MOUSE_ON), wanted, "{args:?}");
+        assert_eq!(contains(&tui.seen, MOUSE_OFF), wanted, "{args:?}");
+    }
 }

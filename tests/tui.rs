@@ -1518,3 +1518,27 @@ fn ascii_fallback_80x24_and_100x30() {
         assert!(h.app.should_quit);
     }
 }
+
+#[test]
+fn ascii_and_unicode_cannot_both_be_forced() {
+    let output = assert_cmd::Command::cargo_bin("bumpsim")
+        .unwrap()
+        .args(["--ascii", "--unicode"])
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        stderr.contains("--ascii") && stderr.contains("--unicode"),
+        "{stderr}"
+    );
+    // Each alone is accepted (without a terminal bumpsim prints the default table).
+    for flag in ["--ascii", "--unicode", "--mouse", "--fresh"] {
+        assert_cmd::Command::cargo_bin("bumpsim")
+            .unwrap()
+            .arg(flag)
+            .env("BUMPSIM_STATE_DIR", tempfile::tempdir().unwrap().path())
+            .assert()
+            .success();
+    }
+}
