@@ -1542,3 +1542,61 @@ fn ascii_and_unicode_cannot_both_be_forced() {
             .success();
     }
 }
+
+#[test]
+fn r_in_the_form_takes_the_parameter_back_to_the_copied_vehicle() {
+    let mut h = Harness::new(100, 30);
+    edit_custom(&mut h);
+    assert!(h.app.vehicles.custom_unsaved());
+    h.press(KeyCode::Char('r'));
+    assert_eq!(h.app.vehicle().sprung_mass_kg, 950.0, "C's sprung mass");
+    assert!(!h.app.vehicles.custom_unsaved(), "nothing left to lose");
+    assert_eq!(
+        h.app
+            .simulation
+            .selected()
+            .unwrap()
+            .0
+            .vehicle
+            .sprung_mass_kg,
+        950.0
+    );
+}
+
+#[test]
+fn a_restored_session_wins_over_the_configuration_and_fresh_does_not() {
+    let state = tempfile::tempdir().unwrap();
+    let settings = || {
+        bumpsim::config::parse(
+            "vehicle = \"E\"\nspeed = 20\n",
+            std::path::Path::new("config.toml"),
+            None,
+        )
+        .unwrap()
+    };
+    let start = |fresh: bool| {
+        Harness::with_options(
+            100,
+            30,
+            Options {
+                settings: settings(),
+                state_dir: Some(state.path().to_path_buf()),
+                fresh,
+                ..Options::default()
+            },
+        )
+    };
+    let mut h = start(false);
+    assert_eq!(
+        h.app.vehicle().name,
+        "E",
+        "no session yet: the configuration"
+    );
+    h.press(KeyCode::Up); // D
+    h.app.save_session().unwrap().unwrap();
+    let h = start(false);
+    assert_eq!(h.app.vehicle().name, "D", "the session");
+    assert_eq!(h.app.inputs.values.speed_kmh, 20.0);
+    let h = start(true);
+    assert_eq!(h.app.vehicle().name, "E", "--fresh: the configuration");
+}

@@ -472,6 +472,13 @@ pub const BINDINGS: &[Binding] = &[
         hint: Some("type"),
     },
     Binding {
+        keys: &[ch('r')],
+        action: Action::ResetField,
+        scope: Scope::Form,
+        help: "reset the parameter to the vehicle the copy was made of (or last saved as)",
+        hint: None,
+    },
+    Binding {
         keys: &[key(KeyCode::Esc), ch('q'), ch('e')],
         action: Action::Close,
         scope: Scope::Form,

@@ -59,6 +59,7 @@ impl Form {
                 Effect::NONE
             }
             Action::Save => self.save(vehicles, IfExists::Keep),
+            Action::ResetField => reset_row(vehicles, self.row),
             _ => Effect::NONE,
         }
     }
@@ -155,6 +156,23 @@ impl Form {
                 is_error: true,
             }),
         }
+    }
+}
+
+/// Sets a row of the custom vehicle back to the vehicle it was copied from (or last saved as).
+fn reset_row(vehicles: &mut Vehicles, row: usize) -> Effect {
+    let Some(baseline) = vehicles.custom_baseline.clone() else {
+        return Effect::notice(Notice {
+            text: "nothing to reset to: the custom vehicle was restored with unsaved edits".into(),
+            is_error: true,
+        });
+    };
+    match set_row(vehicles.custom_mut(), row, &row_text(&baseline, row)) {
+        Ok(()) => Effect::RECOMPUTE,
+        Err(message) => Effect::notice(Notice {
+            text: message,
+            is_error: true,
+        }),
     }
 }
 
