@@ -1600,3 +1600,14 @@ fn a_restored_session_wins_over_the_configuration_and_fresh_does_not() {
     let h = start(true);
     assert_eq!(h.app.vehicle().name, "E", "--fresh: the configuration");
 }
+
+#[test]
+fn the_quit_prompt_shows_on_a_screen_too_small_for_the_rest() {
+    let mut h = Harness::new(50, 15);
+    edit_custom(&mut h);
+    h.press(KeyCode::Esc);
+    h.press(KeyCode::Char('q'));
+    let text = h.text();
+    assert!(text.contains("Quit with unsaved"), "{text}");
+    assert!(text.contains("d/Ctrl-C discard"), "{text}");
+}

@@ -123,6 +123,10 @@ pub fn render(frame: &mut Frame, app: &App) {
         None => render_too_small(frame, area),
         Some(areas) => render_screen(frame, app, &areas),
     }
+    // Over everything, even the too-small message: it waits for an answer.
+    if let Some(prompt) = &app.quit {
+        quit::render(frame, prompt, &app.theme);
+    }
     if app.theme.ascii {
         asciify(frame.buffer_mut());
     }
@@ -182,9 +186,6 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
             Some(Overlay::Help(help)) => help::render(frame, theme, help.offset),
             Some(Overlay::Form(form)) => form::render(frame, form, &app.vehicles, theme),
             None => {}
-        }
-        if let Some(prompt) = &app.quit {
-            quit::render(frame, prompt, theme);
         }
     }
 }
