@@ -1611,3 +1611,30 @@ fn the_quit_prompt_shows_on_a_screen_too_small_for_the_rest() {
     assert!(text.contains("Quit with unsaved"), "{text}");
     assert!(text.contains("d/Ctrl-C discard"), "{text}");
 }
+
+#[test]
+fn a_measured_profile_is_read_again_from_its_file_on_restore() {
+    let state = tempfile::tempdir().unwrap();
+    let csv = state.path().join("hump.csv");
+    std::fs::write(&csv, "x,h\n0,0\n0.5,0.05\n1,0\n").unwrap();
+    let mut h = with_state_dir(100, 30, state.path(), false);
+    h.press(KeyCode::Tab);
+    h.press(KeyCode::Up); // shape
+    h.press(KeyCode::Enter);
+    h.press_with(KeyCode::Char('u'), KeyModifiers::CONTROL);
+    h.type_text(csv.to_str().unwrap());
+    h.press(KeyCode::Enter);
+    assert_eq!(h.app.inputs.values.bump.shape(), bumpsim::Shape::Profile);
+    h.app.save_session().unwrap().unwrap();
+    let restored = with_state_dir(100, 30, state.path(), false);
+    assert_eq!(restored.app.notice, None);
+    assert_eq!(restored.app.inputs.values.bump, h.app.inputs.values.bump);
+    // Gone: named, and the default bump instead.
+    std::fs::remove_file(&csv).unwrap();
+    let restored = with_state_dir(100, 30, state.path(), false);
+    assert!(restored.app.notice.unwrap().text.contains("hump.csv"));
+    assert_eq!(
+        restored.app.inputs.values.bump,
+        bumpsim::Bump::PAPER_EXAMPLE
+    );
+}

@@ -143,7 +143,10 @@ fn scenario_state(values: &Inputs) -> ScenarioState {
         let value = match values.bump.input(input.key) {
             Some(InputValue::Length(v)) => toml::Value::Float(v),
             Some(InputValue::Choice(c)) => toml::Value::String(c.to_string()),
-            Some(InputValue::File(f)) => toml::Value::String(f),
+            // Absolute, so that the next start finds it from any directory.
+            Some(InputValue::File(f)) => toml::Value::String(
+                std::fs::canonicalize(&f).map_or(f, |p| p.display().to_string()),
+            ),
             None => continue,
         };
         inputs.insert(input.key.as_str().to_string(), value);
