@@ -163,7 +163,8 @@ fn help_overlay_scrolls_at_80x24() {
     h.press(KeyCode::Char('?'));
     let first = h.text();
     assert!(first.contains("Anywhere") && first.contains("scroll"));
-    for _ in 0..60 {
+    // Past the end: the view stops at the last line.
+    for _ in 0..100 {
         h.press(KeyCode::Down);
     }
     let last = h.text();
@@ -1637,4 +1638,45 @@ fn a_measured_profile_is_read_again_from_its_file_on_restore() {
         restored.app.inputs.values.bump,
         bumpsim::Bump::PAPER_EXAMPLE
     );
+}
+
+#[test]
+fn editing_another_vehicle_asks_before_it_replaces_unsaved_edits() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = with_vehicles_dir(100, 30, dir.path());
+    edit_custom(&mut h);
+    h.press(KeyCode::Esc); // close the form
+    h.press(KeyCode::Up); // E
+    h.press(KeyCode::Char('e'));
+    let prompt = h.app.quit.clone().expect("asks first");
+    assert_eq!(prompt.then, bumpsim::tui::app::Then::EditVehicle);
+    let text = h.text();
+    assert!(
+        text.contains("Replace the edited custom vehicle?"),
+        "{text}"
+    );
+    assert!(text.contains("s/y save it first"), "{text}");
+    // Esc keeps the edits; d lets them go.
+    h.press(KeyCode::Esc);
+    assert!(h.app.form().is_none());
+    assert_eq!(
+        h.app.vehicles.entries[h.app.vehicles.custom()]
+            .vehicle
+            .sprung_mass_kg,
+        1200.0
+    );
+    h.press(KeyCode::Char('e'));
+    h.press(KeyCode::Char('s'));
+    assert!(!h.app.should_quit);
+    assert!(dir.path().join("C-custom.toml").is_file(), "saved first");
+    assert_eq!(h.app.vehicle().name, "E-custom", "then the copy of E");
+    assert!(h.app.form().is_some());
+    h.press(KeyCode::Esc);
+    // Unedited, the copy replaces the custom vehicle without a question.
+    for _ in 0..3 {
+        h.press(KeyCode::Up); // the saved C-custom, E, D
+    }
+    h.press(KeyCode::Char('e'));
+    assert!(h.app.quit.is_none());
+    assert_eq!(h.app.vehicle().name, "D-custom");
 }

@@ -94,6 +94,10 @@ pub enum Action {
     SaveAndQuit,
     /// Quit and let the unsaved edits go.
     QuitDiscarding,
+    /// Save the custom vehicle, then replace it with a new copy.
+    SaveFirst,
+    /// Let the custom vehicle's unsaved edits go and replace it with a new copy.
+    Discard,
 }
 
 /// Where a binding applies.
@@ -123,6 +127,8 @@ pub enum Scope {
     Simulation,
     /// Quitting would lose unsaved edits: the app asks first.
     Quit,
+    /// A new copy would replace the custom vehicle's unsaved edits: the app asks first.
+    ReplaceCustom,
 }
 
 impl Scope {
@@ -141,11 +147,12 @@ impl Scope {
             Scope::Validation => "Validation view",
             Scope::Simulation => "Simulation view",
             Scope::Quit => "Quitting with unsaved edits",
+            Scope::ReplaceCustom => "Editing another vehicle over unsaved edits",
         }
     }
 
     /// Every scope, in the order the help lists them.
-    pub const ALL: [Scope; 12] = [
+    pub const ALL: [Scope; 13] = [
         Scope::Global,
         Scope::Vehicles,
         Scope::Inputs,
@@ -157,6 +164,7 @@ impl Scope {
         Scope::Form,
         Scope::Overwrite,
         Scope::Quit,
+        Scope::ReplaceCustom,
         Scope::Help,
     ];
 }
@@ -588,6 +596,27 @@ pub const BINDINGS: &[Binding] = &[
         action: Action::Close,
         scope: Scope::Quit,
         help: "cancel: stay in bumpsim",
+        hint: Some("cancel"),
+    },
+    Binding {
+        keys: &[ch('s'), ch('y')],
+        action: Action::SaveFirst,
+        scope: Scope::ReplaceCustom,
+        help: "save the custom vehicle to its file first, then edit the copy",
+        hint: Some("save it first"),
+    },
+    Binding {
+        keys: &[ch('d')],
+        action: Action::Discard,
+        scope: Scope::ReplaceCustom,
+        help: "discard its edits and edit the copy",
+        hint: Some("discard it"),
+    },
+    Binding {
+        keys: &[key(KeyCode::Esc), ch('n')],
+        action: Action::Close,
+        scope: Scope::ReplaceCustom,
+        help: "cancel: the custom vehicle stays as it is",
         hint: Some("cancel"),
     },
     Binding {

@@ -74,7 +74,7 @@ use crate::tui::worker::{Message, Outcome, Request};
 pub use form::{Form, OverwritePrompt};
 pub use help::Help;
 pub use inputs::{Field, Inputs, InputsPane};
-pub use quit::QuitPrompt;
+pub use quit::{QuitPrompt, Then};
 pub use sensitivity::{SENSITIVITY_STEPS, Sensitivity};
 pub use simulation::Simulation;
 pub use studies::Studies;
@@ -382,8 +382,8 @@ impl App {
 
     /// The scopes whose bindings apply now, most specific first.
     pub fn scopes(&self) -> Vec<Scope> {
-        if self.quit.is_some() {
-            return vec![Scope::Quit];
+        if let Some(prompt) = &self.quit {
+            return vec![prompt.scope()];
         }
         if self.is_typing() {
             return vec![Scope::Editing];
@@ -407,8 +407,8 @@ impl App {
             self.request_quit();
             return None;
         }
-        if self.quit.is_some() {
-            let binding = keys::binding_for(&key, &[Scope::Quit])?;
+        if let Some(prompt) = &self.quit {
+            let binding = keys::binding_for(&key, &[prompt.scope()])?;
             let effect = self.answer_quit(binding.action);
             return self.follow(effect);
         }
@@ -492,7 +492,7 @@ impl App {
                 Some(Overlay::Help(help)) => help.handle(action),
                 _ => Effect::NONE,
             },
-            Scope::Quit => self.answer_quit(action),
+            Scope::Quit | Scope::ReplaceCustom => self.answer_quit(action),
             // Typing never reaches the bindings (see `type_key`).
             Scope::Editing => Effect::NONE,
         }
@@ -510,11 +510,7 @@ impl App {
                     Focus::Inputs => Focus::Vehicles,
                 };
             }
-            Action::EditVehicle => {
-                self.vehicles.select_custom_copy();
-                self.overlay = Some(Overlay::Form(Form::default()));
-                return Effect::RECOMPUTE;
-            }
+            Action::EditVehicle => return self.request_edit_vehicle(),
             Action::ShowSimulation
             | Action::ShowSweep
             | Action::ShowSensitivity

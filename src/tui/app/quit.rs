@@ -1,17 +1,46 @@
-//! Quitting without losing what was typed: `q` and Ctrl-C ask first when a typed value is not
-//! applied or the custom vehicle has edits that are in no file, and the prompt saves them,
-//! lets them go, or stays.
+//! Never losing what was typed: `q` and Ctrl-C ask first when a typed value is not applied or
+//! the custom vehicle has edits that are in no file, and `e` on another vehicle asks before it
+//! replaces a custom vehicle with unsaved edits; the prompt saves them, lets them go, or stays.
 
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 use crate::tui::app::{App, Effect, Form, Notice, Overlay};
-use crate::tui::keys::Action;
+use crate::tui::keys::{Action, Scope};
 
-/// "Quit with unsaved edits?", waiting for an answer.
+/// "Quit with unsaved edits?" (or "replace the edited custom vehicle?"), waiting for an answer.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct QuitPrompt {
-    /// What quitting now would lose, one line each.
+    /// What would be lost, one line each.
     pub unsaved: Vec<String>,
+    /// What the answer goes on to do.
+    pub then: Then,
+}
+
+/// What the prompt goes on to do once the edits are saved or let go.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Then {
+    /// Quit.
+    Quit,
+    /// Copy the selected vehicle into the custom one and open the form on it (`e`).
+    EditVehicle,
+}
+
+impl QuitPrompt {
+    /// The scope of the keys that answer it.
+    pub fn scope(&self) -> Scope {
+        match self.then {
+            Then::Quit => Scope::Quit,
+            Then::EditVehicle => Scope::ReplaceCustom,
+        }
+    }
+
+    /// The prompt's title.
+    pub fn title(&self) -> &'static str {
+        match self.then {
+            Then::Quit => "Quit with unsaved edits?",
+            Then::EditVehicle => "Replace the edited custom vehicle?",
+        }
+    }
 }
 
 impl App {
@@ -56,38 +85,75 @@ impl App {
         if unsaved.is_empty() {
             self.should_quit = true;
         } else {
-            self.quit = Some(QuitPrompt { unsaved });
+            self.quit = Some(QuitPrompt {
+                unsaved,
+                then: Then::Quit,
+            });
         }
     }
 
-    /// The answer to the quit prompt.
+    /// `e`: opens the form on a copy of the selected vehicle, asking first when that would
+    /// replace a custom vehicle with unsaved edits.
+    pub(super) fn request_edit_vehicle(&mut self) -> Effect {
+        let custom = self.vehicles.custom();
+        if self.vehicles.selected != custom && self.vehicles.custom_unsaved() {
+            let name = &self.vehicles.entries[custom].vehicle.name;
+            self.quit = Some(QuitPrompt {
+                unsaved: vec![format!(
+                    "the custom vehicle {} has edits that are in no file; a copy of {} would replace it",
+                    crate::format::printable(name),
+                    crate::format::printable(&self.vehicle().name)
+                )],
+                then: Then::EditVehicle,
+            });
+            return Effect::NONE;
+        }
+        self.edit_vehicle()
+    }
+
+    /// Copies the selected vehicle into the custom one and opens the form on it.
+    fn edit_vehicle(&mut self) -> Effect {
+        self.vehicles.select_custom_copy();
+        self.overlay = Some(Overlay::Form(Form::default()));
+        Effect::RECOMPUTE
+    }
+
+    /// The answer to the prompt.
     pub(super) fn answer_quit(&mut self, action: Action) -> Effect {
+        let Some(prompt) = self.quit.take() else {
+            return Effect::NONE;
+        };
+        let go_on = |app: &mut App| match prompt.then {
+            Then::Quit => {
+                app.should_quit = true;
+                Effect::NONE
+            }
+            Then::EditVehicle => app.edit_vehicle(),
+        };
         match action {
-            Action::SaveAndQuit => {
-                self.quit = None;
-                self.save_and_quit()
-            }
-            Action::QuitDiscarding => {
-                self.should_quit = true;
+            Action::SaveAndQuit | Action::SaveFirst => match self.save_unsaved(prompt.then) {
+                Ok(()) => go_on(self),
+                Err(refused) => refused,
+            },
+            Action::QuitDiscarding | Action::Discard => go_on(self),
+            Action::Close => Effect::NONE,
+            _ => {
+                self.quit = Some(prompt);
                 Effect::NONE
             }
-            Action::Close => {
-                self.quit = None;
-                Effect::NONE
-            }
-            _ => Effect::NONE,
         }
     }
 
-    /// Applies the typed values and saves the custom vehicle, then quits; anything refused (a
-    /// value out of range, a file that exists, no directory to save to) keeps the app open
-    /// and says why.
-    fn save_and_quit(&mut self) -> Effect {
+    /// Applies the typed values and saves the custom vehicle; anything refused (a value out of
+    /// range, a file that exists, no directory to save to) is an effect that says why, and
+    /// nothing goes on.
+    fn save_unsaved(&mut self, then: Then) -> Result<(), Effect> {
+        let not = |why: &str| not_done(then, why);
         let enter = KeyEvent::new(KeyCode::Enter, KeyModifiers::NONE);
         if self.inputs.editor.as_ref().is_some_and(|e| e.changed()) {
             let _ = self.inputs.type_key(enter, self.vehicles.selected());
             if self.inputs.editor.is_some() {
-                return not_quit("the value typed is refused (the inputs pane says why)");
+                return Err(not("the value typed is refused (the inputs pane says why)"));
             }
         }
         if let Some(Overlay::Form(form)) = &mut self.overlay
@@ -95,7 +161,7 @@ impl App {
         {
             let _ = form.type_key(enter, &mut self.vehicles);
             if form.editor.is_some() {
-                return not_quit("the value typed is refused (the form says why)");
+                return Err(not("the value typed is refused (the form says why)"));
             }
         }
         if self.vehicles.custom_unsaved() {
@@ -114,7 +180,7 @@ impl App {
             if form.prompt.is_some() {
                 // The file exists: the form asks overwrite, save as new or cancel.
                 self.overlay = Some(Overlay::Form(form));
-                return not_quit("its file exists; answer the form, then quit again");
+                return Err(not("its file exists; answer the form, then try again"));
             }
             // A new file is listed before the custom vehicle, which moves down by one.
             self.vehicles.selected = if previous == custom {
@@ -129,17 +195,20 @@ impl App {
                 let why = effect
                     .notice
                     .map_or_else(|| "it could not be saved".to_string(), |n| n.text);
-                return not_quit(&format!("the custom vehicle is not saved: {why}"));
+                return Err(not(&format!("the custom vehicle is not saved: {why}")));
             }
         }
-        self.should_quit = true;
-        Effect::NONE
+        Ok(())
     }
 }
 
-fn not_quit(why: &str) -> Effect {
+fn not_done(then: Then, why: &str) -> Effect {
+    let what = match then {
+        Then::Quit => "not quit",
+        Then::EditVehicle => "not replaced",
+    };
     Effect::notice(Notice {
-        text: format!("not quit: {why}"),
+        text: format!("{what}: {why}"),
         is_error: true,
     })
 }

@@ -7,7 +7,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph};
 
 use crate::tui::app::QuitPrompt;
-use crate::tui::keys::{self, Scope};
+use crate::tui::keys;
 use crate::tui::theme::Theme;
 use crate::tui::view::{pane, wrap_words};
 
@@ -28,7 +28,7 @@ pub fn render(frame: &mut Frame, prompt: &QuitPrompt, theme: &Theme) {
     }
     lines.push(Line::default());
     // One answer per line, so that none is cut on a narrow screen.
-    for (keys, hint) in keys::hints(&[Scope::Quit]) {
+    for (keys, hint) in keys::hints(&[prompt.scope()]) {
         lines.push(Line::from(vec![
             Span::styled(keys, theme.key),
             Span::raw(format!(" {hint}")),
@@ -38,7 +38,7 @@ pub fn render(frame: &mut Frame, prompt: &QuitPrompt, theme: &Theme) {
     let overlay: Rect = area.centered(Constraint::Length(width), Constraint::Length(height));
     frame.render_widget(Clear, overlay);
     frame.render_widget(
-        Paragraph::new(lines).block(pane(theme, "Quit with unsaved edits?", true)),
+        Paragraph::new(lines).block(pane(theme, prompt.title(), true)),
         overlay,
     );
 }
