@@ -640,6 +640,13 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
             "--emergency",
             "E@40",
         ],
+        &[
+            "map",
+            "--x",
+            "length=0.1:0.3:0.2",
+            "--y",
+            "height=0.04:0.1:0.06",
+        ],
     ];
     let names = code_names(&page);
     let mut missing = std::collections::BTreeMap::new();
@@ -685,6 +692,7 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
             "--vehicles",
             "C",
         ],
+        &["map", "--x", "speed=20:30:10", "--y", "height=0.04:0.1:0.06"],
     ];
     for args in csv_commands {
         let mut all: Vec<&str> = args.to_vec();
