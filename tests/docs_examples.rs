@@ -692,7 +692,13 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
             "--vehicles",
             "C",
         ],
-        &["map", "--x", "speed=20:30:10", "--y", "height=0.04:0.1:0.06"],
+        &[
+            "map",
+            "--x",
+            "speed=20:30:10",
+            "--y",
+            "height=0.04:0.1:0.06",
+        ],
     ];
     for args in csv_commands {
         let mut all: Vec<&str> = args.to_vec();
