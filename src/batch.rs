@@ -21,7 +21,7 @@ use crate::model::response::Response;
 use crate::model::road::ProfileMode;
 use crate::model::scenario::{MAX_SAMPLES, Scenario};
 use crate::model::simulate::Simulator;
-use crate::model::studies::sweep::{self, SweepCase, SweepPoint, SweepVariable};
+use crate::model::studies::sweep::{self, PointSafety, SweepCase, SweepPoint, SweepVariable};
 
 /// Most vehicles one command takes (`--vehicles` of `compare`, `sweep` and `check`).
 pub const MAX_VEHICLES: usize = 64;
@@ -145,6 +145,23 @@ pub fn sweep_points(cases: &[SweepCase], lowpass_hz: Option<f64>) -> Result<Vec<
         .map_init(
             || (Simulator::new(), Response::default()),
             |(simulator, response), case| point(simulator, response, case, lowpass_hz),
+        )
+        .collect()
+}
+
+/// [`sweep_points`] with each point's safety verdict (a wheel off the road, a stop struck),
+/// from the same assessment as `bumpsim run`; the sweep view marks where they first happen.
+pub fn sweep_points_with_safety(cases: &[SweepCase]) -> Result<Vec<(SweepPoint, PointSafety)>> {
+    cases
+        .par_iter()
+        .with_min_len(16)
+        .map_init(
+            || (Simulator::new(), Response::default()),
+            |(simulator, response), case| {
+                let point = point(simulator, response, case, None)?;
+                let assessment = simulator.assess(&case.scenario.vehicle, response);
+                Ok((point, PointSafety::of(&assessment.safety)))
+            },
         )
         .collect()
 }

@@ -490,7 +490,7 @@ fn sweep_view_at_120x40() {
     let mut h = Harness::new(120, 40);
     three_vehicles(&mut h);
     h.press(KeyCode::Char('2'));
-    let Some((_, bumpsim::tui::worker::AnalysisResult::Sweep(series))) = &h.app.studies.shown
+    let Some((_, bumpsim::tui::worker::AnalysisResult::Sweep(series, _))) = &h.app.studies.shown
     else {
         panic!()
     };

@@ -85,6 +85,18 @@ pub enum Action {
     DeleteToStart,
     /// Delete the word before the cursor.
     DeleteWord,
+    /// Move the time cursor of the simulation charts later (a fiftieth of the time axis).
+    TimeLater,
+    /// Move the time cursor earlier.
+    TimeEarlier,
+    /// Move the time cursor later by a fine step (a five-hundredth of the time axis).
+    TimeLaterFine,
+    /// Move the time cursor earlier by a fine step.
+    TimeEarlierFine,
+    /// Hide the time cursor and its readout.
+    HideTimeCursor,
+    /// Type the sweep's range (from, to, step).
+    EditSweepRange,
 }
 
 /// Where a binding applies.
@@ -465,6 +477,41 @@ pub const BINDINGS: &[Binding] = &[
         hint: Some("tyre loads"),
     },
     Binding {
+        keys: &[ch(']')],
+        action: Action::TimeLater,
+        scope: Scope::Simulation,
+        help: "time cursor later; the charts' readout shows every signal, the tyre loads and the road at it",
+        hint: Some("time cursor"),
+    },
+    Binding {
+        keys: &[ch('[')],
+        action: Action::TimeEarlier,
+        scope: Scope::Simulation,
+        help: "time cursor earlier",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch('}')],
+        action: Action::TimeLaterFine,
+        scope: Scope::Simulation,
+        help: "time cursor later by a fine step",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch('{')],
+        action: Action::TimeEarlierFine,
+        scope: Scope::Simulation,
+        help: "time cursor earlier by a fine step",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch('x')],
+        action: Action::HideTimeCursor,
+        scope: Scope::Simulation,
+        help: "hide the time cursor",
+        hint: None,
+    },
+    Binding {
         keys: &[ch('p')],
         action: Action::NextPeak,
         scope: Scope::Sweep,
@@ -477,6 +524,13 @@ pub const BINDINGS: &[Binding] = &[
         scope: Scope::Sweep,
         help: "sweep the next input (speed, bump height, bump length)",
         hint: Some("variable"),
+    },
+    Binding {
+        keys: &[ch('r')],
+        action: Action::EditSweepRange,
+        scope: Scope::Sweep,
+        help: "type the swept range: from, to and step (20 150 5; units as in the inputs, 2cm 20cm 5mm); an empty value restores the default range",
+        hint: Some("range"),
     },
     Binding {
         keys: &[ch('p')],
@@ -645,6 +699,7 @@ fn is_pair(first: Option<Action>, second: Action) -> bool {
             | (Some(Action::IncreaseFine), Action::DecreaseFine)
             | (Some(Action::SmallerStep), Action::LargerStep)
             | (Some(Action::PreviousCase), Action::NextCase)
+            | (Some(Action::TimeLater), Action::TimeEarlier)
     )
 }
 

@@ -36,6 +36,10 @@ pub struct Theme {
     pub other_marker: Marker,
     /// One colour per compared vehicle, by position in the vehicle list.
     pub vehicles: [Style; 8],
+    /// One marker per compared vehicle, by the same position: braille (or `.` in ASCII) when
+    /// colours tell the curves apart; without colour a different character each, so that
+    /// the curves still do.
+    pub vehicle_markers: [Marker; 8],
     /// The worst value of a column in the comparison table.
     pub worst: Style,
     /// Plain ASCII output: bars are drawn with `#`, and every other character that is not
@@ -56,6 +60,11 @@ impl Theme {
             (false, true) => Marker::Dot,
             (false, false) => Marker::Braille,
         };
+        let vehicle_markers = if no_color {
+            ['o', '+', 'x', '#', '%', '@', '=', '~'].map(Marker::Custom)
+        } else {
+            [other_marker; 8]
+        };
         if no_color {
             let plain = Style::default();
             Theme {
@@ -73,6 +82,7 @@ impl Theme {
                 marker,
                 other_marker,
                 vehicles: [plain; 8],
+                vehicle_markers,
                 worst: plain.add_modifier(Modifier::BOLD | Modifier::UNDERLINED),
                 ascii,
             }
@@ -111,6 +121,7 @@ impl Theme {
                     Style::new().fg(Color::White),
                     Style::new().fg(Color::Yellow),
                 ],
+                vehicle_markers,
                 worst: Style::new()
                     .fg(Color::LightRed)
                     .add_modifier(Modifier::BOLD),

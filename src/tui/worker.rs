@@ -23,7 +23,7 @@ use crate::model::scenario::Scenario;
 use crate::model::simulate::Simulator;
 use crate::model::studies::run::Run;
 use crate::model::studies::sensitivity::{self, Sensitivity};
-use crate::model::studies::sweep::{SweepCase, SweepPoint, SweepVariable};
+use crate::model::studies::sweep::{self, FirstCrossings, SweepCase, SweepPoint, SweepVariable};
 use crate::model::studies::validation::{self, MeasuredCase, ModelOptions, ValidationReport};
 use crate::model::vehicle::Vehicle;
 
@@ -61,8 +61,9 @@ pub enum Analysis {
 /// What an analysis produced.
 #[derive(Debug, Clone, PartialEq)]
 pub enum AnalysisResult {
-    /// One list of points per vehicle, as requested.
-    Sweep(Vec<Vec<SweepPoint>>),
+    /// One list of points per vehicle, as requested, and where each vehicle's sweep first
+    /// leaves the road and first strikes a stop.
+    Sweep(Vec<Vec<SweepPoint>>, Vec<FirstCrossings>),
     /// The sensitivity table.
     Sensitivity(Sensitivity),
     /// The validation report (boxed: it holds a response per case).
@@ -181,21 +182,27 @@ pub fn compute(
             let total: usize = cases.iter().map(Vec::len).sum();
             let mut done = 0;
             let mut series = Vec::with_capacity(cases.len());
+            let mut crossings = Vec::with_capacity(cases.len());
             for vehicle_cases in cases {
                 let mut points = Vec::with_capacity(vehicle_cases.len());
+                let mut verdicts = Vec::with_capacity(vehicle_cases.len());
                 for chunk in vehicle_cases.chunks(CHUNK) {
                     if !progress(done, total) {
                         return Ok(None);
                     }
-                    points.extend(
-                        crate::batch::sweep_points(chunk, None).map_err(|e| e.to_string())?,
-                    );
+                    for (point, safety) in
+                        crate::batch::sweep_points_with_safety(chunk).map_err(|e| e.to_string())?
+                    {
+                        verdicts.push((point.value, safety));
+                        points.push(point);
+                    }
                     done += chunk.len();
                 }
                 series.push(points);
+                crossings.push(sweep::first_crossings(verdicts));
             }
             crate::finite::ensure_finite("the sweep", &series).map_err(|e| e.to_string())?;
-            Some(AnalysisResult::Sweep(series))
+            Some(AnalysisResult::Sweep(series, crossings))
         }
         Some(Analysis::Validation {
             cases,
@@ -887,7 +894,7 @@ mod tests {
         )
         .unwrap();
         let Ok(JobResult {
-            analysis: Some(AnalysisResult::Sweep(series)),
+            analysis: Some(AnalysisResult::Sweep(series, _)),
             ..
         }) = outcome.result
         else {

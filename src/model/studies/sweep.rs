@@ -7,6 +7,7 @@ use crate::error::{Error, Result};
 use crate::model::metrics::Peaks;
 use crate::model::response::Response;
 use crate::model::road::inputs::{InputKey, InputValue};
+use crate::model::safety::Safety;
 use crate::model::scenario::{Scenario, kmh_to_mps};
 use crate::model::simulate::Simulator;
 
@@ -156,6 +157,54 @@ pub struct SweepPoint {
     pub peaks: Peaks,
 }
 
+/// Whether a wheel left the road (or, with the paper's linear tyre, would have: its load went
+/// negative) and whether a suspension stop was struck at one point of a sweep.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct PointSafety {
+    /// A wheel left the road.
+    pub lift_off: bool,
+    /// A bump or rebound stop was struck.
+    pub stop_struck: bool,
+}
+
+impl PointSafety {
+    /// The verdict of one run's safety assessment.
+    pub fn of(safety: &Safety) -> PointSafety {
+        PointSafety {
+            lift_off: safety.any_airborne(),
+            stop_struck: safety.any_stop_hit(),
+        }
+    }
+}
+
+/// The lowest swept values at which a wheel first leaves the road and a stop is first struck
+/// (`None`: not anywhere in the sweep).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct FirstCrossings {
+    /// The lowest value with a wheel off the road.
+    pub lift_off: Option<f64>,
+    /// The lowest value with a stop struck.
+    pub stop_struck: Option<f64>,
+}
+
+/// Where a sweep first becomes unsafe, from its points' values and verdicts (in any order;
+/// non-finite values are skipped).
+pub fn first_crossings(points: impl IntoIterator<Item = (f64, PointSafety)>) -> FirstCrossings {
+    let lowest = |current: Option<f64>, value: f64| Some(current.map_or(value, |c| c.min(value)));
+    points
+        .into_iter()
+        .filter(|(value, _)| value.is_finite())
+        .fold(FirstCrossings::default(), |mut first, (value, safety)| {
+            if safety.lift_off {
+                first.lift_off = lowest(first.lift_off, value);
+            }
+            if safety.stop_struck {
+                first.stop_struck = lowest(first.stop_struck, value);
+            }
+            first
+        })
+}
+
 /// One point of a sweep to run: the swept value as requested and its scenario.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepCase {
@@ -221,6 +270,69 @@ mod tests {
     use super::*;
     use crate::model::road::bump::{Bump, ProfileMode};
     use crate::presets;
+
+    #[test]
+    fn first_crossings_are_the_lowest_unsafe_values() {
+        let safe = PointSafety::default();
+        let lift = PointSafety {
+            lift_off: true,
+            stop_struck: false,
+        };
+        let both = PointSafety {
+            lift_off: true,
+            stop_struck: true,
+        };
+        let points = [
+            (40.0, both),
+            (10.0, safe),
+            (20.0, safe),
+            (30.0, lift),
+            (f64::NAN, both),
+            (50.0, both),
+        ];
+        let first = first_crossings(points);
+        assert_eq!(first.lift_off, Some(30.0));
+        assert_eq!(first.stop_struck, Some(40.0));
+        assert_eq!(first_crossings([(10.0, safe)]), FirstCrossings::default());
+    }
+
+    #[test]
+    fn a_high_bump_lifts_a_wheel_off_in_the_sweep_where_a_single_run_does() {
+        let base = Scenario::new(
+            presets::vehicle("C").unwrap(),
+            Bump::Circular {
+                length_m: 0.9,
+                height_m: 0.08,
+            },
+            ProfileMode::Exact,
+            10.0,
+        );
+        let cases = scenarios(&base, SweepVariable::Speed, &[10.0, 30.0, 60.0]).unwrap();
+        let mut simulator = Simulator::new();
+        let verdicts: Vec<(f64, PointSafety)> = cases
+            .iter()
+            .map(|case| {
+                let response = simulator.simulate(&case.scenario).unwrap();
+                let assessment = simulator.assess(&case.scenario.vehicle, &response);
+                (case.value, PointSafety::of(&assessment.safety))
+            })
+            .collect();
+        let first = first_crossings(verdicts.iter().copied());
+        let unsafe_values: Vec<f64> = verdicts
+            .iter()
+            .filter(|(_, s)| s.lift_off)
+            .map(|(v, _)| *v)
+            .collect();
+        assert_eq!(
+            first.lift_off,
+            unsafe_values.first().copied(),
+            "{verdicts:?}"
+        );
+        assert!(
+            first.lift_off.is_some(),
+            "8 cm over 0.9 m lifts a wheel by 60 km/h"
+        );
+    }
 
     #[test]
     fn ranges_are_inclusive_and_read_as_typed() {

@@ -285,7 +285,9 @@ impl App {
 
     /// Whether a value is being typed (into the inputs pane or the form).
     fn is_typing(&self) -> bool {
-        self.inputs.editor.is_some() || self.form().is_some_and(|f| f.editor.is_some())
+        self.inputs.editor.is_some()
+            || self.sweep.editor.is_some()
+            || self.form().is_some_and(|f| f.editor.is_some())
     }
 
     /// The scopes whose bindings apply now, most specific first.
@@ -344,6 +346,10 @@ impl App {
             editor.insert(text);
             return true;
         }
+        if let Some(editor) = self.sweep.editor.as_mut() {
+            editor.insert(text);
+            return true;
+        }
         if let Some(Overlay::Form(form)) = &mut self.overlay
             && let Some(editor) = form.editor.as_mut()
         {
@@ -357,6 +363,11 @@ impl App {
     fn type_key(&mut self, key: KeyEvent) -> Effect {
         if self.inputs.editor.is_some() {
             return self.inputs.type_key(key, self.vehicles.selected());
+        }
+        if self.sweep.editor.is_some() {
+            return self
+                .sweep
+                .type_key(key, &self.inputs.values, self.vehicles.selected());
         }
         let Some(Overlay::Form(form)) = &mut self.overlay else {
             return Effect::NONE;
@@ -380,7 +391,10 @@ impl App {
             Scope::Sweep | Scope::Sensitivity if action == Action::NextPeak => {
                 self.studies.next_peak()
             }
-            Scope::Sweep => self.sweep.handle(action, &self.inputs.values.bump),
+            Scope::Sweep => {
+                self.sweep
+                    .handle(action, &self.inputs.values.bump, &self.inputs.values)
+            }
             Scope::Sensitivity => self.sensitivity.handle(action),
             Scope::Validation => self.validation.handle(action),
             Scope::Form | Scope::Overwrite => match &mut self.overlay {

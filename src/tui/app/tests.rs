@@ -194,7 +194,7 @@ fn tabs_ask_for_their_analysis_once() {
     app.apply(run_request(&mut simulator, compute, &sweep, &mut |_, _| true).unwrap());
     assert!(matches!(
         app.studies.shown,
-        Some((_, AnalysisResult::Sweep(_)))
+        Some((_, AnalysisResult::Sweep(..)))
     ));
     // A new speed moves the operating point only: the speed sweep is not recomputed.
     app.focus = Focus::Inputs;

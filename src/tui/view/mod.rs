@@ -92,13 +92,20 @@ pub fn render(frame: &mut Frame, app: &App) {
         peaks::render(frame, &app.simulation, &app.vehicles, theme, peaks_area);
         match app.tab {
             Tab::Simulation => {
-                simulation::render(frame, &app.simulation, &app.vehicles, theme, right)
+                // The preset's name, while the bump on screen is still the preset's.
+                let preset = app.inputs.values.preset.as_deref().filter(|_| {
+                    app.simulation
+                        .selected()
+                        .is_some_and(|(s, _)| s.bump == app.inputs.values.bump)
+                });
+                simulation::render(frame, &app.simulation, &app.vehicles, preset, theme, right)
             }
             Tab::Sweep => sweep::render(
                 frame,
                 &app.sweep,
                 &app.studies,
                 app.sweep.operating_point(&app.inputs.values),
+                app.sweep.range(&app.inputs.values),
                 &app.vehicles,
                 theme,
                 right,
@@ -167,6 +174,125 @@ fn vehicle_style(theme: &Theme, vehicles: &Vehicles, scenario: &Scenario) -> Sty
     theme.vehicles[index % theme.vehicles.len()]
 }
 
+/// The whole scenario in at most `width` columns: the vehicle, the bump (its preset's name
+/// and its shape and dimensions), the speed, the tyre and its contact model; the dimensions,
+/// then the long wordings give way first on a narrow screen.
+pub fn scenario_title(scenario: &Scenario, preset: Option<&str>, width: usize) -> String {
+    use crate::format::{printable, trim_float};
+    use crate::model::contact::TyreContact;
+    use crate::model::road::Bump;
+    let cm = |m: f64| format!("{} cm", trim_float((m * 1e3).round() / 10.0));
+    let m = |m: f64| format!("{} m", trim_float(m));
+    let bump = &scenario.bump;
+    let shape = match bump {
+        Bump::FlatTop {
+            height_m,
+            ramp_length_m,
+            plateau_length_m,
+            ..
+        } => format!(
+            "flat-top {} × {}+{}+{} m",
+            cm(*height_m),
+            trim_float(*ramp_length_m),
+            trim_float(*plateau_length_m),
+            trim_float(*ramp_length_m)
+        ),
+        Bump::Profile(table) => format!("profile {}", printable(&table.source)),
+        _ => format!(
+            "{} {} × {}",
+            bump.shape().name(),
+            m(bump.length_m()),
+            cm(bump.height_m())
+        ),
+    };
+    let short_shape = match bump {
+        Bump::Profile(_) => "profile".to_string(),
+        _ => format!("{} {}", bump.shape().name(), cm(bump.height_m())),
+    };
+    let vehicle = printable(&scenario.vehicle.name).into_owned();
+    let speed = format!("{} km/h", trim_float(scenario.speed_kmh()));
+    let (tyre, short_tyre) = match (scenario.enveloping, scenario.tyre_contact) {
+        (false, TyreContact::Linear) => ("point contact, linear tyre", "point, linear"),
+        (false, TyreContact::Unilateral) => ("point contact, unilateral tyre", "point, unilat."),
+        (true, TyreContact::Linear) => ("rolling tyre (enveloping), linear", "rolling, linear"),
+        (true, TyreContact::Unilateral) => {
+            ("rolling tyre (enveloping), unilateral", "rolling, unilat.")
+        }
+    };
+    let bumps: Vec<String> = match preset {
+        Some(name) => {
+            let name = printable(name).into_owned();
+            vec![
+                format!("{name} ({shape})"),
+                format!("{name} ({short_shape})"),
+                name,
+            ]
+        }
+        None => vec![shape, short_shape],
+    };
+    let mut candidates = Vec::new();
+    for bump in &bumps {
+        candidates.push(format!("{vehicle} · {bump} · {speed} · {tyre}"));
+    }
+    for bump in &bumps {
+        candidates.push(format!("{vehicle} · {bump} · {speed} · {short_tyre}"));
+    }
+    let last = candidates.last().cloned().unwrap_or_default();
+    candidates
+        .into_iter()
+        .find(|c| c.chars().count() <= width)
+        .unwrap_or_else(|| {
+            let mut cut: String = last.chars().take(width.saturating_sub(1)).collect();
+            cut.push('…');
+            cut
+        })
+}
+
+/// The marker of a compared vehicle's curves, by the same place in the list as its colour;
+/// the selected vehicle's curve is drawn with the theme's main marker.
+fn vehicle_marker(
+    theme: &Theme,
+    vehicles: &Vehicles,
+    scenario: &Scenario,
+    selected: bool,
+) -> ratatui::symbols::Marker {
+    if selected {
+        return theme.marker;
+    }
+    let index = vehicles.colour_index(&scenario.vehicle);
+    theme.vehicle_markers[index % theme.vehicle_markers.len()]
+}
+
+/// Names that tell the vehicles apart in `width` columns: each name whole when it fits, else
+/// its start and its end around a `…` (`car01`…`car06` become `ca…1`…`ca…6` in 4 columns,
+/// `C-custom` and `C-custom-2` `C-c…m` and `C-c…2` in 5), taking as much of the end as needed for no two names to read alike.
+pub fn short_names(names: &[String], width: usize) -> Vec<String> {
+    let width = width.max(2);
+    let chars: Vec<Vec<char>> = names.iter().map(|n| n.chars().collect()).collect();
+    let cut = |name: &[char], tail: usize| -> String {
+        if name.len() <= width {
+            return name.iter().collect();
+        }
+        let tail = tail.min(width - 1);
+        let head = width - 1 - tail;
+        let mut text: String = name[..head].iter().collect();
+        text.push('…');
+        text.extend(&name[name.len() - tail..]);
+        text
+    };
+    // The fewest characters kept from the end that make every shortened name distinct (or,
+    // when none does, the most).
+    let best = (0..width)
+        .find(|&tail| {
+            let cuts: Vec<String> = chars.iter().map(|c| cut(c, tail)).collect();
+            cuts.iter()
+                .enumerate()
+                .all(|(i, a)| cuts[..i].iter().all(|b| a != b) || names[..i].contains(&names[i]))
+        })
+        .unwrap_or(width - 1);
+    chars.iter().map(|c| cut(c, best)).collect()
+}
+
 /// Replaces every non-ASCII character on screen with an ASCII stand-in, for terminals that
 /// cannot show UTF-8 (`--ascii`).
 fn asciify(buffer: &mut Buffer) {
@@ -182,6 +308,8 @@ fn asciify(buffer: &mut Buffer) {
                 "+"
             }
             "•" | "·" => "*",
+            "✗" => "x",
+            "✓" => "+",
             "²" => "2",
             "°" => "o",
             "×" => "x",

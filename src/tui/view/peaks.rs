@@ -9,12 +9,13 @@ use ratatui::widgets::Paragraph;
 
 use crate::format::trim_float;
 use crate::model::assess::Assessment;
+use crate::model::comfort::{ComfortBand, ComfortReaction};
 use crate::model::contact::Wheel;
 use crate::model::halfcar::Signal;
 use crate::tui::app::{Simulation, Vehicles};
 use crate::tui::theme::Theme;
-use crate::tui::view::pane;
 use crate::tui::view::vehicle_style;
+use crate::tui::view::{pane, short_names};
 
 /// Draws the peaks of the responses on screen.
 pub fn render(
@@ -32,10 +33,9 @@ pub fn render(
         );
         return;
     };
-    if simulation.shown.len() > 1 {
-        render_table(frame, simulation, vehicles, theme, area);
-        return;
-    }
+    // With several vehicles the comparison table is drawn under the charts (see
+    // `render_comparison`); this pane keeps the selected vehicle's verdict and peaks.
+    let _ = vehicles;
     // The verdict leads the title, where no width cuts it; then what the numbers are for (the
     // screen may still show the previous scenario while a new one is computed or has failed).
     let warnings = simulation.selected_assessment().map_or_else(Vec::new, |a| {
@@ -144,9 +144,59 @@ fn fold(lines: Vec<String>, rows: usize) -> Vec<String> {
     kept
 }
 
-/// The comparison: the four maxima per vehicle (compressions in mm to fit), the worst of each
-/// column highlighted.
-fn render_table(
+/// ISO 2631-1's reactions in a word or two, for the comparison table.
+fn short_reaction(reaction: ComfortReaction) -> &'static str {
+    match reaction {
+        ComfortReaction::NotUncomfortable => "not",
+        ComfortReaction::ALittleUncomfortable => "a little",
+        ComfortReaction::FairlyUncomfortable => "fairly",
+        ComfortReaction::Uncomfortable => "uncomf.",
+        ComfortReaction::VeryUncomfortable => "very",
+        ComfortReaction::ExtremelyUncomfortable => "extremely",
+    }
+}
+
+/// A comfort band in a few characters (`fairly–uncomf.`).
+fn short_band(band: ComfortBand) -> String {
+    if band.from == band.to {
+        short_reaction(band.from).to_string()
+    } else {
+        format!("{}–{}", short_reaction(band.from), short_reaction(band.to))
+    }
+}
+
+/// A vehicle's wheels off the road and stops struck, tersely: `F off 8ms, R bump+3mm`.
+fn short_safety(assessment: &Assessment) -> String {
+    let mut parts = Vec::new();
+    for wheel in [Wheel::Front, Wheel::Rear] {
+        let letter = if wheel == Wheel::Front { "F" } else { "R" };
+        let safety = assessment.safety.wheel(wheel);
+        if safety.airborne_s > 0.0 {
+            parts.push(format!("{letter} off {:.0}ms", safety.airborne_s * 1e3));
+        }
+        for (stop, limit) in [
+            ("bump", &safety.bump_stop),
+            ("rebound", &safety.rebound_stop),
+        ] {
+            if limit.hit() {
+                parts.push(format!("{letter} {stop}+{:.0}mm", -limit.margin_m * 1e3));
+            }
+        }
+    }
+    parts.join(", ")
+}
+
+/// Rows the comparison table needs for `vehicles` vehicles: the border, the header and one
+/// row each.
+pub fn comparison_height(vehicles: usize) -> u16 {
+    vehicles as u16 + 3
+}
+
+/// The comparison: one row per vehicle (the selected one first) with the four maxima
+/// (compressions in mm), the worst of each column highlighted, the ISO 2631-1 comfort band and
+/// every wheel off the road or stop struck; `✗` marks the unsafe ones and the title counts
+/// them. Names are shortened only as far as needed to tell them apart.
+pub fn render_comparison(
     frame: &mut Frame,
     simulation: &Simulation,
     vehicles: &Vehicles,
@@ -155,23 +205,38 @@ fn render_table(
 ) {
     let speed = simulation.selected().map_or(0.0, |(s, _)| s.speed_kmh());
     let room = usize::from(area.width.saturating_sub(2));
-    // Each compared vehicle's warnings, in the shown order (empty while being assessed).
-    let warnings: Vec<Vec<String>> = (0..simulation.shown.len())
+    let n = simulation.shown.len();
+    let safety: Vec<String> = (0..n)
         .map(|i| {
             simulation
                 .assessments
                 .get(i)
-                .map_or_else(Vec::new, |a| safety_lines(a, room.saturating_sub(4)))
+                .map_or_else(String::new, short_safety)
         })
         .collect();
-    let unsafe_count = warnings.iter().filter(|w| !w.is_empty()).count();
+    let bands: Vec<String> = (0..n)
+        .map(|i| {
+            simulation
+                .assessments
+                .get(i)
+                .map_or_else(String::new, |a| short_band(a.comfort.band))
+        })
+        .collect();
+    let unsafe_count = safety.iter().filter(|w| !w.is_empty()).count();
     let badge = match unsafe_count {
         0 => "✓ all safe ·".to_string(),
-        n => format!("✗ {n} of {} unsafe ·", warnings.len()),
+        k => format!("✗ {k} of {n} unsafe ·"),
     };
-    let title = format!("{badge} {} km/h", trim_float(speed));
+    let title = format!(
+        "{badge} {} km/h · peaks (m/s², deg, mm), discomfort",
+        trim_float(speed)
+    );
+    let title = if title.chars().count() + 4 <= usize::from(area.width) {
+        title
+    } else {
+        format!("{badge} {} km/h", trim_float(speed))
+    };
     let block = pane(theme, &title, false);
-    let inner_height = usize::from(block.inner(area).height);
     let values: Vec<[f64; 4]> = simulation
         .shown
         .iter()
@@ -183,38 +248,41 @@ fn render_table(
             .map(|v| v[i])
             .fold(f64::NEG_INFINITY, f64::max)
     });
-    // 4 + 4 × 5 columns: fits the narrowest left pane (24 columns inside its border).
-    let mut lines = vec![
-        Line::styled(
-            format!("{:<4}{:>5}{:>5}{:>5}{:>5}", "", "m/s²", "deg", "mm", "mm"),
-            theme.dim,
+    let names: Vec<String> = simulation
+        .shown
+        .iter()
+        .map(|(s, _)| crate::format::printable(&s.vehicle.name).into_owned())
+        .collect();
+    let band_width = bands
+        .iter()
+        .map(|b| b.chars().count())
+        .max()
+        .unwrap_or(0)
+        .max(10);
+    // The mark, the values and the discomfort take 2 + 20 + 2 + band + 2 columns; the name
+    // gets what is left of 12 (at least 4) and the safety notes the rest.
+    let name_room = room.saturating_sub(28 + band_width).clamp(4, 12);
+    let longest = names.iter().map(|n| n.chars().count()).max().unwrap_or(0);
+    let names = short_names(&names, name_room.min(longest.max(3)));
+    let name_width = names.iter().map(|n| n.chars().count()).max().unwrap_or(3);
+    let mut lines = vec![Line::styled(
+        format!(
+            "  {:<name_width$}{:>5}{:>5}{:>5}{:>5}  {:<band_width$}  {}",
+            "", "acc", "ptch", "frnt", "rear", "discomfort", "safety"
         ),
-        Line::styled(
-            format!(
-                "{:<4}{:>5}{:>5}{:>5}{:>5}",
-                "", "acc", "ptch", "frnt", "rear"
-            ),
-            theme.dim,
-        ),
-    ];
+        theme.dim,
+    )];
+    let safety_room = room.saturating_sub(2 + name_width + 20 + 2 + band_width + 2);
     // Selected vehicle first in the table (it is last on the charts, on top).
-    let mut order: Vec<usize> = (0..simulation.shown.len()).collect();
+    let mut order: Vec<usize> = (0..n).collect();
     order.rotate_right(1);
-    let short_name = |i: usize| -> String {
-        crate::format::printable(&simulation.shown[i].0.vehicle.name)
-            .chars()
-            .take(3)
-            .collect()
-    };
     for &i in &order {
         let (scenario, _) = &simulation.shown[i];
-        let name = short_name(i);
-        // ✗ before a vehicle with a wheel off the road or a stop struck.
-        let mark = if warnings[i].is_empty() { ' ' } else { '✗' };
+        let mark = if safety[i].is_empty() { ' ' } else { '✗' };
         let mut spans = vec![
-            Span::styled(mark.to_string(), theme.error),
+            Span::styled(format!("{mark} "), theme.error),
             Span::styled(
-                format!("{name:<3}"),
+                format!("{:<name_width$}", names[i]),
                 vehicle_style(theme, vehicles, scenario),
             ),
         ];
@@ -226,56 +294,25 @@ fn render_table(
                 _ if value * 1e3 >= 99.95 => format!("{:>5.0}", value * 1e3),
                 _ => format!("{:>5.1}", value * 1e3),
             };
-            let style = if value == worst[column] {
+            let style = if value == worst[column] && n > 1 {
                 theme.worst
             } else {
                 Default::default()
             };
             spans.push(Span::styled(text, style));
         }
+        spans.push(Span::styled(
+            format!("  {:<band_width$}  ", bands[i]),
+            theme.dim,
+        ));
+        let mut note = safety[i].clone();
+        if note.chars().count() > safety_room {
+            note = note.chars().take(safety_room.saturating_sub(1)).collect();
+            note.push('…');
+        }
+        spans.push(Span::styled(note, theme.error));
         lines.push(Line::from(spans));
     }
-    // Under the table, each vehicle's verdict: its warnings (red), then its comfort band.
-    let mut verdict: Vec<Line> = Vec::new();
-    let mut texts: Vec<(String, bool)> = Vec::new();
-    for &i in &order {
-        for warning in &warnings[i] {
-            let text = warning.trim_start_matches("! ");
-            texts.push((format!("! {} {text}", short_name(i)), true));
-        }
-    }
-    for &i in &order {
-        if let Some(assessment) = simulation.assessments.get(i) {
-            texts.push((
-                format!("{} {}", short_name(i), assessment.comfort.band),
-                false,
-            ));
-        }
-    }
-    // One entry per screen row: a long comfort band wraps.
-    let texts: Vec<(String, bool)> = texts
-        .into_iter()
-        .flat_map(|(text, danger)| {
-            crate::tui::view::wrap_words(&text, room)
-                .into_iter()
-                .map(move |line| (line, danger))
-        })
-        .collect();
-    let mut texts = texts;
-    let rows = inner_height.saturating_sub(lines.len());
-    if texts.len() > rows && rows > 0 {
-        // Warnings before comfort; the rest counted on the last row.
-        let more = texts.len() - (rows - 1);
-        texts.truncate(rows - 1);
-        texts.push((format!("+{more} more (larger window)"), true));
-    }
-    for (text, danger) in texts.into_iter().take(rows) {
-        verdict.push(Line::styled(
-            text,
-            if danger { theme.error } else { theme.dim },
-        ));
-    }
-    lines.extend(verdict);
     frame.render_widget(Paragraph::new(lines).block(block), area);
 }
 

@@ -1,41 +1,233 @@
 //! The plotting helpers the chart views share: time charts, lines and axes, the end of the
 //! time axis, decimation to the chart's resolution and bounds that always draw.
 
-use ratatui::layout::Constraint;
+use ratatui::Frame;
+use ratatui::layout::Rect;
 use ratatui::style::Style;
-use ratatui::text::Span;
-use ratatui::widgets::{Axis, Chart, Dataset, GraphType, LegendPosition};
+use ratatui::symbols::Marker;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Axis, Block, Chart, Clear, Dataset, GraphType, Paragraph};
 
-use std::ops::Add;
-
-use crate::model::response::Response;
 use crate::tui::theme::Theme;
 
-/// A chart against time from 0 to `t_end` with the legend top right, shown only when it takes
-/// at most 1/`legend_share` of the width and half the height.
+/// An axis with round tick values: a 1-2-5 step (0.1, 0.2, 0.5, 1, 2, …) that gives at most
+/// the number of ticks asked for, and bounds widened to the ticks either side of the data, so
+/// that every label is a round number and sits where its value is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NiceAxis {
+    /// The first tick (the lower bound).
+    pub lo: f64,
+    /// The last tick (the upper bound).
+    pub hi: f64,
+    /// The spacing of the ticks.
+    pub step: f64,
+}
+
+impl NiceAxis {
+    /// The axis over at least `lo`..`hi` with at most `max_ticks` (at least 2) ticks. A flat
+    /// or empty range gets a band around its value, so that it still draws.
+    pub fn new(lo: f64, hi: f64, max_ticks: usize) -> NiceAxis {
+        NiceAxis::first(lo, hi, |axis| axis.ticks().len() <= max_ticks.max(2))
+    }
+
+    /// The horizontal axis over at least `lo`..`hi` whose labels fit a graph `width` columns
+    /// wide (a chart gives each of n labels `width / n - 1` columns), at most 8 ticks.
+    pub fn fitting(lo: f64, hi: f64, width: u16) -> NiceAxis {
+        NiceAxis::first(lo, hi, |axis| {
+            let n = axis.ticks().len();
+            let longest = axis.labels().iter().map(|l| l.chars().count()).max();
+            n <= 8 && (n * (longest.unwrap_or(0) + 1)) as u16 <= width
+        })
+    }
+
+    /// The axis of the finest 1-2-5 step that `fits`, or of two ticks when none does.
+    fn first(lo: f64, hi: f64, fits: impl Fn(&NiceAxis) -> bool) -> NiceAxis {
+        let (lo, hi) = if lo.is_finite() && hi.is_finite() && lo <= hi {
+            (lo, hi)
+        } else {
+            (0.0, 0.0)
+        };
+        let [lo, hi] = if hi - lo > f64::EPSILON * hi.abs().max(lo.abs()).max(1e-300) {
+            [lo, hi]
+        } else {
+            padded_bounds(lo, hi)
+        };
+        // From a step of a hundredth of the range up: the first that fits is the finest.
+        let magnitude = 10f64.powf(((hi - lo) / 100.0).log10().floor());
+        for power in 0..6 {
+            for factor in [1.0, 2.0, 5.0] {
+                let step = factor * magnitude * 10f64.powi(power);
+                let axis = NiceAxis {
+                    lo: (lo / step + 1e-9).floor() * step,
+                    hi: (hi / step - 1e-9).ceil() * step,
+                    step,
+                };
+                if fits(&axis) {
+                    return axis;
+                }
+            }
+        }
+        NiceAxis {
+            lo,
+            hi,
+            step: hi - lo,
+        }
+    }
+
+    /// The bounds for the chart.
+    pub fn bounds(&self) -> [f64; 2] {
+        [self.lo, self.hi]
+    }
+
+    /// The tick values from the lower bound to the upper one.
+    pub fn ticks(&self) -> Vec<f64> {
+        let count = ((self.hi - self.lo) / self.step).round() as usize;
+        (0..=count)
+            .map(|i| self.lo + i as f64 * self.step)
+            .collect()
+    }
+
+    /// The tick labels, with as many decimals as the step needs and no `-0`.
+    pub fn labels(&self) -> Vec<String> {
+        let decimals = (-self.step.log10() - 1e-9).ceil().clamp(0.0, 9.0) as usize;
+        self.ticks()
+            .into_iter()
+            .map(|v| {
+                let text = format!("{v:.decimals$}");
+                if text.trim_start_matches(['-', '0', '.']).is_empty() {
+                    "0".to_string()
+                } else {
+                    text
+                }
+            })
+            .collect()
+    }
+
+    /// The axis widget.
+    pub fn axis(&self, theme: &Theme, title: Option<String>) -> Axis<'static> {
+        let axis = Axis::default()
+            .bounds(self.bounds())
+            .labels(self.labels().into_iter().map(Span::raw))
+            .style(theme.dim);
+        match title {
+            Some(title) => axis.title(Span::styled(title, theme.dim)),
+            None => axis,
+        }
+    }
+}
+
+/// Most ticks the vertical axis of a chart `area` high has room for (a label a row).
+pub fn y_ticks(area: Rect) -> usize {
+    usize::from(area.height.saturating_sub(3)).clamp(2, 7)
+}
+
+/// The width of the graph in a chart `area` wide: its borders, the vertical axis and its
+/// labels (about five characters) take the rest.
+pub fn graph_width(area: Rect) -> u16 {
+    area.width.saturating_sub(8)
+}
+
+/// A chart against time over `x` with the vertical axis `y`, without a legend of its own (see
+/// [`render_legend`]).
 pub fn time_chart<'a>(
     theme: &Theme,
     block: ratatui::widgets::Block<'a>,
     datasets: Vec<Dataset<'a>>,
-    t_end: f64,
-    y_bounds: [f64; 2],
-    legend_share: u32,
+    x: &NiceAxis,
+    y: &NiceAxis,
 ) -> Chart<'a> {
     Chart::new(datasets)
         .block(block)
-        .legend_position(Some(LegendPosition::TopRight))
-        .hidden_legend_constraints((Constraint::Ratio(1, legend_share), Constraint::Ratio(1, 2)))
-        .x_axis(axis(theme, Some("t (s)".to_string()), [0.0, t_end]))
-        .y_axis(axis(theme, None, y_bounds))
+        .legend_position(None)
+        .x_axis(x.axis(theme, Some("t (s)".to_string())))
+        .y_axis(y.axis(theme, None))
         .style(Style::default())
 }
 
+/// One entry of a chart's legend: the symbol its curve is drawn with, its name and style.
+pub struct LegendEntry {
+    /// The curve's symbol (the marker's character, or a line for braille).
+    pub symbol: &'static str,
+    /// The name.
+    pub name: String,
+    /// The curve's style.
+    pub style: Style,
+}
+
+/// The character a marker draws with, as a legend shows it.
+pub fn marker_symbol(marker: Marker) -> &'static str {
+    match marker {
+        Marker::Custom(c) => match c {
+            '*' => "*",
+            '.' => ".",
+            'o' => "o",
+            '+' => "+",
+            'x' => "x",
+            '#' => "#",
+            '%' => "%",
+            '@' => "@",
+            '=' => "=",
+            _ => "~",
+        },
+        Marker::Dot => "•",
+        _ => "━",
+    }
+}
+
+/// Draws a legend in the top right corner of a chart's `area` (its block included), over a
+/// cleared box so that no curve shows through it; not drawn when it would take more than
+/// `1/share` of the chart's width or half its height.
+pub fn render_legend(
+    frame: &mut Frame,
+    theme: &Theme,
+    area: Rect,
+    entries: &[LegendEntry],
+    share: u16,
+) {
+    if entries.is_empty() {
+        return;
+    }
+    let inner = Rect {
+        x: area.x + 1,
+        y: area.y + 1,
+        width: area.width.saturating_sub(2),
+        height: area.height.saturating_sub(2),
+    };
+    let width = entries
+        .iter()
+        .map(|e| e.name.chars().count() + 2)
+        .max()
+        .unwrap_or(0) as u16
+        + 2;
+    let height = entries.len() as u16 + 2;
+    if width > inner.width / share.max(1) || height > inner.height / 2 {
+        return;
+    }
+    let legend = Rect {
+        x: inner.right() - width,
+        y: inner.y,
+        width,
+        height,
+    };
+    let lines: Vec<Line> = entries
+        .iter()
+        .map(|e| {
+            Line::from(vec![
+                Span::styled(e.symbol, e.style),
+                Span::raw(" "),
+                Span::styled(e.name.clone(), e.style),
+            ])
+        })
+        .collect();
+    frame.render_widget(Clear, legend);
+    frame.render_widget(
+        Paragraph::new(lines).block(Block::bordered().border_style(theme.border)),
+        legend,
+    );
+}
+
 /// A dataset drawn as a line.
-pub fn line<'a>(
-    marker: ratatui::symbols::Marker,
-    style: Style,
-    data: &'a [(f64, f64)],
-) -> Dataset<'a> {
+pub fn line<'a>(marker: Marker, style: Style, data: &'a [(f64, f64)]) -> Dataset<'a> {
     Dataset::default()
         .marker(marker)
         .graph_type(GraphType::Line)
@@ -43,38 +235,7 @@ pub fn line<'a>(
         .data(data)
 }
 
-/// An axis over `bounds` with labels at both ends and in the middle.
-pub fn axis(theme: &Theme, title: Option<String>, bounds: [f64; 2]) -> Axis<'static> {
-    let [lo, hi] = bounds;
-    let axis = Axis::default()
-        .bounds(bounds)
-        .labels([lo, (lo + hi) / 2.0, hi].map(|v| Span::raw(axis_label(v))))
-        .style(theme.dim);
-    match title {
-        Some(title) => axis.title(Span::styled(title, theme.dim)),
-        None => axis,
-    }
-}
-
-/// The end of the time axis: half a second after the motion has settled (and after the rear
-/// wheel has left the bump), or the whole run if it never settles. The flat tail adds nothing
-/// to read and would squeeze the response into the left of the chart.
-pub fn shown_until(response: &Response) -> f64 {
-    let end = response
-        .t_s
-        .last()
-        .copied()
-        .unwrap_or(1.0)
-        .max(f64::MIN_POSITIVE);
-    let events = &response.events;
-    match response.oscillation.settling_time_s {
-        Some(settle) => (events.front_on_s + settle)
-            .max(events.rear_off_s)
-            .add(0.5)
-            .min(end),
-        None => end,
-    }
-}
+pub use crate::tui::app::simulation::shown_until;
 
 /// Reduces a series to at most two points per column (its minimum and maximum, in time
 /// order), so that no peak is lost however narrow the chart. Non-finite samples are skipped:
@@ -147,33 +308,11 @@ pub fn padded_bounds(lo: f64, hi: f64) -> [f64; 2] {
     }
 }
 
-/// A compact axis label with three significant digits.
-pub fn axis_label(value: f64) -> String {
-    let magnitude = value.abs();
-    let text = if magnitude == 0.0 {
-        "0".to_string()
-    } else if magnitude >= 100.0 {
-        format!("{value:.0}")
-    } else if magnitude >= 10.0 {
-        format!("{value:.1}")
-    } else if magnitude >= 1.0 {
-        format!("{value:.2}")
-    } else if magnitude >= 0.01 {
-        format!("{value:.3}")
-    } else {
-        format!("{value:.1e}")
-    };
-    if text.starts_with("-0") && text.trim_start_matches(['-', '0', '.']).is_empty() {
-        "0".to_string()
-    } else {
-        text
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::model::halfcar::Signal;
+    use crate::model::response::Response;
 
     fn finite(points: &[(f64, f64)]) -> bool {
         points.iter().all(|(x, y)| x.is_finite() && y.is_finite())
@@ -232,7 +371,48 @@ mod tests {
             let points = chart_points(&response, signal, 80);
             assert!(finite(&points) && !points.is_empty());
         }
-        assert_eq!(axis_label(-0.0001), "-1.0e-4");
-        assert_eq!(axis_label(2.169), "2.17");
+    }
+
+    #[test]
+    fn axes_have_round_ticks_around_the_data() {
+        let a = NiceAxis::new(-2.38, 2.18, 5);
+        assert_eq!((a.lo, a.hi, a.step), (-4.0, 4.0, 2.0));
+        assert_eq!(a.labels(), ["-4", "-2", "0", "2", "4"]);
+        let b = NiceAxis::new(-0.056, 0.066, 4);
+        assert!((b.step - 0.05).abs() < 1e-15, "{b:?}");
+        assert_eq!(
+            b.labels(),
+            ["-0.10", "-0.05", "0", "0.05", "0.10"][..b.ticks().len()]
+        );
+        let t = NiceAxis::new(0.0, 2.25, 6);
+        assert_eq!(t.labels(), ["0", "0.5", "1.0", "1.5", "2.0", "2.5"]);
+        // Labels of three characters need four columns each.
+        assert_eq!(
+            NiceAxis::fitting(0.0, 2.25, 24).labels(),
+            ["0", "0.5", "1.0", "1.5", "2.0", "2.5"]
+        );
+        assert_eq!(
+            NiceAxis::fitting(0.0, 2.25, 18).labels(),
+            ["0", "1", "2", "3"]
+        );
+        for (lo, hi, n) in [
+            (0.0, 0.0, 3),
+            (5.0, 5.0, 2),
+            (-1e-4, 3e-3, 4),
+            (1e3, 1e5, 6),
+        ] {
+            let axis = NiceAxis::new(lo, hi, n);
+            assert!(
+                axis.lo <= lo && axis.hi >= hi && axis.lo < axis.hi,
+                "{axis:?}"
+            );
+            assert!(axis.ticks().len() <= n.max(2), "{axis:?}");
+            // Every tick a 1, 2 or 5 times a power of ten.
+            let mantissa = axis.step / 10f64.powf(axis.step.log10().floor());
+            assert!(
+                [1.0, 2.0, 5.0].iter().any(|m| (m - mantissa).abs() < 1e-9),
+                "{axis:?}"
+            );
+        }
     }
 }

@@ -3,18 +3,20 @@
 
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
-use ratatui::text::Line;
+use ratatui::text::{Line, Span};
 use ratatui::widgets::{Dataset, GraphType, Paragraph};
 
+use crate::model::assess::Assessment;
 use crate::model::contact::Wheel;
 use crate::model::halfcar::Signal;
 use crate::model::response::Response;
 use crate::tui::app::{Simulation, Vehicles};
 use crate::tui::theme::Theme;
 use crate::tui::view::plot::{
-    decimate, finite_range, line, padded_bounds, shown_until, time_chart,
+    LegendEntry, NiceAxis, decimate, finite_range, graph_width, line, marker_symbol, render_legend,
+    time_chart, y_ticks,
 };
-use crate::tui::view::{pane, vehicle_style};
+use crate::tui::view::{pane, short_names, vehicle_marker, vehicle_style};
 
 /// Chart titles (full and short, for narrow charts), units and the signal each shows.
 const CHARTS: [(Signal, &str, &str, &str); 4] = [
@@ -39,20 +41,58 @@ const CHARTS: [(Signal, &str, &str, &str); 4] = [
     ),
 ];
 
-/// Draws the four charts in a 2 × 2 grid.
+/// Draws the scenario's name, the key to the compared vehicles, the four charts in a 2 × 2
+/// grid and the readout at the time cursor.
 pub fn render(
     frame: &mut Frame,
     simulation: &Simulation,
     vehicles: &Vehicles,
+    preset: Option<&str>,
     theme: &Theme,
     area: Rect,
 ) {
-    let [top, bottom] =
-        Layout::vertical([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(area);
-    let [a, b] = Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(top);
-    let [c, d] =
-        Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(bottom);
-    for ((signal, title, short, unit), area) in CHARTS.into_iter().zip([a, b, c, d]) {
+    let width = usize::from(area.width);
+    let title = simulation
+        .selected()
+        .map(|(scenario, _)| super::scenario_title(scenario, preset, width.saturating_sub(1)))
+        .unwrap_or_default();
+    let key = key_lines(simulation, vehicles, theme, width);
+    let readout = readout_lines(simulation, theme, width);
+    // With several vehicles, their comparison under the charts; on a short screen it takes
+    // the place of the compression charts (the body's charts stay).
+    let comparing = simulation.shown.len() > 1;
+    let table_rows = if comparing {
+        super::peaks::comparison_height(simulation.shown.len())
+    } else {
+        0
+    };
+    let short = area.height < 28;
+    let [title_area, key_area, charts, table_area, readout_area] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Length(key.len() as u16),
+        Constraint::Min(0),
+        Constraint::Length(table_rows),
+        Constraint::Length(readout.len() as u16),
+    ])
+    .areas(area);
+    if comparing {
+        super::peaks::render_comparison(frame, simulation, vehicles, theme, table_area);
+    }
+    frame.render_widget(
+        Paragraph::new(Line::styled(format!(" {title}"), theme.title)),
+        title_area,
+    );
+    frame.render_widget(Paragraph::new(key), key_area);
+    frame.render_widget(Paragraph::new(readout), readout_area);
+    let rows = if comparing && short { 1 } else { 2 };
+    let halves = Layout::vertical(vec![Constraint::Ratio(1, rows); rows as usize]).split(charts);
+    let mut areas = Vec::new();
+    for half in halves.iter() {
+        let [left, right] =
+            Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(*half);
+        areas.extend([left, right]);
+    }
+    for ((signal, title, short, unit), area) in CHARTS.into_iter().zip(areas) {
         let full = format!("{title} ({unit})");
         // Border corners and the spaces around the title take four columns.
         let title = if full.chars().count() + 4 <= usize::from(area.width) {
@@ -74,6 +114,116 @@ pub fn render(
     }
 }
 
+/// Whether a vehicle's run is unsafe: a wheel off the road or a stop struck.
+fn is_unsafe(assessment: Option<&Assessment>) -> bool {
+    assessment.is_some_and(|a| a.safety.any_airborne() || a.safety.any_stop_hit())
+}
+
+/// The key to the compared curves, over the charts: each vehicle's symbol and name in its
+/// style (names shortened only as far as needed to tell them apart), `✗` before those that
+/// leave the road or strike a stop; wrapped, at most three rows. Empty for one vehicle.
+fn key_lines(
+    simulation: &Simulation,
+    vehicles: &Vehicles,
+    theme: &Theme,
+    width: usize,
+) -> Vec<Line<'static>> {
+    if simulation.shown.len() < 2 {
+        return Vec::new();
+    }
+    let names: Vec<String> = simulation
+        .shown
+        .iter()
+        .map(|(s, _)| crate::format::printable(&s.vehicle.name).into_owned())
+        .collect();
+    let last = simulation.shown.len() - 1;
+    // Whole names when the entries fit in three rows; else shorter ones.
+    let entry_width = |names: &[String]| names.iter().map(|n| n.chars().count() + 5).sum::<usize>();
+    let mut short = names.clone();
+    for cut in [12, 8, 6, 4] {
+        if entry_width(&short) < width * 3 {
+            break;
+        }
+        short = short_names(&names, cut);
+    }
+    let mut lines: Vec<Line<'static>> = vec![Line::from(Span::styled(" ", theme.dim))];
+    let mut used = 1;
+    for (i, ((scenario, _), name)) in simulation.shown.iter().zip(short).enumerate() {
+        let style = vehicle_style(theme, vehicles, scenario);
+        let symbol = marker_symbol(vehicle_marker(theme, vehicles, scenario, i == last));
+        let danger = is_unsafe(simulation.assessments.get(i));
+        let entry_len = name.chars().count() + 5;
+        if used + entry_len > width && used > 1 {
+            lines.push(Line::from(Span::raw(" ")));
+            used = 1;
+        }
+        used += entry_len;
+        let line = lines.last_mut().expect("never empty");
+        line.push_span(Span::styled(if danger { "✗" } else { " " }, theme.error));
+        line.push_span(Span::styled(symbol, style));
+        line.push_span(Span::raw(" "));
+        line.push_span(Span::styled(name, style));
+        line.push_span(Span::raw("  "));
+    }
+    let single_row = lines.len() == 1;
+    if let Some(first) = lines.first_mut()
+        && simulation.assessments.iter().any(|a| is_unsafe(Some(a)))
+        && used + 22 <= width
+        && single_row
+    {
+        first.push_span(Span::styled("✗ off road or stop", theme.error));
+    }
+    lines.truncate(3);
+    lines
+}
+
+/// The readout at the time cursor: every signal, the tyre loads and the road under each
+/// wheel at that instant, wrapped between its items; empty when the cursor is hidden.
+fn readout_lines(simulation: &Simulation, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+    let Some(r) = simulation.readout() else {
+        return Vec::new();
+    };
+    let [acc, pitch, front, rear] = r.signals;
+    let items = [
+        format!("t {:.3} s", r.t_s),
+        format!("accel {acc:.2} m/s²"),
+        format!("pitch {pitch:.2}°"),
+        format!("front {:.1} mm", front * 1e3),
+        format!("rear {:.1} mm", rear * 1e3),
+        format!(
+            "loads {:.2} {:.2} × static",
+            r.load_ratio[0], r.load_ratio[1]
+        ),
+        format!("road {:.1} {:.1} mm", r.road_m[0] * 1e3, r.road_m[1] * 1e3),
+    ];
+    let mut lines: Vec<String> = vec![String::new()];
+    for item in items {
+        let current = lines.last_mut().expect("never empty");
+        if !current.is_empty() && current.chars().count() + 3 + item.chars().count() > width {
+            lines.push(String::new());
+        }
+        let current = lines.last_mut().expect("never empty");
+        current.push_str(if current.is_empty() { " " } else { " · " });
+        current.push_str(&item);
+    }
+    lines
+        .into_iter()
+        .take(3)
+        .map(|l| Line::styled(l, theme.key))
+        .collect()
+}
+
+/// A straight line from one point to another.
+type Segment = [(f64, f64); 2];
+
+/// The time cursor's marker: a solid vertical line, drawn over the curves.
+const CURSOR: ratatui::symbols::Marker = ratatui::symbols::Marker::Custom('│');
+
+/// The time cursor as a vertical line over a chart's height.
+fn cursor_line(simulation: &Simulation, y: &NiceAxis) -> Option<[(f64, f64); 2]> {
+    simulation.cursor().map(|t| [(t, y.lo), (t, y.hi)])
+}
+
 /// The wheels whose airborne stretches a chart marks.
 fn marked_wheels(signal: Signal) -> &'static [Wheel] {
     match signal {
@@ -86,12 +236,12 @@ fn marked_wheels(signal: Signal) -> &'static [Wheel] {
 /// Red marks along the bottom of a chart where a wheel is off the road (or, with the
 /// paper's linear tyre, would be: its load is negative), one dataset per stretch.
 fn airborne_marks(
-    simulation: &Simulation,
+    assessment: Option<&Assessment>,
     wheels: &[Wheel],
     y: f64,
     t_end: f64,
 ) -> Vec<[(f64, f64); 2]> {
-    let Some(assessment) = simulation.selected_assessment() else {
+    let Some(assessment) = assessment else {
         return Vec::new();
     };
     wheels
@@ -135,7 +285,8 @@ fn render_load_chart(
         Wheel::Rear => &assessment.rear_tyre_load_n,
     };
     let ratio: Vec<f64> = loads.iter().map(|l| l / safety.static_load_n).collect();
-    let t_end = shown_until(response);
+    let x = NiceAxis::fitting(0.0, simulation.t_end(), graph_width(area));
+    let t_end = x.hi;
     let n = response
         .t_s
         .partition_point(|&t| t <= t_end)
@@ -145,25 +296,46 @@ fn render_load_chart(
     let (lo, hi) = curve
         .iter()
         .fold((0.0f64, 1.0f64), |(lo, hi), &(_, y)| (lo.min(y), hi.max(y)));
-    let [y_lo, y_hi] = padded_bounds(lo, hi);
+    let y = NiceAxis::new(lo, hi, y_ticks(area));
     let zero = [(0.0, 0.0), (t_end, 0.0)];
     let one = [(0.0, 1.0), (t_end, 1.0)];
-    let marks = airborne_marks(simulation, &[wheel], y_lo, t_end);
+    let marks = airborne_marks(simulation.selected_assessment(), &[wheel], y.lo, t_end);
+    let cursor = cursor_line(simulation, &y);
     let mut datasets = vec![
-        line(theme.other_marker, theme.error, &zero).name("no load"),
-        line(theme.other_marker, theme.dim, &one).name("static"),
+        line(theme.other_marker, theme.error, &zero),
+        line(theme.other_marker, theme.dim, &one),
     ];
-    for (i, mark) in marks.iter().enumerate() {
-        let dataset = line(theme.marker, theme.error, mark);
-        datasets.push(if i == 0 {
-            dataset.name("off road")
-        } else {
-            dataset
+    let mut legend = vec![
+        LegendEntry {
+            symbol: marker_symbol(theme.other_marker),
+            name: "no load".into(),
+            style: theme.error,
+        },
+        LegendEntry {
+            symbol: marker_symbol(theme.other_marker),
+            name: "static".into(),
+            style: theme.dim,
+        },
+    ];
+    if !marks.is_empty() {
+        legend.push(LegendEntry {
+            symbol: marker_symbol(theme.marker),
+            name: "off road".into(),
+            style: theme.error,
         });
     }
+    datasets.extend(
+        marks
+            .iter()
+            .map(|mark| line(theme.marker, theme.error, mark)),
+    );
     datasets.push(line(theme.marker, theme.signals[2], &curve));
-    let chart = time_chart(theme, block, datasets, t_end, [y_lo, y_hi], 3);
+    if let Some(cursor) = &cursor {
+        datasets.push(line(CURSOR, theme.key, cursor));
+    }
+    let chart = time_chart(theme, block, datasets, &x, &y);
     frame.render_widget(chart, area);
+    render_legend(frame, theme, area, &legend, 3);
 }
 
 fn render_chart(
@@ -188,11 +360,8 @@ fn render_chart(
     // detail the chart can show. The y-axis labels take a few columns; the exact width does
     // not matter for the decimation.
     let columns = usize::from(area.width.saturating_sub(8)).max(1) * 2;
-    let t_end = simulation
-        .shown
-        .iter()
-        .map(|(_, r)| shown_until(r))
-        .fold(f64::MIN_POSITIVE, f64::max);
+    let x = NiceAxis::fitting(0.0, simulation.t_end(), graph_width(area));
+    let t_end = x.hi;
     let visible = |r: &Response| r.t_s.partition_point(|&t| t <= t_end);
 
     // One curve per vehicle on screen; the selected one is last.
@@ -214,25 +383,26 @@ fn render_chart(
     if lo > hi {
         (lo, hi) = (0.0, 0.0);
     }
+    let to_scale = matches!(signal, Signal::FrontCompression | Signal::RearCompression);
+    if !to_scale {
+        // The zero line is drawn on the acceleration and pitch charts: keep it in view.
+        (lo, hi) = (lo.min(0.0), hi.max(0.0));
+    }
 
     // The road under the selected vehicle's wheel(s): to scale on the compression charts (also
     // metres), scaled into the lower third of the range on the others.
     let n = visible(selected);
-    let roads: Vec<(&str, &[f64])> = match signal {
-        Signal::FrontCompression => vec![("road", &selected.road_front_m[..n])],
-        Signal::RearCompression => vec![("road", &selected.road_rear_m[..n])],
-        _ => vec![
-            ("road", &selected.road_front_m[..n]),
-            ("", &selected.road_rear_m[..n]),
-        ],
+    let roads: Vec<&[f64]> = match signal {
+        Signal::FrontCompression => vec![&selected.road_front_m[..n]],
+        Signal::RearCompression => vec![&selected.road_rear_m[..n]],
+        _ => vec![&selected.road_front_m[..n], &selected.road_rear_m[..n]],
     };
-    let to_scale = matches!(signal, Signal::FrontCompression | Signal::RearCompression);
     let bump_height = finite_range(&selected.road_front_m)
         .1
         .max(finite_range(&selected.road_rear_m).1);
     let road_curves: Vec<Vec<(f64, f64)>> = roads
         .iter()
-        .map(|(_, road)| {
+        .map(|road| {
             let raw = decimate(&selected.t_s[..n], road, columns, t_end);
             if to_scale || bump_height <= 0.0 {
                 raw
@@ -263,9 +433,26 @@ fn render_chart(
     if let Some(travel) = stop {
         y_hi = y_hi.max(travel);
     }
-    let [y_lo, y_hi] = padded_bounds(y_lo, y_hi);
+    let y = NiceAxis::new(y_lo, y_hi, y_ticks(area));
     let stop_line = stop.map(|travel| [(0.0, travel), (t_end, travel)]);
-    let marks = airborne_marks(simulation, marked_wheels(signal), y_lo, t_end);
+    let zero_line = (!to_scale).then_some([(0.0, 0.0), (t_end, 0.0)]);
+    let cursor = cursor_line(simulation, &y);
+    // Where each vehicle's wheels leave the road, along the bottom: the selected vehicle's in
+    // red; with several vehicles each one's in its own colour and marker, a dot row higher.
+    let dot = (y.hi - y.lo) / (f64::from(area.height.saturating_sub(4)).max(1.0) * 4.0);
+    let last = simulation.shown.len() - 1;
+    let marks: Vec<(usize, Vec<Segment>)> = (0..simulation.shown.len())
+        .filter(|&i| i == last || comparing)
+        .map(|i| {
+            let row = if i == last { 0 } else { i + 1 };
+            let level = y.lo + dot * row as f64;
+            let wheels = marked_wheels(signal);
+            (
+                i,
+                airborne_marks(simulation.assessments.get(i), wheels, level, t_end),
+            )
+        })
+        .collect();
 
     // With enveloping, the bump itself beside the profile the tyre sees (compression charts).
     let raw_curve: Option<Vec<(f64, f64)>> = match (&simulation.raw_road, signal) {
@@ -277,72 +464,78 @@ fn render_chart(
         }
         _ => None,
     };
-    let mut datasets: Vec<Dataset> = raw_curve
-        .iter()
-        .map(|points| line(theme.other_marker, theme.dim, points).name("bump"))
-        .collect();
-    datasets.extend(
-        roads
-            .iter()
-            .zip(&road_curves)
-            .map(|((name, _), points)| {
-                let label = match (*name, to_scale, comparing) {
-                    ("", _, _) | (_, _, true) => String::new(),
-                    (name, true, false) if simulation.raw_road.is_some() => {
-                        format!("{name} (tyre)")
-                    }
-                    (name, true, false) => name.to_string(),
-                    (name, false, false) => format!("{name}, scaled"),
-                };
-                let dataset = if label.is_empty() {
-                    Dataset::default()
-                } else {
-                    Dataset::default().name(label)
-                };
-                dataset
-                    .marker(theme.marker)
-                    .graph_type(GraphType::Line)
-                    .style(theme.road)
-                    .data(points)
-            })
-            .collect::<Vec<_>>(),
-    );
-    if let Some(stop) = &stop_line {
-        datasets.push(line(theme.other_marker, theme.error, stop).name("bump stop"));
+    let mut legend: Vec<LegendEntry> = Vec::new();
+    let mut datasets: Vec<Dataset> = Vec::new();
+    if let Some(zero) = &zero_line {
+        datasets.push(line(theme.other_marker, theme.dim, zero));
     }
-    for (i, mark) in marks.iter().enumerate() {
-        let dataset = line(theme.marker, theme.error, mark);
-        datasets.push(if i == 0 && signal != Signal::VerticalAcceleration {
-            dataset.name("off road")
+    if let Some(points) = &raw_curve {
+        datasets.push(line(theme.other_marker, theme.dim, points));
+        legend.push(LegendEntry {
+            symbol: marker_symbol(theme.other_marker),
+            name: "bump".into(),
+            style: theme.dim,
+        });
+    }
+    for points in &road_curves {
+        datasets.push(line(theme.marker, theme.road, points));
+    }
+    legend.push(LegendEntry {
+        symbol: marker_symbol(theme.marker),
+        name: match (to_scale, simulation.raw_road.is_some()) {
+            (true, true) => "road (tyre)",
+            (true, false) => "road",
+            (false, _) => "road, scaled",
+        }
+        .into(),
+        style: theme.road,
+    });
+    if let Some(stop) = &stop_line {
+        datasets.push(line(theme.other_marker, theme.error, stop));
+        legend.push(LegendEntry {
+            symbol: marker_symbol(theme.other_marker),
+            name: "bump stop".into(),
+            style: theme.error,
+        });
+    }
+    for (i, stretches) in &marks {
+        let (scenario, _) = &simulation.shown[*i];
+        let (marker, style) = if *i == last {
+            (theme.marker, theme.error)
         } else {
-            dataset
+            (
+                vehicle_marker(theme, vehicles, scenario, false),
+                vehicle_style(theme, vehicles, scenario),
+            )
+        };
+        datasets.extend(stretches.iter().map(|mark| line(marker, style, mark)));
+    }
+    if marks.iter().any(|(_, m)| !m.is_empty()) {
+        legend.push(LegendEntry {
+            symbol: marker_symbol(theme.marker),
+            name: "off road".into(),
+            style: theme.error,
         });
     }
     // Drawn after the road, and the selected vehicle last, so that it stays on top where the
     // curves cross (a braille cell shows only the last dataset drawn into it).
-    let last = simulation.shown.len() - 1;
     for (i, ((scenario, _), curve)) in simulation.shown.iter().zip(&curves).enumerate() {
         let dataset = Dataset::default().graph_type(GraphType::Line).data(curve);
         datasets.push(if comparing {
-            // The legend, on the first chart only, names the vehicles.
-            let named = if signal == Signal::VerticalAcceleration {
-                dataset.name(crate::format::printable(&scenario.vehicle.name).into_owned())
-            } else {
-                dataset
-            };
-            named
+            dataset
                 .style(vehicle_style(theme, vehicles, scenario))
-                .marker(if i == last {
-                    theme.marker
-                } else {
-                    theme.other_marker
-                })
+                .marker(vehicle_marker(theme, vehicles, scenario, i == last))
         } else {
             dataset
                 .marker(theme.marker)
                 .style(theme.signals[signal as usize])
         });
     }
-    let chart = time_chart(theme, block, datasets, t_end, [y_lo, y_hi], 2);
+    // The cursor last, on top of every curve.
+    if let Some(cursor) = &cursor {
+        datasets.push(line(CURSOR, theme.key, cursor));
+    }
+    let chart = time_chart(theme, block, datasets, &x, &y);
     frame.render_widget(chart, area);
+    render_legend(frame, theme, area, &legend, 2);
 }

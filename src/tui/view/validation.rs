@@ -12,7 +12,10 @@ use crate::model::studies::validation::ValidationReport;
 use crate::tui::app::{Studies, Validation};
 use crate::tui::theme::Theme;
 use crate::tui::view::pane;
-use crate::tui::view::plot::{decimate, line, padded_bounds, shown_until, time_chart};
+use crate::tui::view::plot::{
+    LegendEntry, NiceAxis, decimate, graph_width, line, marker_symbol, render_legend, shown_until,
+    time_chart, y_ticks,
+};
 use crate::tui::worker::{Analysis, AnalysisResult};
 
 /// Draws the table and the chart of the selected case.
@@ -169,7 +172,8 @@ fn render_chart(
     };
     let block = pane(theme, &title, false);
     let response = &row.response;
-    let t_end = shown_until(response);
+    let x = NiceAxis::fitting(0.0, shown_until(response), graph_width(area));
+    let t_end = x.hi;
     let n = response.t_s.partition_point(|&t| t <= t_end);
     let columns = usize::from(area.width.saturating_sub(8)).max(1) * 2;
     let curve = decimate(
@@ -186,12 +190,25 @@ fn render_chart(
         .fold((-measured, measured), |(lo, hi), &(_, y)| {
             (lo.min(y), hi.max(y))
         });
-    let [y_lo, y_hi] = padded_bounds(lo, hi);
+    let y = NiceAxis::new(lo, hi, y_ticks(area));
     let datasets = vec![
-        line(theme.other_marker, theme.road, &high).name("measured"),
+        line(theme.other_marker, theme.road, &high),
         line(theme.other_marker, theme.road, &low),
-        line(theme.marker, theme.signals[0], &curve).name("simulated"),
+        line(theme.marker, theme.signals[0], &curve),
     ];
-    let chart = time_chart(theme, block, datasets, t_end, [y_lo, y_hi], 2);
+    let chart = time_chart(theme, block, datasets, &x, &y);
     frame.render_widget(chart, area);
+    let legend = [
+        LegendEntry {
+            symbol: marker_symbol(theme.other_marker),
+            name: "measured".into(),
+            style: theme.road,
+        },
+        LegendEntry {
+            symbol: marker_symbol(theme.marker),
+            name: "simulated".into(),
+            style: theme.signals[0],
+        },
+    ];
+    render_legend(frame, theme, area, &legend, 2);
 }
