@@ -438,7 +438,10 @@ fn the_readme_screen_capture_shows_the_default_scenario() {
     assert_eq!(screen.lines().count(), 30, "a 100×30 capture");
     // tmux drops the spaces at the end of a line.
     assert!(screen.lines().all(|line| line.chars().count() <= 100));
-    assert_eq!(screen.lines().next().unwrap().chars().count(), 100);
+    assert_eq!(
+        screen.lines().map(|line| line.chars().count()).max(),
+        Some(100)
+    );
     let run = common::json_of(&["run", "--format", "json"]);
     let peak = |key: &str| run["peaks"][key].as_f64().unwrap();
     let time = |key: &str| run["peak_times_s"][key].as_f64().unwrap();

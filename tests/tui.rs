@@ -163,7 +163,7 @@ fn help_overlay_scrolls_at_80x24() {
     h.press(KeyCode::Char('?'));
     let first = h.text();
     assert!(first.contains("Anywhere") && first.contains("scroll"));
-    for _ in 0..60 {
+    for _ in 0..120 {
         h.press(KeyCode::Down);
     }
     let last = h.text();
@@ -399,6 +399,17 @@ fn three_vehicles(h: &mut Harness) {
     );
 }
 
+/// The comparison table's row of a vehicle: a mark (✗ for a vehicle off the road or on a
+/// stop, else blank), the name, the numbers.
+fn table_row<'a>(text: &'a str, name: &str) -> Option<&'a str> {
+    text.lines().flat_map(|l| l.split('│')).find(|cell| {
+        ["  ", "✗ "]
+            .iter()
+            .any(|mark| cell.starts_with(&format!("{mark}{name} ")))
+            && cell.contains('.')
+    })
+}
+
 #[test]
 fn three_vehicles_overlaid_at_120x40_and_80x24() {
     for (w, hgt) in [(120, 40), (80, 24)] {
@@ -408,17 +419,7 @@ fn three_vehicles_overlaid_at_120x40_and_80x24() {
         // The comparison table holds every vehicle's numbers, from the library.
         for (scenario, response) in &h.app.simulation.shown {
             let p = response.peaks;
-            let row = text
-                .lines()
-                .map(|l| l.split('│').nth(1).unwrap_or_default())
-                .find(|left| {
-                    // In the left pane: a mark (✗ for a vehicle off the road or on a stop, else
-                    // blank), the name, the numbers.
-                    [' ', '✗'].iter().any(|mark| {
-                        left.starts_with(&format!("{mark}{:<3}", scenario.vehicle.name))
-                    }) && left.contains('.')
-                })
-                .unwrap_or_else(|| panic!("{text}"));
+            let row = table_row(&text, &scenario.vehicle.name).unwrap_or_else(|| panic!("{text}"));
             assert!(
                 row.contains(&format!("{:.2}", p.vertical_acceleration.value)),
                 "{row}"
@@ -463,19 +464,21 @@ fn the_worst_value_of_each_column_is_highlighted() {
         .map(|v| v[0])
         .fold(f64::NEG_INFINITY, f64::max);
     for ((scenario, _), v) in h.app.simulation.shown.iter().zip(&values) {
-        let y = (0..40)
-            .find(|&y| {
-                let row: String = (1..7)
+        let value = format!("{:.2}", v[0]);
+        let (x, y) = (0..40u16)
+            .find_map(|y| {
+                let row: Vec<String> = (0..120u16)
                     .map(|x| buffer[(x, y)].symbol().to_string())
                     .collect();
-                row.chars()
-                    .skip(1)
-                    .collect::<String>()
-                    .starts_with(&format!("{:<3}", scenario.vehicle.name))
-                    && y > 10
+                let line = row.concat();
+                let cell = table_row(&line, &scenario.vehicle.name)?;
+                // The column of the acceleration in the row, in cells.
+                let start = line.find(cell)?;
+                let at = start + cell.find(&value)?;
+                Some((line[..at].chars().count() as u16, y))
             })
             .expect("a table row");
-        let cell = &buffer[(8, y)]; // inside the acceleration column
+        let cell = &buffer[(x + 1, y)]; // inside the acceleration column
         assert_eq!(
             cell.modifier.contains(Modifier::UNDERLINED),
             v[0] == worst_accel,
@@ -1002,6 +1005,400 @@ fn six_compared_vehicles_each_show_their_verdict() {
         text.contains(&format!("✗ {unsafe_count} of {shown} unsafe")),
         "{text}"
     );
-    assert!(text.contains("│✗D  "), "{text}");
+    assert!(
+        table_row(&text, "D").is_some_and(|r| r.starts_with('✗')),
+        "{text}"
+    );
     insta::assert_snapshot!("compare_with_lift_off_120x40", h.frame());
+}
+
+/// The value a series has at the sample nearest `t`.
+fn at(t_s: &[f64], series: &[f64], t: f64) -> f64 {
+    let i = (0..t_s.len())
+        .min_by(|&a, &b| (t_s[a] - t).abs().total_cmp(&(t_s[b] - t).abs()))
+        .unwrap();
+    series[i]
+}
+
+#[test]
+fn the_time_cursor_reads_every_signal_the_loads_and_the_road() {
+    for (w, hgt) in [(80, 24), (100, 30), (120, 40)] {
+        let mut h = Harness::new(w, hgt);
+        // The first press puts the cursor at the acceleration's peak; then two steps later.
+        h.press(KeyCode::Char(']'));
+        let (scenario, response) = h.app.simulation.selected().cloned().unwrap();
+        let peak = response.peaks.vertical_acceleration;
+        assert_eq!(h.app.simulation.cursor(), Some(peak.time_s));
+        h.press(KeyCode::Char(']'));
+        h.press(KeyCode::Char('}'));
+        let t_end = h.app.simulation.t_end();
+        let t = peak.time_s + t_end / 50.0 + t_end / 500.0;
+        assert!((h.app.simulation.cursor().unwrap() - t).abs() < 1e-12);
+        let readout = h.app.simulation.readout().unwrap();
+        let assessment = bumpsim::assess(&scenario.vehicle, &response);
+        let front_static = assessment.safety.front.static_load_n;
+        let expected = [
+            at(&response.t_s, &response.vertical_acceleration_mps2, t),
+            at(&response.t_s, &response.pitch_deg, t),
+            at(&response.t_s, &response.front_compression_m, t),
+            at(&response.t_s, &response.rear_compression_m, t),
+        ];
+        assert_eq!(readout.signals, expected);
+        assert_eq!(
+            readout.load_ratio[0],
+            at(&response.t_s, &assessment.front_tyre_load_n, t) / front_static
+        );
+        assert_eq!(
+            readout.road_m[1],
+            at(&response.t_s, &response.road_rear_m, t)
+        );
+        let text = h.text();
+        for shown in [
+            format!("t {:.3} s", readout.t_s),
+            format!("accel {:.2} m/s²", expected[0]),
+            format!("pitch {:.2}°", expected[1]),
+            format!("front {:.1} mm", expected[2] * 1e3),
+            format!(
+                "road {:.1} {:.1} mm",
+                readout.road_m[0] * 1e3,
+                readout.road_m[1] * 1e3
+            ),
+        ] {
+            assert!(text.contains(&shown), "{shown} at {w}×{hgt}:\n{text}");
+        }
+        insta::assert_snapshot!(format!("time_cursor_{w}x{hgt}"), h.frame());
+        // x hides it; the charts get their rows back.
+        h.press(KeyCode::Char('x'));
+        assert_eq!(h.app.simulation.readout(), None);
+        assert!(!h.text().contains("· accel"));
+    }
+}
+
+#[test]
+fn the_charts_have_round_ticks_and_a_zero_line() {
+    let mut h = Harness::new(120, 40);
+    let text = h.text();
+    // Every y label of the acceleration chart (left of its axis) is a multiple of a 1-2-5 step.
+    let labels: Vec<f64> = text
+        .lines()
+        .skip(2)
+        .take(15)
+        .filter_map(|l| l.split("││").nth(1))
+        .filter_map(|r| r.split('│').next())
+        .filter_map(|cell| cell.trim().parse::<f64>().ok())
+        .collect();
+    assert!(labels.len() >= 3, "{text}");
+    assert!(labels.contains(&0.0), "zero is labelled: {labels:?}");
+    let step = (labels[0] - labels[1]).abs();
+    let mantissa = step / 10f64.powf(step.log10().floor());
+    assert!(
+        [1.0, 2.0, 5.0].iter().any(|m| (m - mantissa).abs() < 1e-6),
+        "{labels:?}"
+    );
+    for l in &labels {
+        assert!(((l / step) - (l / step).round()).abs() < 1e-6, "{labels:?}");
+    }
+}
+
+#[test]
+fn legends_are_drawn_on_a_cleared_box() {
+    for (w, hgt) in [(80, 24), (100, 30), (120, 40)] {
+        let mut h = Harness::new(w, hgt);
+        let text = h.text();
+        let row = text
+            .lines()
+            .find(|l| l.contains("━ road"))
+            .unwrap_or_else(|| panic!("{text}"));
+        for legend in row.split("━ road").skip(1) {
+            let inside: String = legend.chars().take_while(|&c| c != '│').collect();
+            assert!(
+                inside.chars().all(|c| c == ' ' || c.is_ascii()),
+                "a curve shows through the legend: {row}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_scenario_is_named_over_the_charts() {
+    for (w, hgt, expected) in [
+        (80, 24, "C · es-crossing-30 · 50 km/h · point, linear"),
+        (
+            120,
+            40,
+            "C · es-crossing-30 (flat-top 10 cm × 1+4+1 m) · 50 km/h · point, linear",
+        ),
+    ] {
+        let mut h = Harness::new(w, hgt);
+        choose_preset(&mut h, "es-crossing-30");
+        let text = h.text();
+        assert!(text.contains(expected), "{text}");
+    }
+    let mut h = Harness::new(100, 30);
+    let text = h.text();
+    assert!(
+        text.contains("C · circular 4 m × 6 cm · 50 km/h · point contact, linear tyre"),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_flat_top_preset_keeps_every_field_on_screen_at_80x24() {
+    let mut h = Harness::new(80, 24);
+    choose_preset(&mut h, "es-crossing-30");
+    let text = h.text();
+    assert!(text.contains("contact"), "{text}");
+    assert!(text.contains("│preset es-crossing-30"), "{text}");
+}
+
+#[test]
+fn a_form_error_keeps_its_allowed_range_at_80x24() {
+    let mut h = Harness::new(80, 24);
+    h.press(KeyCode::Char('e'));
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Down); // the first parameter
+    h.press(KeyCode::Enter);
+    h.type_text("-5");
+    h.press(KeyCode::Enter);
+    let error = h
+        .app
+        .form()
+        .and_then(|f| f.editor.as_ref())
+        .and_then(|e| e.error.clone())
+        .expect("refused");
+    let text = h.text();
+    // Every word of the message is on screen, the range at its end too.
+    let last_word = error.split_whitespace().last().unwrap();
+    assert!(text.contains(last_word), "{error}\n{text}");
+    insta::assert_snapshot!("form_error_80x24", h.frame());
+}
+
+#[test]
+fn help_lines_wrap_at_80_and_100_columns() {
+    for (w, hgt) in [(80, 24), (100, 30)] {
+        let mut h = Harness::new(w, hgt);
+        h.press(KeyCode::Char('?'));
+        let mut text = h.text();
+        for _ in 0..120 {
+            h.press(KeyCode::Down);
+            text.push_str(&h.text());
+        }
+        let words: std::collections::HashSet<&str> = text.split_whitespace().collect();
+        for binding in bumpsim::tui::keys::BINDINGS {
+            for word in binding.help.split_whitespace() {
+                assert!(
+                    words.contains(word),
+                    "`{word}` of `{}` at {w}",
+                    binding.help
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_sweep_range_is_typed_and_checked() {
+    for (w, hgt) in [(80, 24), (100, 30), (120, 40)] {
+        let mut h = Harness::new(w, hgt);
+        h.press(KeyCode::Char('2'));
+        // Beyond the model's speed limit: refused, the message with the allowed range kept.
+        h.press(KeyCode::Char('r'));
+        h.type_text("100 400 10");
+        h.press(KeyCode::Enter);
+        let text = h.text();
+        assert!(text.contains("300 km/h"), "{text}");
+        assert_eq!(h.app.sweep.typed_range(), None, "the default range stays");
+        insta::assert_snapshot!(format!("sweep_range_refused_{w}x{hgt}"), h.frame());
+        h.press(KeyCode::Esc);
+        h.press(KeyCode::Char('r'));
+        h.type_text("20 150 5");
+        h.press(KeyCode::Enter);
+        let Some((bumpsim::tui::worker::Analysis::Sweep { cases, .. }, _)) = &h.app.studies.shown
+        else {
+            panic!("a sweep on screen");
+        };
+        let values: Vec<f64> = cases[0].iter().map(|c| c.value).collect();
+        assert_eq!((values.len(), values[0], values[26]), (27, 20.0, 150.0));
+        let text = h.text();
+        assert!(text.contains("20 km/h to 150 km/h, step 5 km/h"), "{text}");
+        insta::assert_snapshot!(format!("sweep_range_20_150_{w}x{hgt}"), h.frame());
+    }
+}
+
+#[test]
+fn a_typed_speed_above_the_default_sweep_is_in_it() {
+    let mut h = Harness::new(100, 30);
+    h.app.inputs.values.speed_kmh = 150.0;
+    h.press(KeyCode::Char('2'));
+    let Some((bumpsim::tui::worker::Analysis::Sweep { cases, .. }, _)) = &h.app.studies.shown
+    else {
+        panic!("a sweep on screen");
+    };
+    assert_eq!(cases[0].last().map(|c| c.value), Some(150.0));
+}
+
+#[test]
+fn the_sweep_marks_where_a_wheel_first_leaves_the_road() {
+    for (w, hgt) in [(80, 24), (100, 30), (120, 40)] {
+        let mut h = Harness::new(w, hgt);
+        d_on_the_90cm_module(&mut h);
+        h.app.focus = bumpsim::tui::app::Focus::Vehicles;
+        h.press(KeyCode::Char('2'));
+        let Some((
+            bumpsim::tui::worker::Analysis::Sweep { cases, .. },
+            bumpsim::tui::worker::AnalysisResult::Sweep(_, crossings),
+        )) = h.app.studies.shown.clone()
+        else {
+            panic!("a sweep on screen");
+        };
+        // Independently: the lowest speed of the sweep at which a run of the library says a
+        // wheel leaves the road.
+        let first = cases[0]
+            .iter()
+            .find(|case| {
+                let response = bumpsim::simulate(&case.scenario).unwrap();
+                bumpsim::assess(&case.scenario.vehicle, &response)
+                    .safety
+                    .any_airborne()
+            })
+            .map(|case| case.value);
+        assert!(first.is_some(), "D on the 90 cm module lifts a wheel");
+        assert_eq!(crossings[0].lift_off, first);
+        let text = h.text();
+        let shown = format!("off road from {} km/h", first.unwrap());
+        assert!(text.contains(&shown), "{shown}\n{text}");
+        assert!(text.contains("first off road") || w < 100, "{text}");
+        insta::assert_snapshot!(format!("sweep_crossings_{w}x{hgt}"), h.frame());
+    }
+}
+
+/// A vehicles directory with car01…car06, copies of C with a little more mass each.
+fn six_cars() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    for i in 1..=6 {
+        let mut car = bumpsim::presets::vehicle("C").unwrap();
+        car.name = format!("car0{i}");
+        car.description = format!("variant {i}");
+        car.sprung_mass_kg *= 1.0 + 0.05 * i as f64;
+        std::fs::write(
+            dir.path().join(format!("car0{i}.toml")),
+            bumpsim::presets::vehicle_to_toml(&car),
+        )
+        .unwrap();
+    }
+    dir
+}
+
+/// Marks car01…car05 and selects car06, over the 90 cm module (where wheels leave the road).
+fn compare_six_cars(h: &mut Harness) {
+    d_on_the_90cm_module(h);
+    h.app.focus = bumpsim::tui::app::Focus::Vehicles;
+    while !h.app.vehicle().name.starts_with("car01") {
+        h.press(KeyCode::Down);
+    }
+    for _ in 0..5 {
+        h.press(KeyCode::Char(' '));
+        h.press(KeyCode::Down);
+    }
+    assert_eq!(h.app.vehicle().name, "car06");
+    assert_eq!(h.app.simulation.shown.len(), 6);
+}
+
+#[test]
+fn six_compared_cars_are_told_apart_at_every_size() {
+    let dir = six_cars();
+    for (w, hgt) in [(80, 24), (100, 30), (120, 40)] {
+        let mut h = with_vehicles_dir(w, hgt, dir.path());
+        compare_six_cars(&mut h);
+        let text = h.text();
+        let unsafe_count = h
+            .app
+            .simulation
+            .assessments
+            .iter()
+            .filter(|a| a.safety.any_airborne() || a.safety.any_stop_hit())
+            .count();
+        assert!(unsafe_count >= 1, "the module lifts a wheel");
+        assert!(
+            text.contains(&format!("✗ {unsafe_count} of 6 unsafe")),
+            "{text}"
+        );
+        for ((scenario, response), assessment) in h
+            .app
+            .simulation
+            .shown
+            .iter()
+            .zip(&h.app.simulation.assessments)
+        {
+            // Each car's row, by its whole name, with its peak and a comfort word.
+            let row = table_row(&text, &scenario.vehicle.name)
+                .unwrap_or_else(|| panic!("{} at {w}×{hgt}:\n{text}", scenario.vehicle.name));
+            assert!(
+                row.contains(&format!(
+                    "{:.2}",
+                    response.peaks.vertical_acceleration.value
+                )),
+                "{row}"
+            );
+            let band = assessment.comfort.band;
+            let word = match band.from {
+                bumpsim::ComfortReaction::NotUncomfortable => "not",
+                bumpsim::ComfortReaction::ALittleUncomfortable => "a little",
+                bumpsim::ComfortReaction::FairlyUncomfortable => "fairly",
+                bumpsim::ComfortReaction::Uncomfortable => "uncomf.",
+                bumpsim::ComfortReaction::VeryUncomfortable => "very",
+                bumpsim::ComfortReaction::ExtremelyUncomfortable => "extremely",
+            };
+            assert!(row.contains(word), "{row}");
+            let unsafe_run = assessment.safety.any_airborne() || assessment.safety.any_stop_hit();
+            assert_eq!(row.starts_with('✗'), unsafe_run, "{row}");
+        }
+        insta::assert_snapshot!(format!("six_cars_compared_{w}x{hgt}"), h.frame());
+    }
+}
+
+#[test]
+fn without_colour_compared_curves_differ_by_marker() {
+    let dir = six_cars();
+    let mut h = Harness::with_options(
+        120,
+        40,
+        Options {
+            vehicles_dir: Some(dir.path().to_path_buf()),
+            no_color: true,
+            ..Options::default()
+        },
+    );
+    compare_six_cars(&mut h);
+    let text = h.text();
+    // The key over the charts shows each marker with its car, and the charts use them.
+    // Markers follow the place in the list, as colours do: car01 is the fifth entry.
+    for (marker, name) in [("%", "car01"), ("@", "car02"), ("=", "car03")] {
+        assert!(text.contains(&format!("{marker} {name}")), "{text}");
+    }
+    let chart_rows: String = text
+        .lines()
+        .skip(3)
+        .take(15)
+        .map(|l| l.chars().skip(41).collect::<String>())
+        .collect();
+    // Curves hide each other where they cross; most still show their marker.
+    let seen = ['%', '@', '=', '~', 'o']
+        .iter()
+        .filter(|&&m| chart_rows.contains(m))
+        .count();
+    assert!(seen >= 3, "{text}");
+    insta::assert_snapshot!("six_cars_no_colour_120x40", h.frame());
+}
+
+#[test]
+fn short_names_tell_every_vehicle_apart() {
+    use bumpsim::tui::view::short_names;
+    let cars: Vec<String> = (1..=6).map(|i| format!("car0{i}")).collect();
+    let short = short_names(&cars, 4);
+    assert_eq!(short, ["ca…1", "ca…2", "ca…3", "ca…4", "ca…5", "ca…6"]);
+    assert_eq!(short_names(&cars, 8), cars);
+    let customs = ["C".to_string(), "C-custom".into(), "C-custom-2".into()];
+    let short = short_names(&customs, 5);
+    assert_eq!(short, ["C", "C-c…m", "C-c…2"]);
 }

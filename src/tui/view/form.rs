@@ -1,7 +1,7 @@
 //! The vehicle form: every parameter of the custom vehicle, editable in place.
 
 use ratatui::Frame;
-use ratatui::layout::{Constraint, Rect};
+use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Clear, Paragraph};
 
@@ -26,7 +26,7 @@ pub fn render(frame: &mut Frame, form: &Form, vehicles: &Vehicles, theme: &Theme
         .max()
         .unwrap_or(0)
         + 2;
-    let mut lines: Vec<Line> = (0..Form::ROWS)
+    let lines: Vec<Line> = (0..Form::ROWS)
         .map(|row| {
             let (label, unit) = match row {
                 0 => ("name", ""),
@@ -61,42 +61,47 @@ pub fn render(frame: &mut Frame, form: &Form, vehicles: &Vehicles, theme: &Theme
             Line::from(spans)
         })
         .collect();
-    lines.push(Line::default());
+    // The foot: the question of a save, the last refusal (wrapped, so that the allowed range
+    // at its end is never cut) or where Ctrl-S saves. It keeps its rows; on a short screen the
+    // parameters scroll above it, the selected one in view.
+    let inner_width = usize::from(width.saturating_sub(2));
     let error = form.editor.as_ref().and_then(|e| e.error.clone());
-    match (error, &form.prompt) {
-        (_, Some(prompt)) => {
-            lines.extend(prompt_lines(
-                theme,
-                prompt,
-                usize::from(width.saturating_sub(2)),
-            ));
-        }
-        (Some(message), None) => lines.push(Line::styled(message, theme.error)),
+    let foot: Vec<Line> = match (error, &form.prompt) {
+        (_, Some(prompt)) => prompt_lines(theme, prompt, inner_width),
+        (Some(message), None) => wrap_words(&message, inner_width)
+            .into_iter()
+            .map(|l| Line::styled(l, theme.error))
+            .collect(),
         (None, None) => {
             let text = match &vehicles.dir {
                 Some(dir) => format!("Ctrl-S saves to {}", dir.display()),
                 None => "no vehicles directory: start with --vehicles-dir DIR to save".to_string(),
             };
-            lines.push(Line::styled(text, theme.dim));
+            wrap_words(&text, inner_width)
+                .into_iter()
+                .map(|l| Line::styled(l, theme.dim))
+                .collect()
         }
-    }
-    let height = (lines.len() as u16 + 2).min(area.height.saturating_sub(2));
-    // On a short screen the question must not be cut off: show the foot of the form.
-    let scroll = if form.prompt.is_some() {
-        (lines.len() as u16 + 2).saturating_sub(height)
-    } else {
-        0
     };
+    let wanted = lines.len() as u16 + 1 + foot.len() as u16 + 2;
+    let height = wanted.min(area.height.saturating_sub(2));
     let overlay: Rect = area.centered(Constraint::Length(width), Constraint::Length(height));
     frame.render_widget(Clear, overlay);
     let title = format!("Vehicle {} (custom copy)", printable(&vehicle.name));
-    frame.render_widget(
-        Paragraph::new(lines)
-            .wrap(ratatui::widgets::Wrap { trim: false })
-            .scroll((scroll, 0))
-            .block(pane(theme, &title, true)),
-        overlay,
-    );
+    let block = pane(theme, &title, true);
+    let inner = block.inner(overlay);
+    frame.render_widget(block, overlay);
+    let foot_rows = (foot.len() as u16).min(inner.height.saturating_sub(1));
+    let [rows_area, _, foot_area] = Layout::vertical([
+        Constraint::Min(1),
+        Constraint::Length(u16::from(wanted <= height)),
+        Constraint::Length(foot_rows),
+    ])
+    .areas(inner);
+    let visible = usize::from(rows_area.height.max(1));
+    let scroll = form.row.saturating_sub(visible - 1) as u16;
+    frame.render_widget(Paragraph::new(lines).scroll((scroll, 0)), rows_area);
+    frame.render_widget(Paragraph::new(foot), foot_area);
 }
 
 /// The question of a save that would replace a file: which file, and the keys that answer it,

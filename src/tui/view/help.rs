@@ -67,7 +67,9 @@ pub fn lines(theme: &Theme, text_width: usize) -> Vec<Line<'static>> {
 /// scrolled down by `offset` lines when it still does not fit.
 pub fn render(frame: &mut Frame, theme: &Theme, offset: usize) {
     let area = frame.area();
-    let single = lines(theme, usize::MAX);
+    // One column: descriptions wrapped to what the screen leaves beside the keys.
+    let text_room = usize::from(area.width.saturating_sub(8)).saturating_sub(keys_width());
+    let single = lines(theme, text_room);
     let line_width = single.iter().map(Line::width).max().unwrap_or(0) as u16;
     let room = area.height.saturating_sub(4);
     // Two columns of at least 50 characters, descriptions wrapped to fit, when one column

@@ -32,12 +32,24 @@ pub fn render(frame: &mut Frame, inputs: &InputsPane, theme: &Theme, focused: bo
         .max()
         .unwrap_or(0)
         + 1;
+    // Each value gets the row's width after its label: a value that would wrap (a preset's
+    // long name with its design speed) gives up the speed, then is shortened with `…`, so that
+    // no row pushes the ones below it off the pane.
+    let inner = usize::from(area.width.saturating_sub(2));
     let mut lines: Vec<Line> = inputs
         .values
         .fields()
         .into_iter()
         .map(|field| {
             let selected = inputs.field == field;
+            // A value that would not fit after the aligned labels takes this row's padding.
+            let full = inputs.values.text(field).chars().count();
+            let label_width = if full + label_width > inner {
+                field.label().chars().count() + 1
+            } else {
+                label_width
+            };
+            let value_room = inner.saturating_sub(label_width);
             let editing = inputs.editor.as_ref().filter(|_| selected);
             let value = match editing {
                 Some(editor) => super::editor_spans(editor, theme),
@@ -48,7 +60,25 @@ pub fn render(frame: &mut Frame, inputs: &InputsPane, theme: &Theme, focused: bo
                     if field == Field::Preset
                         && let Some(speed) = inputs.preset_design_speed()
                     {
-                        text.push_str(&format!(" ({} km/h)", crate::format::trim_float(speed)));
+                        let with_speed =
+                            format!("{text} ({} km/h)", crate::format::trim_float(speed));
+                        if with_speed.chars().count() <= value_room {
+                            text = with_speed;
+                        }
+                    }
+                    // A choice's first word says it (`point contact` → `point`).
+                    if text.chars().count() > value_room
+                        && matches!(field, Field::Enveloping | Field::Contact)
+                    {
+                        text = text
+                            .split_whitespace()
+                            .next()
+                            .unwrap_or_default()
+                            .to_string();
+                    }
+                    if text.chars().count() > value_room && value_room > 1 {
+                        text = text.chars().take(value_room - 1).collect();
+                        text.push('…');
                     }
                     let style = match (selected, focused) {
                         (true, true) => theme.selected,

@@ -230,11 +230,10 @@ pub fn scenario_title(scenario: &Scenario, preset: Option<&str>, width: usize) -
         }
         None => vec![shape, short_shape],
     };
+    // The bump's dimensions outlast the long wording of the tyre.
     let mut candidates = Vec::new();
     for bump in &bumps {
         candidates.push(format!("{vehicle} · {bump} · {speed} · {tyre}"));
-    }
-    for bump in &bumps {
         candidates.push(format!("{vehicle} · {bump} · {speed} · {short_tyre}"));
     }
     let last = candidates.last().cloned().unwrap_or_default();

@@ -61,16 +61,18 @@ fn info_lines(
     } else {
         " (default)"
     };
-    lines.push(Line::styled(
-        format!(
-            " {} {} to {}, step {}{typed} · r: type another range",
-            variable.name(),
-            value_text(variable, range.start),
-            value_text(variable, range.stop),
-            value_text(variable, range.step)
-        ),
-        theme.dim,
-    ));
+    let text = format!(
+        "{} {} to {}, step {}{typed} · r: type another range",
+        variable.name(),
+        value_text(variable, range.start),
+        value_text(variable, range.stop),
+        value_text(variable, range.step)
+    );
+    lines.extend(
+        wrap_words(&text, width.saturating_sub(2))
+            .into_iter()
+            .map(|l| Line::styled(format!(" {l}"), theme.dim)),
+    );
     let mut spans: Vec<Span<'static>> = vec![Span::raw(" ")];
     let mut text_width = 1;
     let mut push = |spans: &mut Vec<Span<'static>>, text: String, style: Style| {
