@@ -6,6 +6,8 @@
 //! imports a study.
 
 pub mod check;
+pub mod design;
+pub mod map;
 pub mod run;
 pub mod sensitivity;
 pub mod sweep;
