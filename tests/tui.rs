@@ -1402,3 +1402,32 @@ fn short_names_tell_every_vehicle_apart() {
     let short = short_names(&customs, 5);
     assert_eq!(short, ["C", "C-c…m", "C-c…2"]);
 }
+
+#[test]
+fn eight_compared_vehicles_all_keep_their_key_and_row_at_80x24() {
+    let dir = six_cars();
+    let mut h = with_vehicles_dir(80, 24, dir.path());
+    // A, C (selected), D, E and car01…car04.
+    h.press(KeyCode::Char('c'));
+    while !h.app.vehicle().name.starts_with("car01") {
+        h.press(KeyCode::Down);
+    }
+    for _ in 0..4 {
+        h.press(KeyCode::Char(' '));
+        h.press(KeyCode::Down);
+    }
+    while h.app.vehicle().name != "C" {
+        h.press(KeyCode::Up);
+    }
+    assert_eq!(h.app.simulation.shown.len(), 8);
+    let text = h.text();
+    for (scenario, _) in &h.app.simulation.shown {
+        let name = &scenario.vehicle.name;
+        assert!(table_row(&text, name).is_some(), "{name}:\n{text}");
+        assert!(
+            text.contains(&format!("━ {name} ")),
+            "the key names {name}:\n{text}"
+        );
+    }
+    insta::assert_snapshot!("eight_vehicles_80x24", h.frame());
+}

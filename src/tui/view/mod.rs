@@ -89,7 +89,7 @@ pub fn render(frame: &mut Frame, app: &App) {
             focused(Focus::Inputs),
             inputs_area,
         );
-        peaks::render(frame, &app.simulation, &app.vehicles, theme, peaks_area);
+        peaks::render(frame, &app.simulation, theme, peaks_area);
         match app.tab {
             Tab::Simulation => {
                 // The preset's name, while the bump on screen is still the preset's.

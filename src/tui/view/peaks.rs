@@ -1,6 +1,7 @@
 //! The paper's Table 2 maxima for the shown scenario, with their times, the oscillation peak
-//! count and the settling time; with several vehicles on screen, a Table 2 of its own, one row
-//! per vehicle, the worst value of each column highlighted.
+//! count and the settling time, after its verdict; with several vehicles on screen, the
+//! comparison drawn under the charts: a Table 2 of its own, one row per vehicle with its comfort
+//! band and safety, the worst value of each column highlighted.
 
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -18,13 +19,7 @@ use crate::tui::view::vehicle_style;
 use crate::tui::view::{pane, short_names};
 
 /// Draws the peaks of the responses on screen.
-pub fn render(
-    frame: &mut Frame,
-    simulation: &Simulation,
-    vehicles: &Vehicles,
-    theme: &Theme,
-    area: Rect,
-) {
+pub fn render(frame: &mut Frame, simulation: &Simulation, theme: &Theme, area: Rect) {
     let Some((scenario, response)) = simulation.selected() else {
         let block = pane(theme, "Peaks", false);
         frame.render_widget(
@@ -35,7 +30,6 @@ pub fn render(
     };
     // With several vehicles the comparison table is drawn under the charts (see
     // `render_comparison`); this pane keeps the selected vehicle's verdict and peaks.
-    let _ = vehicles;
     // The verdict leads the title, where no width cuts it; then what the numbers are for (the
     // screen may still show the previous scenario while a new one is computed or has failed).
     let warnings = simulation.selected_assessment().map_or_else(Vec::new, |a| {
@@ -265,14 +259,16 @@ pub fn render_comparison(
     let longest = names.iter().map(|n| n.chars().count()).max().unwrap_or(0);
     let names = short_names(&names, name_room.min(longest.max(3)));
     let name_width = names.iter().map(|n| n.chars().count()).max().unwrap_or(3);
+    let safety_room = room.saturating_sub(2 + name_width + 20 + 2 + band_width + 2);
+    // The safety column is headed only when it has room for the word (the ✗ marks say it).
+    let safety_head = if safety_room >= 6 { "safety" } else { "" };
     let mut lines = vec![Line::styled(
         format!(
-            "  {:<name_width$}{:>5}{:>5}{:>5}{:>5}  {:<band_width$}  {}",
-            "", "acc", "ptch", "frnt", "rear", "discomfort", "safety"
+            "  {:<name_width$}{:>5}{:>5}{:>5}{:>5}  {:<band_width$}  {safety_head}",
+            "", "acc", "ptch", "frnt", "rear", "discomfort"
         ),
         theme.dim,
     )];
-    let safety_room = room.saturating_sub(2 + name_width + 20 + 2 + band_width + 2);
     // Selected vehicle first in the table (it is last on the charts, on top).
     let mut order: Vec<usize> = (0..n).collect();
     order.rotate_right(1);

@@ -378,12 +378,9 @@ mod tests {
         let a = NiceAxis::new(-2.38, 2.18, 5);
         assert_eq!((a.lo, a.hi, a.step), (-4.0, 4.0, 2.0));
         assert_eq!(a.labels(), ["-4", "-2", "0", "2", "4"]);
-        let b = NiceAxis::new(-0.056, 0.066, 4);
+        let b = NiceAxis::new(-0.056, 0.066, 5);
         assert!((b.step - 0.05).abs() < 1e-15, "{b:?}");
-        assert_eq!(
-            b.labels(),
-            ["-0.10", "-0.05", "0", "0.05", "0.10"][..b.ticks().len()]
-        );
+        assert_eq!(b.labels(), ["-0.10", "-0.05", "0", "0.05", "0.10"]);
         let t = NiceAxis::new(0.0, 2.25, 6);
         assert_eq!(t.labels(), ["0", "0.5", "1.0", "1.5", "2.0", "2.5"]);
         // Labels of three characters need four columns each.
