@@ -149,23 +149,6 @@ pub fn sweep_points(cases: &[SweepCase], lowpass_hz: Option<f64>) -> Result<Vec<
         .collect()
 }
 
-/// [`sweep_points`] with each point's safety verdict (a wheel off the road, a stop struck),
-/// from the same assessment as `bumpsim run`; the sweep view marks where they first happen.
-pub fn sweep_points_with_safety(cases: &[SweepCase]) -> Result<Vec<(SweepPoint, PointSafety)>> {
-    cases
-        .par_iter()
-        .with_min_len(16)
-        .map_init(
-            || (Simulator::new(), Response::default()),
-            |(simulator, response), case| {
-                let point = point(simulator, response, case, None)?;
-                let assessment = simulator.assess(&case.scenario.vehicle, response);
-                Ok((point, PointSafety::of(&assessment.safety)))
-            },
-        )
-        .collect()
-}
-
 fn point(
     simulator: &mut Simulator,
     response: &mut Response,
@@ -183,6 +166,23 @@ fn point(
         value: case.value,
         peaks: response.peaks,
     })
+}
+
+/// [`sweep_points`] with each point's safety verdict (a wheel off the road, a stop struck),
+/// from the same assessment as `bumpsim run`; the sweep view marks where they first happen.
+pub fn sweep_points_with_safety(cases: &[SweepCase]) -> Result<Vec<(SweepPoint, PointSafety)>> {
+    cases
+        .par_iter()
+        .with_min_len(16)
+        .map_init(
+            || (Simulator::new(), Response::default()),
+            |(simulator, response), case| {
+                let point = point(simulator, response, case, None)?;
+                let assessment = simulator.assess(&case.scenario.vehicle, response);
+                Ok((point, PointSafety::of(&assessment.safety)))
+            },
+        )
+        .collect()
 }
 
 /// A sweep to compute: one base scenario per vehicle, the variable and its values, vehicle by

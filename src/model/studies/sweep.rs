@@ -157,6 +157,44 @@ pub struct SweepPoint {
     pub peaks: Peaks,
 }
 
+/// One point of a sweep to run: the swept value as requested and its scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepCase {
+    /// The swept variable's value (km/h or m), exactly as requested.
+    pub value: f64,
+    /// The scenario with that value.
+    pub scenario: Scenario,
+}
+
+/// Checks every point of a sweep before anything is simulated, so that a bad range fails at
+/// once with the offending value.
+pub fn scenarios(
+    base: &Scenario,
+    variable: SweepVariable,
+    values: &[f64],
+) -> Result<Vec<SweepCase>> {
+    values
+        .iter()
+        .map(|&value| case(base, variable, value))
+        .collect()
+}
+
+/// One point of a sweep, checked; a value out of range is an error that names it.
+pub fn case(base: &Scenario, variable: SweepVariable, value: f64) -> Result<SweepCase> {
+    let scenario = variable.apply(base, value).map_err(|e| match e {
+        Error::Input { field, message } => Error::input(
+            variable.name(),
+            format!(
+                "at {} {} in the sweep: {field}: {message}",
+                crate::error::num(value),
+                variable.unit()
+            ),
+        ),
+        other => other,
+    })?;
+    Ok(SweepCase { value, scenario })
+}
+
 /// Whether a wheel left the road (or, with the paper's linear tyre, would have: its load went
 /// negative) and whether a suspension stop was struck at one point of a sweep.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
@@ -203,44 +241,6 @@ pub fn first_crossings(points: impl IntoIterator<Item = (f64, PointSafety)>) -> 
             }
             first
         })
-}
-
-/// One point of a sweep to run: the swept value as requested and its scenario.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SweepCase {
-    /// The swept variable's value (km/h or m), exactly as requested.
-    pub value: f64,
-    /// The scenario with that value.
-    pub scenario: Scenario,
-}
-
-/// Checks every point of a sweep before anything is simulated, so that a bad range fails at
-/// once with the offending value.
-pub fn scenarios(
-    base: &Scenario,
-    variable: SweepVariable,
-    values: &[f64],
-) -> Result<Vec<SweepCase>> {
-    values
-        .iter()
-        .map(|&value| case(base, variable, value))
-        .collect()
-}
-
-/// One point of a sweep, checked; a value out of range is an error that names it.
-pub fn case(base: &Scenario, variable: SweepVariable, value: f64) -> Result<SweepCase> {
-    let scenario = variable.apply(base, value).map_err(|e| match e {
-        Error::Input { field, message } => Error::input(
-            variable.name(),
-            format!(
-                "at {} {} in the sweep: {field}: {message}",
-                crate::error::num(value),
-                variable.unit()
-            ),
-        ),
-        other => other,
-    })?;
-    Ok(SweepCase { value, scenario })
 }
 
 /// Runs a sweep on one thread. `keep_going(done)` is asked before each point; when it says
