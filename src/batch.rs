@@ -22,7 +22,7 @@ use crate::model::response::Response;
 use crate::model::road::ProfileMode;
 use crate::model::scenario::{MAX_SAMPLES, Scenario};
 use crate::model::simulate::Simulator;
-use crate::model::studies::sweep::{self, SweepCase, SweepPoint, SweepVariable};
+use crate::model::studies::sweep::{self, PointSafety, SweepCase, SweepPoint, SweepVariable};
 
 /// Most vehicles one command takes (`--vehicles` of `compare`, `sweep` and `check`).
 pub const MAX_VEHICLES: usize = 64;
@@ -151,6 +151,18 @@ pub fn sweep_points(cases: &[SweepCase], lowpass_hz: Option<f64>) -> Result<Vec<
             },
         )
         .collect()
+}
+
+/// [`sweep_points`] with each point's safety verdict (a wheel off the road, a stop struck),
+/// from the same assessment as `bumpsim run`; the sweep view marks where they first happen.
+pub fn sweep_points_with_safety(cases: &[SweepCase]) -> Result<Vec<(SweepPoint, PointSafety)>> {
+    Ok(sweep_points(cases, None)?
+        .into_iter()
+        .map(|point| {
+            let safety = PointSafety::of_verdict(&point.verdict);
+            (point, safety)
+        })
+        .collect())
 }
 
 /// A sweep to compute: one base scenario per vehicle, the variable and its values, vehicle by
