@@ -15,6 +15,7 @@
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
+use crate::model::assess::Assessment;
 use crate::model::contact::TyreContact;
 use crate::model::filter::Lowpass;
 use crate::model::response::Response;
@@ -134,8 +135,9 @@ pub fn check_held_samples(field: &str, samples: usize, advice: &str) -> Result<(
     Ok(())
 }
 
-/// The peaks of every case, in order, computed in parallel; with `lowpass_hz` the peaks are
-/// taken from the low-passed acceleration, as `run --lowpass` does.
+/// The peaks and verdict of every case, in order, computed in parallel; with `lowpass_hz` the
+/// peaks are taken from the low-passed acceleration, as `run --lowpass` does (the verdict from
+/// the motion as simulated).
 pub fn sweep_points(cases: &[SweepCase], lowpass_hz: Option<f64>) -> Result<Vec<SweepPoint>> {
     cases
         .par_iter()
@@ -143,29 +145,12 @@ pub fn sweep_points(cases: &[SweepCase], lowpass_hz: Option<f64>) -> Result<Vec<
         // cache stays warm; small batches would spread them over more caches than needed.
         .with_min_len(16)
         .map_init(
-            || (Simulator::new(), Response::default()),
-            |(simulator, response), case| point(simulator, response, case, lowpass_hz),
+            || (Simulator::new(), Response::default(), Assessment::default()),
+            |(simulator, response, assessment), case| {
+                sweep::point(simulator, response, assessment, case, lowpass_hz)
+            },
         )
         .collect()
-}
-
-fn point(
-    simulator: &mut Simulator,
-    response: &mut Response,
-    case: &SweepCase,
-    lowpass_hz: Option<f64>,
-) -> Result<SweepPoint> {
-    simulator.simulate_into(&case.scenario, response)?;
-    if let Some(cutoff_hz) = lowpass_hz {
-        response.apply_lowpass(cutoff_hz)?;
-    }
-    // The series were checked by the simulator; the peaks are read off them, but a row is
-    // printed from these, so they are checked too.
-    crate::finite::ensure_finite("the sweep point", &response.peaks)?;
-    Ok(SweepPoint {
-        value: case.value,
-        peaks: response.peaks,
-    })
 }
 
 /// A sweep to compute: one base scenario per vehicle, the variable and its values, vehicle by
@@ -261,10 +246,11 @@ impl SweepPlan {
             .into_par_iter()
             .with_min_len(16)
             .map_init(
-                || (Simulator::new(), Response::default()),
-                |(simulator, response), index| {
+                || (Simulator::new(), Response::default(), Assessment::default()),
+                |(simulator, response, assessment), index| {
                     let case = self.case(index)?;
-                    let point = point(simulator, response, &case, self.lowpass_hz)?;
+                    let point =
+                        sweep::point(simulator, response, assessment, &case, self.lowpass_hz)?;
                     on_done(1);
                     Ok(SweepRow {
                         vehicle: index / n,

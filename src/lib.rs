@@ -65,6 +65,10 @@ pub use model::road::{
 pub use model::safety::{Interval, Safety, SafetyWarning, TravelLimit, WarningKind, WheelSafety};
 pub use model::scenario::{ProfilePlot, Scenario, WheelEvents};
 pub use model::simulate::{Simulator, simulate};
+pub use model::studies::crossing::{
+    ComfortableUpTo, Crossing, CrossingSpeeds, SpeedRange, crossing_speeds,
+};
+pub use model::studies::sweep::Verdict;
 pub use model::studies::validation::{
     CaseResult, MeasuredCase, ModelOptions, Summary, ValidationReport, ValidationTable,
 };

@@ -66,6 +66,65 @@ pub fn resolve_vehicle(spec: &str) -> Result<Vehicle> {
     }
 }
 
+/// [`resolve_vehicle`], and then a vehicle saved in `dir` (the vehicles directory the terminal
+/// UI saves to) by its name or its file's stem, for a `spec` that is neither a category nor a
+/// file. A name that matches nothing is an error that lists what the directory holds.
+pub fn resolve_vehicle_in(spec: &str, dir: Option<&Path>) -> Result<Vehicle> {
+    let path = Path::new(spec);
+    let looks_like_path = spec.contains(std::path::MAIN_SEPARATOR)
+        || spec.contains('/')
+        || path.extension().is_some_and(|e| e == "toml");
+    let Some(dir) = dir else {
+        return resolve_vehicle(spec);
+    };
+    if looks_like_path || is_builtin(spec) || path.is_file() {
+        return resolve_vehicle(spec);
+    }
+    let (saved, _) = load_vehicle_dir(dir);
+    let by_stem = |p: &PathBuf| p.file_stem().is_some_and(|s| s.to_string_lossy() == spec);
+    // The exact name first, then the file name, then the name in any case.
+    let found = saved
+        .iter()
+        .find(|(_, v)| v.name == spec)
+        .or_else(|| saved.iter().find(|(p, _)| by_stem(p)))
+        .or_else(|| {
+            saved
+                .iter()
+                .find(|(_, v)| v.name.eq_ignore_ascii_case(spec))
+        });
+    if let Some((_, vehicle)) = found {
+        return Ok(vehicle.clone());
+    }
+    let names: Vec<&str> = saved.iter().map(|(_, v)| v.name.as_str()).collect();
+    let held = if names.is_empty() {
+        "holds no vehicle files".to_string()
+    } else {
+        format!("holds {}", names.join(", "))
+    };
+    Err(Error::input(
+        "vehicle",
+        format!(
+            "unknown vehicle `{spec}`: not a category ({}), not a file, and the vehicles directory {} {held}",
+            builtin_names().join(", "),
+            dir.display()
+        ),
+    ))
+}
+
+/// A vehicle named in a file (`vehicle = "..."` of a validation file): a category, or a path
+/// read relative to the directory of `file` when it is relative.
+pub fn resolve_table_vehicle(spec: &str, file: &Path) -> Result<Vehicle> {
+    let path = Path::new(spec);
+    let looks_like_path = spec.contains(std::path::MAIN_SEPARATOR)
+        || spec.contains('/')
+        || path.extension().is_some_and(|e| e == "toml");
+    if looks_like_path && path.is_relative() {
+        let beside = file.parent().unwrap_or(Path::new("")).join(path);
+        return load_vehicle_file(&beside);
+    }
+    resolve_vehicle(spec)
+}
+
 fn is_builtin(name: &str) -> bool {
     BUILTIN_VEHICLES
         .iter()

@@ -69,6 +69,53 @@ const FIXTURES: &[(&str, &[&str])] = &[
     ),
 ];
 
+/// The output with only the columns and keys the fixtures' release printed: the verdict
+/// columns are added after them, the old ones unchanged.
+fn old_columns(format: &str, new: &str, old: &str) -> String {
+    match format {
+        // Each old line is the start of the new one; the verdict columns follow on the right.
+        "table" => new
+            .lines()
+            .zip(old.lines())
+            .map(|(n, o)| {
+                if n.starts_with(o) {
+                    o.to_string()
+                } else {
+                    n.to_string()
+                }
+            })
+            .chain(new.lines().skip(old.lines().count()).map(str::to_string))
+            .map(|l| l + "\n")
+            .collect(),
+        "csv" => {
+            let columns = old.lines().next().unwrap().split(',').count();
+            new.lines()
+                .map(|l| l.split(',').take(columns).collect::<Vec<_>>().join(",") + "\n")
+                .collect()
+        }
+        _ => {
+            let old_doc: serde_json::Value = serde_json::from_str(old).unwrap();
+            let old_keys: Vec<String> = old_doc["rows"][0]
+                .as_object()
+                .unwrap()
+                .keys()
+                .cloned()
+                .collect();
+            let mut doc: serde_json::Value = serde_json::from_str(new).unwrap();
+            for row in doc["rows"].as_array_mut().unwrap() {
+                let object = row.as_object_mut().unwrap();
+                let kept: serde_json::Map<String, serde_json::Value> = object
+                    .iter()
+                    .filter(|(k, _)| old_keys.contains(k))
+                    .map(|(k, v)| (k.clone(), v.clone()))
+                    .collect();
+                *object = kept;
+            }
+            serde_json::to_string_pretty(&doc).unwrap() + "\n"
+        }
+    }
+}
+
 #[test]
 fn streamed_sweeps_print_what_the_whole_sweep_printed() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/sweep");
@@ -78,9 +125,101 @@ fn streamed_sweeps_print_what_the_whole_sweep_printed() {
             all.extend(*args);
             all.extend(["--format", format]);
             let expected = std::fs::read_to_string(dir.join(format!("{name}.{format}"))).unwrap();
-            assert_eq!(stdout_of(&all), expected, "{name}.{format}");
+            let printed = stdout_of(&all);
+            assert_eq!(
+                old_columns(format, &printed, &expected),
+                expected,
+                "{name}.{format}"
+            );
+            assert_ne!(printed, expected, "{name}.{format} gained the verdict");
         }
     }
+}
+
+/// The verdict of every sweep point is the library's `run` of that point: tyre loads,
+/// airborne time and stop excess per axle, the MTVV and its band.
+#[test]
+fn every_sweep_point_carries_the_verdict_of_its_run() {
+    let args = [
+        "sweep",
+        "--vehicles",
+        "A,D",
+        "--length",
+        "0.6",
+        "--height",
+        "0.07",
+        "--speed",
+        "20:50:15",
+        "--tyre-contact",
+        "unilateral",
+    ];
+    let mut json = args.to_vec();
+    json.extend(["--format", "json"]);
+    let doc: serde_json::Value = serde_json::from_str(&stdout_of(&json)).unwrap();
+    let mut csv = args.to_vec();
+    csv.extend(["--format", "csv"]);
+    let csv = stdout_of(&csv);
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(
+        header[6..],
+        [
+            "front_min_load_ratio",
+            "rear_min_load_ratio",
+            "front_airborne_s",
+            "rear_airborne_s",
+            "front_stop_excess_m",
+            "rear_stop_excess_m",
+            "mtvv_mps2",
+            "comfort_band"
+        ]
+    );
+    let rows = doc["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 6);
+    let mut airborne_seen = false;
+    for (row, line) in rows.iter().zip(lines) {
+        let name = row["vehicle"].as_str().unwrap();
+        let kmh = row["speed_kmh"].as_f64().unwrap();
+        let mut scenario = Scenario::new(
+            presets::vehicle(name).unwrap(),
+            Bump::Circular {
+                length_m: 0.6,
+                height_m: 0.07,
+            },
+            ProfileMode::Exact,
+            kmh,
+        );
+        scenario.tyre_contact = bumpsim::TyreContact::Unilateral;
+        let response = bumpsim::simulate(&scenario).unwrap();
+        let a = bumpsim::assess(&scenario.vehicle, &response);
+        let s = &a.safety;
+        let excess = |w: &bumpsim::WheelSafety| {
+            (-w.bump_stop.margin_m)
+                .max(-w.rebound_stop.margin_m)
+                .max(0.0)
+        };
+        let expected = [
+            ("front_min_load_ratio", s.front.min_load_ratio),
+            ("rear_min_load_ratio", s.rear.min_load_ratio),
+            ("front_airborne_s", s.front.airborne_s),
+            ("rear_airborne_s", s.rear.airborne_s),
+            ("front_stop_excess_m", excess(&s.front)),
+            ("rear_stop_excess_m", excess(&s.rear)),
+            ("mtvv_mps2", a.comfort.mtvv.value),
+        ];
+        let cells: Vec<&str> = line.split(',').collect();
+        for (i, (key, value)) in expected.iter().enumerate() {
+            assert_eq!(row[key].as_f64().unwrap(), *value, "{name} {kmh} {key}");
+            assert_eq!(cells[6 + i].parse::<f64>().unwrap(), *value, "{key} csv");
+        }
+        assert_eq!(row["comfort_band"], a.comfort.band.to_string());
+        assert_eq!(cells[13], a.comfort.band.to_string());
+        airborne_seen |= s.front.airborne_s > 0.0 || s.rear.airborne_s > 0.0;
+    }
+    assert!(
+        airborne_seen,
+        "the case has lift-off, so the columns are not all zero"
+    );
 }
 
 /// A list of `count` vehicles whose last one does not exist: a refusal that names the count

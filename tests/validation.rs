@@ -123,6 +123,7 @@ fn model_options_reach_every_row() {
         profile: ProfileMode::Paper { points_per_half: 5 },
         time_step_s: Some(1.25e-4),
         lowpass_hz: Some(25.0),
+        ..ModelOptions::default()
     };
     let table = presets::paper_table3().unwrap();
     let mut vehicle = presets::vehicle("D").unwrap();

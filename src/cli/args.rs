@@ -51,9 +51,10 @@ pub struct Cli {
     /// Terminal UI: draw with plain ASCII (for terminals or locales without UTF-8).
     #[arg(long, global = false)]
     pub ascii: bool,
-    /// Terminal UI: directory of user vehicle files, listed beside the categories and where
-    /// the vehicle form saves [default: the platform's config directory, e.g. ~/.config/bumpsim/vehicles].
-    #[arg(long, value_name = "DIR")]
+    /// Directory of user vehicle files: the terminal UI lists them beside the categories and its
+    /// vehicle form saves there; every command takes a vehicle of it by name (--vehicle
+    /// my-car) [default: the platform's config directory, e.g. ~/.config/bumpsim/vehicles].
+    #[arg(long, value_name = "DIR", global = true)]
     pub vehicles_dir: Option<std::path::PathBuf>,
 }
 
@@ -184,9 +185,11 @@ impl From<ContactArg> for TyreContact {
     }
 }
 
-/// The bump, speed and model options shared by every simulating subcommand.
+/// The bump and model options every command takes (`run`, `compare`, `sweep`, `sensitivity`,
+/// `check`, `validate`): one definition, flattened into each, so that a flag means the same
+/// everywhere. [`BumpArgs::scenario`] turns them into the model's [`Scenario`].
 #[derive(Debug, Clone, Args)]
-pub struct ScenarioArgs {
+pub struct BumpArgs {
     /// A built-in bump preset by name (see `bumpsim bumps`) or a path to a bump .toml file; sets the whole bump.
     #[arg(long, value_name = "NAME|FILE")]
     pub bump: Option<String>,
@@ -214,14 +217,6 @@ pub struct ScenarioArgs {
     /// See the road through the tyre: a rigid circle of the vehicle's tyre_radius_m (default 0.30 m) rolling over the bump, instead of the paper's point contact.
     #[arg(long)]
     pub enveloping: bool,
-    /// Vehicle speed, above 0 and at most 300 km/h; km/h unless a unit is given (50, 13.9m/s, 30mph).
-    #[arg(
-        long,
-        value_name = "SPEED",
-        default_value = "50",
-        allow_hyphen_values = true
-    )]
-    pub speed: String,
     /// Road input, time step, parameter overrides and low-pass.
     #[command(flatten)]
     pub model: ModelArgs,
@@ -230,8 +225,67 @@ pub struct ScenarioArgs {
     pub tyre_contact: ContactArg,
 }
 
-/// The model options every simulating command takes; `bumpsim validate` takes them alone, its
-/// bumps and speeds coming from the table.
+/// A bump as the command line gave it: the bump, and the preset it came from (`--bump`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GivenBump {
+    /// The bump.
+    pub bump: Bump,
+    /// The preset or bump file named by `--bump`, with its design speed.
+    pub preset: Option<bumps::BumpPreset>,
+}
+
+/// The bump, model and speed options of the commands that simulate at one speed (`run`,
+/// `compare`, `sweep`, `sensitivity`).
+#[derive(Debug, Clone, Args)]
+pub struct ScenarioArgs {
+    /// The bump and model options.
+    #[command(flatten)]
+    pub road: BumpArgs,
+    /// Vehicle speed, above 0 and at most 300 km/h; km/h unless a unit is given (50, 13.9m/s, 30mph).
+    #[arg(
+        long,
+        value_name = "SPEED",
+        default_value = "50",
+        allow_hyphen_values = true
+    )]
+    pub speed: String,
+}
+
+impl ScenarioArgs {
+    /// The scenario for one vehicle at `--speed`; every value is parsed and checked.
+    pub fn scenario(&self, vehicle: Vehicle) -> Result<Scenario> {
+        if self.speed.contains(':') {
+            return Err(range_refused("speed", &self.speed));
+        }
+        let speed_mps = units::parse_speed_mps("speed", &self.speed)?;
+        self.road.scenario(vehicle, speed_mps)
+    }
+}
+
+fn range_refused(field: &str, text: &str) -> Error {
+    Error::input(
+        field,
+        format!("`{text}` is a range; ranges (start:stop:step) are for `bumpsim sweep`"),
+    )
+}
+
+/// Where the command line finds vehicles: the categories, vehicle files by path, and the
+/// vehicles saved in the vehicles directory (`--vehicles-dir`, by default the one the terminal
+/// UI saves to), by name.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Context {
+    /// The vehicles directory searched for a name that is neither a category nor a file.
+    pub vehicles_dir: Option<std::path::PathBuf>,
+}
+
+impl Context {
+    /// A category, a vehicle file, or a vehicle of the vehicles directory by name.
+    pub fn vehicle(&self, spec: &str) -> Result<Vehicle> {
+        presets::resolve_vehicle_in(spec, self.vehicles_dir.as_deref())
+    }
+}
+
+/// The model options every command takes, part of [`BumpArgs`].
 #[derive(Debug, Clone, Args)]
 pub struct ModelArgs {
     /// Road input for the circular bump: the exact arc, or the paper's N-segment discretization.
@@ -262,6 +316,7 @@ impl ModelArgs {
                 .map(|text| units::parse_time_s("time step", text))
                 .transpose()?,
             lowpass_hz: parse_lowpass(self.lowpass.as_deref())?,
+            ..ModelOptions::default()
         })
     }
 }
@@ -269,11 +324,15 @@ impl ModelArgs {
 /// `bumpsim validate`.
 #[derive(Debug, Clone, Args)]
 pub struct ValidateArgs {
-    /// A category (A, C, D, E) or a path to a vehicle .toml file [default: the table's vehicle, D].
+    /// A category (A, C, D, E), a path to a vehicle .toml file or a saved vehicle's name [default: the table's vehicle, D for the paper's].
     #[arg(long, value_name = "VEHICLE")]
     pub vehicle: Option<String>,
+    /// Your own measured cases: a TOML file in the schema of presets/validation/paper-table3.toml (see docs/file-formats.md) [default: the paper's Table 3].
+    #[arg(long, value_name = "FILE")]
+    pub cases: Option<std::path::PathBuf>,
+    /// The model options, for every case; each case gives its own bump and speed, so the bump flags (--bump, --shape, --length, …) are refused here.
     #[command(flatten)]
-    pub model: ModelArgs,
+    pub road: BumpArgs,
     /// Output: a readable table with the summary, a JSON report, or one CSV row per case.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
@@ -282,7 +341,7 @@ pub struct ValidateArgs {
 /// `bumpsim run`.
 #[derive(Debug, Clone, Args)]
 pub struct RunArgs {
-    /// A category (A, C, D, E) or a path to a vehicle .toml file.
+    /// A category (A, C, D, E), a path to a vehicle .toml file, or the name of a vehicle in --vehicles-dir.
     #[arg(long, value_name = "VEHICLE", default_value = "C")]
     pub vehicle: String,
     #[command(flatten)]
@@ -295,7 +354,7 @@ pub struct RunArgs {
 /// `bumpsim compare`.
 #[derive(Debug, Clone, Args)]
 pub struct CompareArgs {
-    /// Comma-separated categories or vehicle files.
+    /// Comma-separated categories, vehicle files or names of vehicles in --vehicles-dir.
     #[arg(
         long,
         value_name = "LIST",
@@ -327,7 +386,7 @@ pub enum ListFormat {
     Json,
 }
 
-impl ScenarioArgs {
+impl BumpArgs {
     /// The profile mode from `--profile` and `--points`.
     pub fn profile_mode(&self) -> Result<ProfileMode> {
         profile_mode(self.model.profile, self.model.points.as_deref())
@@ -339,17 +398,58 @@ impl ScenarioArgs {
         parse_lowpass(self.model.lowpass.as_deref())
     }
 
-    /// The bump from `--bump`, or from `--shape` and its inputs; every value is parsed and
-    /// checked.
-    pub fn bump(&self) -> Result<Bump> {
-        let given: Vec<(InputKey, bool)> = vec![
+    /// The flags that set the bump's geometry (`--bump`, `--shape` and its inputs), as given.
+    pub fn geometry_flags(&self) -> Vec<&'static str> {
+        let mut flags = Vec::new();
+        if self.bump.is_some() {
+            flags.push("--bump");
+        }
+        if self.shape.is_some() {
+            flags.push("--shape");
+        }
+        for (key, given) in self.given_inputs() {
+            if given {
+                flags.push(flag(key));
+            }
+        }
+        flags
+    }
+
+    fn given_inputs(&self) -> [(InputKey, bool); 6] {
+        [
             (InputKey::LengthM, self.length.is_some()),
             (InputKey::HeightM, self.height.is_some()),
             (InputKey::RampLengthM, self.ramp_length.is_some()),
             (InputKey::PlateauLengthM, self.plateau_length.is_some()),
             (InputKey::RampShape, self.ramp_shape.is_some()),
             (InputKey::File, self.profile_file.is_some()),
-        ];
+        ]
+    }
+
+    /// The bump from `--bump`, or from `--shape` and its inputs; every value is parsed and
+    /// checked.
+    pub fn bump(&self) -> Result<Bump> {
+        Ok(self.given_bump()?.bump)
+    }
+
+    /// The model options of a validation (every option but the bump's geometry).
+    pub fn validation_options(&self) -> Result<ModelOptions> {
+        let mut options = self.model.options()?;
+        options.enveloping = self.enveloping;
+        options.tyre_contact = self.tyre_contact.into();
+        Ok(options)
+    }
+
+    /// The bump with the preset it came from (for its design speed and name).
+    pub fn given_bump(&self) -> Result<GivenBump> {
+        for (field, text) in [("length", &self.length), ("height", &self.height)] {
+            if let Some(text) = text
+                && text.contains(':')
+            {
+                return Err(range_refused(field, text));
+            }
+        }
+        let given = self.given_inputs();
         if let Some(spec) = &self.bump {
             let shape_given = self.shape.is_some().then_some("--shape");
             let input_given = given
@@ -362,7 +462,11 @@ impl ScenarioArgs {
                     format!("--bump sets the whole bump; drop {flag} (or drop --bump)"),
                 ));
             }
-            return Ok(bumps::resolve_bump(spec)?.bump);
+            let preset = bumps::resolve_bump(spec)?;
+            return Ok(GivenBump {
+                bump: preset.bump.clone(),
+                preset: Some(preset),
+            });
         }
         let shape: Shape = match (self.shape, &self.profile_file) {
             (Some(shape), _) => shape.into(),
@@ -384,6 +488,7 @@ impl ScenarioArgs {
                 ));
             }
         }
+        let plain = |bump| GivenBump { bump, preset: None };
         if shape == Shape::Profile {
             let path = self.profile_file.as_deref().ok_or_else(|| {
                 Error::input(
@@ -391,7 +496,7 @@ impl ScenarioArgs {
                     "--shape profile needs --profile-file FILE (a CSV of x,height pairs in metres)",
                 )
             })?;
-            return bumps::load_profile_csv(path);
+            return bumps::load_profile_csv(path).map(plain);
         }
         let mut values: Vec<(InputKey, InputValue)> = Vec::new();
         for (key, text) in [
@@ -411,29 +516,25 @@ impl ScenarioArgs {
                 InputValue::Choice(RampShape::from(ramp).name()),
             ));
         }
-        Bump::from_inputs(shape, &values)
+        Bump::from_inputs(shape, &values).map(plain)
     }
 
-    /// The scenario for one vehicle; every value is parsed and checked.
-    pub fn scenario(&self, vehicle_spec: &str) -> Result<Scenario> {
-        for (field, text) in [
-            ("length", self.length.as_deref().unwrap_or_default()),
-            ("height", self.height.as_deref().unwrap_or_default()),
-            ("speed", self.speed.as_str()),
-        ] {
-            if text.contains(':') {
-                return Err(Error::input(
-                    field,
-                    format!(
-                        "`{text}` is a range; ranges (start:stop:step) are for `bumpsim sweep`"
-                    ),
-                ));
-            }
-        }
-        let mut vehicle = presets::resolve_vehicle(vehicle_spec)?;
+    /// The scenario of `vehicle` (the `--set` overrides applied to it) over the bump at
+    /// `speed_mps`, with every model option; every value is parsed and checked. Every command
+    /// builds its scenarios here.
+    pub fn scenario(&self, vehicle: Vehicle, speed_mps: f64) -> Result<Scenario> {
+        self.scenario_over(vehicle, self.bump()?, speed_mps)
+    }
+
+    /// [`BumpArgs::scenario`] over a bump already read (`bump()`), so that a file is read once
+    /// for many vehicles.
+    pub fn scenario_over(
+        &self,
+        mut vehicle: Vehicle,
+        bump: Bump,
+        speed_mps: f64,
+    ) -> Result<Scenario> {
         apply_overrides(&mut vehicle, &self.model.overrides)?;
-        let bump = self.bump()?;
-        let speed_mps = units::parse_speed_mps("speed", &self.speed)?;
         Scenario::validate_speed(speed_mps)?;
         let mut scenario = Scenario::new(vehicle, bump, self.profile_mode()?, 0.0);
         scenario.speed_mps = speed_mps;
@@ -545,7 +646,7 @@ impl RunArgs {
 /// `bumpsim sweep`.
 #[derive(Debug, Clone, Args)]
 pub struct SweepArgs {
-    /// A category (A, C, D, E) or a path to a vehicle .toml file.
+    /// A category (A, C, D, E), a path to a vehicle .toml file, or the name of a vehicle in --vehicles-dir.
     #[arg(long, value_name = "VEHICLE", conflicts_with = "vehicles")]
     pub vehicle: Option<String>,
     /// Several vehicles, comma-separated [default: D].
@@ -561,7 +662,7 @@ pub struct SweepArgs {
 /// `bumpsim sensitivity`.
 #[derive(Debug, Clone, Args)]
 pub struct SensitivityArgs {
-    /// A category (A, C, D, E) or a path to a vehicle .toml file.
+    /// A category (A, C, D, E), a path to a vehicle .toml file, or the name of a vehicle in --vehicles-dir.
     #[arg(long, value_name = "VEHICLE", default_value = "C")]
     pub vehicle: String,
     #[command(flatten)]
@@ -656,8 +757,8 @@ pub(crate) fn split_range(args: &ScenarioArgs) -> Result<(ScenarioArgs, SweepVar
     let start_text = crate::report::trim_float(values[0]);
     match variable {
         SweepVariable::Speed => base.speed = start_text,
-        SweepVariable::Height => base.height = Some(start_text),
-        SweepVariable::Length => base.length = Some(start_text),
+        SweepVariable::Height => base.road.height = Some(start_text),
+        SweepVariable::Length => base.road.length = Some(start_text),
     }
     Ok((base, variable, values))
 }
@@ -665,8 +766,8 @@ pub(crate) fn split_range(args: &ScenarioArgs) -> Result<(ScenarioArgs, SweepVar
 fn range_text(args: &ScenarioArgs, variable: SweepVariable) -> &str {
     match variable {
         SweepVariable::Speed => &args.speed,
-        SweepVariable::Height => args.height.as_deref().unwrap_or_default(),
-        SweepVariable::Length => args.length.as_deref().unwrap_or_default(),
+        SweepVariable::Height => args.road.height.as_deref().unwrap_or_default(),
+        SweepVariable::Length => args.road.length.as_deref().unwrap_or_default(),
     }
 }
 
@@ -683,19 +784,16 @@ pub(crate) fn parse_step(text: &str) -> Result<f64> {
 /// `bumpsim check`.
 #[derive(Debug, Clone, Args)]
 pub struct CheckArgs {
-    /// Bump length (chord) along the road; metres unless a unit is given (4, 400cm).
-    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
-    pub length: String,
-    /// Bump height at the crest, 1 mm to 1 m and at most length/2; metres unless a unit is given (0.06, 6cm).
-    #[arg(long, value_name = "HEIGHT", allow_hyphen_values = true)]
-    pub height: String,
-    /// The speed the bump is designed for, above 0 and at most 300 km/h; km/h unless a unit is given.
+    /// The bump and model options, as for `run`.
+    #[command(flatten)]
+    pub road: BumpArgs,
+    /// The speed the bump is designed for, above 0 and at most 300 km/h; km/h unless a unit is given [default: the --bump preset's design speed, when it has one].
     #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
-    pub design_speed: String,
+    pub design_speed: Option<String>,
     /// The legal speed of the road, at least the design speed; default the design speed + 20 km/h.
     #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
     pub legal_speed: Option<String>,
-    /// Comma-separated categories or vehicle files.
+    /// Comma-separated categories, vehicle files or saved vehicles' names.
     #[arg(
         long,
         value_name = "LIST",
@@ -711,7 +809,7 @@ pub struct CheckArgs {
         allow_hyphen_values = true
     )]
     pub discomfort_limit: String,
-    /// Spacing of the speeds checked for lift-off and stop strikes, from this value up to the legal speed; km/h unless a unit is given.
+    /// Spacing of the speeds checked for lift-off and stop strikes, from this value up to the legal speed; km/h unless a unit is given. The crossing speeds are bisected from these to 0.1 km/h.
     #[arg(
         long,
         value_name = "SPEED",
@@ -719,18 +817,6 @@ pub struct CheckArgs {
         allow_hyphen_values = true
     )]
     pub speed_step: String,
-    /// Road input: the exact arc, or the paper's N-segment discretization.
-    #[arg(long, value_enum, default_value_t = ProfileArg::Exact)]
-    pub profile: ProfileArg,
-    /// Segments per half of the bump for --profile paper (1 to 10000).
-    #[arg(long, value_name = "N", allow_hyphen_values = true)]
-    pub points: Option<String>,
-    /// Override one vehicle parameter for every vehicle (front.bump_travel_m=0.1); repeatable.
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub overrides: Vec<String>,
-    /// Tyre model: the paper's linear tyre, or one that cannot pull.
-    #[arg(long, value_enum, default_value_t = ContactArg::Linear)]
-    pub tyre_contact: ContactArg,
     /// Output: a readable report or one JSON document. Exit status 0 when every check passes, 1 when one fails.
     #[arg(long, value_enum, default_value_t = CheckFormat::Table)]
     pub format: CheckFormat,

@@ -16,6 +16,7 @@ use crate::model::studies::validation;
 use crate::presets;
 use crate::progress::Progress;
 use crate::report;
+use crate::report::check::DesignSpeedFrom;
 use crate::report::sweep::StreamError;
 use crate::report::types::{CheckReport, RunReport, ValidationJson};
 use crate::units;
@@ -33,10 +34,10 @@ pub(super) enum Output {
 pub(super) type StreamWriter =
     Box<dyn FnOnce(&mut dyn Write) -> std::result::Result<(), StreamError>>;
 
-pub(super) fn run(args: &RunArgs) -> Result<Output> {
+pub(super) fn run(args: &RunArgs, context: &Context) -> Result<Output> {
     let run = Run {
-        scenario: args.scenario.scenario(&args.vehicle)?,
-        lowpass_hz: args.scenario.lowpass_hz()?,
+        scenario: args.scenario.scenario(context.vehicle(&args.vehicle)?)?,
+        lowpass_hz: args.scenario.road.lowpass_hz()?,
     };
     let RunOutcome {
         scenario,
@@ -53,18 +54,18 @@ pub(super) fn run(args: &RunArgs) -> Result<Output> {
             &scenario,
             &response,
             &assessment,
-            args.scenario.bump.as_deref(),
+            args.scenario.road.bump.as_deref(),
         )),
         Format::Csv => report::csv::series(&response),
     }))
 }
 
-pub(super) fn compare(args: &CompareArgs) -> Result<Output> {
+pub(super) fn compare(args: &CompareArgs, context: &Context) -> Result<Output> {
     let specs = vehicle_specs(&args.vehicles)?;
-    let lowpass_hz = args.scenario.lowpass_hz()?;
+    let lowpass_hz = args.scenario.road.lowpass_hz()?;
     let scenarios = specs
         .iter()
-        .map(|spec| args.scenario.scenario(spec))
+        .map(|spec| args.scenario.scenario(context.vehicle(spec)?))
         .collect::<Result<Vec<_>>>()?;
     let (mut units, mut samples) = (0.0, 0);
     for scenario in &scenarios {
@@ -116,7 +117,7 @@ pub(super) fn compare(args: &CompareArgs) -> Result<Output> {
             let assessed = assessed(results);
             let reports = assessed
                 .iter()
-                .map(|(s, r, a)| RunReport::new(s, r, a, args.scenario.bump.as_deref()))
+                .map(|(s, r, a)| RunReport::new(s, r, a, args.scenario.road.bump.as_deref()))
                 .collect::<Vec<_>>();
             report::json::to_text(&reports)
         }
@@ -124,7 +125,7 @@ pub(super) fn compare(args: &CompareArgs) -> Result<Output> {
     }))
 }
 
-pub(super) fn sweep(args: &SweepArgs) -> Result<Output> {
+pub(super) fn sweep(args: &SweepArgs, context: &Context) -> Result<Output> {
     let specs: Vec<String> = match (&args.vehicle, args.vehicles.is_empty()) {
         (Some(one), _) => vec![one.clone()],
         (None, false) => args
@@ -147,13 +148,13 @@ pub(super) fn sweep(args: &SweepArgs) -> Result<Output> {
     batch::check_sweep_size(specs.len(), variable, values.len())?;
     let bases = specs
         .iter()
-        .map(|spec| base_args.scenario(spec))
+        .map(|spec| base_args.scenario(context.vehicle(spec)?))
         .collect::<Result<Vec<_>>>()?;
     let plan = batch::SweepPlan {
         bases,
         variable,
         values,
-        lowpass_hz: args.scenario.lowpass_hz()?,
+        lowpass_hz: args.scenario.road.lowpass_hz()?,
     };
     // Every point is checked before the first row is written, so bad input prints nothing.
     let units = plan.check()?;
@@ -202,11 +203,11 @@ fn write_sweep(
     Ok(flushed?)
 }
 
-pub(super) fn sensitivity(args: &SensitivityArgs) -> Result<Output> {
+pub(super) fn sensitivity(args: &SensitivityArgs, context: &Context) -> Result<Output> {
     use crate::model::studies::sensitivity;
     let step = parse_step(&args.step)?;
-    let scenario = args.scenario.scenario(&args.vehicle)?;
-    let lowpass_hz = args.scenario.lowpass_hz()?;
+    let scenario = args.scenario.scenario(context.vehicle(&args.vehicle)?)?;
+    let lowpass_hz = args.scenario.road.lowpass_hz()?;
     // Every moved scenario costs about what the base does.
     let count = sensitivity::scenario_count();
     batch::check_work(
@@ -230,11 +231,9 @@ pub(super) fn sensitivity(args: &SensitivityArgs) -> Result<Output> {
             report::sweep::sensitivity_table(&scenario, &analysis, signal)
                 + &report::lowpass_note(lowpass_hz)
         }
-        Format::Json => {
-            let mut value = report::sweep::sensitivity_json(&scenario, &analysis, signal);
-            value["lowpass_hz"] = serde_json::json!(lowpass_hz);
-            report::json::to_text(&value)
-        }
+        Format::Json => report::json::to_text(&report::sweep::sensitivity_json(
+            &scenario, &analysis, signal, lowpass_hz,
+        )),
         Format::Csv => report::sweep::sensitivity_csv(&analysis, signal),
     }))
 }
@@ -246,11 +245,29 @@ pub(super) fn bumps(args: &BumpsArgs) -> Output {
     })
 }
 
-pub(super) fn validate(args: &ValidateArgs) -> Result<Output> {
-    let table = presets::paper_table3()?;
-    let mut vehicle = presets::resolve_vehicle(args.vehicle.as_deref().unwrap_or(&table.vehicle))?;
-    apply_overrides(&mut vehicle, &args.model.overrides)?;
-    let options = args.model.options()?;
+pub(super) fn validate(args: &ValidateArgs, context: &Context) -> Result<Output> {
+    if let Some(flag) = args.road.geometry_flags().first() {
+        return Err(Error::input(
+            "validate",
+            format!(
+                "{flag} does not apply: each case gives its own bump and speed; write the bump into a cases file (--cases FILE, see docs/file-formats.md)"
+            ),
+        ));
+    }
+    let table = match &args.cases {
+        Some(path) => presets::load_validation_file(path)?,
+        None => presets::paper_table3()?,
+    };
+    let spec = args.vehicle.as_deref().unwrap_or(&table.vehicle);
+    let mut vehicle = match (&args.vehicle, &args.cases) {
+        // The table's vehicle file is read beside the table.
+        (None, Some(path)) => {
+            presets::resolve_table_vehicle(spec, path).or_else(|_| context.vehicle(spec))?
+        }
+        _ => context.vehicle(spec)?,
+    };
+    apply_overrides(&mut vehicle, &args.road.model.overrides)?;
+    let options = args.road.validation_options()?;
     let report = validation::evaluate(&table.rows, &vehicle, &options, &mut Simulator::new())?;
     report.check_finite()?;
     Ok(Output::Text(match args.format {
@@ -260,13 +277,37 @@ pub(super) fn validate(args: &ValidateArgs) -> Result<Output> {
     }))
 }
 
-pub(super) fn check(args: &CheckArgs) -> Result<Output> {
+pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
     let speed_kmh = |field: &str, text: &str| -> Result<f64> {
         Ok(crate::model::scenario::mps_to_kmh(units::parse_speed_mps(
             field, text,
         )?))
     };
-    let design_speed_kmh = speed_kmh("design-speed", &args.design_speed)?;
+    // The bump first: a preset may carry the design speed.
+    let given = args.road.given_bump()?;
+    let preset = given.preset.as_ref();
+    let (design_speed_kmh, design_speed_from) = match (&args.design_speed, preset) {
+        (Some(text), _) => (speed_kmh("design-speed", text)?, DesignSpeedFrom::Option),
+        (None, Some(p)) if p.design_speed_kmh.is_some() => (
+            p.design_speed_kmh.unwrap_or_default(),
+            DesignSpeedFrom::Preset(p.name.clone()),
+        ),
+        (None, Some(p)) => {
+            return Err(Error::input(
+                "design-speed",
+                format!(
+                    "the bump `{}` gives no design speed of its own; add --design-speed SPEED",
+                    p.name
+                ),
+            ));
+        }
+        (None, None) => {
+            return Err(Error::input(
+                "design-speed",
+                "give --design-speed SPEED, or a --bump preset that has one (see `bumpsim bumps`)",
+            ));
+        }
+    };
     let mut criteria = DesignCriteria::new(design_speed_kmh);
     if let Some(text) = &args.legal_speed {
         criteria.legal_speed_kmh = speed_kmh("legal-speed", text)?;
@@ -274,7 +315,7 @@ pub(super) fn check(args: &CheckArgs) -> Result<Output> {
     criteria.speed_step_kmh = speed_kmh("speed-step", &args.speed_step)?;
     criteria.discomfort_limit_mps2 =
         units::parse_acceleration_mps2("discomfort-limit", &args.discomfort_limit)?;
-    criteria.tyre_contact = args.tyre_contact.into();
+    criteria.lowpass_hz = args.road.lowpass_hz()?;
     criteria.validate().map_err(|e| match &e {
         Error::Input { field, .. } => match CRITERIA_OPTIONS.iter().find(|(name, _)| name == field)
         {
@@ -283,40 +324,33 @@ pub(super) fn check(args: &CheckArgs) -> Result<Output> {
         },
         _ => e,
     })?;
-    // The bump, profile and vehicles go through the same parser and checks as `run`.
-    let scenario_args = ScenarioArgs {
-        bump: None,
-        shape: None,
-        length: Some(args.length.clone()),
-        height: Some(args.height.clone()),
-        ramp_length: None,
-        plateau_length: None,
-        ramp_shape: None,
-        profile_file: None,
-        enveloping: false,
-        speed: args.design_speed.clone(),
-        model: ModelArgs {
-            profile: args.profile,
-            points: args.points.clone(),
-            time_step: None,
-            overrides: args.overrides.clone(),
-            lowpass: None,
-        },
-        tyre_contact: args.tyre_contact,
-    };
+    // The bump, profile, model options and vehicles go through the same parser and checks as
+    // `run`.
     let specs = vehicle_specs(&args.vehicles)?;
+    let design_mps = crate::model::scenario::kmh_to_mps(design_speed_kmh);
     let scenarios = specs
         .iter()
-        .map(|spec| scenario_args.scenario(spec))
+        .map(|spec| {
+            args.road
+                .scenario_over(context.vehicle(spec)?, given.bump.clone(), design_mps)
+        })
         .collect::<Result<Vec<_>>>()?;
     let speeds = criteria.speeds_kmh();
     let mut units = 0.0;
     for scenario in &scenarios {
         let mut at = scenario.clone();
+        let mut grid_units = 0.0;
         for &kmh in &speeds {
             at.speed_mps = crate::model::scenario::kmh_to_mps(kmh);
-            units += batch::work_units(&at, None)?;
+            if let Some(cutoff_hz) = criteria.lowpass_hz {
+                // The Nyquist limit depends on each speed's time step.
+                crate::model::filter::Lowpass::new(cutoff_hz, at.time_step_s()?)?;
+            }
+            grid_units += batch::work_units(&at, criteria.lowpass_hz)?;
         }
+        // The bisections of the crossing speeds, at the grid's mean cost.
+        let bisections = design_check::crossing_bisections_at_most(&criteria);
+        units += grid_units * (1.0 + bisections as f64 / speeds.len() as f64);
     }
     batch::check_work(
         "check",
@@ -330,14 +364,9 @@ pub(super) fn check(args: &CheckArgs) -> Result<Output> {
         scenarios
             .par_iter()
             .map_init(Simulator::new, |simulator, s| {
-                design_check::check_vehicle_with_progress(
-                    simulator,
-                    &s.vehicle,
-                    s.bump.clone(),
-                    s.profile,
-                    &criteria,
-                    &|| progress.inc(1),
-                )
+                design_check::check_vehicle_with_progress(simulator, s, &criteria, &|| {
+                    progress.inc(1)
+                })
             })
             .collect::<Vec<_>>()
     }
@@ -347,12 +376,19 @@ pub(super) fn check(args: &CheckArgs) -> Result<Output> {
     // No verdict from a number that is not one.
     crate::finite::ensure_finite("the design check", &checks)?;
     let passed = checks.iter().all(|c| c.passes());
-    let (bump, profile) = (scenarios[0].bump.clone(), scenarios[0].profile);
+    let base = &scenarios[0];
+    let preset_name = args.road.bump.as_deref();
     let text = match args.format {
-        CheckFormat::Table => report::check::table(&bump, profile, &criteria, &checks),
-        CheckFormat::Json => {
-            report::json::to_text(&CheckReport::new(&bump, profile, &criteria, &checks))
+        CheckFormat::Table => {
+            report::check::table(base, &criteria, &design_speed_from, preset_name, &checks)
         }
+        CheckFormat::Json => report::json::to_text(&CheckReport::new(
+            base,
+            &criteria,
+            &design_speed_from,
+            preset_name,
+            &checks,
+        )),
     };
     Ok(Output::Verdict(text, passed))
 }

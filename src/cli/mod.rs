@@ -81,6 +81,9 @@ fn output_failed(e: std::io::Error) -> ExitCode {
 }
 
 fn execute(cli: Cli) -> Result<Output> {
+    let context = Context {
+        vehicles_dir: cli.vehicles_dir.clone().or_else(default_vehicles_dir),
+    };
     match cli.command {
         None if std::io::stdout().is_terminal() && std::io::stdin().is_terminal() => {
             let options = crate::tui::app::Options {
@@ -94,15 +97,15 @@ fn execute(cli: Cli) -> Result<Output> {
         // Not a terminal (a pipe, a script): the default scenario as text.
         None => {
             let args = RunArgs::parse_from_defaults();
-            run(&args)
+            run(&args, &context)
         }
-        Some(Command::Run(args)) => run(&args),
-        Some(Command::Compare(args)) => compare(&args),
-        Some(Command::Sweep(args)) => sweep(&args),
-        Some(Command::Sensitivity(args)) => sensitivity(&args),
-        Some(Command::Validate(args)) => validate(&args),
+        Some(Command::Run(args)) => run(&args, &context),
+        Some(Command::Compare(args)) => compare(&args, &context),
+        Some(Command::Sweep(args)) => sweep(&args, &context),
+        Some(Command::Sensitivity(args)) => sensitivity(&args, &context),
+        Some(Command::Validate(args)) => validate(&args, &context),
         Some(Command::Bumps(args)) => Ok(bumps(&args)),
-        Some(Command::Check(args)) => check(&args),
+        Some(Command::Check(args)) => check(&args, &context),
         Some(Command::Completions { shell }) => generated(Some(shell), None),
         Some(Command::Man { subcommand }) => generated(None, subcommand.as_deref()),
     }

@@ -4,10 +4,121 @@
 use std::fmt::Write;
 
 use crate::model::contact::Wheel;
-use crate::model::road::{Bump, ProfileMode};
 use crate::model::safety::WarningKind;
+use crate::model::scenario::Scenario;
 use crate::model::studies::check::{DesignCriteria, SpeedResult, VehicleCheck};
-use crate::report::{describe_bump, trim_float};
+use crate::model::studies::crossing::{ComfortBoundary, Criterion, Crossing, CrossingSpeeds};
+use crate::report::{describe_road, trim_float};
+
+/// Where the design speed of a check came from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum DesignSpeedFrom {
+    /// `--design-speed`.
+    Option,
+    /// The design speed of the `--bump` preset or file of this name.
+    Preset(String),
+}
+
+impl DesignSpeedFrom {
+    /// `"option"` or `"preset"`, as the JSON report says it.
+    pub fn key(&self) -> &'static str {
+        match self {
+            DesignSpeedFrom::Option => "option",
+            DesignSpeedFrom::Preset(_) => "preset",
+        }
+    }
+
+    /// `--design-speed` or `the design speed of the preset es-crossing-30`.
+    pub fn text(&self) -> String {
+        match self {
+            DesignSpeedFrom::Option => "--design-speed".to_string(),
+            DesignSpeedFrom::Preset(name) => {
+                format!("the design speed of the bump {}", super::printable(name))
+            }
+        }
+    }
+}
+
+/// A crossing in words: `27.3 km/h`, `never up to 50 km/h`, `below 1 km/h`.
+pub fn crossing_text(crossing: &Crossing, range_kmh: [f64; 2]) -> String {
+    match crossing {
+        Crossing::At { from_kmh, .. } => format!("{:.1} km/h", from_kmh),
+        Crossing::NeverInRange => format!("never up to {} km/h", trim_float(range_kmh[1])),
+        Crossing::BelowRange => format!("at or below {} km/h", trim_float(range_kmh[0])),
+    }
+}
+
+/// What a criterion is, in words.
+pub fn criterion_text(criterion: &Criterion) -> String {
+    match criterion {
+        Criterion::LiftOff(wheel) => format!("the {} wheel leaving the road", wheel.name()),
+        Criterion::StopStrike(wheel) => format!("the {} suspension striking a stop", wheel.name()),
+        Criterion::Discomfort(_) => "the discomfort limit".to_string(),
+        Criterion::Comfort(b) => format!("the MTVV reaching {} m/s²", trim_float(b.mtvv_mps2)),
+    }
+}
+
+fn boundary_text(b: &ComfortBoundary) -> String {
+    let mut parts = Vec::new();
+    if let Some(r) = b.starts {
+        parts.push(format!("{} from here", r.label()));
+    }
+    if let Some(r) = b.ends {
+        parts.push(format!("{} up to here", r.label()));
+    }
+    parts.join("; ")
+}
+
+fn crossings_block(out: &mut String, c: &CrossingSpeeds) {
+    let range = c.range_kmh;
+    let _ = writeln!(
+        out,
+        "  crossing speeds (first failure from {} to {} km/h, bisected to {} km/h)",
+        trim_float(range[0]),
+        trim_float(range[1]),
+        trim_float(c.tolerance_kmh)
+    );
+    let limited = match c.comfortable_up_to.limited_by {
+        Some(criterion) => format!("  (limited by {})", criterion_text(&criterion)),
+        None => String::new(),
+    };
+    let up_to = match c.comfortable_up_to.crossing {
+        Crossing::At { from_kmh, .. } => format!("{from_kmh:.1} km/h"),
+        Crossing::NeverInRange => format!("throughout, to {} km/h", trim_float(range[1])),
+        Crossing::BelowRange => format!("not even at {} km/h", trim_float(range[0])),
+    };
+    let _ = writeln!(
+        out,
+        "    {:<32}{up_to}{limited}",
+        "comfortable and safe up to"
+    );
+    for (label, crossing) in [
+        ("front wheel leaves the road", &c.lift_off[0]),
+        ("rear wheel leaves the road", &c.lift_off[1]),
+        ("front stop struck", &c.stop_strike[0]),
+        ("rear stop struck", &c.stop_strike[1]),
+    ] {
+        let _ = writeln!(out, "    {label:<32}{}", crossing_text(crossing, range));
+    }
+    let _ = writeln!(
+        out,
+        "    {:<32}{}",
+        format!("peak beyond {:.3} m/s²", c.discomfort_limit_mps2),
+        crossing_text(&c.discomfort, range)
+    );
+    for comfort in &c.comfort {
+        let _ = writeln!(
+            out,
+            "    {:<32}{:<22}{}",
+            format!(
+                "MTVV reaches {} m/s²",
+                trim_float(comfort.boundary.mtvv_mps2)
+            ),
+            crossing_text(&comfort.crossing, range),
+            boundary_text(&comfort.boundary)
+        );
+    }
+}
 
 fn verdict(pass: bool) -> &'static str {
     if pass { "pass" } else { "FAIL" }
@@ -46,11 +157,13 @@ fn wheels_text(result: &SpeedResult) -> String {
         .join(", ")
 }
 
-/// The readable report.
+/// The readable report; `base` is the first vehicle's scenario (the bump and the model
+/// options, the same for every vehicle), `preset` the `--bump` name or file.
 pub fn table(
-    bump: &Bump,
-    profile: ProfileMode,
+    base: &Scenario,
     criteria: &DesignCriteria,
+    design_speed_from: &DesignSpeedFrom,
+    preset: Option<&str>,
     checks: &[VehicleCheck],
 ) -> String {
     let mut out = String::new();
@@ -58,12 +171,16 @@ pub fn table(
         trim_float(criteria.design_speed_kmh),
         trim_float(criteria.legal_speed_kmh),
     );
-    let _ = writeln!(out, "bump    {}", describe_bump(bump, profile));
+    let named = preset.map_or(String::new(), |p| {
+        format!(" (--bump {})", super::printable(p))
+    });
+    let _ = writeln!(out, "bump    {}{named}", describe_road(base));
     let _ = writeln!(
         out,
-        "speeds  design {design} km/h, legal {legal} km/h; safety checked every {} km/h up to {legal} km/h, {} tyre",
+        "speeds  design {design} km/h (from {}), legal {legal} km/h; safety checked every {} km/h up to {legal} km/h, {} tyre",
+        design_speed_from.text(),
         trim_float(criteria.speed_step_kmh),
-        criteria.tyre_contact.name()
+        base.tyre_contact.name()
     );
     let _ = writeln!(
         out,
@@ -152,7 +269,9 @@ pub fn table(
             format!("no stop struck up to {legal} km/h"),
             verdict(check.suspension_within_travel()),
         );
+        crossings_block(&mut out, &check.crossings);
     }
+    out.push_str(&super::lowpass_note(criteria.lowpass_hz));
     let failed: Vec<String> = checks
         .iter()
         .filter(|c| !c.passes())

@@ -5,20 +5,20 @@ use std::cell::RefCell;
 use std::fmt::Write as _;
 use std::io::Write;
 
-use serde::ser::{Serialize, SerializeMap, SerializeSeq, Serializer};
-use serde_json::{Value, json};
+use serde::ser::{Serialize, SerializeSeq, Serializer};
 
 use crate::batch::SweepRow;
 use crate::error::{Error, Result};
 use crate::model::halfcar::Signal;
 use crate::model::scenario::Scenario;
-use crate::model::studies::sensitivity::{Sensitivity, SensitivityRow};
-use crate::model::studies::sweep::{SweepPoint, SweepVariable};
+use crate::model::studies::sensitivity::Sensitivity;
+use crate::model::studies::sweep::SweepVariable;
 use crate::report::csv::csv_text;
+use crate::report::types::{BumpReport, SensitivityReport, SweepReport, SweepRowReport};
 use crate::report::{describe_bump, describe_road, printable, trim_float};
 
 /// JSON/CSV key of a swept value (`speed_kmh`, `height_m`, `length_m`).
-fn value_key(variable: SweepVariable) -> &'static str {
+pub fn value_key(variable: SweepVariable) -> &'static str {
     variable.input().map_or("speed_kmh", |key| key.as_str())
 }
 
@@ -74,13 +74,17 @@ pub fn write_table(
     // Fixed widths, so that every chunk of rows lines up with the header.
     writeln!(
         out,
-        "{:<10}{:>12}{:>14}{:>12}{:>12}{:>12}",
+        "{:<10}{:>12}{:>14}{:>12}{:>12}{:>12}{:>15}{:>15}{:>15}{:>8}  comfort (ISO 2631-1)",
         "vehicle",
         format!("{} {}", variable.name(), variable.unit()),
         "accel m/s²",
         "pitch deg",
         "front m",
-        "rear m"
+        "rear m",
+        "min load F/R",
+        "air ms F/R",
+        "stop mm F/R",
+        "MTVV",
     )?;
     let names: Vec<String> = bases
         .iter()
@@ -89,21 +93,46 @@ pub fn write_table(
     for row in rows {
         let row = row?;
         let v = row.point.peaks.values();
+        let d = &row.point.verdict;
+        let pair = |values: [f64; 2], scale: f64, digits: usize| {
+            format!(
+                "{:.digits$}/{:.digits$}",
+                values[0] * scale,
+                values[1] * scale
+            )
+        };
         writeln!(
             out,
-            "{:<10}{:>12}{:>14.3}{:>12.3}{:>12.4}{:>12.4}",
+            "{:<10}{:>12}{:>14.3}{:>12.3}{:>12.4}{:>12.4}{:>15}{:>15}{:>15}{:>8.3}  {}",
             names[row.vehicle],
             trim_float(row.point.value),
             v[0],
             v[1],
             v[2],
-            v[3]
+            v[3],
+            pair(d.min_load_ratio, 1.0, 2),
+            pair(d.airborne_s, 1e3, 1),
+            pair(d.stop_excess_m, 1e3, 1),
+            d.mtvv_mps2,
+            d.band
         )?;
     }
     Ok(())
 }
 
-/// The sweep as CSV, `vehicle,<variable>,<four peaks>`, written as the rows come.
+/// The keys of a sweep point's verdict, after the four peaks, in JSON and CSV alike.
+pub const VERDICT_KEYS: [&str; 8] = [
+    "front_min_load_ratio",
+    "rear_min_load_ratio",
+    "front_airborne_s",
+    "rear_airborne_s",
+    "front_stop_excess_m",
+    "rear_stop_excess_m",
+    "mtvv_mps2",
+    "comfort_band",
+];
+
+/// The sweep as CSV, `vehicle,<variable>,<four peaks>,<verdict>`, written as the rows come.
 pub fn write_csv(
     out: &mut impl Write,
     variable: SweepVariable,
@@ -115,33 +144,36 @@ pub fn write_csv(
         header.push(',');
         header.push_str(signal.peak_key());
     }
+    for key in VERDICT_KEYS {
+        header.push(',');
+        header.push_str(key);
+    }
     writeln!(out, "{header}")?;
     let names: Vec<String> = bases.iter().map(|s| csv_text(&s.vehicle.name)).collect();
     for row in rows {
         let row = row?;
         let v = row.point.peaks.values();
+        let d = &row.point.verdict;
         writeln!(
             out,
-            "{},{},{},{},{},{}",
-            names[row.vehicle], row.point.value, v[0], v[1], v[2], v[3]
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            names[row.vehicle],
+            row.point.value,
+            v[0],
+            v[1],
+            v[2],
+            v[3],
+            d.min_load_ratio[0],
+            d.min_load_ratio[1],
+            d.airborne_s[0],
+            d.airborne_s[1],
+            d.stop_excess_m[0],
+            d.stop_excess_m[1],
+            d.mtvv_mps2,
+            csv_text(&d.band.to_string())
         )?;
     }
     Ok(())
-}
-
-/// One JSON row: the vehicle, the value (under `value` and its own key) and the four peaks.
-fn row_value(variable: SweepVariable, vehicle: &str, point: &SweepPoint) -> Value {
-    let mut object = serde_json::Map::new();
-    object.insert("vehicle".into(), json!(vehicle));
-    object.insert("value".into(), json!(point.value));
-    object.insert(value_key(variable).into(), json!(point.value));
-    for signal in Signal::ALL {
-        object.insert(
-            signal.peak_key().into(),
-            json!(point.peaks.of(signal).value),
-        );
-    }
-    Value::Object(object)
 }
 
 /// The sweep as one pretty-printed JSON document, written as the rows come: the variable, what
@@ -169,8 +201,9 @@ pub fn write_json(
     Ok(())
 }
 
-/// The JSON document, serialized with its rows pulled from the iterator one at a time, so that
-/// it is written by the same serializer, byte for byte, as a document held whole.
+/// The JSON document: the typed [`SweepReport`], its rows pulled from the iterator one at a
+/// time as it is serialized, so that it is written by the same serializer, byte for byte, as a
+/// document held whole.
 struct JsonDocument<'a, I> {
     variable: SweepVariable,
     bases: &'a [Scenario],
@@ -183,24 +216,18 @@ struct JsonDocument<'a, I> {
 impl<I: Iterator<Item = Result<SweepRow>>> Serialize for JsonDocument<'_, I> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let base = self.bases.first();
-        let names: Vec<&str> = self.bases.iter().map(|s| s.vehicle.name.as_str()).collect();
-        let mut map = serializer.serialize_map(None)?;
-        map.serialize_entry("variable", self.variable.name())?;
-        map.serialize_entry("unit", self.variable.unit())?;
-        map.serialize_entry(
-            "bump",
-            &base.map(|s| crate::report::types::BumpReport::new(&s.bump, s.profile)),
-        )?;
-        map.serialize_entry(
-            "speed_kmh",
-            &base
+        SweepReport {
+            variable: self.variable.name(),
+            unit: self.variable.unit(),
+            bump: base.map(|s| BumpReport::new(&s.bump, s.profile)),
+            speed_kmh: base
                 .filter(|_| self.variable != SweepVariable::Speed)
                 .map(|s| s.speed_kmh()),
-        )?;
-        map.serialize_entry("vehicles", &names)?;
-        map.serialize_entry("rows", &JsonRows(self))?;
-        map.serialize_entry("lowpass_hz", &self.lowpass_hz)?;
-        map.end()
+            vehicles: self.bases.iter().map(|s| s.vehicle.name.as_str()).collect(),
+            rows: JsonRows(self),
+            lowpass_hz: self.lowpass_hz,
+        }
+        .serialize(serializer)
     }
 }
 
@@ -217,7 +244,11 @@ impl<I: Iterator<Item = Result<SweepRow>>> Serialize for JsonRows<'_, '_, I> {
             match row {
                 Ok(row) => {
                     let vehicle = &document.bases[row.vehicle].vehicle.name;
-                    seq.serialize_element(&row_value(document.variable, vehicle, &row.point))?;
+                    seq.serialize_element(&SweepRowReport::new(
+                        document.variable,
+                        vehicle,
+                        &row.point,
+                    ))?;
                 }
                 Err(e) => {
                     let message = e.to_string();
@@ -299,41 +330,14 @@ pub fn sensitivity_table(scenario: &Scenario, analysis: &Sensitivity, signal: Si
     out
 }
 
-fn row_json(row: &SensitivityRow) -> Value {
-    let changes = |c: Option<[f64; 4]>| {
-        c.map(|c| {
-            let mut object = serde_json::Map::new();
-            for (signal, value) in Signal::ALL.iter().zip(c) {
-                object.insert(signal.peak_key().into(), json!(value));
-            }
-            Value::Object(object)
-        })
-    };
-    json!({
-        "input": row.key,
-        "label": row.label,
-        "unit": row.unit,
-        "base_value": row.base_value,
-        "minus_change_pct": changes(row.minus_pct),
-        "plus_change_pct": changes(row.plus_pct),
-    })
-}
-
-/// The analysis as JSON, rows sorted by influence on `signal`.
-pub fn sensitivity_json(scenario: &Scenario, analysis: &Sensitivity, signal: Signal) -> Value {
-    let mut base = serde_json::Map::new();
-    for (s, v) in Signal::ALL.iter().zip(analysis.base_peaks) {
-        base.insert(s.peak_key().into(), json!(v));
-    }
-    json!({
-        "vehicle": scenario.vehicle.name,
-        "bump": crate::report::types::BumpReport::new(&scenario.bump, scenario.profile),
-        "speed_kmh": scenario.speed_kmh(),
-        "step_pct": analysis.step * 100.0,
-        "sorted_by": signal.peak_key(),
-        "base_peaks": Value::Object(base),
-        "rows": analysis.sorted_by(signal).into_iter().map(row_json).collect::<Vec<_>>(),
-    })
+/// The analysis as its typed JSON report, rows sorted by influence on `signal`.
+pub fn sensitivity_json<'a>(
+    scenario: &'a Scenario,
+    analysis: &'a Sensitivity,
+    signal: Signal,
+    lowpass_hz: Option<f64>,
+) -> SensitivityReport<'a> {
+    SensitivityReport::new(scenario, analysis, signal, lowpass_hz)
 }
 
 /// The analysis as CSV: one row per input, the minus and plus changes of each peak.
@@ -366,7 +370,9 @@ mod tests {
     use super::*;
     use crate::model::metrics::Peaks;
     use crate::model::road::{Bump, ProfileMode};
+    use crate::model::studies::sweep::SweepPoint;
     use crate::presets;
+    use serde_json::json;
     use std::rc::Rc;
 
     /// An output the test can read while it is being written.
@@ -408,7 +414,11 @@ mod tests {
         peaks.vertical_acceleration.value = value / 10.0;
         SweepRow {
             vehicle,
-            point: SweepPoint { value, peaks },
+            point: SweepPoint {
+                value,
+                peaks,
+                verdict: Default::default(),
+            },
         }
     }
 
@@ -489,7 +499,7 @@ mod tests {
             "vehicles": ["A", "E"],
             "rows": rows
                 .iter()
-                .map(|r| row_value(SweepVariable::Height, &bases[r.vehicle].vehicle.name, &r.point))
+                .map(|r| SweepRowReport::new(SweepVariable::Height, &bases[r.vehicle].vehicle.name, &r.point))
                 .collect::<Vec<_>>(),
             "lowpass_hz": 20.0,
         });

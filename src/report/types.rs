@@ -1,5 +1,6 @@
-//! The machine interface as types: what `bumpsim run`, `compare`, `check` and `validate` print
-//! with `--format json` (SPEC §6), one `#[derive(Serialize)]` struct per object.
+//! The machine interface as types: what `bumpsim run`, `compare`, `sweep`, `sensitivity`,
+//! `check` and `validate` print with `--format json` (SPEC §6), one `#[derive(Serialize)]`
+//! struct per object.
 //!
 //! Fields are in the order the keys are printed (serde keeps a struct's order), so the order
 //! of a struct is part of the interface: add fields, never reorder or rename them. A key that
@@ -9,15 +10,21 @@
 use serde::Serialize;
 
 use crate::model::assess::Assessment;
+use crate::model::comfort::ComfortReaction;
+use crate::model::halfcar::Signal;
 use crate::model::metrics::{Oscillation, Peaks};
 use crate::model::response::Response;
 use crate::model::road::{Bump, Geometry, ProfileMode};
 use crate::model::safety::{Interval, TravelLimit, WarningKind, WheelSafety};
 use crate::model::scenario::{Scenario, WheelEvents};
 use crate::model::studies::check::{DesignCriteria, SpeedResult, VehicleCheck};
+use crate::model::studies::crossing::{Crossing, CrossingSpeeds};
+use crate::model::studies::sensitivity::Sensitivity;
+use crate::model::studies::sweep::{SweepPoint, SweepVariable};
 use crate::model::studies::validation::{CaseResult, ValidationReport, ValidationTable};
 use crate::model::vehicle::Vehicle;
 use crate::reference::Table2Row;
+use crate::report::check::DesignSpeedFrom;
 
 /// One value per peak signal, under the signal's key (`peaks`, `peak_times_s`,
 /// `paper_table2`).
@@ -47,6 +54,16 @@ impl SignalValues {
             pitch_deg: p.pitch.time_s,
             front_compression_m: p.front_compression.time_s,
             rear_compression_m: p.rear_compression.time_s,
+        }
+    }
+
+    /// Four values in [`Signal::ALL`] order.
+    pub fn of(values: [f64; 4]) -> SignalValues {
+        SignalValues {
+            vertical_acceleration_mps2: values[0],
+            pitch_deg: values[1],
+            front_compression_m: values[2],
+            rear_compression_m: values[3],
         }
     }
 
@@ -379,24 +396,36 @@ pub struct CheckReport<'a> {
     /// Every check passes for every vehicle.
     pub pass: bool,
     pub vehicles: Vec<VehicleCheckReport<'a>>,
+    /// Where the design speed came from: `"option"` (`--design-speed`) or `"preset"` (the
+    /// `--bump` preset's own).
+    pub design_speed_from: &'static str,
+    /// The `--bump` name or file; `null` without one.
+    pub preset: Option<&'a str>,
+    pub enveloping: bool,
+    pub lowpass_hz: Option<f64>,
 }
 
 impl<'a> CheckReport<'a> {
     pub fn new(
-        bump: &'a Bump,
-        profile: ProfileMode,
+        base: &'a Scenario,
         criteria: &DesignCriteria,
+        design_speed_from: &DesignSpeedFrom,
+        preset: Option<&'a str>,
         checks: &'a [VehicleCheck],
     ) -> CheckReport<'a> {
         CheckReport {
-            bump: BumpReport::new(bump, profile),
+            bump: BumpReport::new(&base.bump, base.profile),
             design_speed_kmh: criteria.design_speed_kmh,
             legal_speed_kmh: criteria.legal_speed_kmh,
             speed_step_kmh: criteria.speed_step_kmh,
             discomfort_limit_mps2: criteria.discomfort_limit_mps2,
-            tyre_contact: criteria.tyre_contact.name(),
+            tyre_contact: base.tyre_contact.name(),
             pass: checks.iter().all(VehicleCheck::passes),
             vehicles: checks.iter().map(VehicleCheckReport::new).collect(),
+            design_speed_from: design_speed_from.key(),
+            preset,
+            enveloping: base.enveloping,
+            lowpass_hz: criteria.lowpass_hz,
         }
     }
 }
@@ -417,6 +446,10 @@ pub struct VehicleCheckReport<'a> {
     pub at_design_speed: SpeedCheckReport,
     pub at_legal_speed: SpeedCheckReport,
     pub speeds: Vec<SpeedCheckReport>,
+    /// The speed up to which the crossing is comfortable and safe (km/h); `null` when nothing
+    /// fails in the range or its lowest speed already fails (see `crossing_speeds`).
+    pub comfortable_up_to_kmh: Option<f64>,
+    pub crossing_speeds: CrossingSpeedsReport,
 }
 
 impl<'a> VehicleCheckReport<'a> {
@@ -434,6 +467,90 @@ impl<'a> VehicleCheckReport<'a> {
             at_design_speed: SpeedCheckReport::new(&c.at_design_speed),
             at_legal_speed: SpeedCheckReport::new(&c.at_legal_speed),
             speeds: c.speeds.iter().map(SpeedCheckReport::new).collect(),
+            comfortable_up_to_kmh: c.crossings.comfortable_up_to_kmh(),
+            crossing_speeds: CrossingSpeedsReport::new(&c.crossings),
+        }
+    }
+}
+
+/// Where one criterion first fails: `status` `"at"` (with `speed_kmh`, the lowest speed found
+/// to fail, and `passes_at_kmh`, the highest below it found to pass), `"never_in_range"` or
+/// `"below_range"` (both speeds `null`).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct CrossingReport {
+    pub status: &'static str,
+    pub speed_kmh: Option<f64>,
+    pub passes_at_kmh: Option<f64>,
+}
+
+impl CrossingReport {
+    pub fn new(c: &Crossing) -> CrossingReport {
+        CrossingReport {
+            status: c.status(),
+            speed_kmh: c.speed_kmh(),
+            passes_at_kmh: match c {
+                Crossing::At { passes_at_kmh, .. } => Some(*passes_at_kmh),
+                _ => None,
+            },
+        }
+    }
+}
+
+/// Where the MTVV first reaches one ISO 2631-1 Annex C boundary.
+#[derive(Debug, Clone, Serialize)]
+pub struct ComfortCrossingReport {
+    pub mtvv_mps2: f64,
+    /// The reaction whose range starts at this value (`null` if none).
+    pub starts: Option<&'static str>,
+    /// The reaction whose range ends at this value (`null` if none).
+    pub ends: Option<&'static str>,
+    #[serde(flatten)]
+    pub crossing: CrossingReport,
+}
+
+/// The crossing speeds of one vehicle (see `model::studies::crossing`).
+#[derive(Debug, Clone, Serialize)]
+pub struct CrossingSpeedsReport {
+    pub range_kmh: [f64; 2],
+    pub tolerance_kmh: f64,
+    pub comfortable_up_to: CrossingReport,
+    /// What limits `comfortable_up_to`: `"discomfort"`, `"front_lift_off"`, `"rear_lift_off"`,
+    /// `"front_stop_strike"`, `"rear_stop_strike"`; `null` when nothing fails in the range.
+    pub comfortable_limited_by: Option<String>,
+    pub front_lift_off: CrossingReport,
+    pub rear_lift_off: CrossingReport,
+    pub front_stop_strike: CrossingReport,
+    pub rear_stop_strike: CrossingReport,
+    pub discomfort_limit_mps2: f64,
+    pub discomfort: CrossingReport,
+    pub comfort: Vec<ComfortCrossingReport>,
+    pub simulated_speeds: usize,
+}
+
+impl CrossingSpeedsReport {
+    pub fn new(c: &CrossingSpeeds) -> CrossingSpeedsReport {
+        CrossingSpeedsReport {
+            range_kmh: c.range_kmh,
+            tolerance_kmh: c.tolerance_kmh,
+            comfortable_up_to: CrossingReport::new(&c.comfortable_up_to.crossing),
+            comfortable_limited_by: c.comfortable_up_to.limited_by.map(|k| k.key()),
+            front_lift_off: CrossingReport::new(&c.lift_off[0]),
+            rear_lift_off: CrossingReport::new(&c.lift_off[1]),
+            front_stop_strike: CrossingReport::new(&c.stop_strike[0]),
+            rear_stop_strike: CrossingReport::new(&c.stop_strike[1]),
+            discomfort_limit_mps2: c.discomfort_limit_mps2,
+            discomfort: CrossingReport::new(&c.discomfort),
+            comfort: c
+                .comfort
+                .iter()
+                .map(|cc| ComfortCrossingReport {
+                    mtvv_mps2: cc.boundary.mtvv_mps2,
+                    starts: cc.boundary.starts.map(ComfortReaction::label),
+                    ends: cc.boundary.ends.map(ComfortReaction::label),
+                    crossing: CrossingReport::new(&cc.crossing),
+                })
+                .collect(),
+            simulated_speeds: c.simulated_speeds,
         }
     }
 }
@@ -622,4 +739,127 @@ pub struct SummaryReport {
     pub max_abs_error_pct: f64,
     pub paper_mean_abs_error_pct: f64,
     pub paper_max_abs_error_pct: f64,
+}
+
+/// What `bumpsim sweep --format json` prints (its rows written as they are computed): the
+/// variable and its unit, the bump and speed at the sweep's first point (`speed_kmh` `null` in a
+/// speed sweep), the vehicles, one [`SweepRowReport`] per point and `lowpass_hz`.
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepReport<'a, R> {
+    pub variable: &'static str,
+    pub unit: &'static str,
+    pub bump: Option<BumpReport<'a>>,
+    pub speed_kmh: Option<f64>,
+    pub vehicles: Vec<&'a str>,
+    pub rows: R,
+    pub lowpass_hz: Option<f64>,
+}
+
+/// One point of a sweep: the vehicle, the value (under `value` and under its own key, one of
+/// `speed_kmh`, `height_m`, `length_m`), the four peaks, and the point's safety and comfort.
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepRowReport<'a> {
+    pub vehicle: &'a str,
+    pub value: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub speed_kmh: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub height_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub length_m: Option<f64>,
+    #[serde(flatten)]
+    pub peaks: SignalValues,
+    pub front_min_load_ratio: f64,
+    pub rear_min_load_ratio: f64,
+    pub front_airborne_s: f64,
+    pub rear_airborne_s: f64,
+    pub front_stop_excess_m: f64,
+    pub rear_stop_excess_m: f64,
+    pub mtvv_mps2: f64,
+    pub comfort_band: String,
+}
+
+impl<'a> SweepRowReport<'a> {
+    pub fn new(
+        variable: SweepVariable,
+        vehicle: &'a str,
+        point: &SweepPoint,
+    ) -> SweepRowReport<'a> {
+        let at = |v: SweepVariable| (variable == v).then_some(point.value);
+        let d = &point.verdict;
+        SweepRowReport {
+            vehicle,
+            value: point.value,
+            speed_kmh: at(SweepVariable::Speed),
+            height_m: at(SweepVariable::Height),
+            length_m: at(SweepVariable::Length),
+            peaks: SignalValues::peaks(&point.peaks),
+            front_min_load_ratio: d.min_load_ratio[0],
+            rear_min_load_ratio: d.min_load_ratio[1],
+            front_airborne_s: d.airborne_s[0],
+            rear_airborne_s: d.airborne_s[1],
+            front_stop_excess_m: d.stop_excess_m[0],
+            rear_stop_excess_m: d.stop_excess_m[1],
+            mtvv_mps2: d.mtvv_mps2,
+            comfort_band: d.band.to_string(),
+        }
+    }
+}
+
+/// What `bumpsim sensitivity --format json` prints.
+#[derive(Debug, Clone, Serialize)]
+pub struct SensitivityReport<'a> {
+    pub vehicle: &'a str,
+    pub bump: BumpReport<'a>,
+    pub speed_kmh: f64,
+    pub step_pct: f64,
+    /// The peak key the rows are sorted by.
+    pub sorted_by: &'static str,
+    pub base_peaks: SignalValues,
+    pub rows: Vec<SensitivityRowReport<'a>>,
+    pub lowpass_hz: Option<f64>,
+}
+
+impl<'a> SensitivityReport<'a> {
+    pub fn new(
+        scenario: &'a Scenario,
+        analysis: &'a Sensitivity,
+        signal: Signal,
+        lowpass_hz: Option<f64>,
+    ) -> SensitivityReport<'a> {
+        SensitivityReport {
+            vehicle: &scenario.vehicle.name,
+            bump: BumpReport::new(&scenario.bump, scenario.profile),
+            speed_kmh: scenario.speed_kmh(),
+            step_pct: analysis.step * 100.0,
+            sorted_by: signal.peak_key(),
+            base_peaks: SignalValues::of(analysis.base_peaks),
+            rows: analysis
+                .sorted_by(signal)
+                .into_iter()
+                .map(|row| SensitivityRowReport {
+                    input: &row.key,
+                    label: &row.label,
+                    unit: &row.unit,
+                    base_value: row.base_value,
+                    minus_change_pct: row.minus_pct.map(SignalValues::of),
+                    plus_change_pct: row.plus_pct.map(SignalValues::of),
+                })
+                .collect(),
+            lowpass_hz,
+        }
+    }
+}
+
+/// One input of a sensitivity analysis: its key, label, unit and base value, and the change of
+/// each peak (% of its base value) when it is lowered and raised by the step (`null` when the
+/// moved value is not allowed).
+#[derive(Debug, Clone, Serialize)]
+pub struct SensitivityRowReport<'a> {
+    pub input: &'a str,
+    pub label: &'a str,
+    pub unit: &'a str,
+    pub base_value: f64,
+    pub minus_change_pct: Option<SignalValues>,
+    pub plus_change_pct: Option<SignalValues>,
 }

@@ -12,12 +12,13 @@ use serde::Serialize;
 
 use crate::error::{Error, Result, at_least, num, require_positive};
 use crate::model::comfort::ComfortBand;
-use crate::model::contact::{TyreContact, Wheel};
-use crate::model::road::bump::{Bump, ProfileMode};
+use crate::model::contact::Wheel;
 use crate::model::safety::WarningKind;
 use crate::model::scenario::{MAX_SPEED_KMH, Scenario, check_speed_kmh};
 use crate::model::simulate::Simulator;
-use crate::model::vehicle::{GRAVITY_MPS2, Vehicle};
+use crate::model::studies::crossing::{self, CrossingSpeeds, SpeedSample};
+use crate::model::studies::run::Run;
+use crate::model::vehicle::GRAVITY_MPS2;
 
 /// Discomfort limit on the peak vertical acceleration, in g (BRRC).
 pub const DEFAULT_DISCOMFORT_LIMIT_G: f64 = 0.5;
@@ -39,8 +40,11 @@ pub struct DesignCriteria {
     pub speed_step_kmh: f64,
     /// Discomfort limit on the peak |vertical acceleration| at the centre of gravity (m/s²).
     pub discomfort_limit_mps2: f64,
-    /// The tyre model.
-    pub tyre_contact: TyreContact,
+    /// Low-pass cutoff (Hz) the peak acceleration is read through, as `run --lowpass` does;
+    /// safety and the ISO measures are read from the motion as simulated.
+    pub lowpass_hz: Option<f64>,
+    /// Bisection tolerance of the crossing speeds (km/h).
+    pub crossing_tolerance_kmh: f64,
 }
 
 impl DesignCriteria {
@@ -51,7 +55,8 @@ impl DesignCriteria {
             legal_speed_kmh: design_speed_kmh + DEFAULT_LEGAL_MARGIN_KMH,
             speed_step_kmh: DEFAULT_SPEED_STEP_KMH,
             discomfort_limit_mps2: DEFAULT_DISCOMFORT_LIMIT_G * GRAVITY_MPS2,
-            tyre_contact: TyreContact::Linear,
+            lowpass_hz: None,
+            crossing_tolerance_kmh: crossing::DEFAULT_TOLERANCE_KMH,
         }
     }
 
@@ -83,6 +88,7 @@ impl DesignCriteria {
             ));
         }
         require_positive("discomfort limit", self.discomfort_limit_mps2, "m/s²")?;
+        require_positive("crossing tolerance", self.crossing_tolerance_kmh, "km/h")?;
         Ok(())
     }
 
@@ -99,6 +105,16 @@ impl DesignCriteria {
         speeds.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
         speeds
     }
+}
+
+/// Most speeds the crossing speeds of one check may add to its grid: for each criterion
+/// (lift-off and stop strike per wheel, the discomfort limit, each ISO 2631-1 boundary), the
+/// halvings of one grid step down to the tolerance.
+pub fn crossing_bisections_at_most(criteria: &DesignCriteria) -> usize {
+    let criteria_count = 5 + crossing::ComfortBoundary::all().len();
+    let ratio = criteria.speed_step_kmh / criteria.crossing_tolerance_kmh;
+    let halvings = ratio.max(1.0).log2().ceil() as usize;
+    criteria_count * halvings
 }
 
 /// What one speed did to the vehicle.
@@ -121,6 +137,9 @@ pub struct SpeedResult {
     /// The smallest margin left to any stop, both wheels, both directions (m); negative when
     /// a stop was struck.
     pub stop_margin_m: f64,
+    /// How far beyond either of its stops each suspension went, front and rear (m); 0 within
+    /// the travel.
+    pub stop_excess_m: [f64; 2],
 }
 
 impl SpeedResult {
@@ -130,6 +149,17 @@ impl SpeedResult {
             .into_iter()
             .filter(|w| self.airborne_s[*w as usize] > 0.0)
             .collect()
+    }
+
+    /// What the crossing-speed criteria read from this speed.
+    pub fn sample(&self) -> SpeedSample {
+        SpeedSample {
+            speed_kmh: self.speed_kmh,
+            peak_acceleration_mps2: self.peak_acceleration_mps2,
+            mtvv_mps2: self.mtvv_mps2,
+            airborne_s: self.airborne_s,
+            stop_excess_m: self.stop_excess_m,
+        }
     }
 }
 
@@ -154,6 +184,8 @@ pub struct VehicleCheck {
     pub stop_strike_from_kmh: Option<f64>,
     /// Every speed checked, in rising order.
     pub speeds: Vec<SpeedResult>,
+    /// The speed at which each criterion first fails, bisected from the speeds checked.
+    pub crossings: CrossingSpeeds,
 }
 
 impl VehicleCheck {
@@ -176,34 +208,33 @@ impl VehicleCheck {
     }
 }
 
-/// Checks one vehicle over a bump against the criteria (which must be valid).
+/// Checks one vehicle over a bump against the criteria (which must be valid): `base` is the
+/// vehicle, bump and model options; its speed is ignored.
 pub fn check_vehicle(
     simulator: &mut Simulator,
-    vehicle: &Vehicle,
-    bump: Bump,
-    profile: ProfileMode,
+    base: &Scenario,
     criteria: &DesignCriteria,
 ) -> Result<VehicleCheck> {
-    check_vehicle_with_progress(simulator, vehicle, bump, profile, criteria, &|| {})
+    check_vehicle_with_progress(simulator, base, criteria, &|| {})
 }
 
-/// [`check_vehicle`], calling `on_speed` after each speed is simulated.
+/// [`check_vehicle`], calling `on_speed` after each speed of the check's grid is simulated.
 pub fn check_vehicle_with_progress(
     simulator: &mut Simulator,
-    vehicle: &Vehicle,
-    bump: Bump,
-    profile: ProfileMode,
+    base: &Scenario,
     criteria: &DesignCriteria,
     on_speed: &dyn Fn(),
 ) -> Result<VehicleCheck> {
-    let mut scenario = Scenario::new(vehicle.clone(), bump, profile, criteria.design_speed_kmh);
-    scenario.tyre_contact = criteria.tyre_contact;
+    let mut scenario = base.clone();
     let mut speeds = Vec::new();
     for speed_kmh in criteria.speeds_kmh() {
         scenario.speed_mps = crate::model::scenario::kmh_to_mps(speed_kmh);
-        let response = simulator.simulate(&scenario)?;
-        let assessment = simulator.assess(vehicle, &response);
-        assessment.check_finite()?;
+        let outcome = Run {
+            scenario: scenario.clone(),
+            lowpass_hz: criteria.lowpass_hz,
+        }
+        .run(simulator)?;
+        let (response, assessment) = (&outcome.response, &outcome.assessment);
         let safety = &assessment.safety;
         let worst_stop = safety
             .warnings()
@@ -211,6 +242,11 @@ pub fn check_vehicle_with_progress(
             .filter(|w| w.kind != WarningKind::Airborne)
             .max_by(|a, b| a.excess_m.total_cmp(&b.excess_m))
             .map(|w| (w.wheel, w.kind, w.excess_m));
+        let excess = |w: &crate::model::safety::WheelSafety| {
+            (-w.bump_stop.margin_m)
+                .max(-w.rebound_stop.margin_m)
+                .max(0.0)
+        };
         speeds.push(SpeedResult {
             speed_kmh,
             peak_acceleration_mps2: response.peaks.vertical_acceleration.value,
@@ -223,9 +259,17 @@ pub fn check_vehicle_with_progress(
                 .iter()
                 .flat_map(|w| [w.bump_stop.margin_m, w.rebound_stop.margin_m])
                 .fold(f64::INFINITY, f64::min),
+            stop_excess_m: [excess(&safety.front), excess(&safety.rear)],
         });
         on_speed();
     }
+    let grid: Vec<SpeedSample> = speeds.iter().map(SpeedResult::sample).collect();
+    let crossings = crossing::from_scan(
+        &grid,
+        criteria.discomfort_limit_mps2,
+        criteria.crossing_tolerance_kmh,
+        &mut |kmh| crossing::sample(simulator, base, criteria.lowpass_hz, kmh),
+    )?;
     let at = |kmh: f64| {
         *speeds
             .iter()
@@ -238,7 +282,7 @@ pub fn check_vehicle_with_progress(
     let first =
         |test: &dyn Fn(&SpeedResult) -> bool| speeds.iter().find(|s| test(s)).map(|s| s.speed_kmh);
     Ok(VehicleCheck {
-        vehicle: vehicle.name.clone(),
+        vehicle: base.vehicle.name.clone(),
         at_design_speed,
         at_legal_speed,
         comfortable_at_design_speed: at_design_speed.peak_acceleration_mps2 <= limit,
@@ -249,6 +293,7 @@ pub fn check_vehicle_with_progress(
         lift_off_from_kmh: first(&|s| !s.airborne_wheels().is_empty()),
         stop_strike_from_kmh: first(&|s| s.worst_stop.is_some()),
         speeds,
+        crossings,
     })
 }
 

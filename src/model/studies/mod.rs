@@ -6,6 +6,7 @@
 //! imports a study.
 
 pub mod check;
+pub mod crossing;
 pub mod run;
 pub mod sensitivity;
 pub mod sweep;

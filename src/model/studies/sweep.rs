@@ -4,9 +4,12 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result};
+use crate::model::assess::Assessment;
+use crate::model::comfort::ComfortBand;
 use crate::model::metrics::Peaks;
 use crate::model::response::Response;
 use crate::model::road::inputs::{InputKey, InputValue};
+use crate::model::safety::WheelSafety;
 use crate::model::scenario::{Scenario, kmh_to_mps};
 use crate::model::simulate::Simulator;
 
@@ -154,6 +157,46 @@ pub struct SweepPoint {
     pub value: f64,
     /// The peaks at that value.
     pub peaks: Peaks,
+    /// The safety and comfort verdict at that value.
+    pub verdict: Verdict,
+}
+
+/// The safety and comfort of one run, as a sweep reports it per point: read from the motion as
+/// simulated (before any low-pass), like the `safety` and `comfort` of `bumpsim run`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct Verdict {
+    /// Smallest tyre load over the static load, front and rear; below 0 with the linear tyre
+    /// where the wheel would have left the road.
+    pub min_load_ratio: [f64; 2],
+    /// Time off the road, front and rear (s).
+    pub airborne_s: [f64; 2],
+    /// How far beyond its bump or rebound stop each suspension went, front and rear (m); 0
+    /// within the travel.
+    pub stop_excess_m: [f64; 2],
+    /// ISO 2631-1 MTVV of the Wk-weighted vertical acceleration (m/s²), the measure the band
+    /// is read from.
+    pub mtvv_mps2: f64,
+    /// ISO 2631-1 Annex C reaction to the MTVV.
+    pub band: ComfortBand,
+}
+
+impl Verdict {
+    /// The verdict of an assessment.
+    pub fn of(assessment: &Assessment) -> Verdict {
+        let s = &assessment.safety;
+        let excess = |w: &WheelSafety| {
+            (-w.bump_stop.margin_m)
+                .max(-w.rebound_stop.margin_m)
+                .max(0.0)
+        };
+        Verdict {
+            min_load_ratio: [s.front.min_load_ratio, s.rear.min_load_ratio],
+            airborne_s: [s.front.airborne_s, s.rear.airborne_s],
+            stop_excess_m: [excess(&s.front), excess(&s.rear)],
+            mtvv_mps2: assessment.comfort.mtvv.value,
+            band: assessment.comfort.band,
+        }
+    }
 }
 
 /// One point of a sweep to run: the swept value as requested and its scenario.
@@ -202,18 +245,48 @@ pub fn run(
     mut keep_going: impl FnMut(usize) -> bool,
 ) -> Result<Option<Vec<SweepPoint>>> {
     let mut response = Response::default();
+    let mut assessment = Assessment::default();
     let mut points = Vec::with_capacity(cases.len());
     for (done, case) in cases.iter().enumerate() {
         if !keep_going(done) {
             return Ok(None);
         }
-        simulator.simulate_into(&case.scenario, &mut response)?;
-        points.push(SweepPoint {
-            value: case.value,
-            peaks: response.peaks,
-        });
+        points.push(point(
+            simulator,
+            &mut response,
+            &mut assessment,
+            case,
+            None,
+        )?);
     }
     Ok(Some(points))
+}
+
+/// Simulates one case into `response`, assesses it into `assessment` (both reused), then
+/// low-passes the acceleration when asked (the peaks only, as `bumpsim run --lowpass`), and
+/// returns the point; every number of it checked to be finite.
+pub fn point(
+    simulator: &mut Simulator,
+    response: &mut Response,
+    assessment: &mut Assessment,
+    case: &SweepCase,
+    lowpass_hz: Option<f64>,
+) -> Result<SweepPoint> {
+    simulator.simulate_into(&case.scenario, response)?;
+    simulator.assess_into(&case.scenario.vehicle, response, assessment);
+    let verdict = Verdict::of(assessment);
+    if let Some(cutoff_hz) = lowpass_hz {
+        response.apply_lowpass(cutoff_hz)?;
+    }
+    let point = SweepPoint {
+        value: case.value,
+        peaks: response.peaks,
+        verdict,
+    };
+    // The series were checked by the simulator; the peaks and the verdict are read off them,
+    // but a row is printed from these, so they are checked too.
+    crate::finite::ensure_finite("the sweep point", &point)?;
+    Ok(point)
 }
 
 #[cfg(test)]

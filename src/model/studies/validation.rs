@@ -12,6 +12,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, require_finite, require_positive};
+use crate::model::contact::TyreContact;
 use crate::model::response::Response;
 use crate::model::road::bump::{Bump, ProfileMode};
 use crate::model::scenario::Scenario;
@@ -135,8 +136,13 @@ pub struct ModelOptions {
     /// Time step (s); `None` lets each case choose (see [`Scenario::time_step_s`]).
     pub time_step_s: Option<f64>,
     /// Cutoff (Hz) of the zero-phase low-pass applied to the simulated acceleration before its
-    /// peak is taken (see [`Response::apply_lowpass`]); `None` for none.
+    /// peak is taken (see [`Response::apply_lowpass`]); `None` for none. A case's own
+    /// `lowpass_hz` takes its place for that case.
     pub lowpass_hz: Option<f64>,
+    /// Tyre enveloping (a rigid circle rolling over the bump) instead of the point contact.
+    pub enveloping: bool,
+    /// The tyre model.
+    pub tyre_contact: TyreContact,
 }
 
 impl Default for ModelOptions {
@@ -146,6 +152,8 @@ impl Default for ModelOptions {
             profile: ProfileMode::Exact,
             time_step_s: None,
             lowpass_hz: None,
+            enveloping: false,
+            tyre_contact: TyreContact::Linear,
         }
     }
 }
@@ -285,6 +293,8 @@ fn evaluate_case(
         case.speed_kmh,
     );
     scenario.time_step_s = options.time_step_s;
+    scenario.enveloping = options.enveloping;
+    scenario.tyre_contact = options.tyre_contact;
     let mut response = simulator.simulate(&scenario)?;
     if let Some(cutoff_hz) = options.lowpass_hz {
         response.apply_lowpass(cutoff_hz)?;

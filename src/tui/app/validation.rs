@@ -65,6 +65,7 @@ impl Validation {
                     profile,
                     time_step_s: None,
                     lowpass_hz: self.lowpass,
+                    ..ModelOptions::default()
                 },
             }),
             Err(message) => Err(Error::input("validation", message.clone())),
