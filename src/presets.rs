@@ -330,7 +330,9 @@ pub fn load_validation_file(path: &Path) -> Result<ValidationTable> {
 ///
 /// Unknown keys are rejected and every value is checked, with the file, line and key named.
 pub fn parse_validation_table(text: &str, path: &Path) -> Result<ValidationTable> {
-    let table: ValidationTable = toml::from_str(text).map_err(|e| toml_error(text, path, &e))?;
+    use crate::model::studies::validation::BumpGiven;
+    let mut table: ValidationTable =
+        toml::from_str(text).map_err(|e| toml_error(text, path, &e))?;
     if table.rows.is_empty() {
         return Err(Error::File {
             path: path.to_path_buf(),
@@ -338,15 +340,57 @@ pub fn parse_validation_table(text: &str, path: &Path) -> Result<ValidationTable
             message: "the table has no [[rows]]; add at least one case".into(),
         });
     }
-    for (index, row) in table.rows.iter().enumerate() {
-        row.validate().map_err(|e| match e {
+    let dir = path.parent().unwrap_or(Path::new(""));
+    for (index, row) in table.rows.iter_mut().enumerate() {
+        let at_key = |e: Error| match e {
             Error::Input { field, message } => Error::File {
                 path: path.to_path_buf(),
                 line: line_of_row_key(text, "rows", index, &field),
                 message: format!("key `{field}` of row {}: {message}", index + 1),
             },
             other => other,
-        })?;
+        };
+        // A preset, a bump file or a profile is read here, relative to this file.
+        match row.bump_given().map_err(at_key)? {
+            BumpGiven::Named => {
+                let spec = row.bump.trim();
+                let beside = dir.join(spec);
+                let looks_like_path = spec.contains('/')
+                    || spec.contains(std::path::MAIN_SEPARATOR)
+                    || spec.ends_with(".toml");
+                let preset = if looks_like_path && Path::new(spec).is_relative() {
+                    crate::bumps::load_bump_file(&beside)
+                } else {
+                    crate::bumps::resolve_bump(spec)
+                };
+                row.resolved = Some(preset.map_err(at_key)?.bump);
+            }
+            BumpGiven::Shape if row.shape.as_deref() == Some("profile") => {
+                let name = row.file.as_deref().ok_or_else(|| {
+                    at_key(Error::input(
+                        "file",
+                        "missing, required for a profile bump (a CSV of x,height pairs in metres)",
+                    ))
+                })?;
+                for key in ["length_m", "height_m", "ramp_length_m", "plateau_length_m"] {
+                    let given = match key {
+                        "length_m" => row.length_m.is_some(),
+                        "height_m" => row.height_m.is_some(),
+                        "ramp_length_m" => row.ramp_length_m.is_some(),
+                        _ => row.plateau_length_m.is_some(),
+                    };
+                    if given || (key == "ramp_length_m" && row.ramp_shape.is_some()) {
+                        return Err(at_key(Error::input(
+                            key,
+                            "does not apply to a profile bump, which takes its points from `file`",
+                        )));
+                    }
+                }
+                row.resolved = Some(crate::bumps::load_profile_csv(&dir.join(name))?);
+            }
+            _ => {}
+        }
+        row.validate().map_err(at_key)?;
     }
     Ok(table)
 }

@@ -32,8 +32,8 @@ fn direct_scenario(case: &bumpsim::MeasuredCase, profile: ProfileMode) -> Scenar
     Scenario::new(
         presets::vehicle("D").unwrap(),
         Bump::Circular {
-            length_m: case.length_cm / 100.0,
-            height_m: case.height_cm / 100.0,
+            length_m: case.length_cm.unwrap() / 100.0,
+            height_m: case.height_cm.unwrap() / 100.0,
         },
         profile,
         case.speed_kmh,
@@ -49,8 +49,18 @@ fn every_row_is_simulated_exactly_as_a_direct_library_call() {
         assert_eq!(&row.case, case);
         // The paper's naming: "10 × 90" is 10 cm high and 90 cm long.
         let (h, l) = case.bump.split_once(" × ").unwrap();
-        assert_eq!(h.parse::<f64>().unwrap(), case.height_cm, "{}", case.bump);
-        assert_eq!(l.parse::<f64>().unwrap(), case.length_cm, "{}", case.bump);
+        assert_eq!(
+            Some(h.parse::<f64>().unwrap()),
+            case.height_cm,
+            "{}",
+            case.bump
+        );
+        assert_eq!(
+            Some(l.parse::<f64>().unwrap()),
+            case.length_cm,
+            "{}",
+            case.bump
+        );
         let direct = simulate(&direct_scenario(case, ProfileMode::Exact)).unwrap();
         assert_eq!(row.response, direct, "{}", case.label());
         assert_eq!(
@@ -70,16 +80,17 @@ fn errors_are_signed_and_computed_from_the_simulated_values() {
         let (sim, meas, paper) = (
             row.simulated_mps2,
             row.case.measured_mps2,
-            row.case.paper_simulated_mps2,
+            row.case.paper_simulated_mps2.unwrap(),
         );
+        let paper_error = row.paper_error_pct.unwrap();
         assert!((row.error_pct - 100.0 * (sim - meas) / meas).abs() < 1e-12);
-        assert!((row.paper_error_pct - 100.0 * (paper - meas) / meas).abs() < 1e-12);
+        assert!((paper_error - 100.0 * (paper - meas) / meas).abs() < 1e-12);
         assert_eq!(row.error_pct > 0.0, sim > meas, "{}", row.case.label());
         // The paper's model sits below every measurement; its printed errors are magnitudes
         // that agree with its own values to within a few tenths of a per cent.
-        assert!(row.paper_error_pct < 0.0);
+        assert!(paper_error < 0.0);
         assert!(
-            (row.case.paper_printed_error_pct - row.paper_error_pct.abs()).abs() < 0.5,
+            (row.case.paper_printed_error_pct.unwrap() - paper_error.abs()).abs() < 0.5,
             "{}",
             row.case.label()
         );
@@ -101,18 +112,20 @@ fn the_summary_is_the_mean_and_maximum_over_the_rows() {
         let paper: Vec<f64> = report
             .rows
             .iter()
-            .map(|r| r.paper_error_pct.abs())
+            .map(|r| r.paper_error_pct.unwrap().abs())
             .collect();
         let s = report.summary;
         assert!((s.mean_abs_error_pct - ours.iter().sum::<f64>() / n).abs() < 1e-12);
-        assert!((s.paper_mean_abs_error_pct - paper.iter().sum::<f64>() / n).abs() < 1e-12);
+        assert!(
+            (s.paper_mean_abs_error_pct.unwrap() - paper.iter().sum::<f64>() / n).abs() < 1e-12
+        );
         assert_eq!(
             s.max_abs_error_pct,
             ours.iter().cloned().fold(0.0, f64::max)
         );
         assert_eq!(
             s.paper_max_abs_error_pct,
-            paper.iter().cloned().fold(0.0, f64::max)
+            Some(paper.iter().cloned().fold(0.0, f64::max))
         );
     }
 }
@@ -256,10 +269,10 @@ fn validate_prints_every_row_the_summary_and_the_peak_counts() {
             .unwrap_or_else(|| panic!("{start}: {text}"));
         for cell in [
             format!("{:.3}", row.simulated_mps2),
-            format!("{:.1}", row.case.paper_simulated_mps2),
+            format!("{:.1}", row.case.paper_simulated_mps2.unwrap()),
             format!("{:.1}", row.case.measured_mps2),
             format!("{:+.1}%", row.error_pct),
-            format!("{:+.1}%", row.paper_error_pct),
+            format!("{:+.1}%", row.paper_error_pct.unwrap()),
             format!("{}/{}", row.front_peak_count(), row.rear_peak_count()),
         ] {
             assert!(line.contains(&cell), "{cell} missing from {line}");
@@ -278,7 +291,7 @@ fn validate_prints_every_row_the_summary_and_the_peak_counts() {
         .unwrap();
     assert!(
         mean.contains(&format!("{:.1}%", s.mean_abs_error_pct))
-            && mean.contains(&format!("{:.1}%", s.paper_mean_abs_error_pct)),
+            && mean.contains(&format!("{:.1}%", s.paper_mean_abs_error_pct.unwrap())),
         "{mean}"
     );
     let max = text.lines().find(|l| l.starts_with("max |error|")).unwrap();
@@ -300,10 +313,13 @@ fn validate_json_holds_rows_and_summary_with_the_library_numbers() {
         assert_eq!(json["bump"], row.case.bump.as_str());
         assert_number(&json["speed_kmh"], row.case.speed_kmh);
         assert_number(&json["simulated_mps2"], row.simulated_mps2);
-        assert_number(&json["paper_simulated_mps2"], row.case.paper_simulated_mps2);
+        assert_number(
+            &json["paper_simulated_mps2"],
+            row.case.paper_simulated_mps2.unwrap(),
+        );
         assert_number(&json["measured_mps2"], row.case.measured_mps2);
         assert_number(&json["error_pct"], row.error_pct);
-        assert_number(&json["paper_error_pct"], row.paper_error_pct);
+        assert_number(&json["paper_error_pct"], row.paper_error_pct.unwrap());
         assert_eq!(json["front_peak_count"], row.front_peak_count());
         assert_eq!(json["rear_peak_count"], row.rear_peak_count());
         assert_number(&json["time_step_s"], row.response.time_step_s);
@@ -317,11 +333,11 @@ fn validate_json_holds_rows_and_summary_with_the_library_numbers() {
     assert_number(&s["max_abs_error_pct"], report.summary.max_abs_error_pct);
     assert_number(
         &s["paper_mean_abs_error_pct"],
-        report.summary.paper_mean_abs_error_pct,
+        report.summary.paper_mean_abs_error_pct.unwrap(),
     );
     assert_number(
         &s["paper_max_abs_error_pct"],
-        report.summary.paper_max_abs_error_pct,
+        report.summary.paper_max_abs_error_pct.unwrap(),
     );
     assert_eq!(v["vehicle"]["name"], "D");
     assert!(v["lowpass"].is_null());

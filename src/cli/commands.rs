@@ -260,10 +260,23 @@ pub(super) fn validate(args: &ValidateArgs, context: &Context) -> Result<Output>
     };
     let spec = args.vehicle.as_deref().unwrap_or(&table.vehicle);
     let mut vehicle = match (&args.vehicle, &args.cases) {
-        // The table's vehicle file is read beside the table.
-        (None, Some(path)) => {
-            presets::resolve_table_vehicle(spec, path).or_else(|_| context.vehicle(spec))?
-        }
+        // The table's vehicle file is read beside the table, a name among the categories and
+        // the saved vehicles; a failure names the file and line of the `vehicle` key.
+        (None, Some(path)) => presets::resolve_table_vehicle(spec, path)
+            .or_else(|e| match e {
+                Error::Input { .. } => context.vehicle(spec),
+                other => Err(other),
+            })
+            .map_err(|e| match e {
+                Error::Input { message, .. } => Error::File {
+                    path: path.clone(),
+                    line: crate::files::read_text(path, "validation file")
+                        .ok()
+                        .and_then(|text| presets::line_of_key(&text, "vehicle")),
+                    message: format!("key `vehicle`: {message}"),
+                },
+                other => other,
+            })?,
         _ => context.vehicle(spec)?,
     };
     apply_overrides(&mut vehicle, &args.road.model.overrides)?;

@@ -615,7 +615,7 @@ pub struct ValidationJson<'a> {
     pub lowpass: Option<LowpassSetting>,
     pub error_definition: &'static str,
     pub peak_count_definition: String,
-    pub rows: Vec<CaseReport<'a>>,
+    pub rows: Vec<CaseReport>,
     pub summary: SummaryReport,
 }
 
@@ -672,8 +672,8 @@ pub struct LowpassSetting {
 
 /// One measured case beside our simulation and the paper's.
 #[derive(Debug, Clone, Serialize)]
-pub struct CaseReport<'a> {
-    pub bump: &'a str,
+pub struct CaseReport {
+    pub bump: String,
     pub height_cm: f64,
     pub length_cm: f64,
     pub height_m: f64,
@@ -684,11 +684,12 @@ pub struct CaseReport<'a> {
     pub simulated_mps2: f64,
     pub simulated_time_s: f64,
     pub unfiltered_simulated_mps2: Option<f64>,
-    pub paper_simulated_mps2: f64,
+    /// `null` for a case without the paper's figures (a user's own).
+    pub paper_simulated_mps2: Option<f64>,
     pub measured_mps2: f64,
     pub error_pct: f64,
-    pub paper_error_pct: f64,
-    pub paper_printed_error_pct: f64,
+    pub paper_error_pct: Option<f64>,
+    pub paper_printed_error_pct: Option<f64>,
     pub peak_count: usize,
     pub front_peak_count: usize,
     pub rear_peak_count: usize,
@@ -696,17 +697,25 @@ pub struct CaseReport<'a> {
     pub paper_rear_peak_count: Option<usize>,
     pub band_mps2: f64,
     pub settling_time_s: Option<f64>,
+    /// The bump's shape (`"circular"` for the paper's cases).
+    pub shape: &'static str,
+    /// The low-pass applied to this case (Hz): its own `lowpass_hz`, or `--lowpass`.
+    pub lowpass_hz: Option<f64>,
 }
 
-impl<'a> CaseReport<'a> {
-    pub fn new(row: &'a CaseResult) -> CaseReport<'a> {
+impl CaseReport {
+    pub fn new(row: &CaseResult) -> CaseReport {
         let case = &row.case;
         let response = &row.response;
         let o = &response.oscillation;
         CaseReport {
-            bump: &case.bump,
-            height_cm: case.height_cm,
-            length_cm: case.length_cm,
+            bump: case.name(),
+            height_cm: case
+                .height_cm
+                .unwrap_or(row.scenario.bump.height_m() * 100.0),
+            length_cm: case
+                .length_cm
+                .unwrap_or(row.scenario.bump.length_m() * 100.0),
             height_m: row.scenario.bump.height_m(),
             length_m: row.scenario.bump.length_m(),
             speed_kmh: case.speed_kmh,
@@ -727,6 +736,8 @@ impl<'a> CaseReport<'a> {
             paper_rear_peak_count: case.paper_rear_peak_count,
             band_mps2: o.band_mps2,
             settling_time_s: o.settling_time_s,
+            shape: row.scenario.bump.shape().name(),
+            lowpass_hz: row.lowpass_hz,
         }
     }
 }
@@ -737,8 +748,9 @@ pub struct SummaryReport {
     pub rows: usize,
     pub mean_abs_error_pct: f64,
     pub max_abs_error_pct: f64,
-    pub paper_mean_abs_error_pct: f64,
-    pub paper_max_abs_error_pct: f64,
+    /// Over the cases with the paper's figures; `null` when none has them.
+    pub paper_mean_abs_error_pct: Option<f64>,
+    pub paper_max_abs_error_pct: Option<f64>,
 }
 
 /// What `bumpsim sweep --format json` prints (its rows written as they are computed): the

@@ -21,8 +21,14 @@ pub fn peak_count_definition() -> String {
 }
 
 /// A printed error that differs from the one its own values give by more than its rounding.
-fn misprinted(row: &CaseResult) -> bool {
-    (row.case.paper_printed_error_pct - row.paper_error_pct.abs()).abs() > 0.1
+fn misprinted(row: &CaseResult) -> Option<(f64, f64)> {
+    let (printed, computed) = (row.case.paper_printed_error_pct?, row.paper_error_pct?);
+    ((printed - computed.abs()).abs() > 0.1).then_some((printed, computed.abs()))
+}
+
+/// A value, or `–` where there is none, right-aligned in `width`.
+fn or_dash(value: Option<f64>, width: usize, format: impl Fn(f64) -> String) -> String {
+    format!("{:>width$}", value.map_or("–".to_string(), format))
 }
 
 /// `0.125–0.5 ms` over the rows, or one value when they agree.
@@ -42,7 +48,21 @@ fn time_steps(report: &ValidationReport) -> String {
 /// the columns mean.
 pub fn table(table: &ValidationTable, report: &ValidationReport) -> String {
     let mut out = String::new();
-    let filtered = report.options.lowpass_hz.is_some();
+    let filtered = report.rows.iter().any(|r| r.response.lowpass.is_some());
+    // The paper's naming fits 11 columns; a preset's name or a label may need more.
+    let paper_style = report.rows.iter().all(|r| r.case.height_cm.is_some());
+    let name_width = report
+        .rows
+        .iter()
+        .map(|r| r.case.name().chars().count() + 1)
+        .max()
+        .unwrap_or(0)
+        .max(11);
+    let title = if table.title.is_empty() {
+        "measured cases"
+    } else {
+        &table.title
+    };
     let vehicle = &report.vehicle;
     let profile = match report.options.profile {
         ProfileMode::Exact => "exact profile".to_string(),
@@ -55,7 +75,7 @@ pub fn table(table: &ValidationTable, report: &ValidationReport) -> String {
     } else {
         " (automatic)"
     };
-    let _ = writeln!(out, "{}", table.title);
+    let _ = writeln!(out, "{}", printable(title));
     push_wrapped(
         &mut out,
         "vehicle",
@@ -66,30 +86,39 @@ pub fn table(table: &ValidationTable, report: &ValidationReport) -> String {
             time_steps(report)
         ),
     );
-    let filter = match report.options.lowpass_hz {
+    let own_filters = report.rows.iter().any(|r| r.case.lowpass_hz.is_some());
+    let mut filter = match report.options.lowpass_hz {
         Some(hz) => format!(
             "simulated acceleration low-passed at {} Hz ({LOWPASS_DESCRIPTION}) before its peak and peaks are taken",
             trim_float(hz)
+        ),
+        None if own_filters => format!(
+            "simulated acceleration low-passed ({LOWPASS_DESCRIPTION}) where a case gives its lowpass_hz"
         ),
         None => {
             "none on the simulated acceleration (the measured peaks are filtered; see --lowpass)"
                 .to_string()
         }
     };
+    if own_filters && report.options.lowpass_hz.is_some() {
+        filter.push_str("; a case's own lowpass_hz in its place");
+    }
     push_wrapped(&mut out, "filter", &filter);
     out.push('\n');
 
     let raw_width = if filtered { 11 } else { 0 };
     let _ = writeln!(
         out,
-        "{:<19}{:^w$}   {:^17}   {:^15}",
+        "{:<lead$}{:^w$}   {:^17}   {:^15}",
         "",
         "peak vertical accel. (m/s²)",
         "error vs measured",
         "peaks front/rear",
+        lead = name_width + 8,
         w = raw_width + 27
     );
-    let _ = write!(out, "{:<11}{:<8}", "bump (cm)", "speed");
+    let bump_header = if paper_style { "bump (cm)" } else { "bump" };
+    let _ = write!(out, "{bump_header:<name_width$}{:<8}", "speed");
     if filtered {
         let _ = write!(out, "{:>11}", "unfiltered");
     }
@@ -102,12 +131,17 @@ pub fn table(table: &ValidationTable, report: &ValidationReport) -> String {
         let case = &row.case;
         let _ = write!(
             out,
-            "{:<11}{:<8}",
-            case.bump,
+            "{:<name_width$}{:<8}",
+            printable(&case.name()),
             format!("{} km/h", trim_float(case.speed_kmh))
         );
-        if let Some(applied) = &row.response.lowpass {
-            let _ = write!(out, "{:>11.3}", applied.unfiltered_peak.value);
+        if filtered {
+            let raw = row
+                .response
+                .lowpass
+                .as_ref()
+                .map(|a| a.unfiltered_peak.value);
+            let _ = write!(out, "{}", or_dash(raw, 11, |v| format!("{v:.3}")));
         }
         let paper_counts = match (case.paper_front_peak_count, case.paper_rear_peak_count) {
             (Some(front), Some(rear)) => format!("{front}/{rear}"),
@@ -117,56 +151,61 @@ pub fn table(table: &ValidationTable, report: &ValidationReport) -> String {
         };
         let _ = writeln!(
             out,
-            "{:>9.3}{:>8.1}{:>10.1}   {:>+8.1}%{:>+7.1}%   {:>8}{:>7}",
+            "{:>9.3}{}{:>10.1}   {:>+8.1}%{}   {:>8}{:>7}",
             row.simulated_mps2,
-            case.paper_simulated_mps2,
+            or_dash(case.paper_simulated_mps2, 8, |v| format!("{v:.1}")),
             case.measured_mps2,
             row.error_pct,
-            row.paper_error_pct,
+            or_dash(row.paper_error_pct, 8, |v| format!("{v:+.1}%")),
             format!("{}/{}", row.front_peak_count(), row.rear_peak_count()),
             paper_counts,
         );
     }
     let s = &report.summary;
-    let lead = 19 + raw_width + 27 + 3;
+    let lead = name_width + 8 + raw_width + 27 + 3;
     let _ = writeln!(
         out,
-        "{:<lead$}{:>8.1}%{:>7.1}%",
-        "mean |error|", s.mean_abs_error_pct, s.paper_mean_abs_error_pct
+        "{:<lead$}{:>8.1}%{}",
+        "mean |error|",
+        s.mean_abs_error_pct,
+        or_dash(s.paper_mean_abs_error_pct, 8, |v| format!("{v:.1}%"))
     );
     let _ = writeln!(
         out,
-        "{:<lead$}{:>8.1}%{:>7.1}%",
-        "max |error|", s.max_abs_error_pct, s.paper_max_abs_error_pct
+        "{:<lead$}{:>8.1}%{}",
+        "max |error|",
+        s.max_abs_error_pct,
+        or_dash(s.paper_max_abs_error_pct, 8, |v| format!("{v:.1}%"))
     );
 
     out.push('\n');
+    let bump_note = if paper_style {
+        "height × length in cm, the paper's naming; paper: its model and measurement as printed"
+    } else {
+        "the case's bump preset, label or shape; paper: the paper's model where the case gives it (paper_simulated_mps2), else –"
+    };
     let mut notes = vec![
-        (
-            "bump:",
-            "height × length in cm, the paper's naming; paper: its model and measurement as printed"
-                .to_string(),
-        ),
+        ("bump:", bump_note.to_string()),
         (
             "error:",
-            format!(
-                "{ERROR_DEFINITION}, the paper's from its own values (it prints magnitudes)"
-            ),
+            format!("{ERROR_DEFINITION}, the paper's from its own values (it prints magnitudes)"),
         ),
     ];
-    for r in report.rows.iter().filter(|r| misprinted(r)) {
-        notes.push((
-            "",
-            format!(
-                "the paper prints {:.1} % for {}; its values give {:.1} %",
-                r.case.paper_printed_error_pct,
-                r.case.label(),
-                r.paper_error_pct.abs()
-            ),
-        ));
+    for r in &report.rows {
+        if let Some((printed, computed)) = misprinted(r) {
+            notes.push((
+                "",
+                format!(
+                    "the paper prints {printed:.1} % for {}; its values give {computed:.1} %",
+                    r.case.label(),
+                ),
+            ));
+        }
     }
     notes.push(("peaks:", peak_count_definition()));
-    notes.push(("source:", printable(&table.source).into_owned()));
+    if !table.source.is_empty() {
+        notes.push(("source:", printable(&table.source).into_owned()));
+    }
     for (label, text) in notes {
         push_wrapped(&mut out, label, &text);
     }
@@ -212,9 +251,11 @@ pub fn csv(report: &ValidationReport) -> String {
         let _ = writeln!(
             out,
             "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            csv_text(&case.bump),
-            case.height_cm,
-            case.length_cm,
+            csv_text(&case.name()),
+            case.height_cm
+                .unwrap_or(row.scenario.bump.height_m() * 100.0),
+            case.length_cm
+                .unwrap_or(row.scenario.bump.length_m() * 100.0),
             case.speed_kmh,
             row.response.time_step_s,
             row.simulated_mps2,
@@ -224,16 +265,16 @@ pub fn csv(report: &ValidationReport) -> String {
                     .as_ref()
                     .map(|a| a.unfiltered_peak.value.to_string())
             ),
-            case.paper_simulated_mps2,
+            cell(case.paper_simulated_mps2.map(|v| v.to_string())),
             case.measured_mps2,
             row.error_pct,
-            row.paper_error_pct,
-            case.paper_printed_error_pct,
+            cell(row.paper_error_pct.map(|v| v.to_string())),
+            cell(case.paper_printed_error_pct.map(|v| v.to_string())),
             row.front_peak_count(),
             row.rear_peak_count(),
             cell(case.paper_front_peak_count.map(|n| n.to_string())),
             cell(case.paper_rear_peak_count.map(|n| n.to_string())),
-            cell(report.options.lowpass_hz.map(|hz| hz.to_string())),
+            cell(row.lowpass_hz.map(|hz| hz.to_string())),
         );
     }
     out

@@ -95,15 +95,19 @@ fn render_table(
         } else {
             String::new()
         };
+        // A user's own case has no paper figures.
         let text = format!(
-            "{:<8}{:>5}{:>8.3}{:>7.2}{:>7.2}{:>+8.1}{:>+8.1}{peaks}",
-            row.case.bump.replace(" × ", "×"),
+            "{:<8}{:>5}{:>8.3}{:>7}{:>7.2}{:>+8.1}{:>8}{peaks}",
+            row.case.name().replace(" × ", "×"),
             trim_float(row.case.speed_kmh),
             row.simulated_mps2,
-            row.case.paper_simulated_mps2,
+            row.case
+                .paper_simulated_mps2
+                .map_or("–".to_string(), |v| format!("{v:.2}")),
             row.case.measured_mps2,
             row.error_pct,
-            row.paper_error_pct,
+            row.paper_error_pct
+                .map_or("–".to_string(), |v| format!("{v:+.1}")),
         );
         let style = if i == selected {
             theme.selected
@@ -118,8 +122,8 @@ fn render_table(
             "|err| mean {:.1} %, max {:.1} %; paper {:.1} %, {:.1} %",
             s.mean_abs_error_pct,
             s.max_abs_error_pct,
-            s.paper_mean_abs_error_pct,
-            s.paper_max_abs_error_pct
+            s.paper_mean_abs_error_pct.unwrap_or_default(),
+            s.paper_max_abs_error_pct.unwrap_or_default()
         ),
         theme.dim,
     ));
