@@ -47,6 +47,11 @@ const UNITS_PER_CHORD: f64 = 3.0;
 const UNITS_PER_STEP: f64 = 1.0;
 /// Added per time step by the unilateral tyre (≈ 25–40 ns measured).
 const UNILATERAL_UNITS_PER_STEP: f64 = 2.0;
+/// Added per time step by reading safety and comfort off the run (tyre loads, the stop
+/// margins, the Wk filter and the running r.m.s.): a sweep that reads them takes about twice
+/// as long as one that reads only the peaks (`bumpsim sweep` over 4 vehicles, 0.9 m × 10 cm,
+/// 10–110 km/h every 0.5 km/h: 0.73 s of CPU against 0.35 s).
+const ASSESSMENT_UNITS_PER_STEP: f64 = 1.0;
 /// Added per time step by the low-pass filter (≈ 6–10 ns measured).
 const LOWPASS_UNITS_PER_STEP: f64 = 1.0;
 /// Added per time step and wheel on the bump by the enveloping tyre (≈ 1.1–1.2 µs measured:
@@ -76,6 +81,13 @@ pub fn work_units(scenario: &Scenario, lowpass_hz: Option<f64>) -> Result<f64> {
         units += ENVELOPING_UNITS_PER_WHEEL_STEP * wheel_steps;
     }
     Ok(units)
+}
+
+/// [`work_units`] of a scenario whose safety and comfort are read too (`run`, `compare`,
+/// `check`, each point of a sweep).
+pub fn assessed_work_units(scenario: &Scenario, lowpass_hz: Option<f64>) -> Result<f64> {
+    let samples = scenario.run_timing()?.samples as f64;
+    Ok(work_units(scenario, lowpass_hz)? + ASSESSMENT_UNITS_PER_STEP * samples)
 }
 
 /// Refuses a list of more than [`MAX_VEHICLES`] vehicles; `flag` is the option that gave it.
@@ -207,7 +219,7 @@ impl SweepPlan {
                     // The Nyquist limit depends on each point's time step.
                     Lowpass::new(cutoff_hz, case.scenario.time_step_s()?)?;
                 }
-                work_units(&case.scenario, self.lowpass_hz)
+                assessed_work_units(&case.scenario, self.lowpass_hz)
             })
             // Combining left before right keeps the first error in the sweep's order.
             .reduce(
@@ -391,7 +403,7 @@ mod tests {
         let units = good.check().unwrap();
         let one = |kmh| {
             let case = sweep::case(&good.bases[0], SweepVariable::Speed, kmh).unwrap();
-            work_units(&case.scenario, None).unwrap()
+            assessed_work_units(&case.scenario, None).unwrap()
         };
         assert_eq!(units, one(30.0) + one(60.0));
     }
@@ -413,6 +425,7 @@ mod tests {
         let plain = work_units(&base, None).unwrap();
         let samples = base.run_timing().unwrap().samples as f64;
         assert_eq!(plain, UNITS_PER_SCENARIO + samples);
+        assert_eq!(assessed_work_units(&base, None).unwrap(), plain + samples);
         assert_eq!(work_units(&base, Some(20.0)).unwrap(), plain + samples);
         let mut unilateral = base.clone();
         unilateral.tyre_contact = TyreContact::Unilateral;

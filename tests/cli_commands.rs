@@ -297,7 +297,10 @@ fn check_reports_the_crossing_speeds_as_table_and_json() {
     let text = String::from_utf8(bumpsim().args(args).output().unwrap().stdout).unwrap();
     assert!(text.contains("comfortable and safe up to"), "{text}");
     assert!(text.contains(&format!("{up_to:.1} km/h")), "{text}");
-    assert!(text.contains("MTVV reaches 0.315 m/s²"), "{text}");
+    assert!(
+        text.contains("ISO 2631-1 MTVV reaches         0.315 m/s²"),
+        "{text}"
+    );
 }
 
 fn saved_vehicles_dir() -> tempfile::TempDir {

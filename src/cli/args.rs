@@ -36,7 +36,10 @@ Examples:
   bumpsim sweep --vehicles A,C,D,E --length 0.9 --height 0.1 --speed 10:100:5
   bumpsim sensitivity --vehicle C --step 10%
   bumpsim check --length 4 --height 0.06 --design-speed 30 --vehicles A,C,D,E
+  bumpsim check --bump es-crossing-30      the preset's design speed; crossing speeds to 0.1 km/h
   bumpsim validate --lowpass 20            the paper's Table 3, simulated peaks low-passed at 20 Hz
+  bumpsim validate --cases mine.toml       measured cases of your own (docs/file-formats.md)
+  bumpsim --vehicles-dir cars run --vehicle my-car   a vehicle saved from the terminal UI, by name
   bumpsim bumps                             list the bump presets and shapes";
 
 /// Top-level arguments.

@@ -69,7 +69,7 @@ pub(super) fn compare(args: &CompareArgs, context: &Context) -> Result<Output> {
         .collect::<Result<Vec<_>>>()?;
     let (mut units, mut samples) = (0.0, 0);
     for scenario in &scenarios {
-        units += batch::work_units(scenario, lowpass_hz)?;
+        units += batch::assessed_work_units(scenario, lowpass_hz)?;
         samples += scenario.run_timing()?.samples;
     }
     let advice = "compare fewer vehicles at a time (--vehicles)";
@@ -359,7 +359,7 @@ pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
                 // The Nyquist limit depends on each speed's time step.
                 crate::model::filter::Lowpass::new(cutoff_hz, at.time_step_s()?)?;
             }
-            grid_units += batch::work_units(&at, criteria.lowpass_hz)?;
+            grid_units += batch::assessed_work_units(&at, criteria.lowpass_hz)?;
         }
         // The bisections of the crossing speeds, at the grid's mean cost.
         let bisections = design_check::crossing_bisections_at_most(&criteria);

@@ -7,7 +7,7 @@ use crate::model::contact::Wheel;
 use crate::model::safety::WarningKind;
 use crate::model::scenario::Scenario;
 use crate::model::studies::check::{DesignCriteria, SpeedResult, VehicleCheck};
-use crate::model::studies::crossing::{ComfortBoundary, Criterion, Crossing, CrossingSpeeds};
+use crate::model::studies::crossing::{Criterion, Crossing, CrossingSpeeds};
 use crate::report::{describe_road, trim_float};
 
 /// Where the design speed of a check came from.
@@ -58,22 +58,11 @@ pub fn criterion_text(criterion: &Criterion) -> String {
     }
 }
 
-fn boundary_text(b: &ComfortBoundary) -> String {
-    let mut parts = Vec::new();
-    if let Some(r) = b.starts {
-        parts.push(format!("{} from here", r.label()));
-    }
-    if let Some(r) = b.ends {
-        parts.push(format!("{} up to here", r.label()));
-    }
-    parts.join("; ")
-}
-
 fn crossings_block(out: &mut String, c: &CrossingSpeeds) {
     let range = c.range_kmh;
     let _ = writeln!(
         out,
-        "  crossing speeds (first failure from {} to {} km/h, bisected to {} km/h)",
+        "  crossing speeds (first failure, {}–{} km/h, to {} km/h)",
         trim_float(range[0]),
         trim_float(range[1]),
         trim_float(c.tolerance_kmh)
@@ -92,32 +81,80 @@ fn crossings_block(out: &mut String, c: &CrossingSpeeds) {
         "    {:<32}{up_to}{limited}",
         "comfortable and safe up to"
     );
-    for (label, crossing) in [
-        ("front wheel leaves the road", &c.lift_off[0]),
-        ("rear wheel leaves the road", &c.lift_off[1]),
-        ("front stop struck", &c.stop_strike[0]),
-        ("rear stop struck", &c.stop_strike[1]),
-    ] {
-        let _ = writeln!(out, "    {label:<32}{}", crossing_text(crossing, range));
-    }
+    let pair = |crossings: &[Crossing; 2]| {
+        let [front, rear] = crossings.map(|c| crossing_text(&c, range));
+        if front == rear {
+            format!("front and rear {front}")
+        } else {
+            format!("front {front}, rear {rear}")
+        }
+    };
+    let _ = writeln!(
+        out,
+        "    {:<32}{}",
+        "wheel leaves the road",
+        pair(&c.lift_off)
+    );
+    let _ = writeln!(out, "    {:<32}{}", "stop struck", pair(&c.stop_strike));
     let _ = writeln!(
         out,
         "    {:<32}{}",
         format!("peak beyond {:.3} m/s²", c.discomfort_limit_mps2),
         crossing_text(&c.discomfort, range)
     );
-    for comfort in &c.comfort {
-        let _ = writeln!(
-            out,
-            "    {:<32}{:<22}{}",
-            format!(
-                "MTVV reaches {} m/s²",
-                trim_float(comfort.boundary.mtvv_mps2)
-            ),
-            crossing_text(&comfort.crossing, range),
-            boundary_text(&comfort.boundary)
-        );
+    let _ = writeln!(
+        out,
+        "    {:<32}{}",
+        "ISO 2631-1 MTVV reaches",
+        comfort_text(c)
+    );
+}
+
+/// The MTVV boundaries in one line: `0.315 m/s² at 17.1 km/h, 0.5 at 22.2, …; 2 and 2.5 never
+/// up to 50 km/h`.
+fn comfort_text(c: &CrossingSpeeds) -> String {
+    let mut parts = Vec::new();
+    let mut never = Vec::new();
+    for (i, cc) in c.comfort.iter().enumerate() {
+        let b = trim_float(cc.boundary.mtvv_mps2);
+        let b = if parts.is_empty() {
+            format!("{b} m/s²")
+        } else {
+            b
+        };
+        match cc.crossing {
+            Crossing::At { from_kmh, .. } => {
+                let unit = if i == 0 || parts.is_empty() {
+                    " km/h"
+                } else {
+                    ""
+                };
+                parts.push(format!("{b} at {from_kmh:.1}{unit}"));
+            }
+            Crossing::BelowRange => parts.push(format!(
+                "{b} at or below {} km/h",
+                trim_float(c.range_kmh[0])
+            )),
+            Crossing::NeverInRange => never.push(trim_float(cc.boundary.mtvv_mps2)),
+        }
     }
+    let mut text = parts.join(", ");
+    if !never.is_empty() {
+        let list = match never.as_slice() {
+            [one] => one.clone(),
+            [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
+            [] => String::new(),
+        };
+        let unit = if parts.is_empty() { " m/s²" } else { "" };
+        if !text.is_empty() {
+            text.push_str("; ");
+        }
+        text.push_str(&format!(
+            "{list}{unit} never up to {} km/h",
+            trim_float(c.range_kmh[1])
+        ));
+    }
+    text
 }
 
 fn verdict(pass: bool) -> &'static str {
