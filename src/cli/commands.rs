@@ -329,6 +329,8 @@ pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
     criteria.discomfort_limit_mps2 =
         units::parse_acceleration_mps2("discomfort-limit", &args.discomfort_limit)?;
     criteria.lowpass_hz = args.road.lowpass_hz()?;
+    criteria.tyre_contact = args.road.tyre_contact.into();
+    criteria.crossing_tolerance_kmh = Some(crate::model::studies::crossing::DEFAULT_TOLERANCE_KMH);
     criteria.validate().map_err(|e| match &e {
         Error::Input { field, .. } => match CRITERIA_OPTIONS.iter().find(|(name, _)| name == field)
         {
@@ -377,7 +379,7 @@ pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
         scenarios
             .par_iter()
             .map_init(Simulator::new, |simulator, s| {
-                design_check::check_vehicle_with_progress(simulator, s, &criteria, &|| {
+                design_check::check_scenario_with_progress(simulator, s, &criteria, &|| {
                     progress.inc(1)
                 })
             })

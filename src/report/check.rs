@@ -306,7 +306,9 @@ pub fn table(
             format!("no stop struck up to {legal} km/h"),
             verdict(check.suspension_within_travel()),
         );
-        crossings_block(&mut out, &check.crossings);
+        if let Some(crossings) = &check.crossings {
+            crossings_block(&mut out, crossings);
+        }
     }
     out.push_str(&super::lowpass_note(criteria.lowpass_hz));
     let failed: Vec<String> = checks

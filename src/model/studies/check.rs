@@ -11,14 +11,15 @@
 use serde::Serialize;
 
 use crate::error::{Error, Result, at_least, num, require_positive};
-use crate::model::comfort::ComfortBand;
-use crate::model::contact::Wheel;
+use crate::model::comfort::{ComfortBand, ComfortReaction};
+use crate::model::contact::{TyreContact, Wheel};
+use crate::model::road::bump::{Bump, ProfileMode};
 use crate::model::safety::WarningKind;
 use crate::model::scenario::{MAX_SPEED_KMH, Scenario, check_speed_kmh};
 use crate::model::simulate::Simulator;
 use crate::model::studies::crossing::{self, CrossingSpeeds, SpeedSample};
 use crate::model::studies::run::Run;
-use crate::model::vehicle::GRAVITY_MPS2;
+use crate::model::vehicle::{GRAVITY_MPS2, Vehicle};
 
 /// Discomfort limit on the peak vertical acceleration, in g (BRRC).
 pub const DEFAULT_DISCOMFORT_LIMIT_G: f64 = 0.5;
@@ -28,6 +29,18 @@ pub const DEFAULT_LEGAL_MARGIN_KMH: f64 = 20.0;
 pub const DEFAULT_SPEED_STEP_KMH: f64 = 1.0;
 /// Most speeds one check may simulate per vehicle.
 pub const MAX_CHECKED_SPEEDS: usize = 2000;
+
+/// Up to which speed the check demands that no wheel leaves the road and no stop is struck.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SafetySpeed {
+    /// At every speed up to the legal speed: a driver at the legal speed keeps grip (the
+    /// default of `check`).
+    Legal,
+    /// At the design speed only: drivers above it are meant to be punished, and the design is
+    /// judged where it is meant to be crossed (the default of `design`).
+    Design,
+}
 
 /// What the check demands.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -40,11 +53,21 @@ pub struct DesignCriteria {
     pub speed_step_kmh: f64,
     /// Discomfort limit on the peak |vertical acceleration| at the centre of gravity (m/s²).
     pub discomfort_limit_mps2: f64,
+    /// The tyre model of [`check_vehicle`]; [`check_scenario`] takes its scenario's.
+    pub tyre_contact: TyreContact,
+    /// Up to which speed safety is demanded.
+    pub safety_speed: SafetySpeed,
+    /// How "unpleasant at the legal speed" is judged: `None`, the peak acceleration beyond the
+    /// discomfort limit (BRRC); a reaction, the ISO 2631-1 Annex C reaction to the MTVV at the
+    /// legal speed reaching at least it.
+    pub legal_reaction: Option<ComfortReaction>,
     /// Low-pass cutoff (Hz) the peak acceleration is read through, as `run --lowpass` does;
     /// safety and the ISO measures are read from the motion as simulated.
     pub lowpass_hz: Option<f64>,
-    /// Bisection tolerance of the crossing speeds (km/h).
-    pub crossing_tolerance_kmh: f64,
+    /// Bisection tolerance (km/h) of the crossing speeds, bisected from the check's speeds;
+    /// `None` for no crossing speeds (a study that runs many checks, like `design`, spares
+    /// their simulations).
+    pub crossing_tolerance_kmh: Option<f64>,
 }
 
 impl DesignCriteria {
@@ -55,8 +78,19 @@ impl DesignCriteria {
             legal_speed_kmh: design_speed_kmh + DEFAULT_LEGAL_MARGIN_KMH,
             speed_step_kmh: DEFAULT_SPEED_STEP_KMH,
             discomfort_limit_mps2: DEFAULT_DISCOMFORT_LIMIT_G * GRAVITY_MPS2,
+            tyre_contact: TyreContact::Linear,
+            safety_speed: SafetySpeed::Legal,
+            legal_reaction: None,
             lowpass_hz: None,
-            crossing_tolerance_kmh: crossing::DEFAULT_TOLERANCE_KMH,
+            crossing_tolerance_kmh: None,
+        }
+    }
+
+    /// The highest speed at which safety is demanded (km/h).
+    pub fn safety_limit_kmh(&self) -> f64 {
+        match self.safety_speed {
+            SafetySpeed::Legal => self.legal_speed_kmh,
+            SafetySpeed::Design => self.design_speed_kmh,
         }
     }
 
@@ -88,16 +122,20 @@ impl DesignCriteria {
             ));
         }
         require_positive("discomfort limit", self.discomfort_limit_mps2, "m/s²")?;
-        require_positive("crossing tolerance", self.crossing_tolerance_kmh, "km/h")?;
+        if let Some(tolerance) = self.crossing_tolerance_kmh {
+            require_positive("crossing tolerance", tolerance, "km/h")?;
+        }
         Ok(())
     }
 
-    /// The speeds checked: every step up to the legal speed, with the design and legal speeds
+    /// The speeds checked: every step up to the speed safety is demanded at (the legal speed,
+    /// or the design speed with [`SafetySpeed::Design`]), with the design and legal speeds
     /// themselves, in rising order.
     pub fn speeds_kmh(&self) -> Vec<f64> {
+        let top = self.safety_limit_kmh();
         let mut speeds: Vec<f64> = (1..)
             .map(|i| i as f64 * self.speed_step_kmh)
-            .take_while(|&v| v < self.legal_speed_kmh - 1e-9)
+            .take_while(|&v| v < top - 1e-9)
             .collect();
         speeds.push(self.design_speed_kmh);
         speeds.push(self.legal_speed_kmh);
@@ -112,7 +150,10 @@ impl DesignCriteria {
 /// halvings of one grid step down to the tolerance.
 pub fn crossing_bisections_at_most(criteria: &DesignCriteria) -> usize {
     let criteria_count = 5 + crossing::ComfortBoundary::all().len();
-    let ratio = criteria.speed_step_kmh / criteria.crossing_tolerance_kmh;
+    let Some(tolerance) = criteria.crossing_tolerance_kmh else {
+        return 0;
+    };
+    let ratio = criteria.speed_step_kmh / tolerance;
     let halvings = ratio.max(1.0).log2().ceil() as usize;
     criteria_count * halvings
 }
@@ -174,27 +215,29 @@ pub struct VehicleCheck {
     pub at_legal_speed: SpeedResult,
     /// Peak acceleration at the design speed within the discomfort limit.
     pub comfortable_at_design_speed: bool,
-    /// Peak acceleration at the legal speed beyond the discomfort limit.
+    /// Peak acceleration at the legal speed beyond the discomfort limit (or, with
+    /// [`DesignCriteria::legal_reaction`], the MTVV's reaction reaching it).
     pub unpleasant_at_legal_speed: bool,
     /// The lowest speed checked above the design speed whose peak exceeds the limit.
     pub discomfort_from_kmh: Option<f64>,
-    /// The lowest speed at which a wheel left the road.
+    /// The lowest speed, up to the safety limit, at which a wheel left the road.
     pub lift_off_from_kmh: Option<f64>,
-    /// The lowest speed at which a suspension stop was struck.
+    /// The lowest speed, up to the safety limit, at which a suspension stop was struck.
     pub stop_strike_from_kmh: Option<f64>,
     /// Every speed checked, in rising order.
     pub speeds: Vec<SpeedResult>,
-    /// The speed at which each criterion first fails, bisected from the speeds checked.
-    pub crossings: CrossingSpeeds,
+    /// The speed at which each criterion first fails, bisected from the speeds checked; `None`
+    /// when the criteria ask for none.
+    pub crossings: Option<CrossingSpeeds>,
 }
 
 impl VehicleCheck {
-    /// True when no wheel left the road up to the legal speed.
+    /// True when no wheel left the road up to the safety limit.
     pub fn wheels_stay_on_the_road(&self) -> bool {
         self.lift_off_from_kmh.is_none()
     }
 
-    /// True when no stop was struck up to the legal speed.
+    /// True when no stop was struck up to the safety limit.
     pub fn suspension_within_travel(&self) -> bool {
         self.stop_strike_from_kmh.is_none()
     }
@@ -208,18 +251,45 @@ impl VehicleCheck {
     }
 }
 
-/// Checks one vehicle over a bump against the criteria (which must be valid): `base` is the
-/// vehicle, bump and model options; its speed is ignored.
+/// Checks one vehicle over a bump against the criteria (which must be valid), with the
+/// criteria's tyre model and the other model options at their defaults.
 pub fn check_vehicle(
     simulator: &mut Simulator,
-    base: &Scenario,
+    vehicle: &Vehicle,
+    bump: Bump,
+    profile: ProfileMode,
     criteria: &DesignCriteria,
 ) -> Result<VehicleCheck> {
-    check_vehicle_with_progress(simulator, base, criteria, &|| {})
+    check_vehicle_with_progress(simulator, vehicle, bump, profile, criteria, &|| {})
 }
 
 /// [`check_vehicle`], calling `on_speed` after each speed of the check's grid is simulated.
 pub fn check_vehicle_with_progress(
+    simulator: &mut Simulator,
+    vehicle: &Vehicle,
+    bump: Bump,
+    profile: ProfileMode,
+    criteria: &DesignCriteria,
+    on_speed: &dyn Fn(),
+) -> Result<VehicleCheck> {
+    let mut base = Scenario::new(vehicle.clone(), bump, profile, criteria.design_speed_kmh);
+    base.tyre_contact = criteria.tyre_contact;
+    check_scenario_with_progress(simulator, &base, criteria, on_speed)
+}
+
+/// Checks one vehicle over a bump against the criteria (which must be valid): `base` is the
+/// vehicle, the bump and every model option (tyre model, enveloping, time step); its speed is
+/// ignored.
+pub fn check_scenario(
+    simulator: &mut Simulator,
+    base: &Scenario,
+    criteria: &DesignCriteria,
+) -> Result<VehicleCheck> {
+    check_scenario_with_progress(simulator, base, criteria, &|| {})
+}
+
+/// [`check_scenario`], calling `on_speed` after each speed of the check's grid is simulated.
+pub fn check_scenario_with_progress(
     simulator: &mut Simulator,
     base: &Scenario,
     criteria: &DesignCriteria,
@@ -263,13 +333,18 @@ pub fn check_vehicle_with_progress(
         });
         on_speed();
     }
-    let grid: Vec<SpeedSample> = speeds.iter().map(SpeedResult::sample).collect();
-    let crossings = crossing::from_scan(
-        &grid,
-        criteria.discomfort_limit_mps2,
-        criteria.crossing_tolerance_kmh,
-        &mut |kmh| crossing::sample(simulator, base, criteria.lowpass_hz, kmh),
-    )?;
+    let crossings = match criteria.crossing_tolerance_kmh {
+        Some(tolerance) => {
+            let grid: Vec<SpeedSample> = speeds.iter().map(SpeedResult::sample).collect();
+            Some(crossing::from_scan(
+                &grid,
+                criteria.discomfort_limit_mps2,
+                tolerance,
+                &mut |kmh| crossing::sample(simulator, base, criteria.lowpass_hz, kmh),
+            )?)
+        }
+        None => None,
+    };
     let at = |kmh: f64| {
         *speeds
             .iter()
@@ -281,17 +356,23 @@ pub fn check_vehicle_with_progress(
     let limit = criteria.discomfort_limit_mps2;
     let first =
         |test: &dyn Fn(&SpeedResult) -> bool| speeds.iter().find(|s| test(s)).map(|s| s.speed_kmh);
+    let safety_limit = criteria.safety_limit_kmh() + 1e-9;
     Ok(VehicleCheck {
         vehicle: base.vehicle.name.clone(),
         at_design_speed,
         at_legal_speed,
         comfortable_at_design_speed: at_design_speed.peak_acceleration_mps2 <= limit,
-        unpleasant_at_legal_speed: at_legal_speed.peak_acceleration_mps2 > limit,
+        unpleasant_at_legal_speed: match criteria.legal_reaction {
+            None => at_legal_speed.peak_acceleration_mps2 > limit,
+            Some(reaction) => at_legal_speed.band.to >= reaction,
+        },
         discomfort_from_kmh: first(&|s| {
             s.speed_kmh > criteria.design_speed_kmh && s.peak_acceleration_mps2 > limit
         }),
-        lift_off_from_kmh: first(&|s| !s.airborne_wheels().is_empty()),
-        stop_strike_from_kmh: first(&|s| s.worst_stop.is_some()),
+        lift_off_from_kmh: first(&|s| {
+            s.speed_kmh <= safety_limit && !s.airborne_wheels().is_empty()
+        }),
+        stop_strike_from_kmh: first(&|s| s.speed_kmh <= safety_limit && s.worst_stop.is_some()),
         speeds,
         crossings,
     })
@@ -311,6 +392,9 @@ mod tests {
         );
         criteria.speed_step_kmh = 10.0;
         assert_eq!(criteria.speeds_kmh(), vec![10.0, 20.0, 30.0, 40.0, 50.0]);
+        // Safety at the design speed only: the grid stops there, the legal speed is kept.
+        criteria.safety_speed = SafetySpeed::Design;
+        assert_eq!(criteria.speeds_kmh(), vec![10.0, 20.0, 30.0, 50.0]);
     }
 
     #[test]

@@ -7,6 +7,8 @@
 
 pub mod check;
 pub mod crossing;
+pub mod design;
+pub mod map;
 pub mod run;
 pub mod sensitivity;
 pub mod sweep;
