@@ -53,7 +53,7 @@ pub fn criterion_text(criterion: &Criterion) -> String {
     match criterion {
         Criterion::LiftOff(wheel) => format!("the {} wheel leaving the road", wheel.name()),
         Criterion::StopStrike(wheel) => format!("the {} suspension striking a stop", wheel.name()),
-        Criterion::Discomfort(_) => "the discomfort limit".to_string(),
+        Criterion::Discomfort(_) => "discomfort".to_string(),
         Criterion::Comfort(b) => format!("the MTVV reaching {} m/s²", trim_float(b.mtvv_mps2)),
     }
 }
@@ -62,9 +62,7 @@ fn crossings_block(out: &mut String, c: &CrossingSpeeds) {
     let range = c.range_kmh;
     let _ = writeln!(
         out,
-        "  crossing speeds (first failure, {}–{} km/h, to {} km/h)",
-        trim_float(range[0]),
-        trim_float(range[1]),
+        "  crossing speeds (first failure, to {} km/h)",
         trim_float(c.tolerance_kmh)
     );
     let limited = match c.comfortable_up_to.limited_by {
@@ -83,7 +81,9 @@ fn crossings_block(out: &mut String, c: &CrossingSpeeds) {
     );
     let pair = |crossings: &[Crossing; 2]| {
         let [front, rear] = crossings.map(|c| crossing_text(&c, range));
-        if front == rear {
+        if front == rear && crossings[0].speed_kmh().is_none() {
+            front
+        } else if front == rear {
             format!("front and rear {front}")
         } else {
             format!("front {front}, rear {rear}")
