@@ -262,3 +262,38 @@ fn a_gentle_bump_never_fails_in_range_and_is_reported_so() {
     assert_eq!(c.comfortable_up_to.limited_by, None);
     assert_eq!(c.range_kmh, [5.0, 30.0]);
 }
+
+proptest::proptest! {
+    /// For a criterion that fails from a threshold on (a step in speed), the bisection lands in
+    /// the tolerance above the threshold, whatever the threshold, the scan's step and range.
+    #[test]
+    fn bisection_brackets_any_threshold(
+        from in 1.0f64..100.0,
+        span in 1.0f64..100.0,
+        step in 0.2f64..20.0,
+        at in 0.0f64..1.0,
+    ) {
+        let range = SpeedRange { from_kmh: from, to_kmh: from + span, step_kmh: step };
+        let threshold = from + at * span;
+        let sample = |kmh: f64| SpeedSample {
+            speed_kmh: kmh,
+            peak_acceleration_mps2: 0.0,
+            mtvv_mps2: 0.0,
+            airborne_s: [if kmh >= threshold { 0.01 } else { 0.0 }, 0.0],
+            stop_excess_m: [0.0; 2],
+        };
+        let grid: Vec<SpeedSample> = range.speeds_kmh().into_iter().map(sample).collect();
+        let found = bumpsim::model::studies::crossing::from_scan(
+            &grid, 1.0, DEFAULT_TOLERANCE_KMH, &mut |kmh| Ok(sample(kmh)),
+        ).unwrap();
+        match found.lift_off[0] {
+            Crossing::BelowRange => proptest::prop_assert!(threshold <= from),
+            Crossing::At { from_kmh, passes_at_kmh } => {
+                proptest::prop_assert!(passes_at_kmh < threshold && threshold <= from_kmh);
+                proptest::prop_assert!(from_kmh - passes_at_kmh <= DEFAULT_TOLERANCE_KMH);
+            }
+            Crossing::NeverInRange => proptest::prop_assert!(threshold > from + span - 1e-9),
+        }
+        proptest::prop_assert_eq!(found.lift_off[1], Crossing::NeverInRange);
+    }
+}

@@ -628,10 +628,10 @@ mod tests {
             ),
             (
                 MeasuredCase {
-                    length_m: None,
+                    plateau_length_m: None,
                     ..flat.clone()
                 },
-                "length_m",
+                "plateau_length_m",
             ),
             (
                 MeasuredCase {
