@@ -502,3 +502,25 @@ fn bad_cases_files_name_the_file_line_and_key() {
         &["missing.toml"],
     );
 }
+
+#[test]
+fn a_cases_file_asking_for_too_much_work_is_refused_before_it_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("slow.toml");
+    let mut text = String::from("vehicle = \"C\"\n");
+    for _ in 0..300 {
+        text.push_str(
+            "[[rows]]\nshape = \"circular\"\nlength_m = 200.0\nheight_m = 0.1\nspeed_kmh = 1.5\nmeasured_mps2 = 1.0\n",
+        );
+    }
+    std::fs::write(&path, text).unwrap();
+    assert_rejected(
+        &[
+            "validate",
+            "--cases",
+            path.to_str().unwrap(),
+            "--enveloping",
+        ],
+        &["invalid validate", "units of work", "limit of 1e10"],
+    );
+}

@@ -281,6 +281,28 @@ pub(super) fn validate(args: &ValidateArgs, context: &Context) -> Result<Output>
     };
     apply_overrides(&mut vehicle, &args.road.model.overrides)?;
     let options = args.road.validation_options()?;
+    // A file of cases can ask for any amount of work: it is counted before anything runs.
+    let mut units = 0.0;
+    for case in &table.rows {
+        let mut scenario = crate::model::scenario::Scenario::new(
+            vehicle.clone(),
+            case.bump_geometry(),
+            options.profile,
+            case.speed_kmh,
+        );
+        scenario.time_step_s = options.time_step_s;
+        scenario.enveloping = options.enveloping;
+        scenario.tyre_contact = options.tyre_contact;
+        // A case that cannot be built is reported, naming it, by the validation itself.
+        if let Ok(u) = batch::work_units(&scenario, case.lowpass_hz.or(options.lowpass_hz)) {
+            units += u;
+        }
+    }
+    batch::check_work(
+        "validate",
+        units,
+        "split the cases over several files or drop the slowest (a low speed over a long bump)",
+    )?;
     let report = validation::evaluate(&table.rows, &vehicle, &options, &mut Simulator::new())?;
     report.check_finite()?;
     Ok(Output::Text(match args.format {
