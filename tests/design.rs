@@ -4,7 +4,7 @@
 
 mod common;
 
-use bumpsim::model::studies::check::check_vehicle;
+use bumpsim::model::studies::check::check_scenario;
 use bumpsim::model::studies::design::{DesignRequest, FreeDimension, Member, Role, design};
 use bumpsim::{Bump, ProfileMode, RampShape, Scenario, Simulator, presets};
 use common::{assert_rejected, bumpsim};
@@ -128,7 +128,7 @@ fn every_feasible_design_passes_the_check_it_was_found_with() {
                 c.legal_speed_kmh = c.legal_speed_kmh.max(response_kmh);
             }
             let check =
-                check_vehicle(&mut simulator, &request.scenario(m, d.bump.clone()), &c).unwrap();
+                check_scenario(&mut simulator, &request.scenario(m, d.bump.clone()), &c).unwrap();
             match m.role {
                 Role::Calmed => check.passes(),
                 _ => {

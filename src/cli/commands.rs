@@ -69,7 +69,7 @@ pub(super) fn compare(args: &CompareArgs, context: &Context) -> Result<Output> {
         .collect::<Result<Vec<_>>>()?;
     let (mut units, mut samples) = (0.0, 0);
     for scenario in &scenarios {
-        units += batch::work_units(scenario, lowpass_hz)?;
+        units += batch::assessed_work_units(scenario, lowpass_hz)?;
         samples += scenario.run_timing()?.samples;
     }
     let advice = "compare fewer vehicles at a time (--vehicles)";
@@ -281,6 +281,28 @@ pub(super) fn validate(args: &ValidateArgs, context: &Context) -> Result<Output>
     };
     apply_overrides(&mut vehicle, &args.road.model.overrides)?;
     let options = args.road.validation_options()?;
+    // A file of cases can ask for any amount of work: it is counted before anything runs.
+    let mut units = 0.0;
+    for case in &table.rows {
+        let mut scenario = crate::model::scenario::Scenario::new(
+            vehicle.clone(),
+            case.bump_geometry(),
+            options.profile,
+            case.speed_kmh,
+        );
+        scenario.time_step_s = options.time_step_s;
+        scenario.enveloping = options.enveloping;
+        scenario.tyre_contact = options.tyre_contact;
+        // A case that cannot be built is reported, naming it, by the validation itself.
+        if let Ok(u) = batch::work_units(&scenario, case.lowpass_hz.or(options.lowpass_hz)) {
+            units += u;
+        }
+    }
+    batch::check_work(
+        "validate",
+        units,
+        "split the cases over several files or drop the slowest (a low speed over a long bump)",
+    )?;
     let report = validation::evaluate(&table.rows, &vehicle, &options, &mut Simulator::new())?;
     report.check_finite()?;
     Ok(Output::Text(match args.format {
@@ -329,6 +351,8 @@ pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
     criteria.discomfort_limit_mps2 =
         units::parse_acceleration_mps2("discomfort-limit", &args.discomfort_limit)?;
     criteria.lowpass_hz = args.road.lowpass_hz()?;
+    criteria.tyre_contact = args.road.tyre_contact.into();
+    criteria.crossing_tolerance_kmh = Some(crate::model::studies::crossing::DEFAULT_TOLERANCE_KMH);
     criteria.validate().map_err(|e| match &e {
         Error::Input { field, .. } => match CRITERIA_OPTIONS.iter().find(|(name, _)| name == field)
         {
@@ -359,7 +383,7 @@ pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
                 // The Nyquist limit depends on each speed's time step.
                 crate::model::filter::Lowpass::new(cutoff_hz, at.time_step_s()?)?;
             }
-            grid_units += batch::work_units(&at, criteria.lowpass_hz)?;
+            grid_units += batch::assessed_work_units(&at, criteria.lowpass_hz)?;
         }
         // The bisections of the crossing speeds, at the grid's mean cost.
         let bisections = design_check::crossing_bisections_at_most(&criteria);
@@ -377,7 +401,7 @@ pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
         scenarios
             .par_iter()
             .map_init(Simulator::new, |simulator, s| {
-                design_check::check_vehicle_with_progress(simulator, s, &criteria, &|| {
+                design_check::check_scenario_with_progress(simulator, s, &criteria, &|| {
                     progress.inc(1)
                 })
             })

@@ -12,7 +12,7 @@ use crate::model::studies::design::{
     Blocker, DesignOutcome, DesignRequest, DesignResult, FreeDimension, Margins, MemberResult, Role,
 };
 use crate::model::vehicle::GRAVITY_MPS2;
-use crate::report::types::BumpReport;
+use crate::report::types::{BumpReport, CrossingSpeedsReport};
 use crate::report::{describe_bump, printable, trim_float};
 
 fn role_text(role: Role) -> String {
@@ -282,7 +282,17 @@ struct DesignJson<'a> {
     pareto: bool,
     margins: &'a Margins,
     smallest_margin: f64,
-    vehicles: &'a [MemberResult],
+    vehicles: Vec<MemberJson<'a>>,
+}
+
+/// One vehicle over one design in the JSON report: its results, and for the designs on the
+/// Pareto front its crossing speeds in the form of `check`'s.
+#[derive(Debug, Clone, Serialize)]
+struct MemberJson<'a> {
+    #[serde(flatten)]
+    result: &'a MemberResult,
+    comfortable_up_to_kmh: Option<f64>,
+    crossing_speeds: Option<CrossingSpeedsReport>,
 }
 
 /// What `bumpsim design --format json` prints.
@@ -344,7 +354,18 @@ pub fn json(request: &DesignRequest, outcome: &DesignOutcome) -> Result<String> 
                 pareto: d.pareto,
                 margins: &d.margins,
                 smallest_margin: d.margins.smallest(),
-                vehicles: &d.vehicles,
+                vehicles: d
+                    .vehicles
+                    .iter()
+                    .map(|v| MemberJson {
+                        result: v,
+                        comfortable_up_to_kmh: v
+                            .crossings
+                            .as_ref()
+                            .and_then(|c| c.comfortable_up_to_kmh()),
+                        crossing_speeds: v.crossings.as_ref().map(CrossingSpeedsReport::new),
+                    })
+                    .collect(),
             })
             .collect(),
     };

@@ -449,7 +449,9 @@ pub struct VehicleCheckReport<'a> {
     /// The speed up to which the crossing is comfortable and safe (km/h); `null` when nothing
     /// fails in the range or its lowest speed already fails (see `crossing_speeds`).
     pub comfortable_up_to_kmh: Option<f64>,
-    pub crossing_speeds: CrossingSpeedsReport,
+    /// `null` when the check computed none (a library caller's choice; `bumpsim check` always
+    /// does).
+    pub crossing_speeds: Option<CrossingSpeedsReport>,
 }
 
 impl<'a> VehicleCheckReport<'a> {
@@ -467,8 +469,11 @@ impl<'a> VehicleCheckReport<'a> {
             at_design_speed: SpeedCheckReport::new(&c.at_design_speed),
             at_legal_speed: SpeedCheckReport::new(&c.at_legal_speed),
             speeds: c.speeds.iter().map(SpeedCheckReport::new).collect(),
-            comfortable_up_to_kmh: c.crossings.comfortable_up_to_kmh(),
-            crossing_speeds: CrossingSpeedsReport::new(&c.crossings),
+            comfortable_up_to_kmh: c
+                .crossings
+                .as_ref()
+                .and_then(CrossingSpeeds::comfortable_up_to_kmh),
+            crossing_speeds: c.crossings.as_ref().map(CrossingSpeedsReport::new),
         }
     }
 }

@@ -12,13 +12,14 @@ use serde::Serialize;
 
 use crate::error::{Error, Result, at_least, num, require_positive};
 use crate::model::comfort::{ComfortBand, ComfortReaction};
-use crate::model::contact::Wheel;
+use crate::model::contact::{TyreContact, Wheel};
+use crate::model::road::bump::{Bump, ProfileMode};
 use crate::model::safety::WarningKind;
 use crate::model::scenario::{MAX_SPEED_KMH, Scenario, check_speed_kmh};
 use crate::model::simulate::Simulator;
 use crate::model::studies::crossing::{self, CrossingSpeeds, SpeedSample};
 use crate::model::studies::run::Run;
-use crate::model::vehicle::GRAVITY_MPS2;
+use crate::model::vehicle::{GRAVITY_MPS2, Vehicle};
 
 /// Discomfort limit on the peak vertical acceleration, in g (BRRC).
 pub const DEFAULT_DISCOMFORT_LIMIT_G: f64 = 0.5;
@@ -52,6 +53,8 @@ pub struct DesignCriteria {
     pub speed_step_kmh: f64,
     /// Discomfort limit on the peak |vertical acceleration| at the centre of gravity (m/s²).
     pub discomfort_limit_mps2: f64,
+    /// The tyre model of [`check_vehicle`]; [`check_scenario`] takes its scenario's.
+    pub tyre_contact: TyreContact,
     /// Up to which speed safety is demanded.
     pub safety_speed: SafetySpeed,
     /// How "unpleasant at the legal speed" is judged: `None`, the peak acceleration beyond the
@@ -61,11 +64,10 @@ pub struct DesignCriteria {
     /// Low-pass cutoff (Hz) the peak acceleration is read through, as `run --lowpass` does;
     /// safety and the ISO measures are read from the motion as simulated.
     pub lowpass_hz: Option<f64>,
-    /// Bisection tolerance of the crossing speeds (km/h).
-    pub crossing_tolerance_kmh: f64,
-    /// Whether the crossing speeds are refined by bisection; a search over many designs
-    /// (`design`) turns it off and refines only the designs it returns.
-    pub find_crossings: bool,
+    /// Bisection tolerance (km/h) of the crossing speeds, bisected from the check's speeds;
+    /// `None` for no crossing speeds (a study that runs many checks, like `design`, spares
+    /// their simulations).
+    pub crossing_tolerance_kmh: Option<f64>,
 }
 
 impl DesignCriteria {
@@ -76,11 +78,11 @@ impl DesignCriteria {
             legal_speed_kmh: design_speed_kmh + DEFAULT_LEGAL_MARGIN_KMH,
             speed_step_kmh: DEFAULT_SPEED_STEP_KMH,
             discomfort_limit_mps2: DEFAULT_DISCOMFORT_LIMIT_G * GRAVITY_MPS2,
+            tyre_contact: TyreContact::Linear,
             safety_speed: SafetySpeed::Legal,
             legal_reaction: None,
             lowpass_hz: None,
-            crossing_tolerance_kmh: crossing::DEFAULT_TOLERANCE_KMH,
-            find_crossings: true,
+            crossing_tolerance_kmh: None,
         }
     }
 
@@ -120,7 +122,9 @@ impl DesignCriteria {
             ));
         }
         require_positive("discomfort limit", self.discomfort_limit_mps2, "m/s²")?;
-        require_positive("crossing tolerance", self.crossing_tolerance_kmh, "km/h")?;
+        if let Some(tolerance) = self.crossing_tolerance_kmh {
+            require_positive("crossing tolerance", tolerance, "km/h")?;
+        }
         Ok(())
     }
 
@@ -146,7 +150,10 @@ impl DesignCriteria {
 /// halvings of one grid step down to the tolerance.
 pub fn crossing_bisections_at_most(criteria: &DesignCriteria) -> usize {
     let criteria_count = 5 + crossing::ComfortBoundary::all().len();
-    let ratio = criteria.speed_step_kmh / criteria.crossing_tolerance_kmh;
+    let Some(tolerance) = criteria.crossing_tolerance_kmh else {
+        return 0;
+    };
+    let ratio = criteria.speed_step_kmh / tolerance;
     let halvings = ratio.max(1.0).log2().ceil() as usize;
     criteria_count * halvings
 }
@@ -219,8 +226,9 @@ pub struct VehicleCheck {
     pub stop_strike_from_kmh: Option<f64>,
     /// Every speed checked, in rising order.
     pub speeds: Vec<SpeedResult>,
-    /// The speed at which each criterion first fails, bisected from the speeds checked.
-    pub crossings: CrossingSpeeds,
+    /// The speed at which each criterion first fails, bisected from the speeds checked; `None`
+    /// when the criteria ask for none.
+    pub crossings: Option<CrossingSpeeds>,
 }
 
 impl VehicleCheck {
@@ -243,18 +251,45 @@ impl VehicleCheck {
     }
 }
 
-/// Checks one vehicle over a bump against the criteria (which must be valid): `base` is the
-/// vehicle, bump and model options; its speed is ignored.
+/// Checks one vehicle over a bump against the criteria (which must be valid), with the
+/// criteria's tyre model and the other model options at their defaults.
 pub fn check_vehicle(
     simulator: &mut Simulator,
-    base: &Scenario,
+    vehicle: &Vehicle,
+    bump: Bump,
+    profile: ProfileMode,
     criteria: &DesignCriteria,
 ) -> Result<VehicleCheck> {
-    check_vehicle_with_progress(simulator, base, criteria, &|| {})
+    check_vehicle_with_progress(simulator, vehicle, bump, profile, criteria, &|| {})
 }
 
 /// [`check_vehicle`], calling `on_speed` after each speed of the check's grid is simulated.
 pub fn check_vehicle_with_progress(
+    simulator: &mut Simulator,
+    vehicle: &Vehicle,
+    bump: Bump,
+    profile: ProfileMode,
+    criteria: &DesignCriteria,
+    on_speed: &dyn Fn(),
+) -> Result<VehicleCheck> {
+    let mut base = Scenario::new(vehicle.clone(), bump, profile, criteria.design_speed_kmh);
+    base.tyre_contact = criteria.tyre_contact;
+    check_scenario_with_progress(simulator, &base, criteria, on_speed)
+}
+
+/// Checks one vehicle over a bump against the criteria (which must be valid): `base` is the
+/// vehicle, the bump and every model option (tyre model, enveloping, time step); its speed is
+/// ignored.
+pub fn check_scenario(
+    simulator: &mut Simulator,
+    base: &Scenario,
+    criteria: &DesignCriteria,
+) -> Result<VehicleCheck> {
+    check_scenario_with_progress(simulator, base, criteria, &|| {})
+}
+
+/// [`check_scenario`], calling `on_speed` after each speed of the check's grid is simulated.
+pub fn check_scenario_with_progress(
     simulator: &mut Simulator,
     base: &Scenario,
     criteria: &DesignCriteria,
@@ -298,19 +333,18 @@ pub fn check_vehicle_with_progress(
         });
         on_speed();
     }
-    let grid: Vec<SpeedSample> = speeds.iter().map(SpeedResult::sample).collect();
-    // Without refinement the crossings are the scan's own brackets.
-    let tolerance = if criteria.find_crossings {
-        criteria.crossing_tolerance_kmh
-    } else {
-        f64::MAX
+    let crossings = match criteria.crossing_tolerance_kmh {
+        Some(tolerance) => {
+            let grid: Vec<SpeedSample> = speeds.iter().map(SpeedResult::sample).collect();
+            Some(crossing::from_scan(
+                &grid,
+                criteria.discomfort_limit_mps2,
+                tolerance,
+                &mut |kmh| crossing::sample(simulator, base, criteria.lowpass_hz, kmh),
+            )?)
+        }
+        None => None,
     };
-    let crossings = crossing::from_scan(
-        &grid,
-        criteria.discomfort_limit_mps2,
-        tolerance,
-        &mut |kmh| crossing::sample(simulator, base, criteria.lowpass_hz, kmh),
-    )?;
     let at = |kmh: f64| {
         *speeds
             .iter()

@@ -7,7 +7,7 @@
 //! over vehicle classes (Başlamışlı & Ünlüsoy, *Optimization of speed control hump profiles*,
 //! J. Transp. Eng. 135, 2009). bumpsim answers it by search: every design of a grid over the
 //! free dimensions (one or two of length, height, ramp and plateau length) is checked with the
-//! same [`check_vehicle`] that `bumpsim check` runs, for every vehicle, on every core. A grid
+//! same [`check_scenario`] that `bumpsim check` runs, for every vehicle, on every core. A grid
 //! and not a local optimiser, because the feasible set is what the engineer needs (it is often
 //! not connected: a short bump can pass by being too short to excite the body, a long one by
 //! being gentle), and because the criteria are step functions of the scan (lift-off "from 43
@@ -39,7 +39,7 @@ use crate::model::road::flat_top::RampShape;
 use crate::model::road::inputs::{InputKey, InputValue, Shape};
 use crate::model::scenario::{Scenario, check_speed_kmh};
 use crate::model::simulate::Simulator;
-use crate::model::studies::check::{DesignCriteria, SafetySpeed, VehicleCheck, check_vehicle};
+use crate::model::studies::check::{DesignCriteria, SafetySpeed, VehicleCheck, check_scenario};
 use crate::model::studies::crossing::{self, CrossingSpeeds, SpeedRange};
 use crate::model::vehicle::Vehicle;
 
@@ -210,6 +210,8 @@ pub struct MemberResult {
     pub fails: Vec<Criterion>,
     /// The speeds at which each criterion first fails, bisected to 0.1 km/h over
     /// [`crossing_range`]; for the designs on the Pareto front only (`None` for the others).
+    /// Reports write it in the form `check` does.
+    #[serde(skip)]
     pub crossings: Option<CrossingSpeeds>,
 }
 
@@ -613,9 +615,10 @@ pub fn design(request: &DesignRequest, on_check: &(dyn Fn() + Sync)) -> Result<D
         .map_init(Simulator::new, |simulator, &(d, m)| {
             let member = &request.fleet[m];
             let mut criteria = request.member_criteria(member.role);
-            // The scan's own brackets are enough to judge; the designs returned are refined.
-            criteria.find_crossings = false;
-            let check = check_vehicle(
+            // The scan is enough to judge; the crossing speeds of the designs on the Pareto
+            // front are found below.
+            criteria.crossing_tolerance_kmh = None;
+            let check = check_scenario(
                 simulator,
                 &request.scenario(member, candidates[d].1.clone()),
                 &criteria,
@@ -666,7 +669,10 @@ pub fn design(request: &DesignRequest, on_check: &(dyn Fn() + Sync)) -> Result<D
                 request.criteria.lowpass_hz,
                 &range,
                 request.criteria.discomfort_limit_mps2,
-                request.criteria.crossing_tolerance_kmh,
+                request
+                    .criteria
+                    .crossing_tolerance_kmh
+                    .unwrap_or(crossing::DEFAULT_TOLERANCE_KMH),
                 &mut || {},
             )
         })
@@ -895,7 +901,7 @@ mod tests {
         let mut simulator = Simulator::new();
         for d in &feasible {
             for member in &request.fleet {
-                let check = check_vehicle(
+                let check = check_scenario(
                     &mut simulator,
                     &request.scenario(member, d.bump.clone()),
                     &request.criteria,
@@ -919,7 +925,7 @@ mod tests {
         // Infeasible designs fail something, for some vehicle, that the check also fails.
         for d in outcome.designs.iter().filter(|d| !d.feasible) {
             let member = d.vehicles.iter().position(|v| !v.fails.is_empty()).unwrap();
-            let check = check_vehicle(
+            let check = check_scenario(
                 &mut simulator,
                 &request.scenario(&request.fleet[member], d.bump.clone()),
                 &request.criteria,
