@@ -110,6 +110,20 @@ pub enum Action {
     HideTimeCursor,
     /// Type the sweep's range (from, to, step).
     EditSweepRange,
+    /// Show the design view (a map of one metric over two bump dimensions).
+    ShowDesign,
+    /// Draw the design map in the next metric.
+    NextMetric,
+    /// Move the design map's cursor one cell left (a smaller horizontal dimension).
+    MapLeft,
+    /// Move the design map's cursor one cell right.
+    MapRight,
+    /// Move the design map's cursor one cell up (a higher bump).
+    MapUp,
+    /// Move the design map's cursor one cell down.
+    MapDown,
+    /// Take the design under the map's cursor into the simulation view.
+    TakeDesign,
 }
 
 /// Where a binding applies.
@@ -137,6 +151,10 @@ pub enum Scope {
     Validation,
     /// The simulation view is shown.
     Simulation,
+    /// The design view is shown.
+    Design,
+    /// The design view's map has focus.
+    Map,
     /// Quitting would lose unsaved edits: the app asks first.
     Quit,
     /// A new copy would replace the custom vehicle's unsaved edits: the app asks first.
@@ -158,13 +176,15 @@ impl Scope {
             Scope::Sensitivity => "Sensitivity view",
             Scope::Validation => "Validation view",
             Scope::Simulation => "Simulation view",
+            Scope::Design => "Design view",
+            Scope::Map => "Design map (focused with Tab)",
             Scope::Quit => "Quitting with unsaved edits",
             Scope::ReplaceCustom => "Editing another vehicle over unsaved edits",
         }
     }
 
     /// Every scope, in the order the help lists them.
-    pub const ALL: [Scope; 13] = [
+    pub const ALL: [Scope; 15] = [
         Scope::Global,
         Scope::Vehicles,
         Scope::Inputs,
@@ -173,6 +193,8 @@ impl Scope {
         Scope::Sweep,
         Scope::Sensitivity,
         Scope::Validation,
+        Scope::Design,
+        Scope::Map,
         Scope::Form,
         Scope::Overwrite,
         Scope::Quit,
@@ -307,6 +329,13 @@ pub const BINDINGS: &[Binding] = &[
         action: Action::ShowValidation,
         scope: Scope::Global,
         help: "validation view: the paper's road measurements (Table 3)",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch('5')],
+        action: Action::ShowDesign,
+        scope: Scope::Global,
+        help: "design view: a metric over two bump dimensions, the feasible designs marked",
         hint: None,
     },
     Binding {
@@ -632,6 +661,48 @@ pub const BINDINGS: &[Binding] = &[
         hint: Some("filter"),
     },
     Binding {
+        keys: &[ch('m')],
+        action: Action::NextMetric,
+        scope: Scope::Design,
+        help: "draw the next metric (acceleration, pitch, compressions, MTVV, reaction, least tyre load, time off the road)",
+        hint: Some("metric"),
+    },
+    Binding {
+        keys: &[key(KeyCode::Up), ch('k')],
+        action: Action::MapUp,
+        scope: Scope::Map,
+        help: "cursor to the higher bump above",
+        hint: Some("cursor"),
+    },
+    Binding {
+        keys: &[key(KeyCode::Down), ch('j')],
+        action: Action::MapDown,
+        scope: Scope::Map,
+        help: "cursor to the lower bump below",
+        hint: None,
+    },
+    Binding {
+        keys: &[key(KeyCode::Right), ch('l')],
+        action: Action::MapRight,
+        scope: Scope::Map,
+        help: "cursor to the longer bump on the right (a flat-top: the longer ramp)",
+        hint: None,
+    },
+    Binding {
+        keys: &[key(KeyCode::Left), ch('h')],
+        action: Action::MapLeft,
+        scope: Scope::Map,
+        help: "cursor to the shorter bump on the left",
+        hint: None,
+    },
+    Binding {
+        keys: &[key(KeyCode::Enter)],
+        action: Action::TakeDesign,
+        scope: Scope::Map,
+        help: "take the design under the cursor into the bump inputs and show it in the simulation view",
+        hint: Some("simulate it"),
+    },
+    Binding {
         keys: &[ch('s'), ch('y')],
         action: Action::SaveAndQuit,
         scope: Scope::Quit,
@@ -799,6 +870,7 @@ fn is_pair(first: Option<Action>, second: Action) -> bool {
             | (Some(Action::SmallerStep), Action::LargerStep)
             | (Some(Action::PreviousCase), Action::NextCase)
             | (Some(Action::TimeLater), Action::TimeEarlier)
+            | (Some(Action::MapUp), Action::MapDown)
     )
 }
 
@@ -863,6 +935,54 @@ mod tests {
             assert!(!binding.help.is_empty());
             assert!(!binding.keys.is_empty());
         }
+    }
+
+    #[test]
+    fn the_design_view_and_its_map_have_their_keys() {
+        let none = KeyModifiers::NONE;
+        let five = press(KeyCode::Char('5'), none);
+        assert_eq!(
+            action_for(&five, &[Scope::Global]),
+            Some(Action::ShowDesign)
+        );
+        let map = [Scope::Map, Scope::Design, Scope::Global];
+        for (code, action) in [
+            (KeyCode::Up, Action::MapUp),
+            (KeyCode::Char('k'), Action::MapUp),
+            (KeyCode::Down, Action::MapDown),
+            (KeyCode::Char('j'), Action::MapDown),
+            (KeyCode::Left, Action::MapLeft),
+            (KeyCode::Char('h'), Action::MapLeft),
+            (KeyCode::Right, Action::MapRight),
+            (KeyCode::Char('l'), Action::MapRight),
+            (KeyCode::Enter, Action::TakeDesign),
+            (KeyCode::Char('m'), Action::NextMetric),
+        ] {
+            assert_eq!(
+                action_for(&press(code, none), &map),
+                Some(action),
+                "{code:?}"
+            );
+        }
+        // With the vehicle list focused the arrows stay the list's; the metric key works.
+        let list = [Scope::Vehicles, Scope::Design, Scope::Global];
+        assert_eq!(
+            action_for(&press(KeyCode::Up, none), &list),
+            Some(Action::Up)
+        );
+        assert_eq!(
+            action_for(&press(KeyCode::Char('m'), none), &list),
+            Some(Action::NextMetric)
+        );
+        // `m` means nothing outside the design view.
+        assert_eq!(
+            action_for(
+                &press(KeyCode::Char('m'), none),
+                &[Scope::Sweep, Scope::Global]
+            ),
+            None
+        );
+        assert_eq!(hints(&[Scope::Map])[0], ("↑/k ↓/j".to_string(), "cursor"));
     }
 
     #[test]

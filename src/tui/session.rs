@@ -78,9 +78,9 @@ pub struct ScenarioState {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ViewState {
-    /// The tab: `simulation`, `sweep`, `sensitivity` or `validation`.
+    /// The tab: `simulation`, `sweep`, `sensitivity`, `validation` or `design`.
     pub tab: String,
-    /// The pane with focus: `vehicles` or `inputs`.
+    /// The pane with focus: `vehicles`, `inputs` or `map` (the design view's).
     pub focus: String,
     /// The selected row of the inputs pane, by label (`speed`, `height`, …).
     pub field: String,

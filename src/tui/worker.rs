@@ -21,6 +21,8 @@ use crate::model::assess::Assessment;
 use crate::model::response::Response;
 use crate::model::scenario::Scenario;
 use crate::model::simulate::Simulator;
+use crate::model::studies::design::{self, DesignOutcome, DesignRequest};
+use crate::model::studies::map::{self, Map, MapAxis};
 use crate::model::studies::run::Run;
 use crate::model::studies::sensitivity::{self, Sensitivity};
 use crate::model::studies::sweep::{self, FirstCrossings, SweepCase, SweepPoint, SweepVariable};
@@ -47,6 +49,19 @@ pub enum Analysis {
         /// Relative step.
         step: f64,
     },
+    /// A design map: every metric of the selected vehicle's runs over a grid of two bump
+    /// dimensions (as `bumpsim map`), and the design search over the same grid for the fleet
+    /// (as `bumpsim design`).
+    Design {
+        /// The selected vehicle's scenario: its bump and speed are the map's base.
+        scenario: Scenario,
+        /// The horizontal axis.
+        x: MapAxis,
+        /// The vertical axis.
+        y: MapAxis,
+        /// The design search over the same two dimensions (free in the order x, y).
+        request: Box<DesignRequest>,
+    },
     /// The measured cases of a validation table, simulated with one vehicle.
     Validation {
         /// The cases.
@@ -68,6 +83,8 @@ pub enum AnalysisResult {
     Sensitivity(Sensitivity),
     /// The validation report (boxed: it holds a response per case).
     Validation(Box<ValidationReport>),
+    /// The map and the design search's outcome.
+    Design(Box<Map>, Box<DesignOutcome>),
 }
 
 /// Work for the simulator: scenarios to simulate and, optionally, an analysis.
@@ -214,6 +231,15 @@ pub fn compute(
             report.check_finite().map_err(|e| e.to_string())?;
             Some(AnalysisResult::Validation(Box::new(report)))
         }
+        Some(Analysis::Design {
+            scenario,
+            x,
+            y,
+            request,
+        }) => match design_map(scenario, x, y, request, progress)? {
+            Some((map, outcome)) => Some(AnalysisResult::Design(map, outcome)),
+            None => return Ok(None),
+        },
         Some(Analysis::Sensitivity { scenario, step }) => {
             let analysis =
                 sensitivity::analyse(simulator, scenario, *step).map_err(|e| e.to_string())?;
@@ -227,6 +253,69 @@ pub fn compute(
         responses,
         analysis,
     }))
+}
+
+/// The map (a row at a time, so that a newer request stops it between rows) and then the
+/// design search over the same grid (one call: its Pareto set and recommendation are over the
+/// whole grid; its progress is polled while it runs). `Ok(None)` when stopped.
+#[allow(clippy::type_complexity)]
+fn design_map(
+    scenario: &Scenario,
+    x: &MapAxis,
+    y: &MapAxis,
+    request: &DesignRequest,
+    progress: Progress,
+) -> Result<Option<(Box<Map>, Box<DesignOutcome>)>, String> {
+    let cells = x.values.len() * y.values.len();
+    let total = cells * (1 + request.fleet.len());
+    let mut rows = Vec::with_capacity(y.values.len());
+    for (j, &value) in y.values.iter().enumerate() {
+        if !progress(j * x.values.len(), total) {
+            return Ok(None);
+        }
+        let row = MapAxis {
+            input: y.input,
+            values: vec![value],
+        };
+        let mut part =
+            map::map(scenario, None, x.clone(), row, &|| {}).map_err(|e| e.to_string())?;
+        rows.append(&mut part.cells);
+    }
+    let map = Map {
+        vehicle: scenario.vehicle.name.clone(),
+        x: x.clone(),
+        y: y.clone(),
+        cells: rows,
+    };
+    crate::finite::ensure_finite("the map", &map).map_err(|e| e.to_string())?;
+    if !progress(cells, total) {
+        return Ok(None);
+    }
+    let checked = AtomicU64::new(0);
+    let mut stopped = false;
+    let outcome = thread::scope(|scope| {
+        let search = scope.spawn(|| {
+            design::design(request, &|| {
+                checked.fetch_add(1, Ordering::Relaxed);
+            })
+        });
+        while !search.is_finished() {
+            // Told to stop, the search still runs to its end (it cannot be interrupted); its
+            // result is then dropped as stale.
+            let done = checked.load(Ordering::Relaxed) as usize;
+            stopped |= !progress(cells + done.min(total - cells), total);
+            thread::sleep(Duration::from_millis(50));
+        }
+        search
+            .join()
+            .unwrap_or_else(|payload| panic::resume_unwind(payload))
+    })
+    .map_err(|e| e.to_string())?;
+    if stopped {
+        return Ok(None);
+    }
+    crate::finite::ensure_finite("the design search", &outcome).map_err(|e| e.to_string())?;
+    Ok(Some((Box::new(map), Box::new(outcome))))
 }
 
 /// Runs a request synchronously, timing it and turning a panic into an error (as the worker

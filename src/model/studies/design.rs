@@ -127,7 +127,7 @@ impl FreeDimension {
 }
 
 /// A design search.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct DesignRequest {
     /// The bump family (not a measured profile).
     pub shape: Shape,

@@ -43,6 +43,7 @@
 //! that matches in [`App::scopes`] → the component of that binding's scope → its effect. The
 //! recipe for a new pane is in `docs/recipes-tui.md`.
 
+pub mod design;
 pub mod editor;
 pub mod form;
 pub mod help;
@@ -71,6 +72,7 @@ use crate::tui::session::{self, VehicleRef};
 use crate::tui::theme::{Palette, Theme};
 use crate::tui::worker::{Message, Outcome, Request};
 
+pub use design::Design;
 pub use form::{Form, OverwritePrompt};
 pub use help::Help;
 pub use inputs::{Field, Inputs, InputsPane};
@@ -113,6 +115,8 @@ pub enum Focus {
     Vehicles,
     /// The bump and speed inputs.
     Inputs,
+    /// The design view's map (only while the design view is shown).
+    Map,
 }
 
 impl Focus {
@@ -121,6 +125,7 @@ impl Focus {
         match self {
             Focus::Vehicles => Scope::Vehicles,
             Focus::Inputs => Scope::Inputs,
+            Focus::Map => Scope::Map,
         }
     }
 }
@@ -136,15 +141,18 @@ pub enum Tab {
     Sensitivity,
     /// The paper's road measurements beside the simulation.
     Validation,
+    /// A metric over two bump dimensions, with the feasible designs.
+    Design,
 }
 
 impl Tab {
-    /// Every tab, in key order (1, 2, 3, 4).
-    pub const ALL: [Tab; 4] = [
+    /// Every tab, in key order (1, 2, 3, 4, 5).
+    pub const ALL: [Tab; 5] = [
         Tab::Simulation,
         Tab::Sweep,
         Tab::Sensitivity,
         Tab::Validation,
+        Tab::Design,
     ];
 
     /// Name in the tab bar.
@@ -154,6 +162,7 @@ impl Tab {
             Tab::Sweep => "Sweep",
             Tab::Sensitivity => "Sensitivity",
             Tab::Validation => "Validation",
+            Tab::Design => "Design",
         }
     }
 
@@ -164,6 +173,7 @@ impl Tab {
             Tab::Sweep => Scope::Sweep,
             Tab::Sensitivity => Scope::Sensitivity,
             Tab::Validation => Scope::Validation,
+            Tab::Design => Scope::Design,
         }
     }
 }
@@ -243,6 +253,8 @@ pub struct App {
     pub sensitivity: Sensitivity,
     /// The validation tab.
     pub validation: Validation,
+    /// The design tab.
+    pub design: Design,
     /// The analysis on screen and the peak the study tabs show.
     pub studies: Studies,
     /// The requests sent to the worker and its status.
@@ -302,6 +314,7 @@ impl App {
             sweep: Sweep::default(),
             sensitivity: Sensitivity::default(),
             validation: Validation::load(),
+            design: Design::default(),
             studies: Studies::default(),
             sync: WorkerSync::default(),
             focus: Focus::Vehicles,
@@ -498,6 +511,8 @@ impl App {
             }
             Scope::Sensitivity => self.sensitivity.handle(action),
             Scope::Validation => self.validation.handle(action),
+            Scope::Map if action == Action::TakeDesign => self.take_design(),
+            Scope::Design | Scope::Map => self.design.handle(action),
             Scope::Form | Scope::Overwrite => match &mut self.overlay {
                 Some(Overlay::Form(form)) => form.handle(action, &mut self.vehicles),
                 _ => Effect::NONE,
@@ -519,22 +534,39 @@ impl App {
             Action::ResetScenario => return self.reset_scenario(),
             Action::Help => self.overlay = Some(Overlay::Help(Help::default())),
             Action::FocusNext | Action::FocusPrevious => {
-                self.focus = match self.focus {
-                    Focus::Vehicles => Focus::Inputs,
-                    Focus::Inputs => Focus::Vehicles,
+                // The design view's map is a third pane, after the inputs.
+                let mut panes = vec![Focus::Vehicles, Focus::Inputs];
+                if self.tab == Tab::Design {
+                    panes.push(Focus::Map);
+                }
+                let at = position(&panes, self.focus);
+                let n = panes.len();
+                self.focus = if action == Action::FocusNext {
+                    panes[(at + 1) % n]
+                } else {
+                    panes[(at + n - 1) % n]
                 };
             }
             Action::EditVehicle => return self.request_edit_vehicle(),
             Action::ShowSimulation
             | Action::ShowSweep
             | Action::ShowSensitivity
-            | Action::ShowValidation => {
+            | Action::ShowValidation
+            | Action::ShowDesign => {
                 self.tab = match action {
                     Action::ShowSimulation => Tab::Simulation,
                     Action::ShowSweep => Tab::Sweep,
                     Action::ShowSensitivity => Tab::Sensitivity,
-                    _ => Tab::Validation,
+                    Action::ShowValidation => Tab::Validation,
+                    _ => Tab::Design,
                 };
+                // The design view opens with its map focused, so that the arrows move its
+                // cursor; the map is no pane of the other views.
+                if self.tab == Tab::Design {
+                    self.focus = Focus::Map;
+                } else if self.focus == Focus::Map {
+                    self.focus = Focus::Vehicles;
+                }
                 // The validation opens on the category the measurements were made with.
                 if self.tab == Tab::Validation
                     && let Some(name) = self.validation.measured_vehicle()
@@ -548,6 +580,35 @@ impl App {
             _ => {}
         }
         Effect::NONE
+    }
+
+    /// Takes the design under the design map's cursor into the bump inputs and shows it in
+    /// the simulation view.
+    fn take_design(&mut self) -> Effect {
+        let (Some(bump), Some(grid)) = (self.design.selected_bump(), self.design.grid.as_ref())
+        else {
+            return Effect::notice(Notice {
+                text: "no design under the cursor: the shape does not allow this pair".into(),
+                is_error: true,
+            });
+        };
+        let text = format!(
+            "design taken: {} {}",
+            bump.shape().name(),
+            grid.describe(self.design.cursor)
+        );
+        self.inputs.values.bump = bump;
+        self.inputs.values.preset = None;
+        self.inputs.error = None;
+        self.tab = Tab::Simulation;
+        self.focus = Focus::Vehicles;
+        Effect {
+            recompute: true,
+            ..Effect::notice(Notice {
+                text,
+                is_error: false,
+            })
+        }
     }
 
     /// Sets the scenario back to the defaults (the configuration's, else the built-in ones):
@@ -585,6 +646,9 @@ impl App {
     /// The request that brings the screen up to date with the state (or `None` when the
     /// state is already being computed or cannot be).
     pub fn request(&mut self) -> Option<Request> {
+        if self.tab == Tab::Design {
+            self.design.follow(&self.inputs.values.bump);
+        }
         let wanted = self.wanted();
         self.sync.request(wanted, self.studies.analysis())
     }
@@ -608,6 +672,10 @@ impl App {
             Tab::Validation => Some(
                 self.validation
                     .analysis(self.vehicle(), self.inputs.values.profile())?,
+            ),
+            Tab::Design => Some(
+                self.design
+                    .analysis(&scenarios, self.inputs.values.speed_kmh)?,
             ),
         };
         Ok((scenarios, analysis))

@@ -96,6 +96,7 @@ impl App {
                 Tab::Sweep => Action::ShowSweep,
                 Tab::Sensitivity => Action::ShowSensitivity,
                 Tab::Validation => Action::ShowValidation,
+                Tab::Design => Action::ShowDesign,
             };
             return Some(self.handle_global(action));
         }

@@ -29,6 +29,7 @@ impl App {
                 focus: match self.focus {
                     Focus::Vehicles => "vehicles",
                     Focus::Inputs => "inputs",
+                    Focus::Map => "map",
                 }
                 .to_string(),
                 field: self.inputs.field.label().to_string(),
@@ -87,6 +88,7 @@ impl App {
         }
         self.focus = match view.focus.as_str() {
             "inputs" => Focus::Inputs,
+            "map" if self.tab == Tab::Design => Focus::Map,
             _ => Focus::Vehicles,
         };
         if let Some(field) = self

@@ -404,3 +404,94 @@ fn typing_over_the_speed_replaces_it() {
     assert!((request.job.scenarios[0].speed_kmh() - 45.0).abs() < 1e-9);
     assert_eq!(app.tab, crate::tui::app::Tab::Simulation);
 }
+
+#[test]
+fn the_design_view_asks_for_a_map_and_a_design_search_around_the_bump() {
+    let mut app = app();
+    let _ = app.request();
+    let request = app.handle_key(press(KeyCode::Char('5'))).unwrap();
+    assert_eq!(app.tab, Tab::Design);
+    assert_eq!(app.focus, Focus::Map, "the arrows move the map's cursor");
+    let Some(Analysis::Design {
+        scenario,
+        x,
+        y,
+        request: search,
+    }) = &request.job.analysis
+    else {
+        panic!("{:?}", request.job.analysis)
+    };
+    assert_eq!(scenario.bump, Bump::PAPER_EXAMPLE);
+    assert_eq!(x.values.first(), Some(&2.0));
+    assert_eq!(x.values.last(), Some(&8.0));
+    assert_eq!(y.values.len(), 13);
+    assert_eq!(search.criteria.design_speed_kmh, 50.0);
+    assert_eq!(search.criteria.legal_speed_kmh, 70.0);
+    assert_eq!(search.fleet.len(), 1);
+    assert_eq!(search.fleet[0].vehicle.name, "C");
+    // Moving the cursor or changing the metric needs nothing computed.
+    assert!(app.handle_key(press(KeyCode::Left)).is_none());
+    assert!(app.handle_key(press(KeyCode::Char('m'))).is_none());
+    assert_eq!(app.design.cursor, (3, 4));
+}
+
+#[test]
+fn tab_reaches_the_map_only_in_the_design_view_and_leaving_it_moves_the_focus() {
+    let mut app = app();
+    let _ = app.handle_key(press(KeyCode::Tab));
+    let _ = app.handle_key(press(KeyCode::Tab));
+    assert_eq!(app.focus, Focus::Vehicles, "no map outside the design view");
+    let _ = app.handle_key(press(KeyCode::Char('5')));
+    let _ = app.handle_key(press(KeyCode::Tab));
+    assert_eq!(app.focus, Focus::Vehicles);
+    let _ = app.handle_key(press(KeyCode::Tab));
+    assert_eq!(app.focus, Focus::Inputs);
+    let _ = app.handle_key(press(KeyCode::Tab));
+    assert_eq!(app.focus, Focus::Map);
+    let _ = app.handle_key(press(KeyCode::Char('2')));
+    assert_eq!(app.focus, Focus::Vehicles);
+}
+
+#[test]
+fn enter_on_the_map_takes_the_design_into_the_simulation_view() {
+    let mut app = app();
+    let _ = app.handle_key(press(KeyCode::Char('5')));
+    let _ = app.handle_key(press(KeyCode::Right));
+    let _ = app.handle_key(press(KeyCode::Up));
+    let request = app.handle_key(press(KeyCode::Enter)).unwrap();
+    assert_eq!(app.tab, Tab::Simulation);
+    assert_eq!(app.focus, Focus::Vehicles);
+    let bump = &request.job.scenarios[0].bump;
+    assert_eq!(bump.shape(), Shape::Circular);
+    assert_eq!((bump.length_m(), bump.height_m()), (4.5, 0.0675));
+    assert_eq!(app.inputs.values.bump, *bump);
+    assert_eq!(app.inputs.values.preset, None);
+    assert!(
+        app.notice
+            .as_ref()
+            .unwrap()
+            .text
+            .contains("6.75 cm × length 4.5 m")
+    );
+    // Back in the design view, the grid is around the design taken.
+    let _ = app.handle_key(press(KeyCode::Char('5')));
+    assert_eq!(app.design.cursor, (4, 4));
+    assert_eq!(app.design.grid.as_ref().unwrap().around, *bump);
+}
+
+#[test]
+fn the_design_view_of_a_measured_profile_says_why_there_is_no_map() {
+    let mut app = app();
+    app.inputs.values.bump = Bump::profile_table(
+        crate::model::road::ProfileTable::new(
+            "test.csv",
+            vec![(0.0, 0.0), (1.0, 0.05), (2.0, 0.0)],
+        )
+        .unwrap(),
+    );
+    let _ = app.handle_key(press(KeyCode::Char('5')));
+    match &app.sync.status {
+        Status::Failed(message) => assert!(message.contains("no dimensions"), "{message}"),
+        other => panic!("{other:?}"),
+    }
+}

@@ -9,7 +9,7 @@ use crate::tui::keys::{BINDINGS, Scope};
 use crate::tui::theme::Theme;
 use crate::tui::view::{pane, wrap_words};
 
-const SCOPES: [Scope; 13] = Scope::ALL;
+const SCOPES: [Scope; 15] = Scope::ALL;
 
 /// Width of the keys column.
 fn keys_width() -> usize {

@@ -19,6 +19,7 @@
 //!  keys: ↑/k ↓/j select · Tab focus · ? help · q quit
 //! ```
 
+mod design;
 pub mod footer;
 mod form;
 mod help;
@@ -185,6 +186,15 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
             Tab::Validation => {
                 validation::render(frame, &app.validation, &app.studies, theme, right)
             }
+            Tab::Design => design::render(
+                frame,
+                &app.design,
+                &app.studies,
+                app.inputs.values.speed_kmh,
+                theme,
+                focused(Focus::Map),
+                right,
+            ),
         }
         let line = status_line(app);
         footer::render_status(frame, &line, theme, status);
