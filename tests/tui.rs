@@ -2105,3 +2105,120 @@ fn eight_compared_vehicles_all_keep_their_key_and_row_at_80x24() {
     }
     insta::assert_snapshot!("eight_vehicles_80x24", h.frame());
 }
+
+/// The design view of the default scenario (C, 4 m × 6 cm at 50 km/h), computed at once.
+fn design_view(width: u16, height: u16, options: Options) -> Harness {
+    let mut h = Harness::with_options(width, height, options);
+    h.press(KeyCode::Char('5'));
+    h
+}
+
+#[test]
+fn design_view_at_120x40_and_80x24() {
+    let mut h = design_view(120, 40, Options::default());
+    let text = h.text();
+    assert!(
+        text.contains("height 3–12 cm ↑ × length 2–8 m → (13×13), 50 km/h"),
+        "{text}"
+    );
+    assert!(
+        text.contains("47 of 169 feasible for C at 50/70 km/h"),
+        "{text}"
+    );
+    assert!(text.contains("[ ] 6 cm × 4 m: 2.17 m/s²"), "{text}");
+    insta::assert_snapshot!("design_120x40", h.frame());
+    // The same state on a small screen: the map, its axis and the cursor's numbers stay.
+    h.terminal = Terminal::new(TestBackend::new(80, 24)).unwrap();
+    let text = h.text();
+    assert!(text.contains("[ ] 6 cm × 4 m"), "{text}");
+    insta::assert_snapshot!("design_80x24", h.frame());
+    // Every size from the smallest laid out to a large one draws without a panic, the map's
+    // rows whole.
+    for (w, hgt) in [(60, 20), (61, 21), (70, 22), (100, 30), (200, 60), (30, 10)] {
+        h.terminal = Terminal::new(TestBackend::new(w, hgt)).unwrap();
+        let text = h.text();
+        if w >= 60 && hgt >= 20 {
+            assert!(text.contains("3 cm"), "{w}x{hgt}: {text}");
+        }
+    }
+}
+
+#[test]
+fn every_number_of_the_design_view_is_the_library_s() {
+    use bumpsim::model::studies::design;
+    use bumpsim::model::studies::map;
+    use bumpsim::tui::worker::{Analysis, AnalysisResult};
+    let h = design_view(100, 30, Options::default());
+    let Some((
+        Analysis::Design {
+            scenario,
+            x,
+            y,
+            request,
+        },
+        AnalysisResult::Design(shown_map, shown_outcome),
+    )) = &h.app.studies.shown
+    else {
+        panic!("no design on screen")
+    };
+    // The map computed whole, as `bumpsim map` does, equals the one on screen (computed a row
+    // at a time).
+    let whole = map::map(scenario, None, x.clone(), y.clone(), &|| {}).unwrap();
+    assert_eq!(**shown_map, whole);
+    // The cursor's cell is the run of the scenario on screen.
+    let (i, j) = h.app.design.cursor;
+    let cell = whole.cells[j][i].unwrap();
+    let (on_screen, _) = &h.app.simulation.shown[0];
+    assert_eq!(
+        cell.vertical_acceleration_mps2,
+        bumpsim::simulate(on_screen)
+            .unwrap()
+            .peaks
+            .vertical_acceleration
+            .value
+    );
+    // The design search as `bumpsim design` runs it.
+    assert_eq!(**shown_outcome, design::design(request, &|| {}).unwrap());
+}
+
+#[test]
+fn the_design_view_reads_in_ascii_and_without_colour() {
+    let mut h = design_view(
+        100,
+        30,
+        Options {
+            ascii: true,
+            no_color: true,
+            ..Options::default()
+        },
+    );
+    let text = h.text();
+    assert!(text.is_ascii(), "{text}");
+    // Shades and marks are characters: feasible `+`, the recommendation `*`, lift-off `x`,
+    // a stop `!`, the cursor bracketed.
+    for mark in ["+", "*", "x", "!", "#", "[", "]"] {
+        assert!(text.contains(mark), "{mark} in {text}");
+    }
+    // Nothing in the view was asciified into `?` (the footer's `? help` is the only one).
+    assert_eq!(text.matches('?').count(), 1, "{text}");
+}
+
+#[test]
+fn enter_on_the_design_map_simulates_the_design() {
+    let mut h = design_view(100, 30, Options::default());
+    h.press(KeyCode::Left);
+    h.press(KeyCode::Left);
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Enter);
+    let text = h.text();
+    assert!(
+        text.contains("design taken: circular height 5.25 cm × length 3 m"),
+        "{text}"
+    );
+    let (scenario, response) = &h.app.simulation.shown[0];
+    assert_eq!(
+        (scenario.bump.length_m(), scenario.bump.height_m()),
+        (3.0, 0.0525)
+    );
+    assert_eq!(response.peaks, bumpsim::simulate(scenario).unwrap().peaks);
+}

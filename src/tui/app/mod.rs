@@ -11,11 +11,12 @@
 //! selected vehicle, the bump) it is handed as an argument.
 //!
 //! ```text
-//! ┌ Vehicle ─────────────┐┌ the tab shown (1–4) ────────────────────────────────────────┐
+//! ┌ Vehicle ─────────────┐┌ the tab shown (1–5) ────────────────────────────────────────┐
 //! │ vehicles::Vehicles   ││ 1 simulation::Simulation   responses on screen, tyre loads  │
 //! │ list, marks, dir     ││ 2 sweep::Sweep             the swept input                  │
 //! ├ Bump and speed ──────┤│ 3 sensitivity::Sensitivity the step                         │
 //! │ inputs::InputsPane   ││ 4 validation::Validation   Table 3, the case, the low-pass  │
+//! │                      ││ 5 design::Design           the grid, the cursor, the metric │
 //! │ values, row, editor  ││   studies::Studies         the analysis on screen and the   │
 //! ├ Peaks ───────────────┤│                            peak the tabs 2 and 3 show       │
 //! │ reads Simulation     ││                                                             │
@@ -36,6 +37,7 @@
 //! | `Sweep`                  | [`Sweep::handle`]; `p` [`Studies::next_peak`] | `sweep.rs`      |
 //! | `Sensitivity`            | [`Sensitivity::handle`]; `p` likewise         | `sensitivity.rs`|
 //! | `Validation`             | [`Validation::handle`]                        | `validation.rs` |
+//! | `Design`, `Map`          | [`Design::handle`]; Enter `App::take_design`  | `design.rs`     |
 //! | `Form`, `Overwrite`      | [`Form::handle`]                              | `form.rs`       |
 //! | `Help`                   | [`Help::handle`]                              | `help.rs`       |
 //!

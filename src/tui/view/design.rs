@@ -11,7 +11,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::Paragraph;
 
 use crate::format::trim_float;
-use crate::model::studies::design::{DesignOutcome, DesignResult};
+use crate::model::studies::design::{Criterion, DesignOutcome, DesignResult};
 use crate::model::studies::map::{Map, MapCell, MapMetric};
 use crate::tui::app::design::{Grid, dimension_name, length_text};
 use crate::tui::app::{Design, Studies};
@@ -235,48 +235,61 @@ fn map_lines<'a>(
             theme.dim
         },
     ));
-    // The grid, the highest bump on top.
+    // The grid, the highest bump on top; each cell two rows high when the pane has the room
+    // (the marks and the row's label on the first).
+    let rows = map.y.values.len();
+    let tall = usize::from(inner.height) >= 2 * rows + 8;
     let mut body = Vec::new();
-    for j in (0..map.y.values.len()).rev() {
-        let label = format!("{:>w$} ", length_text(map.y.values[j]), w = LABEL_WIDTH - 1);
-        let mut spans = vec![Span::styled(label, theme.dim)];
-        for (i, &cell) in map.cells[j].iter().enumerate() {
-            let at_cursor = design.cursor == (i, j);
-            let (shade, style) = match cell {
-                None => (glyphs.empty, theme.dim),
-                Some(c) => {
-                    let l = level(metric.of(&c), range);
-                    (glyphs.shades[l], level_style(theme, l))
-                }
-            };
-            let mark = match (cell, designs[j][i]) {
-                (_, Some(d)) if recommended.as_deref() == Some(&d.values[..]) => {
-                    Some(glyphs.recommended)
-                }
-                (_, Some(d)) if d.feasible => Some(glyphs.feasible),
-                (Some(c), _) if c.airborne_s > 0.0 => Some(glyphs.airborne),
-                (Some(c), _) if c.stop_struck => Some(glyphs.stop),
-                _ => None,
-            };
-            let mut chars = vec![shade; cell_width];
-            if let Some(mark) = mark {
-                chars[(cell_width - 1) / 2] = mark;
+    for j in (0..rows).rev() {
+        for second in [false, true] {
+            if second && !tall {
+                continue;
             }
-            if at_cursor && cell_width >= 3 {
-                chars[0] = '[';
-                chars[cell_width - 1] = ']';
-            }
-            let text: String = chars.into_iter().collect();
-            let style = if at_cursor {
-                style.add_modifier(Modifier::REVERSED | Modifier::BOLD)
-            } else if mark.is_some() {
-                style.add_modifier(Modifier::BOLD)
+            let label = if second {
+                " ".repeat(LABEL_WIDTH)
             } else {
-                style
+                format!("{:>w$} ", length_text(map.y.values[j]), w = LABEL_WIDTH - 1)
             };
-            spans.push(Span::styled(text, style));
+            let mut spans = vec![Span::styled(label, theme.dim)];
+            for (i, &cell) in map.cells[j].iter().enumerate() {
+                let at_cursor = design.cursor == (i, j);
+                let (shade, style) = match cell {
+                    None => (glyphs.empty, theme.dim),
+                    Some(c) => {
+                        let l = level(metric.of(&c), range);
+                        (glyphs.shades[l], level_style(theme, l))
+                    }
+                };
+                let mark = match (cell, designs[j][i]) {
+                    _ if second => None,
+                    (_, Some(d)) if recommended.as_deref() == Some(&d.values[..]) => {
+                        Some(glyphs.recommended)
+                    }
+                    (_, Some(d)) if d.feasible => Some(glyphs.feasible),
+                    (Some(c), _) if c.airborne_s > 0.0 => Some(glyphs.airborne),
+                    (Some(c), _) if c.stop_struck => Some(glyphs.stop),
+                    _ => None,
+                };
+                let mut chars = vec![shade; cell_width];
+                if let Some(mark) = mark {
+                    chars[(cell_width - 1) / 2] = mark;
+                }
+                if at_cursor && cell_width >= 3 {
+                    chars[0] = '[';
+                    chars[cell_width - 1] = ']';
+                }
+                let text: String = chars.into_iter().collect();
+                let style = if at_cursor {
+                    style.add_modifier(Modifier::REVERSED | Modifier::BOLD)
+                } else if mark.is_some() {
+                    style.add_modifier(Modifier::BOLD)
+                } else {
+                    style
+                };
+                spans.push(Span::styled(text, style));
+            }
+            body.push(Line::from(spans));
         }
-        body.push(Line::from(spans));
     }
     // The horizontal axis: its first and last values and its name.
     let grid_width = cell_width * columns;
@@ -394,12 +407,24 @@ fn readout(design: &Design, grid: &Grid, map: &Map, result: Option<&DesignResult
         )),
         Some(d) => {
             let mut fails: Vec<String> = Vec::new();
-            for criterion in crate::model::studies::design::Criterion::ALL {
-                let who: Vec<&str> = d
+            for criterion in Criterion::ALL {
+                // The speed a wheel first leaves the road or a stop is first struck at, so
+                // that a fail below the current speed is not read as one at it.
+                let who: Vec<String> = d
                     .vehicles
                     .iter()
                     .filter(|v| v.fails.contains(&criterion))
-                    .map(|v| v.vehicle.as_str())
+                    .map(|v| {
+                        let from = match criterion {
+                            Criterion::WheelsOnRoad => v.lift_off_from_kmh,
+                            Criterion::WithinTravel => v.stop_strike_from_kmh,
+                            _ => None,
+                        };
+                        match from {
+                            Some(kmh) => format!("{} from {} km/h", v.vehicle, trim_float(kmh)),
+                            None => v.vehicle.clone(),
+                        }
+                    })
                     .collect();
                 if !who.is_empty() {
                     fails.push(format!("{} ({})", criterion.describe(), who.join(", ")));

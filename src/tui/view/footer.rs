@@ -71,7 +71,7 @@ fn tab_label(index: usize, tab: Tab, letters: usize) -> String {
 /// letters, else the numbers alone; `(letters, width)` of the first that fits beside the
 /// status text, `None` when none does.
 fn tabs_fit(left_width: usize, width: usize) -> Option<(usize, usize)> {
-    [usize::MAX, 5, 0].into_iter().find_map(|letters| {
+    [usize::MAX, 5, 4, 3, 0].into_iter().find_map(|letters| {
         let tabs_width: usize = Tab::ALL
             .iter()
             .enumerate()
