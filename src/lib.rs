@@ -55,12 +55,16 @@ pub use model::comfort::{Comfort, ComfortBand, ComfortReaction, WkFilter};
 pub use model::contact::{ContactChange, ContactEvent, TyreContact, Wheel};
 pub use model::discretization::Discretization;
 pub use model::filter::Lowpass;
+pub use model::fullcar::{
+    Corner, CornerWarning, FullAssessment, FullCar, FullResponse, FullSafety, FullScenario,
+    FullSimulator, assess_full, simulate_full,
+};
 pub use model::halfcar::{HalfCar, Signal};
 pub use model::metrics::{Oscillation, Peak, Peaks};
 pub use model::response::{AppliedLowpass, Response};
 pub use model::road::{
-    Bump, CircularSegment, EnvelopedProfile, Geometry, InputKey, InputKind, InputValue,
-    ProfileMode, RampShape, RoadProfile, Shape, ShapeInput,
+    Bump, CircularSegment, EnvelopedProfile, Geometry, InputKey, InputKind, InputValue, Lateral,
+    ProfileMode, RampShape, RoadProfile, Shape, ShapeInput, Side,
 };
 pub use model::safety::{Interval, Safety, SafetyWarning, TravelLimit, WarningKind, WheelSafety};
 pub use model::scenario::{ProfilePlot, Scenario, WheelEvents};

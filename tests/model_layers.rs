@@ -16,6 +16,7 @@ const LAYERS: &[&[&str]] = &[
     &["metrics", "filter", "comfort", "response"],
     &["simulate"],
     &["tyre", "safety", "assess"],
+    &["fullcar"],
     &["studies"],
 ];
 

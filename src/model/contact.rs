@@ -119,12 +119,12 @@ fn airborne(mode: usize, wheel: Wheel) -> bool {
 
 /// Largest number of contact switches within one time step before the step is finished in the
 /// state reached (a wheel grazing the road could otherwise switch without end).
-const MAX_SWITCHES_PER_STEP: usize = 8;
+pub(crate) const MAX_SWITCHES_PER_STEP: usize = 8;
 /// A switch is located to within this share of the wheel's static load (N/N): about 4 µN for a
 /// car, which places it to well under a nanosecond.
-const SWITCH_TOLERANCE: f64 = 1e-9;
+pub(crate) const SWITCH_TOLERANCE: f64 = 1e-9;
 /// Newton iterations allowed when locating one switch (it converges in two or three).
-const MAX_LOCATE_ITERATIONS: usize = 60;
+pub(crate) const MAX_LOCATE_ITERATIONS: usize = 60;
 
 /// The exact step of one contact state, its inputs the road under each wheel and the constant.
 type ModeStep = FohStep<MODE_INPUTS>;
@@ -416,7 +416,7 @@ fn input(road: Road) -> ModeInput {
 /// The cubic Hermite interpolant on σ ∈ [0, 1] of values `p0`, `p1` and slopes `d0`, `d1`
 /// (per unit σ): `p(σ) = ((a σ + b) σ + c) σ + d`.
 #[derive(Debug, Clone, Copy)]
-struct Hermite {
+pub(crate) struct Hermite {
     a: f64,
     b: f64,
     c: f64,
@@ -428,7 +428,7 @@ struct Hermite {
 }
 
 impl Hermite {
-    fn new(p0: f64, d0: f64, p1: f64, d1: f64) -> Self {
+    pub(crate) fn new(p0: f64, d0: f64, p1: f64, d1: f64) -> Self {
         Hermite {
             a: 2.0 * (p0 - p1) + d0 + d1,
             b: 3.0 * (p1 - p0) - 2.0 * d0 - d1,
@@ -444,7 +444,7 @@ impl Hermite {
     }
 
     /// The interior point where the interpolant is lowest, if it is below `level` there.
-    fn interior_min_below(&self, level: f64) -> Option<f64> {
+    pub(crate) fn interior_min_below(&self, level: f64) -> Option<f64> {
         if self.ends_min - self.dip_bound >= level {
             return None;
         }
@@ -473,7 +473,7 @@ impl Hermite {
 
     /// A zero of the interpolant in [0, hi] by bisection, where `p(hi)` is taken as negative;
     /// the start guess for the exact search.
-    fn root_in(&self, hi: f64) -> f64 {
+    pub(crate) fn root_in(&self, hi: f64) -> f64 {
         let (mut lo, mut hi) = (0.0, hi);
         if self.at(lo) <= 0.0 {
             return lo;

@@ -198,48 +198,48 @@ impl Discretization {
     }
 }
 
-/// One exact first-order-hold step of a linear system `ẋ = A x + B u` with `I` inputs, for an
-/// input linear in time across the step: `x⁺ = Φ x + Γ₀ u₀ + Γ₁ u₁`. The half-car
-/// ([`Discretization`]) and each contact state of the unilateral tyre
-/// (with a third, constant input) are stepped by it.
+/// One exact first-order-hold step of a linear system `ẋ = A x + B u` with `S` states and `I`
+/// inputs, for an input linear in time across the step: `x⁺ = Φ x + Γ₀ u₀ + Γ₁ u₁`. The
+/// half-car ([`Discretization`]), each contact state of the unilateral tyre (with a third,
+/// constant input) and the full vehicle (`S` = 14) are stepped by it. `S` defaults to the
+/// half-car's [`STATES`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct FohStep<const I: usize> {
+pub struct FohStep<const I: usize, const S: usize = STATES> {
     /// State transition Φ = e^{A·h}.
-    pub phi: StateMatrix,
+    pub phi: SMatrix<f64, S, S>,
     /// Weight of the input at the start of the step.
-    pub gamma0: SMatrix<f64, STATES, I>,
+    pub gamma0: SMatrix<f64, S, I>,
     /// Weight of the input at the end of the step.
-    pub gamma1: SMatrix<f64, STATES, I>,
+    pub gamma1: SMatrix<f64, S, I>,
 }
 
-impl<const I: usize> FohStep<I> {
-    /// The augmented exponent `[[A·h, B·h, 0], [0, 0, I], [0, 0, 0]]`; `AUG` is `STATES + 2·I`.
+impl<const I: usize, const S: usize> FohStep<I, S> {
+    /// The augmented exponent `[[A·h, B·h, 0], [0, 0, I], [0, 0, 0]]`; `AUG` is `S + 2·I`.
     fn exponent<const AUG: usize>(
-        a: &StateMatrix,
-        b: &SMatrix<f64, STATES, I>,
+        a: &SMatrix<f64, S, S>,
+        b: &SMatrix<f64, S, I>,
         h: f64,
     ) -> SMatrix<f64, AUG, AUG> {
         const {
             assert!(
-                AUG == STATES + 2 * I,
-                "the augmented size is STATES + 2 × inputs"
+                AUG == S + 2 * I,
+                "the augmented size is states + 2 × inputs"
             )
         };
         let mut m = SMatrix::<f64, AUG, AUG>::zeros();
-        m.fixed_view_mut::<STATES, STATES>(0, 0).copy_from(&(a * h));
-        m.fixed_view_mut::<STATES, I>(0, STATES).copy_from(&(b * h));
-        m.fixed_view_mut::<I, I>(STATES, STATES + I)
-            .fill_with_identity();
+        m.fixed_view_mut::<S, S>(0, 0).copy_from(&(a * h));
+        m.fixed_view_mut::<S, I>(0, S).copy_from(&(b * h));
+        m.fixed_view_mut::<I, I>(S, S + I).fill_with_identity();
         m
     }
 
     /// The step from its exponential: Φ, then Γ₁' (weight of u₀) and Γ₂' (weight of u₁ − u₀),
     /// so Γ₀ = Γ₁' − Γ₂' and Γ₁ = Γ₂'.
     fn from_exponential<const AUG: usize>(e: &SMatrix<f64, AUG, AUG>) -> Self {
-        let g1: SMatrix<f64, STATES, I> = e.fixed_view::<STATES, I>(0, STATES).into_owned();
-        let g2: SMatrix<f64, STATES, I> = e.fixed_view::<STATES, I>(0, STATES + I).into_owned();
+        let g1: SMatrix<f64, S, I> = e.fixed_view::<S, I>(0, S).into_owned();
+        let g2: SMatrix<f64, S, I> = e.fixed_view::<S, I>(0, S + I).into_owned();
         FohStep {
-            phi: e.fixed_view::<STATES, STATES>(0, 0).into_owned(),
+            phi: e.fixed_view::<S, S>(0, 0).into_owned(),
             gamma0: g1 - g2,
             gamma1: g2,
         }
@@ -251,7 +251,7 @@ impl<const I: usize> FohStep<I> {
     /// With `u(t) = u₀ + (u₁ − u₀)·τ` on the step (τ ∈ [0, 1]), the augmented system
     /// `d/dτ [x; u; Δu] = [[A·h, B·h, 0], [0, 0, I], [0, 0, 0]] · [x; u; Δu]` is autonomous, and
     /// its exponential holds Φ and the input weights.
-    pub fn new<const AUG: usize>(a: &StateMatrix, b: &SMatrix<f64, STATES, I>, h: f64) -> Self
+    pub fn new<const AUG: usize>(a: &SMatrix<f64, S, S>, b: &SMatrix<f64, S, I>, h: f64) -> Self
     where
         Const<AUG>: DimMin<Const<AUG>, Output = Const<AUG>>,
     {
@@ -261,8 +261,8 @@ impl<const I: usize> FohStep<I> {
     /// [`FohStep::new`] with the exponent checked before its exponential is taken
     /// (its norm at most [`MAX_EXPONENT_NORM`]) and the result after (every entry finite).
     pub fn checked<const AUG: usize>(
-        a: &StateMatrix,
-        b: &SMatrix<f64, STATES, I>,
+        a: &SMatrix<f64, S, S>,
+        b: &SMatrix<f64, S, I>,
         h: f64,
     ) -> Result<Self>
     where
@@ -278,7 +278,12 @@ impl<const I: usize> FohStep<I> {
     }
 
     /// One step from `x` with the input `u0` at its start and `u1` at its end.
-    pub fn apply(&self, x: &State, u0: &SVector<f64, I>, u1: &SVector<f64, I>) -> State {
+    pub fn apply(
+        &self,
+        x: &SVector<f64, S>,
+        u0: &SVector<f64, I>,
+        u1: &SVector<f64, I>,
+    ) -> SVector<f64, S> {
         self.phi * x + self.gamma0 * u0 + self.gamma1 * u1
     }
 }
@@ -340,7 +345,7 @@ pub(crate) fn check_exponential(matrix: &[f64]) -> Result<()> {
 /// wide build to reach it. Both builds round identically: Rust never contracts `a·b + c` into
 /// a fused multiply–add on its own, and AVX2 alone changes only how many lanes run at once.
 #[inline(always)]
-fn with_wide_vectors<T>(work: impl FnOnce() -> T) -> T {
+pub(crate) fn with_wide_vectors<T>(work: impl FnOnce() -> T) -> T {
     #[cfg(target_arch = "x86_64")]
     {
         #[target_feature(enable = "avx2")]
@@ -357,7 +362,7 @@ fn with_wide_vectors<T>(work: impl FnOnce() -> T) -> T {
 
 /// `acc += M·x` for a column-major matrix M with `R` rows and `x.len()` columns.
 #[inline(always)]
-fn accumulate<const R: usize>(acc: &mut [f64; R], matrix: &[f64], x: &[f64]) {
+pub(crate) fn accumulate<const R: usize>(acc: &mut [f64; R], matrix: &[f64], x: &[f64]) {
     debug_assert_eq!(matrix.len(), R * x.len());
     for (column, &xc) in matrix.chunks_exact(R).zip(x) {
         for (a, &m) in acc.iter_mut().zip(column) {
@@ -367,7 +372,7 @@ fn accumulate<const R: usize>(acc: &mut [f64; R], matrix: &[f64], x: &[f64]) {
 }
 
 /// Index of the first non-zero sample, or the length when there is none.
-fn first_nonzero(values: &[f64]) -> usize {
+pub(crate) fn first_nonzero(values: &[f64]) -> usize {
     values
         .iter()
         .position(|&v| v != 0.0)
@@ -376,7 +381,7 @@ fn first_nonzero(values: &[f64]) -> usize {
 
 /// Index after the last non-zero sample (0 when there is none). Scans from the end in chunks,
 /// since the flat stretch after the bump is most of a run.
-fn flat_after(values: &[f64]) -> usize {
+pub(crate) fn flat_after(values: &[f64]) -> usize {
     const CHUNK: usize = 16;
     let mut end = values.len();
     while end > 0 {

@@ -7,6 +7,7 @@
 //!
 //! ```text
 //! studies/    sweep, sensitivity, validation, check   many runs read together
+//! fullcar/    the full vehicle (matrices to assessment)  beside the half-car, over its layers
 //! assess      safety, tyre                            what a response means for car and occupants
 //! simulate                                            the Simulator: scenario -> response
 //! response    metrics, filter, comfort                the motion, its peaks and its filters
@@ -20,6 +21,7 @@ pub mod comfort;
 pub(crate) mod contact;
 pub mod discretization;
 pub(crate) mod filter;
+pub mod fullcar;
 pub mod halfcar;
 pub mod metrics;
 pub(crate) mod response;

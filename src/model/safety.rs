@@ -268,7 +268,7 @@ pub fn flights(events: &[ContactEvent], wheel: Wheel, end_s: f64) -> Vec<Interva
     flights
 }
 
-fn peak_at(t_s: &[f64], (value, at): (f64, usize)) -> Peak {
+pub(crate) fn peak_at(t_s: &[f64], (value, at): (f64, usize)) -> Peak {
     Peak {
         value,
         time_s: t_s.get(at).copied().unwrap_or(0.0),
@@ -276,7 +276,7 @@ fn peak_at(t_s: &[f64], (value, at): (f64, usize)) -> Peak {
 }
 
 #[inline(always)]
-fn travel_limits(
+pub(crate) fn travel_limits(
     axle: &Axle,
     t_s: &[f64],
     compression_m: &[f64],

@@ -37,6 +37,16 @@ pub struct Axle {
     /// Optional in a file; [`DEFAULT_REBOUND_TRAVEL_M`] when absent.
     #[serde(default = "default_rebound_travel_m")]
     pub rebound_travel_m: f64,
+    /// Distance between the axle's left and right wheel centres (m), for the full-vehicle
+    /// model (twin tyres: the centre of each pair). Optional in a file;
+    /// [`DEFAULT_TRACK_WIDTH_M`] when absent. The half-car does not use it.
+    #[serde(default = "default_track_width_m")]
+    pub track_width_m: f64,
+    /// The axle's anti-roll bar alone (N·m per radian of body roll relative to the axle), for
+    /// the full-vehicle model; the springs' own roll stiffness comes on top. Optional in a
+    /// file; 0 (no bar) when absent. The half-car does not use it.
+    #[serde(default = "default_anti_roll_stiffness_nm_per_rad")]
+    pub anti_roll_stiffness_nm_per_rad: f64,
 }
 
 /// Bump (compression) travel assumed when a vehicle file gives none (m). The paper gives no
@@ -53,6 +63,29 @@ fn default_bump_travel_m() -> f64 {
 
 fn default_rebound_travel_m() -> f64 {
     DEFAULT_REBOUND_TRAVEL_M
+}
+
+/// Track width assumed when a vehicle file gives none (m): a mid-size passenger car's
+/// 1.50–1.60 m, rounded down. Only the full-vehicle model uses it; give the real value for any
+/// other vehicle (a bus's is about 2.1 m).
+pub const DEFAULT_TRACK_WIDTH_M: f64 = 1.50;
+/// Anti-roll bar stiffness assumed when a vehicle file gives none (N·m/rad): no bar.
+pub const DEFAULT_ANTI_ROLL_STIFFNESS_NM_PER_RAD: f64 = 0.0;
+/// Roll inertia of the sprung mass assumed when a vehicle file gives none (kg·m²): an
+/// estimate for a mid-size car (about 1500 kg with a roll radius of gyration near 0.55 m).
+/// Only the full-vehicle model uses it; give the real value for any other vehicle.
+pub const DEFAULT_ROLL_INERTIA_KGM2: f64 = 450.0;
+
+fn default_track_width_m() -> f64 {
+    DEFAULT_TRACK_WIDTH_M
+}
+
+fn default_anti_roll_stiffness_nm_per_rad() -> f64 {
+    DEFAULT_ANTI_ROLL_STIFFNESS_NM_PER_RAD
+}
+
+fn default_roll_inertia_kgm2() -> f64 {
+    DEFAULT_ROLL_INERTIA_KGM2
 }
 
 /// A vehicle as the half-car model sees it. Field names are the keys of a vehicle file.
@@ -76,6 +109,11 @@ pub struct Vehicle {
     /// [`DEFAULT_TYRE_RADIUS_M`]. The point-contact model does not use it.
     #[serde(default = "default_tyre_radius_m")]
     pub tyre_radius_m: f64,
+    /// Roll moment of inertia J_x of the sprung mass about the longitudinal axis through its
+    /// centre of gravity (kg·m²), for the full-vehicle model. Optional in a file;
+    /// [`DEFAULT_ROLL_INERTIA_KGM2`] when absent. The half-car does not use it.
+    #[serde(default = "default_roll_inertia_kgm2")]
+    pub roll_inertia_kgm2: f64,
     /// Front axle.
     pub front: Axle,
     /// Rear axle.
@@ -131,6 +169,14 @@ const DAMPING: Bound = Bound::new(0.0, 1e6);
 const TYRE_STIFFNESS: Bound = Bound::new(1_000.0, 1e8);
 /// Suspension travel to a stop (m).
 const TRAVEL: Bound = Bound::new(0.001, 1.0);
+/// The roll inertia (kg·m²): a small car's body is a few hundred, a loaded 12 m bus's about
+/// 2·10⁴, a 40 t truck's below 10⁵.
+const ROLL_INERTIA: Bound = Bound::new(1.0, 1e7);
+/// A track width (m): a quadricycle's 0.5 m to the 2.55 m legal width of a bus or truck, with
+/// room above.
+const TRACK_WIDTH: Bound = Bound::new(0.5, 3.0);
+/// An anti-roll bar (N·m/rad): none up to 10⁷, beyond a heavy truck axle's bar.
+const ANTI_ROLL: Bound = Bound::new(0.0, 1e7);
 
 /// Describes one numeric vehicle parameter: the key used in files and on the command line, how
 /// to read and write it, and what values it may take. The one list of parameters that the file
@@ -240,6 +286,13 @@ pub const PARAMETERS: &[Parameter] = &[
         tyre_radius_m
     ),
     vehicle_param!(
+        "roll_inertia_kgm2",
+        "roll inertia",
+        "kg·m²",
+        ROLL_INERTIA,
+        roll_inertia_kgm2
+    ),
+    vehicle_param!(
         "front.unsprung_mass_kg",
         "front unsprung mass",
         "kg",
@@ -282,6 +335,20 @@ pub const PARAMETERS: &[Parameter] = &[
         front.rebound_travel_m
     ),
     vehicle_param!(
+        "front.track_width_m",
+        "front track width",
+        "m",
+        TRACK_WIDTH,
+        front.track_width_m
+    ),
+    vehicle_param!(
+        "front.anti_roll_stiffness_nm_per_rad",
+        "front anti-roll bar",
+        "N·m/rad",
+        ANTI_ROLL,
+        front.anti_roll_stiffness_nm_per_rad
+    ),
+    vehicle_param!(
         "rear.unsprung_mass_kg",
         "rear unsprung mass",
         "kg",
@@ -322,6 +389,20 @@ pub const PARAMETERS: &[Parameter] = &[
         "m",
         TRAVEL,
         rear.rebound_travel_m
+    ),
+    vehicle_param!(
+        "rear.track_width_m",
+        "rear track width",
+        "m",
+        TRACK_WIDTH,
+        rear.track_width_m
+    ),
+    vehicle_param!(
+        "rear.anti_roll_stiffness_nm_per_rad",
+        "rear anti-roll bar",
+        "N·m/rad",
+        ANTI_ROLL,
+        rear.anti_roll_stiffness_nm_per_rad
     ),
 ];
 
@@ -472,6 +553,8 @@ mod tests {
                 tyre_stiffness_n_per_m: 200_000.0,
                 bump_travel_m: DEFAULT_BUMP_TRAVEL_M,
                 rebound_travel_m: DEFAULT_REBOUND_TRAVEL_M,
+                track_width_m: DEFAULT_TRACK_WIDTH_M,
+                anti_roll_stiffness_nm_per_rad: 0.0,
             };
             Vehicle {
                 name: "test".into(),
@@ -481,6 +564,7 @@ mod tests {
                 sprung_mass_kg: 950.0,
                 pitch_inertia_kgm2: 1000.0,
                 tyre_radius_m: DEFAULT_TYRE_RADIUS_M,
+                roll_inertia_kgm2: DEFAULT_ROLL_INERTIA_KGM2,
                 front: axle,
                 rear: axle,
             }

@@ -15,6 +15,7 @@ pub mod cosine;
 pub mod envelope;
 pub mod flat_top;
 pub mod inputs;
+pub mod lateral;
 pub mod limits;
 pub mod parabolic;
 pub mod polyline;
@@ -27,6 +28,7 @@ pub use cosine::CosineHump;
 pub use envelope::{EnvelopedProfile, MAX_TYRE_RADIUS_M};
 pub use flat_top::{FlatTop, MIN_RAMP_LENGTH_M, RampShape};
 pub use inputs::{InputKey, InputKind, InputValue, Shape, ShapeInput};
+pub use lateral::{CappedLine, Lateral, Side};
 pub use limits::{
     MAX_BUMP_HEIGHT_M, MAX_BUMP_LENGTH_M, MIN_BUMP_HEIGHT_M, MIN_BUMP_LENGTH_M, VERTICAL_SLOPE,
 };

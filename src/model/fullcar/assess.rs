@@ -1,0 +1,245 @@
+//! What a full-vehicle response means: each wheel's tyre load, lift-off and suspension stops,
+//! read as the half-car's are ([`crate::model::safety`]), and ISO 2631-1 comfort of the vertical
+//! acceleration at the centre of gravity (the paper's measuring point).
+//!
+//! A wheel's load is `F₀ + k_t·(z_r − z_u)` with `F₀` half its axle's static load, `k_t` half
+//! the axle's tyre stiffness, `z_r` the road along its track line and
+//! `z_u = c + z − x·θ + y·φ` the wheel (its compression plus the body point above it).
+
+use std::fmt;
+
+use serde::Serialize;
+
+use crate::model::comfort::{Comfort, WkFilter};
+use crate::model::contact::{ContactChange, TyreContact};
+use crate::model::fullcar::model::{Corner, static_wheel_loads, wheel_positions};
+use crate::model::fullcar::simulate::{CornerEvent, FullResponse};
+use crate::model::safety::{Interval, WarningKind, WheelSafety, negative_intervals, peak_at};
+use crate::model::tyre::extremes;
+use crate::model::vehicle::Vehicle;
+
+/// Airborne stretches shorter than this are a wheel grazing the road, not a flight (s).
+const MIN_FLIGHT_S: f64 = 1e-9;
+
+/// Each wheel's loads, contact and travel over a full-vehicle run.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct FullSafety {
+    /// The tyre model the run used.
+    pub tyre_contact: TyreContact,
+    /// Front left, front right, rear left, rear right.
+    pub wheels: [WheelSafety; 4],
+}
+
+/// A lift-off or stop strike of one wheel.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CornerWarning {
+    /// Which wheel.
+    pub wheel: Corner,
+    /// What happened.
+    pub kind: WarningKind,
+    /// When.
+    pub interval: Interval,
+    /// How far beyond the stop (m) for a travel warning; 0 for lift-off.
+    pub excess_m: f64,
+}
+
+impl fmt::Display for CornerWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (start, end) = (self.interval.start_s, self.interval.end_s);
+        let wheel = self.wheel.name();
+        match self.kind {
+            WarningKind::Airborne => write!(
+                f,
+                "{wheel} wheel off the road {start:.3}–{end:.3} s ({:.1} ms): no braking or steering",
+                self.interval.duration_s() * 1e3
+            ),
+            WarningKind::BumpStop => write!(
+                f,
+                "{wheel} bump stop struck {start:.3}–{end:.3} s, up to {:.1} mm beyond the travel",
+                self.excess_m * 1e3
+            ),
+            WarningKind::ReboundStop => write!(
+                f,
+                "{wheel} rebound stop reached {start:.3}–{end:.3} s, up to {:.1} mm beyond the travel",
+                self.excess_m * 1e3
+            ),
+        }
+    }
+}
+
+impl FullSafety {
+    /// One wheel's record.
+    pub fn wheel(&self, corner: Corner) -> &WheelSafety {
+        &self.wheels[corner.index()]
+    }
+
+    /// True when a wheel left the road.
+    pub fn any_airborne(&self) -> bool {
+        self.wheels.iter().any(|w| !w.airborne.is_empty())
+    }
+
+    /// True when a suspension reached a stop.
+    pub fn any_stop_hit(&self) -> bool {
+        self.wheels
+            .iter()
+            .any(|w| w.bump_stop.hit() || w.rebound_stop.hit())
+    }
+
+    /// Every lift-off and stop strike, in time order.
+    pub fn warnings(&self) -> Vec<CornerWarning> {
+        let mut warnings = Vec::new();
+        for corner in Corner::ALL {
+            let w = self.wheel(corner);
+            for &interval in &w.airborne {
+                warnings.push(CornerWarning {
+                    wheel: corner,
+                    kind: WarningKind::Airborne,
+                    interval,
+                    excess_m: 0.0,
+                });
+            }
+            for (limit, kind) in [
+                (&w.bump_stop, WarningKind::BumpStop),
+                (&w.rebound_stop, WarningKind::ReboundStop),
+            ] {
+                for &interval in &limit.exceeded {
+                    warnings.push(CornerWarning {
+                        wheel: corner,
+                        kind,
+                        interval,
+                        excess_m: -limit.margin_m,
+                    });
+                }
+            }
+        }
+        warnings.sort_by(|a, b| a.interval.start_s.total_cmp(&b.interval.start_s));
+        warnings
+    }
+}
+
+/// Everything read off a full-vehicle response, sampled like it.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FullAssessment {
+    /// Each wheel's tyre load on the road (N), [`Corner`] order; negative with the linear tyre
+    /// where the wheel would have left the road.
+    pub tyre_load_n: [Vec<f64>; 4],
+    /// Vertical acceleration at the centre of gravity, weighted with ISO 2631-1 Wk (m/s²).
+    pub weighted_acceleration_mps2: Vec<f64>,
+    /// Loads, wheels off the road and suspension stops, per wheel.
+    pub safety: FullSafety,
+    /// ISO 2631-1 comfort at the centre of gravity.
+    pub comfort: Comfort,
+}
+
+impl FullAssessment {
+    /// Checks that every number is finite; the error names the first that is not.
+    pub fn check_finite(&self) -> crate::error::Result<()> {
+        use crate::finite::{ensure_finite, ensure_finite_series};
+        for corner in Corner::ALL {
+            ensure_finite_series(
+                &format!("the {} tyre load", corner.name()),
+                &self.tyre_load_n[corner.index()],
+            )?;
+        }
+        ensure_finite_series(
+            "the weighted vertical acceleration",
+            &self.weighted_acceleration_mps2,
+        )?;
+        ensure_finite("the safety summary", &self.safety)?;
+        ensure_finite("the comfort summary", &self.comfort)
+    }
+}
+
+/// The airborne stretches of one wheel from the unilateral model's contact switches.
+fn flights(events: &[CornerEvent], corner: Corner, end_s: f64) -> Vec<Interval> {
+    let mut flights = Vec::new();
+    let mut start = None;
+    for event in events.iter().filter(|e| e.wheel == corner) {
+        match (event.change, start) {
+            (ContactChange::LiftOff, None) => start = Some(event.time_s),
+            (ContactChange::Landing, Some(s)) => {
+                flights.push(Interval {
+                    start_s: s,
+                    end_s: event.time_s,
+                });
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(s) = start {
+        flights.push(Interval {
+            start_s: s,
+            end_s: end_s.max(s),
+        });
+    }
+    flights.retain(|i| i.duration_s() > MIN_FLIGHT_S);
+    flights
+}
+
+/// Assesses a full-vehicle response of `vehicle`.
+pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
+    let r = &full.response;
+    let t = &r.t_s;
+    let end_s = t.last().copied().unwrap_or(0.0);
+    let statics = static_wheel_loads(vehicle);
+    let positions = wheel_positions(vehicle);
+    let floor = match r.tyre_contact {
+        TyreContact::Linear => f64::NEG_INFINITY,
+        TyreContact::Unilateral => 0.0,
+    };
+    let roll = &full.roll_deg;
+    let mut tyre_load_n: [Vec<f64>; 4] = Default::default();
+    let mut wheels: [WheelSafety; 4] = Default::default();
+    for corner in Corner::ALL {
+        let i = corner.index();
+        let axle = corner.axle_of(vehicle);
+        let (f0, kt) = (statics[i], axle.tyre_stiffness_n_per_m / 2.0);
+        let p = positions[i];
+        let (pitch_arm, roll_arm) = (-p.x_m.to_radians(), p.y_m.to_radians());
+        let (road, compression) = (&full.road_m[i], &full.compression_m[i]);
+        let loads: Vec<f64> = (0..t.len())
+            .map(|k| {
+                let wheel = compression[k]
+                    + r.bounce_m[k]
+                    + pitch_arm * r.pitch_deg[k]
+                    + roll_arm * roll[k];
+                (f0 + kt * (road[k] - wheel)).max(floor)
+            })
+            .collect();
+        let load_scan = extremes(&loads);
+        let compression_scan = extremes(compression);
+        let (min_load, max_load) = (peak_at(t, load_scan.min), peak_at(t, load_scan.max));
+        let airborne = match r.tyre_contact {
+            TyreContact::Linear if min_load.value < 0.0 => negative_intervals(t, |k| loads[k]),
+            TyreContact::Linear => Vec::new(),
+            TyreContact::Unilateral => flights(&full.contact_events, corner, end_s),
+        };
+        let [bump_stop, rebound_stop] =
+            crate::model::safety::travel_limits(axle, t, compression, &compression_scan);
+        wheels[i] = WheelSafety {
+            static_load_n: f0,
+            min_load,
+            max_load,
+            min_load_ratio: min_load.value / f0,
+            max_load_ratio: max_load.value / f0,
+            airborne_s: airborne.iter().map(Interval::duration_s).sum(),
+            airborne,
+            bump_stop,
+            rebound_stop,
+        };
+        tyre_load_n[i] = loads;
+    }
+    let weighting = WkFilter::new(r.time_step_s);
+    let mut weighted = Vec::new();
+    let sums = weighting.weigh_inline(&r.vertical_acceleration_mps2, &mut weighted);
+    FullAssessment {
+        tyre_load_n,
+        comfort: sums.comfort(t, r.time_step_s),
+        weighted_acceleration_mps2: weighted,
+        safety: FullSafety {
+            tyre_contact: r.tyre_contact,
+            wheels,
+        },
+    }
+}

@@ -1,0 +1,393 @@
+//! A full-vehicle run: a [`FullScenario`] (the half-car's [`Scenario`] with the bump's width
+//! and the vehicle's lateral offset) in, a [`FullResponse`] out.
+//!
+//! Each wheel reads the bump along its own track line ([`Lateral::line`]), seen through its
+//! tyre when enveloping is on, at the time its axle reaches it. The run's timing (time step,
+//! samples, wheel events) is the half-car's for the same bump and speed, so the two models'
+//! series share one time axis.
+
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use serde::Serialize;
+
+use crate::error::{Error, Result, num};
+use crate::model::contact::{ContactChange, TyreContact};
+use crate::model::fullcar::contact::FullUnilateral;
+use crate::model::fullcar::discretization::FullDiscretization;
+use crate::model::fullcar::model::{
+    Corner, FullCar, INPUTS, State, TRACKED, Tracked, wheel_positions,
+};
+use crate::model::metrics::{self, Peak, Peaks};
+use crate::model::response::Response;
+use crate::model::road::envelope::EnvelopedProfile;
+use crate::model::road::lateral::{Lateral, MAX_OFFSET_M};
+use crate::model::road::surface::RoadProfile;
+use crate::model::scenario::{LEAD_IN_M, Scenario};
+use crate::model::vehicle::{AxleSide, PARAMETERS, Vehicle};
+
+/// A full-vehicle scenario: the half-car's inputs, how the bump extends across the road, and
+/// where the vehicle crosses it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FullScenario {
+    /// Vehicle, bump (its profile along the road), profile mode, enveloping, speed, time step
+    /// and tyre model, as for the half-car.
+    pub scenario: Scenario,
+    /// The bump across the road.
+    pub lateral: Lateral,
+    /// The vehicle's centre line minus the bump's, positive to the left (m).
+    pub offset_m: f64,
+}
+
+impl FullScenario {
+    /// A full-width bump crossed centred: the half-car's scenario on four wheels.
+    pub fn new(scenario: Scenario) -> Self {
+        FullScenario {
+            scenario,
+            lateral: Lateral::FullWidth,
+            offset_m: 0.0,
+        }
+    }
+
+    /// Checks every input; the first problem found is returned.
+    pub fn validate(&self) -> Result<()> {
+        self.scenario.validate()?;
+        self.lateral.validate()?;
+        check_offset(self.offset_m)
+    }
+
+    /// Each wheel's lateral position from the bump's centre line (m), in [`Corner`] order.
+    pub fn wheel_lateral_positions_m(&self) -> [f64; 4] {
+        wheel_positions(&self.scenario.vehicle).map(|w| self.offset_m + w.y_m)
+    }
+
+    /// The road input of each wheel: the bump along its track line, seen through the tyre when
+    /// enveloping is on.
+    pub fn wheel_profiles(&self) -> Result<[Box<dyn RoadProfile>; INPUTS]> {
+        let s = &self.scenario;
+        let crest = s.bump.height_m();
+        let lines = self
+            .wheel_lateral_positions_m()
+            .map(|y| -> Result<Box<dyn RoadProfile>> {
+                let line = self.lateral.line(s.bump.profile(s.profile)?, crest, y);
+                Ok(if s.enveloping {
+                    Box::new(EnvelopedProfile::new(line, s.vehicle.tyre_radius_m)?)
+                } else {
+                    line
+                })
+            });
+        let [fl, fr, rl, rr] = lines;
+        Ok([fl?, fr?, rl?, rr?])
+    }
+
+    /// The bump's own profile (before enveloping) under each wheel at the times `t_s`, on the
+    /// time axis of [`FullResponse::road_m`].
+    pub fn raw_road_at(&self, t_s: &[f64]) -> Result<[Vec<f64>; INPUTS]> {
+        let s = &self.scenario;
+        let crest = s.bump.height_m();
+        let lead = if s.enveloping {
+            s.vehicle.tyre_radius_m
+        } else {
+            0.0
+        };
+        let v = s.speed_mps;
+        let ys = self.wheel_lateral_positions_m();
+        let mut out: [Vec<f64>; INPUTS] = Default::default();
+        for corner in Corner::ALL {
+            let line = self
+                .lateral
+                .line(s.bump.profile(s.profile)?, crest, ys[corner.index()]);
+            let behind = behind_m(&s.vehicle, corner) + lead;
+            out[corner.index()] = t_s.iter().map(|&t| line.height_m(v * t - behind)).collect();
+        }
+        Ok(out)
+    }
+}
+
+/// Checks a lateral offset: finite and at most [`MAX_OFFSET_M`] either way.
+pub fn check_offset(offset_m: f64) -> Result<()> {
+    if offset_m.is_finite() && offset_m.abs() <= MAX_OFFSET_M {
+        Ok(())
+    } else {
+        Err(Error::input(
+            "offset",
+            format!(
+                "{} m is not allowed; the lateral offset must be from -{max} m to {max} m",
+                num(offset_m),
+                max = num(MAX_OFFSET_M)
+            ),
+        ))
+    }
+}
+
+/// How far short of the bump's start a wheel is at t = 0 (m).
+fn behind_m(vehicle: &Vehicle, corner: Corner) -> f64 {
+    match corner.axle() {
+        AxleSide::Front => LEAD_IN_M,
+        AxleSide::Rear => LEAD_IN_M + vehicle.wheelbase_m,
+    }
+}
+
+/// A wheel leaving or regaining the road (unilateral contact).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CornerEvent {
+    /// Which wheel.
+    pub wheel: Corner,
+    /// Leaving or landing.
+    pub change: ContactChange,
+    /// When (s from the start of the run).
+    pub time_s: f64,
+}
+
+/// The peaks the full vehicle adds to the half-car's.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct FullPeaks {
+    /// max |roll| (deg).
+    pub roll_deg: Peak,
+    /// max |roll rate| (deg/s).
+    pub roll_rate_deg_per_s: Peak,
+    /// Largest compression of each wheel's suspension (m), in [`Corner`] order.
+    pub compression_m: [Peak; 4],
+}
+
+/// The simulated motion of the full vehicle.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FullResponse {
+    /// The half-car's signals as the full vehicle gives them: vertical acceleration, pitch and
+    /// bounce at the centre of gravity; front and rear compression and road as the means of
+    /// each axle's two wheels (equal to the half-car's with equal left and right inputs); the
+    /// paper's peaks and the oscillation read off them.
+    pub response: Response,
+    /// Roll angle, positive when the left side rises (deg).
+    pub roll_deg: Vec<f64>,
+    /// Roll rate (deg/s).
+    pub roll_rate_deg_per_s: Vec<f64>,
+    /// Each wheel's suspension compression, positive when compressed (m), [`Corner`] order.
+    pub compression_m: [Vec<f64>; 4],
+    /// The road under each wheel as the model is fed it (m).
+    pub road_m: [Vec<f64>; 4],
+    /// Each wheel's lateral position from the bump's centre line (m).
+    pub wheel_lateral_m: [f64; 4],
+    /// With the unilateral tyre, every instant a wheel left or regained the road.
+    pub contact_events: Vec<CornerEvent>,
+    /// Roll and per-wheel peaks.
+    pub peaks: FullPeaks,
+}
+
+impl FullResponse {
+    /// Checks that every series and peak is finite; the error names the first that is not.
+    pub fn check_finite(&self) -> Result<()> {
+        use crate::finite::{ensure_finite, ensure_finite_series};
+        self.response.check_finite()?;
+        ensure_finite_series("the simulated roll", &self.roll_deg)?;
+        ensure_finite_series("the simulated roll rate", &self.roll_rate_deg_per_s)?;
+        for corner in Corner::ALL {
+            ensure_finite_series(
+                &format!("the simulated {} compression", corner.name()),
+                &self.compression_m[corner.index()],
+            )?;
+        }
+        ensure_finite("the full-vehicle peaks", &self.peaks)
+    }
+}
+
+/// Runs full-vehicle scenarios and keeps the discretization of each (vehicle, time step).
+#[derive(Debug, Default)]
+pub struct FullSimulator {
+    cache: HashMap<CacheKey, Arc<FullDiscretization>>,
+    unilateral: HashMap<CacheKey, Arc<FullUnilateral>>,
+}
+
+type CacheKey = ([u64; PARAMETERS.len()], u64);
+
+fn key(vehicle: &Vehicle, time_step_s: f64) -> CacheKey {
+    (
+        vehicle.parameter_values().map(f64::to_bits),
+        time_step_s.to_bits(),
+    )
+}
+
+impl FullSimulator {
+    const CACHE_LIMIT: usize = 1024;
+
+    /// An empty simulator.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The discretization for a vehicle and time step, computed once per pair.
+    pub fn discretization(
+        &mut self,
+        vehicle: &Vehicle,
+        time_step_s: f64,
+    ) -> Result<Arc<FullDiscretization>> {
+        let k = key(vehicle, time_step_s);
+        if let Some(found) = self.cache.get(&k) {
+            return Ok(found.clone());
+        }
+        if self.cache.len() >= Self::CACHE_LIMIT {
+            self.cache.clear();
+        }
+        let made = Arc::new(FullDiscretization::new(
+            &FullCar::new(vehicle),
+            time_step_s,
+        )?);
+        self.cache.insert(k, made.clone());
+        Ok(made)
+    }
+
+    /// The unilateral-tyre model for a vehicle and time step, built once per pair.
+    pub fn unilateral(
+        &mut self,
+        vehicle: &Vehicle,
+        time_step_s: f64,
+    ) -> Result<Arc<FullUnilateral>> {
+        let k = key(vehicle, time_step_s);
+        if let Some(found) = self.unilateral.get(&k) {
+            return Ok(found.clone());
+        }
+        if self.unilateral.len() >= Self::CACHE_LIMIT {
+            self.unilateral.clear();
+        }
+        let made = Arc::new(FullUnilateral::new(vehicle, time_step_s)?);
+        self.unilateral.insert(k, made.clone());
+        Ok(made)
+    }
+
+    /// Simulates one full-vehicle scenario.
+    pub fn simulate(&mut self, full: &FullScenario) -> Result<FullResponse> {
+        let s = &full.scenario;
+        s.vehicle.validate()?;
+        full.lateral.validate()?;
+        check_offset(full.offset_m)?;
+        let timing = s.timing(s.road_profile()?.as_ref())?;
+        let dt = timing.time_step_s;
+        let profiles = full.wheel_profiles()?;
+        let rate = 1.0 / dt;
+        let t_s: Vec<f64> = (0..timing.samples).map(|k| k as f64 / rate).collect();
+        let mut road_m: [Vec<f64>; INPUTS] = Default::default();
+        for corner in Corner::ALL {
+            sample_road(
+                profiles[corner.index()].as_ref(),
+                &t_s,
+                s.speed_mps,
+                behind_m(&s.vehicle, corner),
+                &mut road_m[corner.index()],
+            );
+        }
+        let mut outputs: [Vec<f64>; TRACKED] = Default::default();
+        let mut contact_events = Vec::new();
+        let roads = [
+            road_m[0].as_slice(),
+            road_m[1].as_slice(),
+            road_m[2].as_slice(),
+            road_m[3].as_slice(),
+        ];
+        match s.tyre_contact {
+            TyreContact::Linear => {
+                self.discretization(&s.vehicle, dt)?
+                    .run_into(State::zeros(), roads, &mut outputs)
+            }
+            TyreContact::Unilateral => self.unilateral(&s.vehicle, dt)?.run_into(
+                &t_s,
+                roads,
+                &mut outputs,
+                &mut contact_events,
+            ),
+        }
+        let [
+            accel,
+            pitch,
+            roll,
+            roll_rate,
+            c_fl,
+            c_fr,
+            c_rl,
+            c_rr,
+            bounce,
+        ] = outputs;
+        debug_assert_eq!(Tracked::Bounce as usize, TRACKED - 1);
+        let mean = |a: &[f64], b: &[f64]| -> Vec<f64> {
+            a.iter().zip(b).map(|(x, y)| 0.5 * (x + y)).collect()
+        };
+        let mut response = Response {
+            time_step_s: dt,
+            front_compression_m: mean(&c_fl, &c_fr),
+            rear_compression_m: mean(&c_rl, &c_rr),
+            road_front_m: mean(&road_m[0], &road_m[1]),
+            road_rear_m: mean(&road_m[2], &road_m[3]),
+            t_s,
+            vertical_acceleration_mps2: accel,
+            pitch_deg: pitch,
+            bounce_m: bounce,
+            tyre_contact: s.tyre_contact,
+            events: timing.events,
+            ..Response::default()
+        };
+        let compression_m = [c_fl, c_fr, c_rl, c_rr];
+        let mut full_response = FullResponse {
+            roll_deg: roll,
+            roll_rate_deg_per_s: roll_rate,
+            compression_m,
+            road_m,
+            wheel_lateral_m: full.wheel_lateral_positions_m(),
+            contact_events,
+            ..FullResponse::default()
+        };
+        let r = &mut response;
+        r.check_finite_series()?;
+        let t = &r.t_s;
+        let peaks = Peaks {
+            vertical_acceleration: metrics::max_abs(t, &r.vertical_acceleration_mps2),
+            pitch: metrics::max_abs(t, &r.pitch_deg),
+            front_compression: metrics::max(t, &r.front_compression_m),
+            rear_compression: metrics::max(t, &r.rear_compression_m),
+        };
+        r.oscillation = metrics::oscillation_with_peak(
+            t,
+            &r.vertical_acceleration_mps2,
+            peaks.vertical_acceleration.value,
+            &timing.events,
+        );
+        r.peaks = peaks;
+        full_response.peaks = FullPeaks {
+            roll_deg: metrics::max_abs(t, &full_response.roll_deg),
+            roll_rate_deg_per_s: metrics::max_abs(t, &full_response.roll_rate_deg_per_s),
+            compression_m: Corner::ALL
+                .map(|c| metrics::max(t, &full_response.compression_m[c.index()])),
+        };
+        full_response.response = response;
+        full_response.check_finite()?;
+        Ok(full_response)
+    }
+}
+
+/// The road height under a wheel that is `behind_m` short of the bump at t = 0 (as the
+/// half-car's simulator samples it).
+fn sample_road(
+    profile: &dyn RoadProfile,
+    t_s: &[f64],
+    speed_mps: f64,
+    behind_m: f64,
+    heights: &mut Vec<f64>,
+) {
+    heights.clear();
+    heights.resize(t_s.len(), 0.0);
+    let dt = t_s.get(1).copied().unwrap_or(1.0);
+    let first = ((behind_m / speed_mps / dt).floor() as usize).saturating_sub(1);
+    let last =
+        (((behind_m + profile.extent_m()) / speed_mps / dt).ceil() as usize + 1).min(t_s.len());
+    for k in first.min(last)..last {
+        heights[k] = profile.height_m(speed_mps * t_s[k] - behind_m);
+    }
+}
+
+thread_local! {
+    static SIMULATOR: RefCell<FullSimulator> = RefCell::new(FullSimulator::new());
+}
+
+/// Simulates one full-vehicle scenario, reusing this thread's cache of discretizations.
+pub fn simulate_full(full: &FullScenario) -> Result<FullResponse> {
+    SIMULATOR.with(|simulator| simulator.borrow_mut().simulate(full))
+}

@@ -1,0 +1,436 @@
+//! The full vehicle against independent truth: the half-car it must reduce to, the closed-form
+//! static roll on a one-sided bump, an RK4 integration of equations of motion written here from
+//! the forces, and the geometry of a cushion under wide and narrow tracks.
+
+use bumpsim::model::fullcar::model::Corner;
+use bumpsim::model::vehicle::GRAVITY_MPS2;
+use bumpsim::{
+    Bump, FullScenario, Lateral, ProfileMode, RampShape, Scenario, Side, TyreContact, Vehicle,
+    assess, assess_full, presets, simulate, simulate_full,
+};
+
+fn scale(values: &[f64]) -> f64 {
+    values
+        .iter()
+        .fold(0.0_f64, |m, v| m.max(v.abs()))
+        .max(1e-300)
+}
+
+/// The largest difference between two series over the scale of the second.
+fn rel_diff(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let s = scale(b);
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs() / s)
+        .fold(0.0, f64::max)
+}
+
+fn scenario(name: &str, bump: Bump, kmh: f64) -> Scenario {
+    Scenario::new(
+        presets::vehicle(name).unwrap(),
+        bump,
+        ProfileMode::Exact,
+        kmh,
+    )
+}
+
+fn pr32_cushion() -> (Bump, Lateral) {
+    // TRL PR32's bus cushion: 75 mm, 1:8 on/off ramps (0.6 m), 1:4 side ramps, 1.4 m plateau
+    // width; 2.5 m plateau length.
+    (
+        Bump::FlatTop {
+            height_m: 0.075,
+            ramp_length_m: 0.6,
+            plateau_length_m: 2.5,
+            ramp_shape: RampShape::Straight,
+        },
+        Lateral::Cushion {
+            plateau_width_m: 1.4,
+            side_ramp_ratio: 4.0,
+        },
+    )
+}
+
+#[test]
+fn equal_wheels_over_a_full_width_bump_reproduce_the_half_car() {
+    let bumps = [
+        Bump::PAPER_EXAMPLE,
+        Bump::Circular {
+            length_m: 0.9,
+            height_m: 0.1,
+        },
+        Bump::FlatTop {
+            height_m: 0.075,
+            ramp_length_m: 0.6,
+            plateau_length_m: 2.5,
+            ramp_shape: RampShape::Straight,
+        },
+    ];
+    for name in ["A", "C", "D", "E"] {
+        for bump in &bumps {
+            for contact in TyreContact::ALL {
+                for enveloping in [false, true] {
+                    let mut s = scenario(name, bump.clone(), 50.0);
+                    s.tyre_contact = contact;
+                    s.enveloping = enveloping;
+                    // A bar and unequal tracks change nothing while left and right move alike.
+                    s.vehicle.front.anti_roll_stiffness_nm_per_rad = 15_000.0;
+                    s.vehicle.rear.track_width_m = 1.62;
+                    let half = simulate(&s).unwrap();
+                    let full = simulate_full(&FullScenario::new(s.clone())).unwrap();
+                    let r = &full.response;
+                    let what = format!("{name} {bump:?} {contact:?} enveloping {enveloping}");
+                    assert_eq!(r.t_s, half.t_s, "{what}");
+                    for (label, a, b) in [
+                        ("bounce", &r.bounce_m, &half.bounce_m),
+                        ("pitch", &r.pitch_deg, &half.pitch_deg),
+                        (
+                            "acceleration",
+                            &r.vertical_acceleration_mps2,
+                            &half.vertical_acceleration_mps2,
+                        ),
+                        ("front", &full.compression_m[0], &half.front_compression_m),
+                        (
+                            "front right",
+                            &full.compression_m[1],
+                            &half.front_compression_m,
+                        ),
+                        ("rear", &full.compression_m[2], &half.rear_compression_m),
+                        (
+                            "rear right",
+                            &full.compression_m[3],
+                            &half.rear_compression_m,
+                        ),
+                    ] {
+                        let d = rel_diff(a, b);
+                        assert!(d < 1e-9, "{what}: {label} differs by {d:e}");
+                    }
+                    assert!(scale(&full.roll_deg) < 1e-12, "{what}: roll");
+                    let half_a = assess(&s.vehicle, &half);
+                    let full_a = assess_full(&s.vehicle, &full);
+                    for (corner, axle) in [
+                        (Corner::FrontLeft, &half_a.front_tyre_load_n),
+                        (Corner::FrontRight, &half_a.front_tyre_load_n),
+                        (Corner::RearLeft, &half_a.rear_tyre_load_n),
+                        (Corner::RearRight, &half_a.rear_tyre_load_n),
+                    ] {
+                        let doubled: Vec<f64> = full_a.tyre_load_n[corner.index()]
+                            .iter()
+                            .map(|f| 2.0 * f)
+                            .collect();
+                        let d = rel_diff(&doubled, axle);
+                        assert!(d < 1e-9, "{what}: {} load differs by {d:e}", corner.name());
+                    }
+                    assert_eq!(
+                        full_a.safety.any_airborne(),
+                        half_a.safety.any_airborne(),
+                        "{what}"
+                    );
+                    assert_eq!(
+                        full_a.safety.any_stop_hit(),
+                        half_a.safety.any_stop_hit(),
+                        "{what}"
+                    );
+                    assert!(
+                        (full_a.comfort.weighted_rms_mps2 - half_a.comfort.weighted_rms_mps2).abs()
+                            < 1e-9 * half_a.comfort.weighted_rms_mps2
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The static roll on a long one-sided plateau of height h under the left wheels: half of it
+/// lifts everything (h/2 of bounce, no pitch), the other half rolls the body. Per axle the tyres
+/// (`k_t·t²/4`) and the suspension (`k·t²/4` plus the bar) are roll springs in series between
+/// the road's roll `h/t` and the body, and the body settles where the two axles' moments cancel:
+/// `φ = Σ K_e·h/t / Σ K_e` with `K_e = K_t·K_s/(K_t + K_s)`.
+#[test]
+fn a_one_sided_plateau_settles_at_the_closed_form_roll() {
+    let h = 0.05;
+    let mut vehicle = presets::vehicle("D").unwrap();
+    vehicle.front.track_width_m = 1.58;
+    vehicle.rear.track_width_m = 1.52;
+    vehicle.front.anti_roll_stiffness_nm_per_rad = 25_000.0;
+    vehicle.rear.anti_roll_stiffness_nm_per_rad = 8_000.0;
+    let bump = Bump::FlatTop {
+        height_m: h,
+        ramp_length_m: 1.0,
+        plateau_length_m: 150.0,
+        ramp_shape: RampShape::Straight,
+    };
+    let mut full = FullScenario::new(Scenario::new(
+        vehicle.clone(),
+        bump,
+        ProfileMode::Exact,
+        20.0,
+    ));
+    full.lateral = Lateral::OneSided { side: Side::Left };
+    let response = simulate_full(&full).unwrap();
+    let mut numerator = 0.0;
+    let mut denominator = 0.0;
+    for axle in [&vehicle.front, &vehicle.rear] {
+        let t = axle.track_width_m;
+        let kt = axle.tyre_stiffness_n_per_m * t * t / 4.0;
+        let ks =
+            axle.suspension_stiffness_n_per_m * t * t / 4.0 + axle.anti_roll_stiffness_nm_per_rad;
+        let ke = kt * ks / (kt + ks);
+        numerator += ke * h / t;
+        denominator += ke;
+    }
+    let roll = (numerator / denominator).to_degrees();
+    // Mid-plateau: both axles have been on it for over 10 s.
+    let v = full.scenario.speed_mps;
+    let at =
+        ((1.0 + vehicle.wheelbase_m + 1.0 + 75.0) / v / response.response.time_step_s) as usize;
+    let r = &response.response;
+    assert!(
+        (response.roll_deg[at] - roll).abs() < 1e-9 * roll,
+        "{} vs {roll}",
+        response.roll_deg[at]
+    );
+    assert!(
+        (r.bounce_m[at] - h / 2.0).abs() < 1e-11,
+        "{}",
+        r.bounce_m[at]
+    );
+    assert!(r.pitch_deg[at].abs() < 1e-9, "{}", r.pitch_deg[at]);
+    // The body is statically indeterminate on four wheels: each axle's tyres carry the roll
+    // moment K_e·(h/t − φ) as ±ΔF = K_e·(h/t − φ)/t, the raised (left) side more; the two
+    // axles' moments cancel (a warp of the body on its springs).
+    let assessment = assess_full(&vehicle, &response);
+    let statics = bumpsim::model::fullcar::static_wheel_loads(&vehicle);
+    let phi = numerator / denominator;
+    let mut moments = 0.0;
+    for corner in Corner::ALL {
+        let axle = if corner.index() < 2 {
+            &vehicle.front
+        } else {
+            &vehicle.rear
+        };
+        let t = axle.track_width_m;
+        let kt = axle.tyre_stiffness_n_per_m * t * t / 4.0;
+        let ks =
+            axle.suspension_stiffness_n_per_m * t * t / 4.0 + axle.anti_roll_stiffness_nm_per_rad;
+        let transfer = kt * ks / (kt + ks) * (h / t - phi) / t;
+        let sign = if corner.is_left() { 1.0 } else { -1.0 };
+        let expected = statics[corner.index()] + sign * transfer;
+        let load = assessment.tyre_load_n[corner.index()][at];
+        assert!(
+            (load - expected).abs() < 1e-6,
+            "{}: {load} vs {expected}",
+            corner.name()
+        );
+        moments += sign * transfer * t / 2.0;
+    }
+    assert!(moments.abs() < 1e-9, "{moments}");
+    let total: f64 = statics.iter().sum();
+    let weight =
+        (vehicle.sprung_mass_kg + vehicle.front.unsprung_mass_kg + vehicle.rear.unsprung_mass_kg)
+            * GRAVITY_MPS2;
+    assert!((total - weight).abs() < 1e-9 * weight);
+}
+
+/// The equations of motion written from the forces, for the RK4 below: springs and dampers
+/// between each body point and its wheel, the bars on the axles' roll relative to the body,
+/// the tyres between wheel and road.
+fn accelerations(vehicle: &Vehicle, q: &[f64; 7], dq: &[f64; 7], road: &[f64; 4]) -> [f64; 7] {
+    let lf = vehicle.cg_to_front_axle_m();
+    let lr = vehicle.cg_to_rear_axle_m();
+    let axles = [&vehicle.front, &vehicle.front, &vehicle.rear, &vehicle.rear];
+    let xs = [lf, lf, -lr, -lr];
+    let ys = [
+        vehicle.front.track_width_m / 2.0,
+        -vehicle.front.track_width_m / 2.0,
+        vehicle.rear.track_width_m / 2.0,
+        -vehicle.rear.track_width_m / 2.0,
+    ];
+    let mut force_body = [0.0; 3]; // force, pitch moment, roll moment
+    let mut wheel = [0.0; 4];
+    let mut compression = [0.0; 4];
+    for i in 0..4 {
+        let body = q[0] - xs[i] * q[1] + ys[i] * q[2];
+        let body_rate = dq[0] - xs[i] * dq[1] + ys[i] * dq[2];
+        compression[i] = q[3 + i] - body;
+        let suspension = axles[i].suspension_stiffness_n_per_m / 2.0 * compression[i]
+            + axles[i].damping_ns_per_m / 2.0 * (dq[3 + i] - body_rate);
+        // Pushes the body up and the wheel down.
+        force_body[0] += suspension;
+        force_body[1] += -xs[i] * suspension;
+        force_body[2] += ys[i] * suspension;
+        wheel[i] = -suspension + axles[i].tyre_stiffness_n_per_m / 2.0 * (road[i] - q[3 + i]);
+    }
+    for (l, r, axle) in [(0, 1, &vehicle.front), (2, 3, &vehicle.rear)] {
+        // Moment k_b·(c_L − c_R)/t on the body, rolling it towards the axle; its reaction on
+        // the wheels is ±moment/t.
+        let t = axle.track_width_m;
+        let moment = axle.anti_roll_stiffness_nm_per_rad * (compression[l] - compression[r]) / t;
+        force_body[2] += moment;
+        wheel[l] -= moment / t;
+        wheel[r] += moment / t;
+    }
+    [
+        force_body[0] / vehicle.sprung_mass_kg,
+        force_body[1] / vehicle.pitch_inertia_kgm2,
+        force_body[2] / vehicle.roll_inertia_kgm2,
+        wheel[0] / (vehicle.front.unsprung_mass_kg / 2.0),
+        wheel[1] / (vehicle.front.unsprung_mass_kg / 2.0),
+        wheel[2] / (vehicle.rear.unsprung_mass_kg / 2.0),
+        wheel[3] / (vehicle.rear.unsprung_mass_kg / 2.0),
+    ]
+}
+
+#[test]
+fn an_off_centre_cushion_crossing_matches_an_independent_rk4() {
+    let (bump, lateral) = pr32_cushion();
+    let mut vehicle = presets::vehicle("C").unwrap();
+    vehicle.front.anti_roll_stiffness_nm_per_rad = 12_000.0;
+    vehicle.rear.anti_roll_stiffness_nm_per_rad = 4_000.0;
+    let mut full = FullScenario::new(Scenario::new(
+        vehicle.clone(),
+        bump,
+        ProfileMode::Exact,
+        25.0,
+    ));
+    full.lateral = lateral;
+    full.offset_m = 0.35;
+    let response = simulate_full(&full).unwrap();
+    let r = &response.response;
+    let dt = r.time_step_s;
+    let substeps = 8;
+    let h = dt / substeps as f64;
+    let (mut q, mut dq) = ([0.0_f64; 7], [0.0_f64; 7]);
+    let road_at = |k: usize, frac: f64| -> [f64; 4] {
+        std::array::from_fn(|i| {
+            let series = &response.road_m[i];
+            let next = series.get(k + 1).copied().unwrap_or(0.0);
+            series[k] + (next - series[k]) * frac
+        })
+    };
+    let (mut worst_roll, mut worst_c) = (0.0_f64, 0.0_f64);
+    let roll_scale = scale(&response.roll_deg);
+    let c_scale = scale(&response.compression_m[0]);
+    for k in 0..r.len() {
+        worst_roll = worst_roll.max((q[2].to_degrees() - response.roll_deg[k]).abs() / roll_scale);
+        let body =
+            q[0] - vehicle.cg_to_front_axle_m() * q[1] + vehicle.front.track_width_m / 2.0 * q[2];
+        worst_c = worst_c.max((q[3] - body - response.compression_m[0][k]).abs() / c_scale);
+        for j in 0..substeps {
+            let f0 = j as f64 / substeps as f64;
+            let f1 = (j as f64 + 0.5) / substeps as f64;
+            let f2 = (j as f64 + 1.0) / substeps as f64;
+            let (u0, u1, u2) = (road_at(k, f0), road_at(k, f1), road_at(k, f2));
+            let deriv = |q: &[f64; 7], dq: &[f64; 7], u: &[f64; 4]| {
+                (*dq, accelerations(&vehicle, q, dq, u))
+            };
+            let add = |a: &[f64; 7], b: &[f64; 7], s: f64| -> [f64; 7] {
+                std::array::from_fn(|i| a[i] + s * b[i])
+            };
+            let (k1q, k1v) = deriv(&q, &dq, &u0);
+            let (k2q, k2v) = deriv(&add(&q, &k1q, h / 2.0), &add(&dq, &k1v, h / 2.0), &u1);
+            let (k3q, k3v) = deriv(&add(&q, &k2q, h / 2.0), &add(&dq, &k2v, h / 2.0), &u1);
+            let (k4q, k4v) = deriv(&add(&q, &k3q, h), &add(&dq, &k3v, h), &u2);
+            for i in 0..7 {
+                q[i] += h / 6.0 * (k1q[i] + 2.0 * k2q[i] + 2.0 * k3q[i] + k4q[i]);
+                dq[i] += h / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]);
+            }
+        }
+    }
+    assert!(
+        roll_scale > 0.05,
+        "the crossing rolls the car: {roll_scale} deg"
+    );
+    assert!(
+        worst_roll < 1e-6,
+        "roll differs from RK4 by {worst_roll:e} of its peak"
+    );
+    assert!(
+        worst_c < 1e-6,
+        "compression differs from RK4 by {worst_c:e} of its peak"
+    );
+}
+
+#[test]
+fn a_bus_straddles_the_pr32_cushion_and_a_car_rides_its_side_ramps() {
+    let (bump, lateral) = pr32_cushion();
+    let mut bus = presets::vehicle("D").unwrap();
+    bus.front.track_width_m = 2.1;
+    bus.rear.track_width_m = 1.8;
+    let mut full = FullScenario::new(Scenario::new(bus, bump.clone(), ProfileMode::Exact, 25.0));
+    full.lateral = lateral;
+    let response = simulate_full(&full).unwrap();
+    // Base width 1.4 + 2·4·0.075 = 2.0 m: the front wheels (±1.05 m) miss it, the rear
+    // wheels (±0.9 m) meet the side ramps 0.2 m out, at 75 − 200/4 = 25 mm.
+    for corner in [Corner::FrontLeft, Corner::FrontRight] {
+        assert_eq!(
+            scale(&response.road_m[corner.index()]),
+            1e-300,
+            "{}",
+            corner.name()
+        );
+    }
+    for corner in [Corner::RearLeft, Corner::RearRight] {
+        let top = scale(&response.road_m[corner.index()]);
+        assert!((top - 0.025).abs() < 1e-12, "{}: {top}", corner.name());
+    }
+    // Centred, a symmetric crossing does not roll.
+    assert!(scale(&response.roll_deg) < 1e-12);
+    // A car (1.5 m track, wheels at ±0.75 m) rides the side ramps at 75 − 50/4 = 62.5 mm; off
+    // centre by 0.3 m its left wheels climb onto the plateau and it rolls.
+    let car = presets::vehicle("C").unwrap();
+    let mut full = FullScenario::new(Scenario::new(car, bump, ProfileMode::Exact, 25.0));
+    full.lateral = lateral;
+    let centred = simulate_full(&full).unwrap();
+    assert!((scale(&centred.road_m[0]) - 0.0625).abs() < 1e-12);
+    full.offset_m = 0.3;
+    let offset = simulate_full(&full).unwrap();
+    assert_eq!(offset.wheel_lateral_m[0], 1.05);
+    assert!((scale(&offset.road_m[1]) - 0.075).abs() < 1e-12);
+    assert_eq!(scale(&offset.road_m[0]), 1e-300);
+    assert!(scale(&offset.roll_deg) > 0.1);
+    // Rolling towards the side that does not rise: the right wheels meet the cushion, so the
+    // right side goes up first and the roll is negative.
+    let first = offset
+        .roll_deg
+        .iter()
+        .find(|r| r.abs() > 1e-3)
+        .copied()
+        .unwrap();
+    assert!(first < 0.0, "{first}");
+}
+
+#[test]
+fn mirror_offsets_give_mirror_rolls() {
+    let (bump, lateral) = pr32_cushion();
+    let car = presets::vehicle("A").unwrap();
+    let mut full = FullScenario::new(Scenario::new(car, bump, ProfileMode::Exact, 30.0));
+    full.lateral = lateral;
+    full.offset_m = 0.4;
+    let left = simulate_full(&full).unwrap();
+    full.offset_m = -0.4;
+    let right = simulate_full(&full).unwrap();
+    let mirrored: Vec<f64> = right.roll_deg.iter().map(|r| -r).collect();
+    assert!(rel_diff(&left.roll_deg, &mirrored) < 1e-9);
+    assert!(rel_diff(&left.compression_m[0], &right.compression_m[1]) < 1e-9);
+    assert!(rel_diff(&left.response.bounce_m, &right.response.bounce_m) < 1e-9);
+}
+
+#[test]
+fn out_of_range_layouts_and_offsets_are_refused_by_name() {
+    let (bump, _) = pr32_cushion();
+    let mut full = FullScenario::new(scenario("C", bump, 30.0));
+    full.offset_m = 11.0;
+    let message = simulate_full(&full).unwrap_err().to_string();
+    assert!(message.contains("offset"), "{message}");
+    full.offset_m = f64::NAN;
+    assert!(simulate_full(&full).is_err());
+    full.offset_m = 0.0;
+    full.lateral = Lateral::Cushion {
+        plateau_width_m: 1.4,
+        side_ramp_ratio: 0.2,
+    };
+    let message = simulate_full(&full).unwrap_err().to_string();
+    assert!(message.contains("side ramp"), "{message}");
+}
