@@ -23,7 +23,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use crate::error::{Error, Result};
-use crate::model::road::Bump;
+use crate::model::road::{Bump, Lateral, Side};
 use crate::model::road::{InputKey, InputKind, InputValue, ProfileTable, RampShape, Shape};
 use crate::presets::{line_of_key, toml_error};
 
@@ -67,6 +67,22 @@ pub const BUILTIN_BUMPS: &[(&str, &str)] = &[
         "seminole-flat-top",
         include_str!("../presets/bumps/seminole-flat-top.toml"),
     ),
+    (
+        "flat-top-75mm",
+        include_str!("../presets/bumps/flat-top-75mm.toml"),
+    ),
+    (
+        "pr32-bus-cushion",
+        include_str!("../presets/bumps/pr32-bus-cushion.toml"),
+    ),
+    (
+        "berlin-cushion",
+        include_str!("../presets/bumps/berlin-cushion.toml"),
+    ),
+    (
+        "uk-cushion-1900",
+        include_str!("../presets/bumps/uk-cushion-1900.toml"),
+    ),
 ];
 
 /// A named bump with what it is and where its numbers come from.
@@ -80,8 +96,31 @@ pub struct BumpPreset {
     pub source: String,
     /// The speed the bump is designed for, when its source gives one (km/h).
     pub design_speed_kmh: Option<f64>,
-    /// The bump itself.
+    /// The bump itself: its profile along the road.
     pub bump: Bump,
+    /// How it extends across the road: full width (every bump of the paper, and the default
+    /// when a file does not say), a cushion or one side. Only the full-vehicle model can
+    /// cross a bump that is not full width.
+    pub lateral: Lateral,
+}
+
+impl BumpPreset {
+    /// The bump for the half-car, which needs a full-width bump: a cushion or a one-sided bump
+    /// is refused with a message naming the full-vehicle model, never run as full width.
+    pub fn full_width_bump(&self) -> Result<Bump> {
+        if self.lateral.is_full_width() {
+            Ok(self.bump.clone())
+        } else {
+            Err(Error::input(
+                "bump",
+                format!(
+                    "`{}` is a {} bump, narrower than the road: the half-car cannot cross it; use the full-vehicle model (--model full)",
+                    self.name,
+                    self.lateral.name()
+                ),
+            ))
+        }
+    }
 }
 
 /// Names of the built-in presets.
@@ -156,6 +195,10 @@ struct BumpFile {
     plateau_length_m: Option<f64>,
     ramp_shape: Option<String>,
     file: Option<String>,
+    width: Option<String>,
+    plateau_width_m: Option<f64>,
+    side_ramp_ratio: Option<f64>,
+    side: Option<String>,
 }
 
 impl BumpFile {
@@ -273,13 +316,76 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
             ),
         ));
     }
+    let lateral = lateral_of(&file, &at_key)?;
     Ok(BumpPreset {
         name: file.name,
         description: file.description,
         source: file.source,
         design_speed_kmh: file.design_speed_kmh,
         bump,
+        lateral,
     })
+}
+
+/// The `width` keys of a bump file: `width = "full-width"` (the default), `"cushion"` with
+/// `plateau_width_m` and `side_ramp_ratio`, or `"one-sided"` with `side`.
+fn lateral_of(file: &BumpFile, at_key: &dyn Fn(&str, String) -> Error) -> Result<Lateral> {
+    let width = file.width.as_deref().unwrap_or("full-width").trim();
+    let not_for = |key: &str, present: bool| -> Result<()> {
+        if present {
+            Err(at_key(key, format!("does not apply to a {width} bump")))
+        } else {
+            Ok(())
+        }
+    };
+    let lateral = match width {
+        "full-width" => {
+            not_for("plateau_width_m", file.plateau_width_m.is_some())?;
+            not_for("side_ramp_ratio", file.side_ramp_ratio.is_some())?;
+            not_for("side", file.side.is_some())?;
+            Lateral::FullWidth
+        }
+        "cushion" => {
+            not_for("side", file.side.is_some())?;
+            let missing = |key: &str| at_key(key, "missing, required for a cushion".to_string());
+            Lateral::Cushion {
+                plateau_width_m: file
+                    .plateau_width_m
+                    .ok_or_else(|| missing("plateau_width_m"))?,
+                side_ramp_ratio: file
+                    .side_ramp_ratio
+                    .ok_or_else(|| missing("side_ramp_ratio"))?,
+            }
+        }
+        "one-sided" => {
+            not_for("plateau_width_m", file.plateau_width_m.is_some())?;
+            not_for("side_ramp_ratio", file.side_ramp_ratio.is_some())?;
+            let side = file.side.as_deref().ok_or_else(|| {
+                at_key("side", "missing, required for a one-sided bump".to_string())
+            })?;
+            Lateral::OneSided {
+                side: Side::from_name(side).map_err(|e| at_key("side", e.to_string()))?,
+            }
+        }
+        other => {
+            return Err(at_key(
+                "width",
+                format!("`{other}` is not a width; use full-width, cushion or one-sided"),
+            ));
+        }
+    };
+    lateral.validate().map_err(|e| match e {
+        Error::Input { field, message } => {
+            let key = if field == "plateau width" {
+                "plateau_width_m"
+            } else {
+                "side_ramp_ratio"
+            };
+            at_key(key, message)
+        }
+        other => other,
+    })?;
+    Ok(lateral)
 }
 
 /// Reads a bump profile from a CSV file (see [`parse_profile_csv`]).
@@ -360,6 +466,57 @@ mod tests {
             assert!(!preset.source.is_empty() && !preset.description.is_empty());
             preset.bump.validate().unwrap();
         }
+    }
+
+    #[test]
+    fn the_cushion_presets_have_the_widths_their_sources_give() {
+        let pr32 = bump_preset("pr32-bus-cushion").unwrap();
+        assert_eq!(
+            pr32.lateral,
+            Lateral::Cushion {
+                plateau_width_m: 1.4,
+                side_ramp_ratio: 4.0
+            }
+        );
+        assert_eq!(pr32.bump.height_m(), 0.075);
+        // On/off ramps 1:8.
+        assert!((pr32.bump.length_m() - 2.0 * 0.6 - 2.5).abs() < 1e-12);
+        let base = |name: &str| {
+            let p = bump_preset(name).unwrap();
+            p.lateral.base_width_m(p.bump.height_m()).unwrap()
+        };
+        assert!((base("pr32-bus-cushion") - 2.0).abs() < 1e-12);
+        assert!((base("berlin-cushion") - 1.8).abs() < 1e-12);
+        assert!((base("uk-cushion-1900") - 1.9).abs() < 1e-12);
+        assert!((bump_preset("berlin-cushion").unwrap().bump.height_m() - 0.065).abs() < 1e-12);
+        let flat = bump_preset("flat-top-75mm").unwrap();
+        assert!(flat.lateral.is_full_width());
+        assert_eq!(flat.bump, pr32.bump);
+        // The half-car refuses a cushion rather than running it across the road.
+        let message = pr32.full_width_bump().unwrap_err().to_string();
+        assert!(message.contains("--model full"), "{message}");
+        assert_eq!(flat.full_width_bump().unwrap(), flat.bump);
+    }
+
+    #[test]
+    fn width_keys_are_checked_by_name() {
+        let flat = "shape = \"flat-top\"\nheight_m = 0.075\nramp_length_m = 0.6\nplateau_length_m = 2.5\nramp_shape = \"straight\"\n";
+        let parse =
+            |extra: &str| parse_bump(&bump_file(&format!("{flat}{extra}")), Path::new("b.toml"));
+        let message = parse("width = \"cushion\"\nplateau_width_m = 1.4\n")
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("side_ramp_ratio"), "{message}");
+        let message = parse("width = \"cushion\"\nplateau_width_m = 0.01\nside_ramp_ratio = 4\n")
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("plateau_width_m"), "{message}");
+        let message = parse("side = \"left\"\n").unwrap_err().to_string();
+        assert!(message.contains("side"), "{message}");
+        let message = parse("width = \"round\"\n").unwrap_err().to_string();
+        assert!(message.contains("width"), "{message}");
+        let one = parse("width = \"one-sided\"\nside = \"right\"\n").unwrap();
+        assert_eq!(one.lateral, Lateral::OneSided { side: Side::Right });
     }
 
     fn bump_file(shape_keys: &str) -> String {

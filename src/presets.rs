@@ -16,6 +16,43 @@ pub const BUILTIN_VEHICLES: &[(&str, &str)] = &[
     ("E", include_str!("../presets/vehicles/E.toml")),
 ];
 
+/// The fleet beyond the paper's categories, for the full-vehicle model (`--model full`) and
+/// the half-car alike: each file names its sources and marks its estimates.
+pub const FLEET_VEHICLES: &[(&str, &str)] = &[
+    (
+        "city-bus",
+        include_str!("../presets/vehicles/city-bus.toml"),
+    ),
+    (
+        "ambulance",
+        include_str!("../presets/vehicles/ambulance.toml"),
+    ),
+    (
+        "fire-engine",
+        include_str!("../presets/vehicles/fire-engine.toml"),
+    ),
+    (
+        "delivery-van",
+        include_str!("../presets/vehicles/delivery-van.toml"),
+    ),
+    ("pickup", include_str!("../presets/vehicles/pickup.toml")),
+];
+
+/// Names of the fleet presets.
+pub fn fleet_names() -> Vec<&'static str> {
+    FLEET_VEHICLES.iter().map(|&(name, _)| name).collect()
+}
+
+/// Every fleet preset, parsed.
+pub fn fleet_vehicles() -> Vec<Vehicle> {
+    FLEET_VEHICLES
+        .iter()
+        .map(|&(name, text)| {
+            parse_vehicle(text, &builtin_path(name)).expect("built-in vehicle files are tested")
+        })
+        .collect()
+}
+
 /// Names of the built-in categories.
 pub fn builtin_names() -> Vec<&'static str> {
     BUILTIN_VEHICLES.iter().map(|&(name, _)| name).collect()
@@ -35,18 +72,20 @@ fn builtin_path(name: &str) -> PathBuf {
     PathBuf::from(format!("presets/vehicles/{name}.toml"))
 }
 
-/// A built-in category by name (case-insensitive).
+/// A built-in category or fleet preset by name (case-insensitive).
 pub fn vehicle(name: &str) -> Result<Vehicle> {
     BUILTIN_VEHICLES
         .iter()
+        .chain(FLEET_VEHICLES)
         .find(|(n, _)| n.eq_ignore_ascii_case(name))
         .map(|&(n, text)| parse_vehicle(text, &builtin_path(n)))
         .unwrap_or_else(|| {
             Err(Error::input(
                 "vehicle",
                 format!(
-                    "unknown category `{name}`; use one of {} or a path to a vehicle .toml file",
-                    builtin_names().join(", ")
+                    "unknown category `{name}`; use one of {}, a fleet preset ({}) or a path to a vehicle .toml file",
+                    builtin_names().join(", "),
+                    fleet_names().join(", ")
                 ),
             ))
         })
@@ -69,6 +108,7 @@ pub fn resolve_vehicle(spec: &str) -> Result<Vehicle> {
 fn is_builtin(name: &str) -> bool {
     BUILTIN_VEHICLES
         .iter()
+        .chain(FLEET_VEHICLES)
         .any(|(n, _)| n.eq_ignore_ascii_case(name))
 }
 
@@ -378,6 +418,43 @@ mod tests {
             ];
             assert_eq!(&got, p, "category {name}");
         }
+    }
+
+    #[test]
+    fn every_fleet_preset_parses_names_its_sources_and_marks_its_estimates() {
+        for (&(name, text), vehicle) in FLEET_VEHICLES.iter().zip(fleet_vehicles()) {
+            assert_eq!(vehicle.name, name);
+            vehicle.validate().unwrap();
+            assert_eq!(vehicle, self::vehicle(&name.to_uppercase()).unwrap());
+            // Every value line either cites a source in brackets or says it is an estimate,
+            // unless the header says every value is one.
+            let all_estimates = text.contains("Every value is an estimate");
+            for line in text.lines() {
+                let line = line.trim();
+                let is_value = !line.starts_with('#')
+                    && line.contains(" = ")
+                    && !line.starts_with("name")
+                    && !line.starts_with("description");
+                if is_value && !all_estimates {
+                    assert!(
+                        line.contains("estimate") || line.contains('['),
+                        "{name}: `{line}` names no source and is not marked as an estimate"
+                    );
+                }
+            }
+            // Every key of the full vehicle is given, not left at its car default.
+            for key in [
+                "roll_inertia_kgm2",
+                "track_width_m",
+                "tyre_radius_m",
+                "bump_travel_m",
+            ] {
+                assert!(text.contains(key), "{name} lacks {key}");
+            }
+        }
+        assert!(fleet_names().len() >= 5);
+        let bus = self::vehicle("city-bus").unwrap();
+        assert_eq!(bus.wheelbase_m, 5.845);
     }
 
     #[test]

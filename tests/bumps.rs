@@ -22,6 +22,14 @@ fn the_presets_hold_the_numbers_of_their_sources() {
         plateau_length_m: 4.0,
         ramp_shape: RampShape::Straight,
     };
+    // The cushions' profiles along the road, their on/off ramps 1:8; their widths are checked
+    // in src/bumps.rs.
+    let cushion = |h, ramp, plateau| Bump::FlatTop {
+        height_m: h,
+        ramp_length_m: ramp,
+        plateau_length_m: plateau,
+        ramp_shape: RampShape::Straight,
+    };
     let expected = [
         ("paper-4m-6cm", circular(4.0, 0.06)),
         ("paper-10x90", circular(0.9, 0.10)),
@@ -48,6 +56,10 @@ fn the_presets_hold_the_numbers_of_their_sources() {
                 ramp_shape: RampShape::Circular,
             },
         ),
+        ("flat-top-75mm", cushion(0.075, 0.6, 2.5)),
+        ("pr32-bus-cushion", cushion(0.075, 0.6, 2.5)),
+        ("berlin-cushion", cushion(0.065, 0.52, 1.96)),
+        ("uk-cushion-1900", cushion(0.075, 0.6, 2.5)),
     ];
     assert_eq!(expected.len(), BUILTIN_BUMPS.len());
     for (name, bump) in expected {

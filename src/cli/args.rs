@@ -362,7 +362,7 @@ impl ScenarioArgs {
                     format!("--bump sets the whole bump; drop {flag} (or drop --bump)"),
                 ));
             }
-            return Ok(bumps::resolve_bump(spec)?.bump);
+            return bumps::resolve_bump(spec)?.full_width_bump();
         }
         let shape: Shape = match (self.shape, &self.profile_file) {
             (Some(shape), _) => shape.into(),

@@ -31,7 +31,11 @@ pub fn table(flag: fn(InputKey) -> &'static str) -> String {
             out,
             "{:<width$}  {:<9} {:>6} m {:>6} m  {:>7}  {}",
             preset.name,
-            preset.bump.shape().name(),
+            if preset.lateral.is_full_width() {
+                preset.bump.shape().name()
+            } else {
+                preset.lateral.name()
+            },
             trim_float((preset.bump.length_m() * 1e3).round() / 1e3),
             trim_float((preset.bump.height_m() * 1e4).round() / 1e4),
             design,
@@ -74,6 +78,7 @@ pub fn json(flag: fn(InputKey) -> &'static str) -> Value {
                 "source": p.source,
                 "design_speed_kmh": p.design_speed_kmh,
                 "bump": BumpReport::new(&p.bump, ProfileMode::Exact),
+                "lateral": p.lateral,
             })
         })
         .collect();

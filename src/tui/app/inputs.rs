@@ -478,9 +478,10 @@ impl InputsPane {
         let trimmed = text.trim();
         let parsed: Result<(), Error> = match field {
             // A preset's name or a bump file.
-            Field::Preset => crate::bumps::resolve_bump(trimmed).map(|preset| {
-                candidate.bump = preset.bump;
+            Field::Preset => crate::bumps::resolve_bump(trimmed).and_then(|preset| {
+                candidate.bump = preset.full_width_bump()?;
                 candidate.preset = Some(preset.name);
+                Ok(())
             }),
             // A shape's name, or the path of a CSV profile.
             Field::Shape => match Shape::from_name(trimmed) {
