@@ -434,3 +434,169 @@ fn out_of_range_layouts_and_offsets_are_refused_by_name() {
     let message = simulate_full(&full).unwrap_err().to_string();
     assert!(message.contains("side ramp"), "{message}");
 }
+
+mod cli {
+    use assert_cmd::Command;
+
+    fn bumpsim() -> Command {
+        Command::cargo_bin("bumpsim").unwrap()
+    }
+
+    fn json(args: &[&str]) -> serde_json::Value {
+        let out = bumpsim().args(args).output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        serde_json::from_slice(&out.stdout).unwrap()
+    }
+
+    #[test]
+    fn a_bus_and_a_car_cross_the_pr32_cushion_centred() {
+        let base = [
+            "run",
+            "--model",
+            "full",
+            "--bump",
+            "pr32-bus-cushion",
+            "--speed",
+            "25",
+            "--format",
+            "json",
+        ];
+        let bus = json(&[&base[..], &["--vehicle", "city-bus"]].concat());
+        assert_eq!(bus["model"], "full");
+        assert_eq!(bus["lateral"]["width"], "cushion");
+        let wheels = bus["wheels"].as_array().unwrap();
+        assert_eq!(wheels.len(), 4);
+        // The bus's front wheels (track 2.10 m) straddle the 2.0 m base; the rear pairs
+        // (1.80 m) meet the side ramps 0.2 m out, at 25 mm.
+        assert_eq!(wheels[0]["wheel"], "front-left");
+        assert_eq!(wheels[0]["max_road_m"], 0.0);
+        assert_eq!(wheels[1]["max_road_m"], 0.0);
+        assert!((wheels[2]["max_road_m"].as_f64().unwrap() - 0.025).abs() < 1e-12);
+        let car = json(&[&base[..], &["--vehicle", "C"]].concat());
+        let car_wheels = car["wheels"].as_array().unwrap();
+        assert!((car_wheels[0]["max_road_m"].as_f64().unwrap() - 0.0625).abs() < 1e-12);
+        // The car feels the cushion more than the bus.
+        let a = |v: &serde_json::Value| v["peaks"]["vertical_acceleration_mps2"].as_f64().unwrap();
+        assert!(a(&car) > a(&bus), "{} vs {}", a(&car), a(&bus));
+        for w in car_wheels {
+            assert!(w["min_load"]["value"].as_f64().unwrap().is_finite());
+            assert!(w["airborne"].is_array());
+        }
+    }
+
+    #[test]
+    fn the_full_vehicle_csv_adds_roll_and_per_wheel_columns() {
+        let out = bumpsim()
+            .args([
+                "run",
+                "--model",
+                "full",
+                "--vehicle",
+                "A",
+                "--bump",
+                "berlin-cushion",
+                "--offset",
+                "0.4",
+                "--format",
+                "csv",
+            ])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        let text = String::from_utf8(out.stdout).unwrap();
+        let header = text.lines().next().unwrap();
+        assert!(header.starts_with("t_s,vertical_acceleration_mps2,pitch_deg,front_compression_m"));
+        for column in [
+            "roll_deg",
+            "roll_rate_deg_per_s",
+            "compression_m_fl",
+            "road_m_rr",
+            "tyre_load_n_rl",
+        ] {
+            assert!(header.split(',').any(|c| c == column), "{column}");
+        }
+        let columns = header.split(',').count();
+        assert!(
+            text.lines()
+                .skip(1)
+                .all(|l| l.split(',').count() == columns)
+        );
+    }
+
+    #[test]
+    fn the_half_car_refuses_what_only_the_full_vehicle_can_do() {
+        for (args, expected) in [
+            (vec!["run", "--bump", "pr32-bus-cushion"], "--model full"),
+            (vec!["run", "--offset", "0.3"], "--model full"),
+            (vec!["run", "--one-sided", "left"], "--model full"),
+            (vec!["run", "--model", "full", "--offset", "12"], "offset"),
+            (
+                vec![
+                    "run",
+                    "--model",
+                    "full",
+                    "--shape",
+                    "flat-top",
+                    "--cushion-width",
+                    "1.4",
+                    "--side-ramp",
+                    "2:4",
+                ],
+                "side ramp",
+            ),
+            (
+                vec!["run", "--model", "full", "--side-ramp", "1:4"],
+                "--cushion-width",
+            ),
+            (
+                vec![
+                    "run",
+                    "--model",
+                    "full",
+                    "--cushion-width",
+                    "1.4",
+                    "--one-sided",
+                    "left",
+                ],
+                "not both",
+            ),
+        ] {
+            let out = bumpsim().args(&args).output().unwrap();
+            assert_eq!(out.status.code(), Some(2), "{args:?}");
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            assert!(stderr.contains(expected), "{args:?}: {stderr}");
+            assert!(!stderr.contains("panicked"));
+        }
+    }
+
+    #[test]
+    fn a_full_width_run_of_the_full_vehicle_gives_the_half_cars_peaks() {
+        let half = json(&["run", "--vehicle", "D", "--format", "json"]);
+        let full = json(&[
+            "run",
+            "--model",
+            "full",
+            "--vehicle",
+            "D",
+            "--format",
+            "json",
+        ]);
+        for key in [
+            "vertical_acceleration_mps2",
+            "pitch_deg",
+            "front_compression_m",
+            "rear_compression_m",
+        ] {
+            let (h, f) = (
+                half["peaks"][key].as_f64().unwrap(),
+                full["peaks"][key].as_f64().unwrap(),
+            );
+            assert!((h - f).abs() <= 1e-9 * h.abs(), "{key}: {h} vs {f}");
+        }
+        assert!(full["roll"]["max_abs_deg"].as_f64().unwrap() < 1e-12);
+    }
+}

@@ -9,7 +9,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use crate::bumps;
 use crate::error::{Error, Result};
 use crate::model::contact::TyreContact;
-use crate::model::road::{Bump, ProfileMode};
+use crate::model::road::{Bump, Lateral, ProfileMode, Side};
 use crate::model::road::{InputKey, InputValue, RampShape, Shape};
 use crate::model::scenario::Scenario;
 use crate::model::studies::sweep::{SweepRange, SweepVariable};
@@ -293,9 +293,156 @@ pub struct RunArgs {
     pub vehicle: String,
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The vehicle model and, for the full vehicle, the bump's width and the crossing.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
     /// Output: a readable table, a JSON report, or the time series as CSV.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+}
+
+/// The vehicle model on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// The paper's 4-DOF half-car (the default): one wheel per axle, full-width bumps only.
+    Half,
+    /// The 7-DOF full vehicle: roll and four wheels, each reading the bump along its own track.
+    Full,
+}
+
+/// A side of the road on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SideArg {
+    /// Left of the bump's centre line.
+    Left,
+    /// Right of the bump's centre line.
+    Right,
+}
+
+/// `--model` and the full vehicle's options (`bumpsim run`).
+#[derive(Debug, Clone, Args)]
+pub struct LayoutArgs {
+    /// Vehicle model: the paper's half-car, or the full vehicle (bounce, pitch, roll, four wheels).
+    #[arg(long = "model", value_enum, default_value_t = ModelArg::Half)]
+    pub vehicle_model: ModelArg,
+    /// Full vehicle: its centre line's lateral offset from the bump's, left positive, -10 m to 10 m; metres unless a unit is given; default 0.
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub offset: Option<String>,
+    /// Full vehicle: make the bump a speed cushion with a plateau this wide across the road, 0.1 m to 10 m (the on/off ramps are the flat-top's ramps).
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub cushion_width: Option<String>,
+    /// Full vehicle: the cushion's side ramps, as 1:N or N (run per rise), 1:1 to 1:100; default 1:4.
+    #[arg(long, value_name = "1:N", allow_hyphen_values = true)]
+    pub side_ramp: Option<String>,
+    /// Full vehicle: the bump covers only this side of its centre line.
+    #[arg(long, value_enum, value_name = "SIDE")]
+    pub one_sided: Option<SideArg>,
+}
+
+impl LayoutArgs {
+    /// True with `--model full`.
+    pub fn is_full(&self) -> bool {
+        self.vehicle_model == ModelArg::Full
+    }
+
+    /// The bump across the road from the options, or `preset` (from `--bump`) when none is
+    /// given; options that need the full vehicle are refused with the half-car.
+    pub fn lateral(&self, preset: Lateral) -> Result<Lateral> {
+        let given = [
+            ("--offset", self.offset.is_some()),
+            ("--cushion-width", self.cushion_width.is_some()),
+            ("--side-ramp", self.side_ramp.is_some()),
+            ("--one-sided", self.one_sided.is_some()),
+        ];
+        if !self.is_full() {
+            if let Some((flag, _)) = given.iter().find(|(_, g)| *g) {
+                return Err(Error::input(
+                    "model",
+                    format!("{flag} needs the full vehicle: add --model full"),
+                ));
+            }
+            return Ok(Lateral::FullWidth);
+        }
+        let lateral = match (&self.cushion_width, self.one_sided) {
+            (Some(_), Some(_)) => {
+                return Err(Error::input(
+                    "one-sided",
+                    "a bump is a cushion (--cushion-width) or one-sided (--one-sided), not both",
+                ));
+            }
+            (Some(width), None) => {
+                let plateau_width_m = units::parse_length_m("cushion width", width)?;
+                let side_ramp_ratio = match &self.side_ramp {
+                    Some(text) => parse_gradient("side ramp", text)?,
+                    None => 4.0,
+                };
+                Lateral::Cushion {
+                    plateau_width_m,
+                    side_ramp_ratio,
+                }
+            }
+            (None, Some(side)) => {
+                if self.side_ramp.is_some() {
+                    return Err(Error::input(
+                        "side ramp",
+                        "--side-ramp belongs to a cushion (--cushion-width)",
+                    ));
+                }
+                Lateral::OneSided {
+                    side: match side {
+                        SideArg::Left => Side::Left,
+                        SideArg::Right => Side::Right,
+                    },
+                }
+            }
+            (None, None) => {
+                if self.side_ramp.is_some() {
+                    return Err(Error::input(
+                        "side ramp",
+                        "--side-ramp belongs to a cushion: give --cushion-width too",
+                    ));
+                }
+                preset
+            }
+        };
+        lateral.validate()?;
+        Ok(lateral)
+    }
+
+    /// The lateral offset (m), 0 when not given.
+    pub fn offset_m(&self) -> Result<f64> {
+        match &self.offset {
+            Some(text) => {
+                let offset = units::parse_length_m("offset", text)?;
+                crate::model::fullcar::check_offset(offset)?;
+                Ok(offset)
+            }
+            None => Ok(0.0),
+        }
+    }
+}
+
+/// A gradient typed as `1:N` or `N` (horizontal run per unit rise).
+fn parse_gradient(field: &str, text: &str) -> Result<f64> {
+    let run = match text.trim().split_once(':') {
+        Some((rise, run)) if rise.trim() == "1" => run.trim(),
+        Some(_) => {
+            return Err(Error::input(
+                field,
+                format!("`{text}` is not a gradient; write it as 1:N, e.g. 1:4"),
+            ));
+        }
+        None => text.trim(),
+    };
+    run.parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite())
+        .ok_or_else(|| {
+            Error::input(
+                field,
+                format!("`{text}` is not a gradient; write it as 1:N, e.g. 1:4"),
+            )
+        })
 }
 
 /// `bumpsim compare`.
@@ -346,8 +493,18 @@ impl ScenarioArgs {
     }
 
     /// The bump from `--bump`, or from `--shape` and its inputs; every value is parsed and
-    /// checked.
+    /// checked. The half-car needs a full-width bump: a cushion preset is refused.
     pub fn bump(&self) -> Result<Bump> {
+        let (bump, lateral) = self.bump_and_lateral()?;
+        if lateral.is_full_width() {
+            Ok(bump)
+        } else {
+            bumps::resolve_bump(self.bump.as_deref().unwrap_or_default())?.full_width_bump()
+        }
+    }
+
+    /// The bump's profile along the road and, for a `--bump` preset, how it extends across it.
+    pub fn bump_and_lateral(&self) -> Result<(Bump, Lateral)> {
         let given: Vec<(InputKey, bool)> = vec![
             (InputKey::LengthM, self.length.is_some()),
             (InputKey::HeightM, self.height.is_some()),
@@ -368,7 +525,8 @@ impl ScenarioArgs {
                     format!("--bump sets the whole bump; drop {flag} (or drop --bump)"),
                 ));
             }
-            return bumps::resolve_bump(spec)?.full_width_bump();
+            let preset = bumps::resolve_bump(spec)?;
+            return Ok((preset.bump, preset.lateral));
         }
         let shape: Shape = match (self.shape, &self.profile_file) {
             (Some(shape), _) => shape.into(),
@@ -397,7 +555,7 @@ impl ScenarioArgs {
                     "--shape profile needs --profile-file FILE (a CSV of x,height pairs in metres)",
                 )
             })?;
-            return bumps::load_profile_csv(path);
+            return Ok((bumps::load_profile_csv(path)?, Lateral::FullWidth));
         }
         let mut values: Vec<(InputKey, InputValue)> = Vec::new();
         for (key, text) in [
@@ -417,7 +575,7 @@ impl ScenarioArgs {
                 InputValue::Choice(RampShape::from(ramp).name()),
             ));
         }
-        Bump::from_inputs(shape, &values)
+        Ok((Bump::from_inputs(shape, &values)?, Lateral::FullWidth))
     }
 
     /// The scenario for one vehicle; every value is parsed and checked.
@@ -436,9 +594,33 @@ impl ScenarioArgs {
                 ));
             }
         }
+        self.scenario_of(vehicle_spec, self.bump()?)
+    }
+
+    /// The scenario for one vehicle over the bump's profile along the road, and how the bump
+    /// extends across it (the full vehicle's inputs); every value is parsed and checked.
+    pub fn full_scenario(&self, vehicle_spec: &str) -> Result<(Scenario, Lateral)> {
+        let (bump, lateral) = self.bump_and_lateral()?;
+        Ok((self.scenario_of(vehicle_spec, bump)?, lateral))
+    }
+
+    fn scenario_of(&self, vehicle_spec: &str, bump: Bump) -> Result<Scenario> {
+        for (field, text) in [
+            ("length", self.length.as_deref().unwrap_or_default()),
+            ("height", self.height.as_deref().unwrap_or_default()),
+            ("speed", self.speed.as_str()),
+        ] {
+            if text.contains(':') {
+                return Err(Error::input(
+                    field,
+                    format!(
+                        "`{text}` is a range; ranges (start:stop:step) are for `bumpsim sweep`"
+                    ),
+                ));
+            }
+        }
         let mut vehicle = presets::resolve_vehicle(vehicle_spec)?;
         apply_overrides(&mut vehicle, &self.model.overrides)?;
-        let bump = self.bump()?;
         let speed_mps = units::parse_speed_mps("speed", &self.speed)?;
         Scenario::validate_speed(speed_mps)?;
         let mut scenario = Scenario::new(vehicle, bump, self.profile_mode()?, 0.0);

@@ -34,6 +34,12 @@ pub(super) type StreamWriter =
     Box<dyn FnOnce(&mut dyn Write) -> std::result::Result<(), StreamError>>;
 
 pub(super) fn run(args: &RunArgs) -> Result<Output> {
+    if args.layout.is_full() {
+        return run_full(args);
+    }
+    // Refuses the full vehicle's options without --model full.
+    args.layout
+        .lateral(crate::model::road::Lateral::FullWidth)?;
     let run = Run {
         scenario: args.scenario.scenario(&args.vehicle)?,
         lowpass_hz: args.scenario.lowpass_hz()?,
@@ -56,6 +62,37 @@ pub(super) fn run(args: &RunArgs) -> Result<Output> {
             args.scenario.bump.as_deref(),
         )),
         Format::Csv => report::csv::series(&response),
+    }))
+}
+
+/// `bumpsim run --model full`: the full vehicle over the bump, with its width and offset.
+fn run_full(args: &RunArgs) -> Result<Output> {
+    use crate::model::fullcar::{FullScenario, FullSimulator, assess_full};
+    if args.scenario.model.lowpass.is_some() {
+        return Err(crate::error::Error::input(
+            "lowpass",
+            "--lowpass is not available with --model full yet; drop it",
+        ));
+    }
+    let (scenario, preset_lateral) = args.scenario.full_scenario(&args.vehicle)?;
+    let full = FullScenario {
+        scenario,
+        lateral: args.layout.lateral(preset_lateral)?,
+        offset_m: args.layout.offset_m()?,
+    };
+    full.validate()?;
+    let response = FullSimulator::new().simulate(&full)?;
+    let assessment = assess_full(&full.scenario.vehicle, &response);
+    assessment.check_finite()?;
+    Ok(Output::Text(match args.format {
+        Format::Table => report::full::table(&full, &response, &assessment),
+        Format::Json => report::json::to_text(&report::full::FullRunReport::new(
+            &full,
+            &response,
+            &assessment,
+            args.scenario.bump.as_deref(),
+        )),
+        Format::Csv => report::full::series(&response, &assessment),
     }))
 }
 

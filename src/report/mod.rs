@@ -6,6 +6,7 @@ pub mod bumps;
 pub mod check;
 pub mod csv;
 pub mod design;
+pub mod full;
 pub mod json;
 pub mod safety;
 pub mod sweep;

@@ -223,7 +223,10 @@ pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
             max_load,
             min_load_ratio: min_load.value / f0,
             max_load_ratio: max_load.value / f0,
-            airborne_s: airborne.iter().map(Interval::duration_s).sum(),
+            airborne_s: airborne
+                .iter()
+                .map(Interval::duration_s)
+                .fold(0.0, |a, d| a + d),
             airborne,
             bump_stop,
             rebound_stop,
