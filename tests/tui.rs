@@ -747,7 +747,8 @@ fn saving_over_an_existing_file_asks_first() {
     let dir = tempfile::tempdir().unwrap();
     let planted = plant_c_custom(dir.path());
     let existing = dir.path().join("C-custom.toml");
-    let mut h = with_vehicles_dir(100, 30, dir.path());
+    // 40 rows: the form's parameter rows (with the full vehicle's) and the status line below.
+    let mut h = with_vehicles_dir(100, 40, dir.path());
     h.press(KeyCode::Char('e'));
     ctrl_s(&mut h);
     let prompt = h
@@ -770,7 +771,7 @@ fn saving_over_an_existing_file_asks_first() {
         text.contains("o overwrite  r save as new  Esc/n cancel"),
         "the footer has the same keys: {text}"
     );
-    insta::assert_snapshot!("overwrite_prompt_100x30", h.frame());
+    insta::assert_snapshot!("overwrite_prompt_100x40", h.frame());
 
     // Keys that mean something elsewhere do nothing here; Esc cancels and writes nothing.
     h.press(KeyCode::Char('q'));
@@ -876,7 +877,7 @@ fn the_overwrite_question_is_visible_on_a_small_screen() {
 #[test]
 fn a_unicode_name_is_saved_under_a_readable_file_name() {
     let dir = tempfile::tempdir().unwrap();
-    let mut h = with_vehicles_dir(100, 30, dir.path());
+    let mut h = with_vehicles_dir(100, 40, dir.path());
     h.press(KeyCode::Char('e'));
     h.press(KeyCode::Enter); // the name row
     for _ in 0..20 {
