@@ -466,7 +466,7 @@ fn the_readme_screen_capture_shows_the_default_scenario() {
 #[test]
 fn the_overwrite_prompt_quoted_in_the_limits_page_is_the_drawn_one() {
     let limits = read("docs/limits.md");
-    let snapshot = read("tests/snapshots/tui__overwrite_prompt_100x30.snap");
+    let snapshot = read("tests/snapshots/tui__overwrite_prompt_100x40.snap");
     let quoted = limits
         .split("```text\n")
         .find(|block| block.starts_with("C-custom.toml exists"))

@@ -435,6 +435,57 @@ fn out_of_range_layouts_and_offsets_are_refused_by_name() {
     assert!(message.contains("side ramp"), "{message}");
 }
 
+#[test]
+fn a_one_sided_module_lifts_the_left_wheels_only_and_the_unilateral_tyre_lands_them() {
+    // The paper's 90 × 10 cm module under the left wheels only, at 50 km/h: the half-car
+    // over the full-width module lifts both wheels of each axle off the road.
+    let bump = Bump::Circular {
+        length_m: 0.9,
+        height_m: 0.1,
+    };
+    let mut full = FullScenario::new(scenario("D", bump, 50.0));
+    full.lateral = Lateral::OneSided { side: Side::Left };
+    let linear = simulate_full(&full).unwrap();
+    let linear_a = assess_full(&full.scenario.vehicle, &linear);
+    let airborne = |a: &bumpsim::FullAssessment, c: Corner| !a.safety.wheel(c).airborne.is_empty();
+    assert!(airborne(&linear_a, Corner::FrontLeft) && airborne(&linear_a, Corner::RearLeft));
+    assert!(!airborne(&linear_a, Corner::FrontRight));
+    full.scenario.tyre_contact = TyreContact::Unilateral;
+    let flying = simulate_full(&full).unwrap();
+    let flying_a = assess_full(&full.scenario.vehicle, &flying);
+    assert!(airborne(&flying_a, Corner::FrontLeft));
+    for corner in Corner::ALL {
+        let loads = &flying_a.tyre_load_n[corner.index()];
+        assert!(loads.iter().all(|&f| f >= 0.0), "{}", corner.name());
+    }
+    // Every lift-off is followed by a landing, wheel by wheel, and the load is zero in flight.
+    for corner in [Corner::FrontLeft, Corner::RearLeft] {
+        let events: Vec<_> = flying
+            .contact_events
+            .iter()
+            .filter(|e| e.wheel == corner)
+            .collect();
+        assert!(
+            events.len() >= 2 && events.len() % 2 == 0,
+            "{}: {events:?}",
+            corner.name()
+        );
+        let flight = &flying_a.safety.wheel(corner).airborne[0];
+        let dt = flying.response.time_step_s;
+        let inside = ((flight.start_s + flight.end_s) / 2.0 / dt) as usize;
+        assert_eq!(flying_a.tyre_load_n[corner.index()][inside], 0.0);
+    }
+    // Where no wheel leaves the road, the unilateral tyre is the linear one.
+    let mut gentle = FullScenario::new(scenario("C", Bump::PAPER_EXAMPLE, 30.0));
+    gentle.lateral = Lateral::OneSided { side: Side::Right };
+    let linear = simulate_full(&gentle).unwrap();
+    gentle.scenario.tyre_contact = TyreContact::Unilateral;
+    let unilateral = simulate_full(&gentle).unwrap();
+    assert!(unilateral.contact_events.is_empty());
+    assert!(rel_diff(&unilateral.roll_deg, &linear.roll_deg) < 1e-9);
+    assert!(rel_diff(&unilateral.compression_m[1], &linear.compression_m[1]) < 1e-9);
+}
+
 mod cli {
     use assert_cmd::Command;
 
@@ -486,6 +537,48 @@ mod cli {
             assert!(w["min_load"]["value"].as_f64().unwrap().is_finite());
             assert!(w["airborne"].is_array());
         }
+    }
+
+    #[test]
+    fn a_bus_a_fire_engine_and_a_car_compared_over_one_cushion() {
+        let runs = json(&[
+            "compare",
+            "--model",
+            "full",
+            "--vehicles",
+            "city-bus,fire-engine,C",
+            "--bump",
+            "pr32-bus-cushion",
+            "--speed",
+            "25",
+            "--format",
+            "json",
+        ]);
+        let runs = runs.as_array().unwrap();
+        assert_eq!(runs.len(), 3);
+        let front_road = |run: &serde_json::Value| run["wheels"][0]["max_road_m"].as_f64().unwrap();
+        // The heavy vehicles' front tracks straddle the cushion; the car's wheels ride it.
+        assert_eq!(front_road(&runs[0]), 0.0);
+        assert_eq!(front_road(&runs[1]), 0.0);
+        assert!(front_road(&runs[2]) > 0.06);
+        let out = bumpsim()
+            .args([
+                "compare",
+                "--model",
+                "full",
+                "--vehicles",
+                "city-bus,C",
+                "--bump",
+                "pr32-bus-cushion",
+                "--speed",
+                "25",
+            ])
+            .output()
+            .unwrap();
+        assert!(out.status.success());
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(text.contains("–/–/25/25"), "{text}");
+        assert!(text.contains("62/62/65/65"), "{text}");
     }
 
     #[test]

@@ -458,6 +458,9 @@ pub struct CompareArgs {
     pub vehicles: Vec<String>,
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The vehicle model and, for the full vehicle, the bump's width and the crossing.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
     /// Output: the Table 2 layout, a JSON array of run reports, or one CSV row per vehicle.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,

@@ -65,22 +65,74 @@ pub(super) fn run(args: &RunArgs) -> Result<Output> {
     }))
 }
 
-/// `bumpsim run --model full`: the full vehicle over the bump, with its width and offset.
-fn run_full(args: &RunArgs) -> Result<Output> {
-    use crate::model::fullcar::{FullScenario, FullSimulator, assess_full};
-    if args.scenario.model.lowpass.is_some() {
+/// The full-vehicle scenario of `vehicle` from the shared options and the layout options.
+fn full_scenario(
+    scenario_args: &crate::cli::args::ScenarioArgs,
+    layout: &crate::cli::args::LayoutArgs,
+    vehicle: &str,
+) -> Result<crate::model::fullcar::FullScenario> {
+    if scenario_args.model.lowpass.is_some() {
         return Err(crate::error::Error::input(
             "lowpass",
             "--lowpass is not available with --model full yet; drop it",
         ));
     }
-    let (scenario, preset_lateral) = args.scenario.full_scenario(&args.vehicle)?;
-    let full = FullScenario {
+    let (scenario, preset_lateral) = scenario_args.full_scenario(vehicle)?;
+    let full = crate::model::fullcar::FullScenario {
         scenario,
-        lateral: args.layout.lateral(preset_lateral)?,
-        offset_m: args.layout.offset_m()?,
+        lateral: layout.lateral(preset_lateral)?,
+        offset_m: layout.offset_m()?,
     };
     full.validate()?;
+    Ok(full)
+}
+
+/// `bumpsim compare --model full`: every vehicle over one bump, on four wheels each.
+fn compare_full(args: &CompareArgs) -> Result<Output> {
+    use crate::model::fullcar::{FullSimulator, assess_full};
+    let specs = vehicle_specs(&args.vehicles)?;
+    let scenarios = specs
+        .iter()
+        .map(|spec| full_scenario(&args.scenario, &args.layout, spec))
+        .collect::<Result<Vec<_>>>()?;
+    let samples: usize = scenarios
+        .iter()
+        .map(|s| s.scenario.run_timing().map(|t| t.samples))
+        .sum::<Result<usize>>()?;
+    let advice = "compare fewer vehicles at a time (--vehicles)";
+    // Four wheels' series and loads: about twice the half-car's memory per sample.
+    batch::check_held_samples("compare", samples * 2, advice)?;
+    let runs = {
+        use rayon::prelude::*;
+        scenarios
+            .into_par_iter()
+            .map_init(FullSimulator::new, |simulator, full| {
+                let response = simulator.simulate(&full)?;
+                let assessment = assess_full(&full.scenario.vehicle, &response);
+                assessment.check_finite()?;
+                Ok((full, response, assessment))
+            })
+            .collect::<Vec<Result<_>>>()
+    };
+    let runs = runs.into_iter().collect::<Result<Vec<_>>>()?;
+    Ok(Output::Text(match args.format {
+        Format::Table => report::full::compare_table(&runs),
+        Format::Json => report::json::to_text(
+            &runs
+                .iter()
+                .map(|(f, r, a)| {
+                    report::full::FullRunReport::new(f, r, a, args.scenario.bump.as_deref())
+                })
+                .collect::<Vec<_>>(),
+        ),
+        Format::Csv => report::full::compare_csv(&runs),
+    }))
+}
+
+/// `bumpsim run --model full`: the full vehicle over the bump, with its width and offset.
+fn run_full(args: &RunArgs) -> Result<Output> {
+    use crate::model::fullcar::{FullSimulator, assess_full};
+    let full = full_scenario(&args.scenario, &args.layout, &args.vehicle)?;
     let response = FullSimulator::new().simulate(&full)?;
     let assessment = assess_full(&full.scenario.vehicle, &response);
     assessment.check_finite()?;
@@ -97,6 +149,11 @@ fn run_full(args: &RunArgs) -> Result<Output> {
 }
 
 pub(super) fn compare(args: &CompareArgs) -> Result<Output> {
+    if args.layout.is_full() {
+        return compare_full(args);
+    }
+    args.layout
+        .lateral(crate::model::road::Lateral::FullWidth)?;
     let specs = vehicle_specs(&args.vehicles)?;
     let lowpass_hz = args.scenario.lowpass_hz()?;
     let scenarios = specs

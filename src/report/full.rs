@@ -242,3 +242,114 @@ pub fn series(response: &FullResponse, assessment: &FullAssessment) -> String {
     }
     out
 }
+
+/// What a wheel met, for a compare row: its highest road in mm, `–` when it missed the bump.
+fn met(road: &[f64]) -> String {
+    let top = road.iter().fold(0.0, |m: f64, &v| m.max(v));
+    if top > 0.0 {
+        format!("{:.0}", top * 1e3)
+    } else {
+        "–".to_string()
+    }
+}
+
+/// The readable table of `bumpsim compare --model full`: one row per vehicle.
+pub fn compare_table(runs: &[(FullScenario, FullResponse, FullAssessment)]) -> String {
+    let mut out = String::new();
+    if let Some((first, _, _)) = runs.first() {
+        let s = &first.scenario;
+        let _ = writeln!(
+            out,
+            "full vehicle over a {} {} bump, {} m × {} m, at {:.1} km/h, offset {} m",
+            first.lateral.name(),
+            s.bump.shape().name(),
+            crate::format::trim_float((s.bump.length_m() * 1e3).round() / 1e3),
+            crate::format::trim_float((s.bump.height_m() * 1e4).round() / 1e4),
+            s.speed_kmh(),
+            crate::format::trim_float(first.offset_m),
+        );
+    }
+    let width = runs
+        .iter()
+        .map(|(s, _, _)| s.scenario.vehicle.name.len())
+        .max()
+        .unwrap_or(7)
+        .max(7);
+    let _ = writeln!(
+        out,
+        "\n{:<width$} {:>8} {:>7} {:>7}  {:>19}  {:>9}  verdict",
+        "vehicle", "accel.", "pitch", "roll", "road FL/FR/RL/RR mm", "min load"
+    );
+    let _ = writeln!(
+        out,
+        "{:<width$} {:>8} {:>7} {:>7}  {:>19}  {:>9}",
+        "", "m/s²", "deg", "deg", "", "/ static"
+    );
+    for (full, response, assessment) in runs {
+        let r = &response.response;
+        let roads: Vec<String> = response.road_m.iter().map(|road| met(road)).collect();
+        let min_ratio = assessment
+            .safety
+            .wheels
+            .iter()
+            .map(|w| w.min_load_ratio)
+            .fold(f64::INFINITY, f64::min);
+        let verdict = match (
+            assessment.safety.any_airborne(),
+            assessment.safety.any_stop_hit(),
+        ) {
+            (false, false) => "ok".to_string(),
+            (true, false) => "a wheel leaves the road".to_string(),
+            (false, true) => "a suspension reaches a stop".to_string(),
+            (true, true) => "a wheel leaves the road; a suspension reaches a stop".to_string(),
+        };
+        let _ = writeln!(
+            out,
+            "{:<width$} {:>8.3} {:>7.3} {:>7.3}  {:>19}  {:>9.2}  {verdict}",
+            full.scenario.vehicle.name,
+            r.peaks.vertical_acceleration.value,
+            r.peaks.pitch.value,
+            response.peaks.roll_deg.value,
+            roads.join("/"),
+            min_ratio,
+        );
+    }
+    out.push_str("\nroad: the highest road each wheel met (– where it missed the bump)\n");
+    out
+}
+
+/// Columns of `bumpsim compare --model full --format csv`.
+pub const COMPARE_HEADER: &str = "vehicle,speed_kmh,offset_m,vertical_acceleration_mps2,pitch_deg,roll_deg,max_road_m_fl,max_road_m_fr,max_road_m_rl,max_road_m_rr,min_load_ratio_fl,min_load_ratio_fr,min_load_ratio_rl,min_load_ratio_rr,airborne,stop_hit";
+
+/// One CSV row per vehicle of `bumpsim compare --model full`.
+pub fn compare_csv(runs: &[(FullScenario, FullResponse, FullAssessment)]) -> String {
+    let mut out = String::new();
+    out.push_str(COMPARE_HEADER);
+    out.push('\n');
+    for (full, response, assessment) in runs {
+        let r = &response.response;
+        let _ = write!(
+            out,
+            "{},{},{},{},{},{}",
+            crate::report::csv::csv_text(&full.scenario.vehicle.name),
+            full.scenario.speed_kmh(),
+            full.offset_m,
+            r.peaks.vertical_acceleration.value,
+            r.peaks.pitch.value,
+            response.peaks.roll_deg.value,
+        );
+        for road in &response.road_m {
+            let _ = write!(out, ",{}", road.iter().fold(0.0, |m: f64, &v| m.max(v)));
+        }
+        for w in &assessment.safety.wheels {
+            let _ = write!(out, ",{}", w.min_load_ratio);
+        }
+        let _ = writeln!(
+            out,
+            ",{},{}",
+            assessment.safety.any_airborne(),
+            assessment.safety.any_stop_hit()
+        );
+    }
+    out
+}

@@ -9,6 +9,7 @@
 //! state. The load is continuous across a switch.
 
 use nalgebra::{SMatrix, SVector};
+use serde::Serialize;
 
 use crate::error::Result;
 use crate::model::contact::{
@@ -19,8 +20,18 @@ use crate::model::fullcar::model::{
     Corner, DOF, FullCar, INPUTS, STATES, State, StateMatrix, TRACKED, TrackedMatrix,
     static_wheel_loads,
 };
-use crate::model::fullcar::simulate::CornerEvent;
 use crate::model::vehicle::Vehicle;
+
+/// A wheel leaving or regaining the road (unilateral contact).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CornerEvent {
+    /// Which wheel.
+    pub wheel: Corner,
+    /// Leaving or landing.
+    pub change: ContactChange,
+    /// When (s from the start of the run).
+    pub time_s: f64,
+}
 
 const MODE_INPUTS: usize = INPUTS + 1;
 const MODE_AUGMENTED: usize = STATES + 2 * MODE_INPUTS;

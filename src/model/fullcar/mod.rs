@@ -3,8 +3,9 @@
 //! line, so it can cross a speed cushion, a one-sided bump, or a bump off-centre.
 //!
 //! `model` (the matrices), `discretization` (the exact first-order-hold step, shared with the
-//! half-car), `contact` (unilateral tyres), `simulate` (scenario → response) and `assess`
-//! (loads, lift-off, stops, comfort), each importing only the ones before it.
+//! half-car), `contact` (unilateral tyres and their contact events), `simulate` (scenario →
+//! response) and `assess` (loads, lift-off, stops, comfort), each importing only the ones
+//! before it.
 
 pub mod assess;
 pub mod contact;

@@ -13,7 +13,8 @@ use std::sync::Arc;
 use serde::Serialize;
 
 use crate::error::{Error, Result, num};
-use crate::model::contact::{ContactChange, TyreContact};
+use crate::model::contact::TyreContact;
+pub use crate::model::fullcar::contact::CornerEvent;
 use crate::model::fullcar::contact::FullUnilateral;
 use crate::model::fullcar::discretization::FullDiscretization;
 use crate::model::fullcar::model::{
@@ -127,17 +128,6 @@ fn behind_m(vehicle: &Vehicle, corner: Corner) -> f64 {
         AxleSide::Front => LEAD_IN_M,
         AxleSide::Rear => LEAD_IN_M + vehicle.wheelbase_m,
     }
-}
-
-/// A wheel leaving or regaining the road (unilateral contact).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct CornerEvent {
-    /// Which wheel.
-    pub wheel: Corner,
-    /// Leaving or landing.
-    pub change: ContactChange,
-    /// When (s from the start of the run).
-    pub time_s: f64,
 }
 
 /// The peaks the full vehicle adds to the half-car's.
