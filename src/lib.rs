@@ -72,4 +72,4 @@ pub use model::simulate::{Simulator, simulate};
 pub use model::studies::validation::{
     CaseResult, MeasuredCase, ModelOptions, Summary, ValidationReport, ValidationTable,
 };
-pub use model::vehicle::{Axle, PARAMETERS, Parameter, StaticLoads, Vehicle};
+pub use model::vehicle::{Axle, Occupant, PARAMETERS, Parameter, StaticLoads, Vehicle};

@@ -486,6 +486,76 @@ fn a_one_sided_module_lifts_the_left_wheels_only_and_the_unilateral_tyre_lands_t
     assert!(rel_diff(&unilateral.compression_m[1], &linear.compression_m[1]) < 1e-9);
 }
 
+/// An occupant point's vertical acceleration is `z̈ − x·θ̈ + y·φ̈` (x forward, y left, θ
+/// nose-down, φ left side up): checked against the second differences of the bounce, pitch and
+/// roll series, and at the centre of gravity it is the CG's acceleration exactly.
+#[test]
+fn occupant_points_feel_bounce_pitch_and_roll_with_the_stated_signs() {
+    let (bump, lateral) = pr32_cushion();
+    let mut vehicle = presets::vehicle("C").unwrap();
+    vehicle.occupants = vec![
+        bumpsim::Occupant {
+            name: "centre".into(),
+            ..Default::default()
+        },
+        bumpsim::Occupant {
+            name: "front left".into(),
+            x_m: 0.8,
+            y_m: 0.4,
+            z_m: 0.3,
+        },
+        bumpsim::Occupant {
+            name: "rear right".into(),
+            x_m: -0.9,
+            y_m: -0.45,
+            z_m: 0.3,
+        },
+    ];
+    let mut full = FullScenario::new(Scenario::new(
+        vehicle.clone(),
+        bump,
+        ProfileMode::Exact,
+        25.0,
+    ));
+    full.lateral = lateral;
+    full.offset_m = 0.3;
+    let response = simulate_full(&full).unwrap();
+    let a = assess_full(&vehicle, &response);
+    assert_eq!(a.occupants.len(), 3);
+    assert_eq!(
+        a.occupants[0].acceleration_mps2,
+        response.response.vertical_acceleration_mps2
+    );
+    let r = &response.response;
+    let dt = r.time_step_s;
+    let second =
+        |series: &[f64], k: usize| (series[k + 1] - 2.0 * series[k] + series[k - 1]) / (dt * dt);
+    let pitch: Vec<f64> = r.pitch_deg.iter().map(|d| d.to_radians()).collect();
+    let roll: Vec<f64> = response.roll_deg.iter().map(|d| d.to_radians()).collect();
+    for ride in &a.occupants[1..] {
+        let o = &ride.occupant;
+        let point: Vec<f64> = (0..r.len())
+            .map(|k| r.bounce_m[k] - o.x_m * pitch[k] + o.y_m * roll[k])
+            .collect();
+        let s = scale(&ride.acceleration_mps2);
+        let worst = (1..r.len() - 1)
+            .map(|k| (second(&point, k) - ride.acceleration_mps2[k]).abs() / s)
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-3, "{}: {worst:e}", o.name);
+    }
+    let most = a
+        .occupants
+        .iter()
+        .map(|o| o.comfort.mtvv.value)
+        .fold(0.0, f64::max);
+    assert_eq!(a.worst_occupant().unwrap().comfort.mtvv.value, most);
+    // A point outside its bound is refused by name.
+    let mut bad = vehicle.clone();
+    bad.occupants[1].y_m = 2.5;
+    let message = bad.validate().unwrap_err().to_string();
+    assert!(message.contains("occupant.y_m"), "{message}");
+}
+
 mod cli {
     use assert_cmd::Command;
 

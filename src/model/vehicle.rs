@@ -118,6 +118,68 @@ pub struct Vehicle {
     pub front: Axle,
     /// Rear axle.
     pub rear: Axle,
+    /// Occupant points (`[[occupant]]` tables in a file, optional): where the full-vehicle
+    /// model reads a seat's vertical acceleration and its ISO 2631-1 comfort. The half-car does
+    /// not use them.
+    #[serde(default, rename = "occupant", skip_serializing_if = "Vec::is_empty")]
+    pub occupants: Vec<Occupant>,
+}
+
+/// A point on the body where an occupant sits (a seat), from the centre of gravity in the
+/// body's axes: x forward, y to the left, z up (m).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Occupant {
+    /// What the point is (`driver`, `rear seat`).
+    pub name: String,
+    /// Forward of the centre of gravity (m).
+    pub x_m: f64,
+    /// To the left of it (m).
+    pub y_m: f64,
+    /// Above it (m); small-angle vertical acceleration does not depend on it.
+    pub z_m: f64,
+}
+
+/// Farthest an occupant point may be from the centre of gravity along x (m): the half-length of
+/// the longest vehicle the wheelbase bound allows.
+pub const MAX_OCCUPANT_X_M: f64 = 15.0;
+/// Farthest sideways (m): half the widest track with room for a body overhang.
+pub const MAX_OCCUPANT_Y_M: f64 = 2.0;
+/// Farthest up or down (m).
+pub const MAX_OCCUPANT_Z_M: f64 = 5.0;
+/// Most occupant points a vehicle may have.
+pub const MAX_OCCUPANTS: usize = 16;
+
+impl Occupant {
+    /// Checks the point: a name, and each coordinate finite and within its bound.
+    pub fn validate(&self) -> Result<()> {
+        if self.name.trim().is_empty() {
+            return Err(Error::input(
+                "occupant.name",
+                "an occupant point needs a name",
+            ));
+        }
+        for (key, value, max) in [
+            ("occupant.x_m", self.x_m, MAX_OCCUPANT_X_M),
+            ("occupant.y_m", self.y_m, MAX_OCCUPANT_Y_M),
+            ("occupant.z_m", self.z_m, MAX_OCCUPANT_Z_M),
+        ] {
+            require_finite(key, value)?;
+            if value.abs() > max {
+                return Err(Error::input(
+                    key,
+                    format!(
+                        "{} m is not allowed for `{}`; it must be from -{} m to {} m",
+                        num(value),
+                        self.name,
+                        num(max),
+                        num(max)
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Which axle a parameter belongs to.
@@ -434,6 +496,18 @@ impl Vehicle {
         for parameter in PARAMETERS {
             parameter.check((parameter.get)(self))?;
         }
+        if self.occupants.len() > MAX_OCCUPANTS {
+            return Err(Error::input(
+                "occupant",
+                format!(
+                    "{} occupant points given; at most {MAX_OCCUPANTS} are accepted",
+                    self.occupants.len()
+                ),
+            ));
+        }
+        for occupant in &self.occupants {
+            occupant.validate()?;
+        }
         Ok(())
     }
 
@@ -567,6 +641,7 @@ mod tests {
                 roll_inertia_kgm2: DEFAULT_ROLL_INERTIA_KGM2,
                 front: axle,
                 rear: axle,
+                occupants: Vec::new(),
             }
         }
     }

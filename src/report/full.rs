@@ -40,6 +40,20 @@ pub struct WheelReport<'a> {
     pub safety: &'a WheelSafety,
 }
 
+/// One occupant point of a full-vehicle run.
+#[derive(Debug, Clone, Serialize)]
+pub struct OccupantReport<'a> {
+    pub name: &'a str,
+    pub x_m: f64,
+    pub y_m: f64,
+    pub z_m: f64,
+    /// max |z̈ − x·θ̈ + y·φ̈| at the point (m/s²) and when.
+    pub max_abs_acceleration_mps2: f64,
+    pub max_abs_time_s: f64,
+    /// ISO 2631-1 at the point, as the run's `comfort`.
+    pub comfort: &'a Comfort,
+}
+
 /// What `bumpsim run --model full --format json` prints.
 #[derive(Debug, Clone, Serialize)]
 pub struct FullRunReport<'a> {
@@ -66,6 +80,10 @@ pub struct FullRunReport<'a> {
     /// Every lift-off and stop strike, in words, in time order.
     pub warnings: Vec<String>,
     pub comfort: &'a Comfort,
+    /// The vehicle's occupant points (empty when its file has none).
+    pub occupants: Vec<OccupantReport<'a>>,
+    /// The name of the point with the largest MTVV; `null` without points.
+    pub worst_occupant: Option<&'a str>,
 }
 
 impl<'a> FullRunReport<'a> {
@@ -128,6 +146,22 @@ impl<'a> FullRunReport<'a> {
                 .map(|w| w.to_string())
                 .collect(),
             comfort: &assessment.comfort,
+            occupants: assessment
+                .occupants
+                .iter()
+                .map(|ride| OccupantReport {
+                    name: &ride.occupant.name,
+                    x_m: ride.occupant.x_m,
+                    y_m: ride.occupant.y_m,
+                    z_m: ride.occupant.z_m,
+                    max_abs_acceleration_mps2: ride.peak.value,
+                    max_abs_time_s: ride.peak.time_s,
+                    comfort: &ride.comfort,
+                })
+                .collect(),
+            worst_occupant: assessment
+                .worst_occupant()
+                .map(|ride| ride.occupant.name.as_str()),
         }
     }
 }
@@ -194,6 +228,28 @@ pub fn table(full: &FullScenario, response: &FullResponse, assessment: &FullAsse
         "comfort at the centre of gravity (ISO 2631-1 Wk): {}",
         assessment.comfort.band
     );
+    let worst = assessment
+        .worst_occupant()
+        .map(|w| w.occupant.name.as_str());
+    for ride in &assessment.occupants {
+        let o = &ride.occupant;
+        let _ = writeln!(
+            out,
+            "{}{} at ({}, {}, {}) m: max |acceleration| {:.3} m/s², MTVV {:.3} m/s², {}",
+            if Some(o.name.as_str()) == worst {
+                "worst: "
+            } else {
+                "       "
+            },
+            o.name,
+            crate::format::trim_float(o.x_m),
+            crate::format::trim_float(o.y_m),
+            crate::format::trim_float(o.z_m),
+            ride.peak.value,
+            ride.comfort.mtvv.value,
+            ride.comfort.band
+        );
+    }
     out
 }
 

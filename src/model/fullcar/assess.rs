@@ -14,9 +14,10 @@ use crate::model::comfort::{Comfort, WkFilter};
 use crate::model::contact::{ContactChange, TyreContact};
 use crate::model::fullcar::model::{Corner, static_wheel_loads, wheel_positions};
 use crate::model::fullcar::simulate::{CornerEvent, FullResponse};
+use crate::model::metrics::{self, Peak};
 use crate::model::safety::{Interval, WarningKind, WheelSafety, negative_intervals, peak_at};
 use crate::model::tyre::extremes;
-use crate::model::vehicle::Vehicle;
+use crate::model::vehicle::{Occupant, Vehicle};
 
 /// Airborne stretches shorter than this are a wheel grazing the road, not a flight (s).
 const MIN_FLIGHT_S: f64 = 1e-9;
@@ -129,6 +130,34 @@ pub struct FullAssessment {
     pub safety: FullSafety,
     /// ISO 2631-1 comfort at the centre of gravity.
     pub comfort: Comfort,
+    /// Each occupant point of the vehicle, in file order.
+    pub occupants: Vec<OccupantRide>,
+}
+
+/// What an occupant point feels: its vertical acceleration `z̈ − x·θ̈ + y·φ̈` (small angles;
+/// x forward, y left, θ nose-down, φ left side up), weighted with ISO 2631-1 Wk.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct OccupantRide {
+    /// The point.
+    pub occupant: Occupant,
+    /// Its vertical acceleration (m/s²).
+    pub acceleration_mps2: Vec<f64>,
+    /// The same weighted with Wk (m/s²).
+    pub weighted_acceleration_mps2: Vec<f64>,
+    /// max |acceleration| and when.
+    pub peak: Peak,
+    /// ISO 2631-1 measures and comfort band at the point.
+    pub comfort: Comfort,
+}
+
+impl FullAssessment {
+    /// The occupant point with the largest MTVV (the measure the comfort band is read from),
+    /// if the vehicle has any.
+    pub fn worst_occupant(&self) -> Option<&OccupantRide> {
+        self.occupants
+            .iter()
+            .max_by(|a, b| a.comfort.mtvv.value.total_cmp(&b.comfort.mtvv.value))
+    }
 }
 
 impl FullAssessment {
@@ -146,6 +175,14 @@ impl FullAssessment {
             &self.weighted_acceleration_mps2,
         )?;
         ensure_finite("the safety summary", &self.safety)?;
+        for ride in &self.occupants {
+            let name = &ride.occupant.name;
+            ensure_finite_series(
+                &format!("the acceleration at `{name}`"),
+                &ride.acceleration_mps2,
+            )?;
+            ensure_finite(&format!("the comfort at `{name}`"), &ride.comfort)?;
+        }
         ensure_finite("the comfort summary", &self.comfort)
     }
 }
@@ -236,7 +273,30 @@ pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
     let weighting = WkFilter::new(r.time_step_s);
     let mut weighted = Vec::new();
     let sums = weighting.weigh_inline(&r.vertical_acceleration_mps2, &mut weighted);
+    let occupants = vehicle
+        .occupants
+        .iter()
+        .map(|occupant| {
+            let acceleration: Vec<f64> = (0..t.len())
+                .map(|k| {
+                    r.vertical_acceleration_mps2[k]
+                        - occupant.x_m * full.pitch_acceleration_rad_per_s2[k]
+                        + occupant.y_m * full.roll_acceleration_rad_per_s2[k]
+                })
+                .collect();
+            let mut weighted = Vec::new();
+            let sums = weighting.weigh_inline(&acceleration, &mut weighted);
+            OccupantRide {
+                occupant: occupant.clone(),
+                peak: metrics::max_abs(t, &acceleration),
+                comfort: sums.comfort(t, r.time_step_s),
+                acceleration_mps2: acceleration,
+                weighted_acceleration_mps2: weighted,
+            }
+        })
+        .collect();
     FullAssessment {
+        occupants,
         tyre_load_n,
         comfort: sums.comfort(t, r.time_step_s),
         weighted_acceleration_mps2: weighted,

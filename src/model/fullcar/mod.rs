@@ -13,7 +13,7 @@ pub mod discretization;
 pub mod model;
 pub mod simulate;
 
-pub use assess::{CornerWarning, FullAssessment, FullSafety, assess_full};
+pub use assess::{CornerWarning, FullAssessment, FullSafety, OccupantRide, assess_full};
 pub use model::{Corner, FullCar, WheelPosition, static_wheel_loads, wheel_positions};
 pub use simulate::{
     CornerEvent, FullPeaks, FullResponse, FullScenario, FullSimulator, check_offset, simulate_full,

@@ -32,7 +32,7 @@ pub const STATES: usize = 2 * DOF;
 /// Number of road inputs: the road under each wheel, in [`Corner`] order.
 pub const INPUTS: usize = 4;
 /// Number of series the simulator tracks (see [`Tracked`]).
-pub const TRACKED: usize = 9;
+pub const TRACKED: usize = 11;
 
 /// 7 × 7 matrix over the coordinates.
 pub type Matrix7 = SMatrix<f64, DOF, DOF>;
@@ -60,6 +60,10 @@ pub enum Tracked {
     CompressionFrontLeft = 4,
     /// Bounce z of the centre of gravity (m).
     Bounce = 8,
+    /// Pitch acceleration θ̈ (rad/s²), for the occupant points.
+    PitchAcceleration = 9,
+    /// Roll acceleration φ̈ (rad/s²), for the occupant points.
+    RollAcceleration = 10,
 }
 
 /// One wheel of the full vehicle.
@@ -285,6 +289,8 @@ impl FullCar {
             c[(row, corner.coordinate())] = 1.0;
         }
         c[(Tracked::Bounce as usize, 0)] = 1.0;
+        c.set_row(Tracked::PitchAcceleration as usize, &a.row(DOF + 1));
+        c.set_row(Tracked::RollAcceleration as usize, &a.row(DOF + 2));
         c
     }
 }

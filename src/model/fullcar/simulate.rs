@@ -153,6 +153,11 @@ pub struct FullResponse {
     pub roll_deg: Vec<f64>,
     /// Roll rate (deg/s).
     pub roll_rate_deg_per_s: Vec<f64>,
+    /// Pitch acceleration θ̈ (rad/s²): with the roll acceleration and the vertical
+    /// acceleration it gives an occupant point's `z̈ − x·θ̈ + y·φ̈`.
+    pub pitch_acceleration_rad_per_s2: Vec<f64>,
+    /// Roll acceleration φ̈ (rad/s²).
+    pub roll_acceleration_rad_per_s2: Vec<f64>,
     /// Each wheel's suspension compression, positive when compressed (m), [`Corner`] order.
     pub compression_m: [Vec<f64>; 4],
     /// The road under each wheel as the model is fed it (m).
@@ -172,6 +177,14 @@ impl FullResponse {
         self.response.check_finite()?;
         ensure_finite_series("the simulated roll", &self.roll_deg)?;
         ensure_finite_series("the simulated roll rate", &self.roll_rate_deg_per_s)?;
+        ensure_finite_series(
+            "the simulated pitch acceleration",
+            &self.pitch_acceleration_rad_per_s2,
+        )?;
+        ensure_finite_series(
+            "the simulated roll acceleration",
+            &self.roll_acceleration_rad_per_s2,
+        )?;
         for corner in Corner::ALL {
             ensure_finite_series(
                 &format!("the simulated {} compression", corner.name()),
@@ -296,8 +309,10 @@ impl FullSimulator {
             c_rl,
             c_rr,
             bounce,
+            pitch_acceleration,
+            roll_acceleration,
         ] = outputs;
-        debug_assert_eq!(Tracked::Bounce as usize, TRACKED - 1);
+        debug_assert_eq!(Tracked::RollAcceleration as usize, TRACKED - 1);
         let mean = |a: &[f64], b: &[f64]| -> Vec<f64> {
             a.iter().zip(b).map(|(x, y)| 0.5 * (x + y)).collect()
         };
@@ -317,6 +332,8 @@ impl FullSimulator {
         };
         let compression_m = [c_fl, c_fr, c_rl, c_rr];
         let mut full_response = FullResponse {
+            pitch_acceleration_rad_per_s2: pitch_acceleration,
+            roll_acceleration_rad_per_s2: roll_acceleration,
             roll_deg: roll,
             roll_rate_deg_per_s: roll_rate,
             compression_m,
