@@ -264,3 +264,63 @@ fn the_semicircle_is_accepted_and_its_edge_is_reported_vertical() {
     assert_eq!(geometry.max_slope(), bumpsim::model::road::VERTICAL_SLOPE);
     assert_eq!(geometry.max_slope_text(), "vertical");
 }
+
+/// Every accepted bump layout across the road: full width, a cushion of any accepted plateau
+/// width and side gradient, or one side.
+fn lateral() -> impl Strategy<Value = bumpsim::Lateral> {
+    use bumpsim::model::road::lateral::{
+        MAX_PLATEAU_WIDTH_M, MAX_SIDE_RAMP_RATIO, MIN_PLATEAU_WIDTH_M, MIN_SIDE_RAMP_RATIO,
+    };
+    prop_oneof![
+        1 => Just(bumpsim::Lateral::FullWidth),
+        2 => (
+            in_range(MIN_PLATEAU_WIDTH_M, MAX_PLATEAU_WIDTH_M),
+            in_range(MIN_SIDE_RAMP_RATIO, MAX_SIDE_RAMP_RATIO)
+        )
+            .prop_map(|(plateau_width_m, side_ramp_ratio)| bumpsim::Lateral::Cushion {
+                plateau_width_m,
+                side_ramp_ratio,
+            }),
+        1 => prop_oneof![Just(bumpsim::Side::Left), Just(bumpsim::Side::Right)]
+            .prop_map(|side| bumpsim::Lateral::OneSided { side }),
+    ]
+}
+
+/// A full-vehicle scenario: what `full_outcome` gives, `Ok` with every output finite.
+fn full_outcome(full: bumpsim::FullScenario) -> Result<(), Error> {
+    let response = bumpsim::simulate_full(&full)?;
+    response.check_finite()?;
+    let assessment = bumpsim::assess_full(&full.scenario.vehicle, &response);
+    assessment.check_finite()?;
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    #[test]
+    fn every_accepted_full_vehicle_crossing_gives_finite_outputs_or_a_clean_refusal(
+        scenario in scenario(),
+        lateral in lateral(),
+        offset_m in in_range(-bumpsim::model::road::lateral::MAX_OFFSET_M, bumpsim::model::road::lateral::MAX_OFFSET_M),
+        unilateral in 0..4u8,
+    ) {
+        let mut full = bumpsim::FullScenario::new(scenario);
+        full.lateral = lateral;
+        full.offset_m = offset_m;
+        // The unilateral full vehicle is the slow path in a debug build: one case in four.
+        if unilateral != 0 {
+            full.scenario.tyre_contact = TyreContact::Linear;
+        }
+        prop_assert!(full.lateral.validate().is_ok(), "the generator stays inside the bounds");
+        let (tx, rx) = mpsc::channel();
+        thread::spawn(move || {
+            let _ = tx.send(full_outcome(full));
+        });
+        match rx.recv_timeout(Duration::from_secs(HANG_S)) {
+            Ok(Err(error)) => assert_clean(&error),
+            Ok(Ok(())) => {}
+            Err(_) => panic!("no result after {HANG_S} s"),
+        }
+    }
+}

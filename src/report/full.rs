@@ -333,13 +333,13 @@ pub fn compare_table(runs: &[(FullScenario, FullResponse, FullAssessment)]) -> S
         .max(7);
     let _ = writeln!(
         out,
-        "\n{:<width$} {:>8} {:>7} {:>7}  {:>19}  {:>9}  verdict",
-        "vehicle", "accel.", "pitch", "roll", "road FL/FR/RL/RR mm", "min load"
+        "\n{:<width$} {:>8} {:>7} {:>7}  {:>19}  {:>9}  {:>10}  verdict",
+        "vehicle", "accel.", "pitch", "roll", "road FL/FR/RL/RR mm", "min load", "worst seat"
     );
     let _ = writeln!(
         out,
-        "{:<width$} {:>8} {:>7} {:>7}  {:>19}  {:>9}",
-        "", "m/s²", "deg", "deg", "", "/ static"
+        "{:<width$} {:>8} {:>7} {:>7}  {:>19}  {:>9}  {:>10}",
+        "", "m/s²", "deg", "deg", "", "/ static", "MTVV m/s²"
     );
     for (full, response, assessment) in runs {
         let r = &response.response;
@@ -359,18 +359,22 @@ pub fn compare_table(runs: &[(FullScenario, FullResponse, FullAssessment)]) -> S
             (false, true) => "a suspension reaches a stop".to_string(),
             (true, true) => "a wheel leaves the road; a suspension reaches a stop".to_string(),
         };
+        let worst = assessment.worst_occupant().map_or("–".to_string(), |w| {
+            format!("{:.3}", w.comfort.mtvv.value)
+        });
         let _ = writeln!(
             out,
-            "{:<width$} {:>8.3} {:>7.3} {:>7.3}  {:>19}  {:>9.2}  {verdict}",
+            "{:<width$} {:>8.3} {:>7.3} {:>7.3}  {:>19}  {:>9.2}  {:>10}  {verdict}",
             full.scenario.vehicle.name,
             r.peaks.vertical_acceleration.value,
             r.peaks.pitch.value,
             response.peaks.roll_deg.value,
             roads.join("/"),
             min_ratio,
+            worst,
         );
     }
-    out.push_str("\nroad: the highest road each wheel met (– where it missed the bump)\n");
+    out.push_str("\nroad: the highest road each wheel met (– where it missed the bump); worst seat: the\noccupant point with the largest MTVV (– for a vehicle without seats)\n");
     out
 }
 
