@@ -35,6 +35,12 @@ pub(super) type StreamWriter =
     Box<dyn FnOnce(&mut dyn Write) -> std::result::Result<(), StreamError>>;
 
 pub(super) fn run(args: &RunArgs, context: &Context) -> Result<Output> {
+    if args.layout.is_full() {
+        return run_full(args, context);
+    }
+    // Refuses the full vehicle's options without --model full.
+    args.layout
+        .lateral(crate::model::road::Lateral::FullWidth)?;
     let run = Run {
         scenario: args.scenario.scenario(context.vehicle(&args.vehicle)?)?,
         lowpass_hz: args.scenario.road.lowpass_hz()?,
@@ -60,7 +66,99 @@ pub(super) fn run(args: &RunArgs, context: &Context) -> Result<Output> {
     }))
 }
 
+/// The full-vehicle scenario of `vehicle` from the shared options and the layout options.
+fn full_scenario(
+    scenario_args: &crate::cli::args::ScenarioArgs,
+    layout: &crate::cli::args::LayoutArgs,
+    vehicle: crate::model::vehicle::Vehicle,
+) -> Result<crate::model::fullcar::FullScenario> {
+    if scenario_args.road.model.lowpass.is_some() {
+        return Err(crate::error::Error::input(
+            "lowpass",
+            "--lowpass is not available with --model full yet; drop it",
+        ));
+    }
+    let (scenario, preset_lateral) = scenario_args.full_scenario(vehicle)?;
+    let full = crate::model::fullcar::FullScenario {
+        scenario,
+        lateral: layout.lateral(preset_lateral)?,
+        offset_m: layout.offset_m()?,
+    };
+    full.validate()?;
+    Ok(full)
+}
+
+/// `bumpsim compare --model full`: every vehicle over one bump, on four wheels each.
+fn compare_full(args: &CompareArgs, context: &Context) -> Result<Output> {
+    use crate::model::fullcar::{FullSimulator, assess_full};
+    let specs = vehicle_specs(&args.vehicles)?;
+    let scenarios = specs
+        .iter()
+        .map(|spec| full_scenario(&args.scenario, &args.layout, context.vehicle(spec)?))
+        .collect::<Result<Vec<_>>>()?;
+    let samples: usize = scenarios
+        .iter()
+        .map(|s| s.scenario.run_timing().map(|t| t.samples))
+        .sum::<Result<usize>>()?;
+    let advice = "compare fewer vehicles at a time (--vehicles)";
+    // Four wheels' series and loads: about twice the half-car's memory per sample.
+    batch::check_held_samples("compare", samples * 2, advice)?;
+    let runs = {
+        use rayon::prelude::*;
+        scenarios
+            .into_par_iter()
+            .map_init(FullSimulator::new, |simulator, full| {
+                let response = simulator.simulate(&full)?;
+                let assessment = assess_full(&full.scenario.vehicle, &response);
+                assessment.check_finite()?;
+                Ok((full, response, assessment))
+            })
+            .collect::<Vec<Result<_>>>()
+    };
+    let runs = runs.into_iter().collect::<Result<Vec<_>>>()?;
+    Ok(Output::Text(match args.format {
+        Format::Table => report::full::compare_table(&runs),
+        Format::Json => report::json::to_text(
+            &runs
+                .iter()
+                .map(|(f, r, a)| {
+                    report::full::FullRunReport::new(f, r, a, args.scenario.road.bump.as_deref())
+                })
+                .collect::<Vec<_>>(),
+        ),
+        Format::Csv => report::full::compare_csv(&runs),
+    }))
+}
+
+/// `bumpsim run --model full`: the full vehicle over the bump, with its width and offset.
+fn run_full(args: &RunArgs, context: &Context) -> Result<Output> {
+    use crate::model::fullcar::{FullSimulator, assess_full};
+    let full = full_scenario(
+        &args.scenario,
+        &args.layout,
+        context.vehicle(&args.vehicle)?,
+    )?;
+    let response = FullSimulator::new().simulate(&full)?;
+    let assessment = assess_full(&full.scenario.vehicle, &response);
+    assessment.check_finite()?;
+    Ok(Output::Text(match args.format {
+        Format::Table => report::full::table(&full, &response, &assessment),
+        Format::Json => report::json::to_text(&report::full::FullRunReport::new(
+            &full,
+            &response,
+            &assessment,
+            args.scenario.road.bump.as_deref(),
+        )),
+        Format::Csv => report::full::series(&response, &assessment),
+    }))
+}
+
 pub(super) fn compare(args: &CompareArgs, context: &Context) -> Result<Output> {
+    if args.layout.is_full() {
+        return compare_full(args, context);
+    }
+    args.layout
+        .lateral(crate::model::road::Lateral::FullWidth)?;
     let specs = vehicle_specs(&args.vehicles)?;
     let lowpass_hz = args.scenario.road.lowpass_hz()?;
     let scenarios = specs
