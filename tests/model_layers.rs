@@ -10,11 +10,11 @@ use std::path::Path;
 /// (`road`, `studies`) is one entry and covers every file in it. A model file missing from this
 /// table fails the test, so a new module is placed on purpose.
 const LAYERS: &[&[&str]] = &[
-    &["road", "vehicle"],
+    &["road", "vehicle", "suspension"],
     &["halfcar", "discretization", "contact"],
     &["scenario"],
-    &["metrics", "filter", "comfort", "response"],
-    &["simulate"],
+    &["metrics", "filter", "comfort", "response", "forces"],
+    &["simulate", "nonlinear"],
     &["tyre", "safety", "assess"],
     &["studies"],
 ];

@@ -8,11 +8,11 @@
 //! ```text
 //! studies/    sweep, sensitivity, validation, check   many runs read together
 //! assess      safety, tyre                            what a response means for car and occupants
-//! simulate                                            the Simulator: scenario -> response
-//! response    metrics, filter, comfort                the motion, its peaks and its filters
+//! simulate    nonlinear                               the Simulator: scenario -> response
+//! response    metrics, filter, comfort, forces        the motion, its peaks and its filters
 //! scenario                                            one run's inputs and its timing
 //! contact     discretization, halfcar                 the equations and their exact steps
-//! vehicle     road/                                   what is driven over what
+//! vehicle     road/, suspension                       what is driven over what
 //! ```
 
 pub(crate) mod assess;
@@ -20,13 +20,16 @@ pub mod comfort;
 pub(crate) mod contact;
 pub mod discretization;
 pub(crate) mod filter;
+pub mod forces;
 pub mod halfcar;
 pub mod metrics;
+pub mod nonlinear;
 pub(crate) mod response;
 pub mod road;
 pub mod safety;
 pub mod scenario;
 pub(crate) mod simulate;
 pub mod studies;
+pub mod suspension;
 pub mod tyre;
 pub mod vehicle;

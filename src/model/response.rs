@@ -5,9 +5,11 @@
 use crate::error::Result;
 use crate::model::contact::{ContactEvent, TyreContact};
 use crate::model::filter::Lowpass;
+use crate::model::forces::SuspensionForces;
 use crate::model::halfcar::Signal;
 use crate::model::metrics::{self, Oscillation, Peak, Peaks};
 use crate::model::scenario::WheelEvents;
+use crate::model::suspension::SuspensionModel;
 
 /// The simulated response: time series of the four signals and the road under each wheel,
 /// sampled every `time_step_s` from t = 0 (at rest, front wheel [`LEAD_IN_M`](crate::model::scenario::LEAD_IN_M) before the bump).
@@ -38,6 +40,11 @@ pub struct Response {
     /// With the unilateral tyre, every instant a wheel left or regained the road, in time
     /// order (empty with the linear tyre).
     pub contact_events: Vec<ContactEvent>,
+    /// The suspension model the run used.
+    pub suspension: SuspensionModel,
+    /// With the non-linear suspension, its stop, damper and tyre forces (`None` with the
+    /// paper's linear model).
+    pub forces: Option<SuspensionForces>,
     /// When the wheels meet and leave the bump.
     pub events: WheelEvents,
     /// The paper's Table 2 maxima, with their times.
@@ -64,6 +71,9 @@ impl Response {
     /// error names the signal.
     pub fn check_finite(&self) -> Result<()> {
         self.check_finite_series()?;
+        if let Some(forces) = &self.forces {
+            forces.check_finite()?;
+        }
         crate::finite::ensure_finite("the peaks", &self.peaks)?;
         crate::finite::ensure_finite("the oscillation count", &self.oscillation)
     }

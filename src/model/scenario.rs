@@ -11,6 +11,7 @@ use crate::model::contact::TyreContact;
 use crate::model::road::bump::{Bump, ProfileMode};
 use crate::model::road::envelope::EnvelopedProfile;
 use crate::model::road::surface::RoadProfile;
+use crate::model::suspension::SuspensionModel;
 use crate::model::vehicle::Vehicle;
 
 /// Distance from the front wheel to the bump when the simulation starts, at rest (m).
@@ -48,6 +49,9 @@ pub struct Scenario {
     pub time_step_s: Option<f64>,
     /// The tyre model: the paper's linear tyre (the default) or one that cannot pull.
     pub tyre_contact: TyreContact,
+    /// The suspension model: the paper's linear one (the default) or the vehicle's non-linear
+    /// suspension with its stops ([`crate::model::suspension`]).
+    pub suspension: SuspensionModel,
 }
 
 /// Checks a speed in km/h: above 0 and at most [`MAX_SPEED_KMH`], the upper end included
@@ -79,7 +83,11 @@ pub fn mps_to_kmh(mps: f64) -> f64 {
 
 impl Scenario {
     /// A scenario with the chosen time step left automatic.
+    ///
+    /// The suspension model is the one the vehicle asks for ([`Vehicle::preferred_suspension`]):
+    /// the paper's linear model unless its file says `model = "nonlinear"`.
     pub fn new(vehicle: Vehicle, bump: Bump, profile: ProfileMode, speed_kmh: f64) -> Self {
+        let vehicle_suspension = vehicle.preferred_suspension();
         Scenario {
             vehicle,
             bump,
@@ -88,6 +96,7 @@ impl Scenario {
             speed_mps: kmh_to_mps(speed_kmh),
             time_step_s: None,
             tyre_contact: TyreContact::Linear,
+            suspension: vehicle_suspension,
         }
     }
 

@@ -12,11 +12,14 @@ use crate::error::Result;
 use crate::model::comfort::WkFilter;
 use crate::model::contact::{TyreContact, Unilateral};
 use crate::model::discretization::Discretization;
+use crate::model::forces::SuspensionForces;
 use crate::model::halfcar::{HalfCar, State};
 use crate::model::metrics::{self, Peaks};
+use crate::model::nonlinear::Nonlinear;
 use crate::model::response::Response;
 use crate::model::road::surface::RoadProfile;
 use crate::model::scenario::{LEAD_IN_M, Scenario};
+use crate::model::suspension::SuspensionModel;
 use crate::model::vehicle::Vehicle;
 
 /// Runs scenarios and keeps the discretization of each (vehicle, time step) it has seen, so
@@ -146,21 +149,43 @@ impl Simulator {
         ];
         r.contact_events.clear();
         r.tyre_contact = scenario.tyre_contact;
-        match scenario.tyre_contact {
-            TyreContact::Linear => discretization.run_into(
-                State::zeros(),
-                &r.road_front_m,
-                &r.road_rear_m,
-                &mut outputs,
-            ),
-            TyreContact::Unilateral => self.unilateral(&scenario.vehicle, dt)?.run_into(
-                &r.t_s,
-                &r.road_front_m,
-                &r.road_rear_m,
-                &mut outputs,
-                &mut r.contact_events,
-            ),
-        }
+        r.suspension = scenario.suspension;
+        let mut forces = r.forces.take();
+        let run = match (scenario.suspension, scenario.tyre_contact) {
+            (SuspensionModel::Nonlinear, contact) => {
+                let record = forces.get_or_insert_with(SuspensionForces::default);
+                Nonlinear::new(&scenario.vehicle, contact).run_into(
+                    &r.t_s,
+                    &r.road_front_m,
+                    &r.road_rear_m,
+                    &mut outputs,
+                    &mut r.contact_events,
+                    record,
+                )
+            }
+            (SuspensionModel::Linear, TyreContact::Linear) => {
+                forces = None;
+                discretization.run_into(
+                    State::zeros(),
+                    &r.road_front_m,
+                    &r.road_rear_m,
+                    &mut outputs,
+                );
+                Ok(())
+            }
+            (SuspensionModel::Linear, TyreContact::Unilateral) => {
+                forces = None;
+                self.unilateral(&scenario.vehicle, dt)?.run_into(
+                    &r.t_s,
+                    &r.road_front_m,
+                    &r.road_rear_m,
+                    &mut outputs,
+                    &mut r.contact_events,
+                );
+                Ok(())
+            }
+        };
+        r.forces = forces;
         [
             r.vertical_acceleration_mps2,
             r.pitch_deg,
@@ -169,7 +194,7 @@ impl Simulator {
             r.bounce_m,
         ] = outputs;
 
-        if let Err(error) = r.check_finite_series() {
+        if let Err(error) = run.and_then(|()| r.check_finite_series()) {
             *r = Response::default();
             return Err(error);
         }

@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, at_least, at_most, num, num_apart, require_finite};
+use crate::model::suspension::{Suspension, SuspensionModel};
 
 /// Standard gravity (m/s²), for static loads.
 pub const GRAVITY_MPS2: f64 = 9.81;
@@ -80,6 +81,11 @@ pub struct Vehicle {
     pub front: Axle,
     /// Rear axle.
     pub rear: Axle,
+    /// The non-linear suspension (stops, asymmetric damper, tables); optional in a file, and
+    /// used only when a run asks for [`SuspensionModel::Nonlinear`] (or the section's `model`
+    /// key does). See [`crate::model::suspension`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub suspension: Option<Suspension>,
 }
 
 /// Which axle a parameter belongs to.
@@ -353,6 +359,9 @@ impl Vehicle {
         for parameter in PARAMETERS {
             parameter.check((parameter.get)(self))?;
         }
+        if let Some(suspension) = &self.suspension {
+            suspension.validate()?;
+        }
         Ok(())
     }
 
@@ -364,6 +373,45 @@ impl Vehicle {
     /// Distance from the centre of gravity to the rear axle, `l_r = w_f·wheelbase` (m).
     pub fn cg_to_rear_axle_m(&self) -> f64 {
         self.front_weight_fraction * self.wheelbase_m
+    }
+
+    /// The suspension model a run of this vehicle uses when none is asked for: the `model` key
+    /// of its `[suspension]` section, the paper's linear model without one.
+    pub fn preferred_suspension(&self) -> SuspensionModel {
+        self.suspension
+            .as_ref()
+            .map_or(SuspensionModel::Linear, |s| s.model)
+    }
+
+    /// A copy with every damping coefficient (linear and non-linear, dampers only, not the
+    /// stops) scaled by `factor`: `0.6` is a damper worn by 40 %.
+    pub fn with_damping_scaled(&self, factor: f64) -> Vehicle {
+        let mut v = self.clone();
+        v.front.damping_ns_per_m *= factor;
+        v.rear.damping_ns_per_m *= factor;
+        if let Some(s) = &mut v.suspension {
+            for axle in [&mut s.front, &mut s.rear] {
+                if let Some(d) = &mut axle.damper {
+                    for c in [
+                        &mut d.compression_ns_per_m,
+                        &mut d.rebound_ns_per_m,
+                        &mut d.compression_high_ns_per_m,
+                        &mut d.rebound_high_ns_per_m,
+                    ]
+                    .into_iter()
+                    .flatten()
+                    {
+                        *c *= factor;
+                    }
+                    if let Some(table) = &mut d.table {
+                        for point in table {
+                            point[1] *= factor;
+                        }
+                    }
+                }
+            }
+        }
+        v
     }
 
     /// The parameter values as an array in [`PARAMETERS`] order (used as a cache key).
@@ -483,6 +531,7 @@ mod tests {
                 tyre_radius_m: DEFAULT_TYRE_RADIUS_M,
                 front: axle,
                 rear: axle,
+                suspension: None,
             }
         }
     }

@@ -1,0 +1,960 @@
+//! The half-car with the non-linear suspension of [`crate::model::suspension`]: elastic
+//! progressive stops, asymmetric or tabulated dampers, tabulated springs and tyres.
+//!
+//! # Equations
+//!
+//! The coordinates, signs and outputs are those of the linear model
+//! ([`crate::model::halfcar`]); only the forces change. With the compression
+//! `s = z_u − (z_s + a·θ)` of an axle (`a = −l_f` front, `+l_r` rear) and its rate `ṡ`, the
+//! suspension pushes body and wheel apart with
+//!
+//! `P = ΔF_spring(s) + F_damper(ṡ) + F_bump(s − T_b) − F_rebound(−s − T_r)`
+//!
+//! and the tyre pushes the wheel up with `F_tyre = F₀ + ΔF_tyre(z_r − z_u)`, clipped at 0 with
+//! the unilateral tyre (then the wheel flies). The stops touch after the travels `T_b`,
+//! `T_r`. Then `m_s·z̈_s = P_f + P_r`, `J·θ̈ = l_f·P_f − … = −l_f·P_f + l_r·P_r`,
+//! `m_u·z̈_u = −P + F_tyre − F₀`. With every element linear and no stop touched this is
+//! exactly `M q̈ + C q̇ + K q = F u` of the paper.
+//!
+//! # Integration, and why this way
+//!
+//! The forces are smooth within *regions* and have kinks (or, for a damper table, changes of
+//! slope) between them: a table's breakpoints, a stop's first touch, a damper's change of
+//! direction (its compression and rebound coefficients differ), a tyre leaving the road. Inside
+//! a stop the force is a power law `k·δ₀·(δ/δ₀)ⁿ`, which is not piecewise linear, so the exact
+//! per-state exponentials of the unilateral tyre ([`crate::model::contact`]) do not extend to
+//! it. bumpsim therefore integrates with an embedded Runge–Kutta pair of orders 5 and 4
+//! (Dormand–Prince, with its continuous extension), with *region locking*: during a step every
+//! element keeps the formula of the region it started in (extended smoothly past its bounds),
+//! so the right-hand side the step sees is smooth and the error estimate is honest. When an
+//! element's argument leaves its region during a step, the crossing is located on the
+//! continuous extension (bisection to 2⁻⁴⁵ of the step), the step is retaken to just past it,
+//! and the element switches region. High order is kept across every kink, and the error is
+//! controlled everywhere (relative tolerance [`RELATIVE_TOLERANCE`]). The road is read linearly
+//! between its samples, as in the linear model, and no step crosses a sample time, so the
+//! outputs fall on the same sample times. Energies are integrated as extra (quadrature) states
+//! of the same steps.
+//!
+//! The tolerance is tight enough that with every element linear the result equals the exact
+//! linear model to about 10⁻¹¹ (a test asks for 10⁻⁹), and a run with stops agrees with an
+//! independent fine-step RK4 to 10⁻⁶ of the peak (a test).
+
+use crate::model::contact::{ContactChange, ContactEvent, TyreContact, Wheel};
+use crate::model::forces::{AxleForces, Span, SuspensionForces};
+use crate::model::halfcar::TRACKED;
+use crate::model::metrics::Peak;
+use crate::model::suspension::{self, AxleSuspension, STOP_REFERENCE_M, Stop, Suspension, Table};
+use crate::model::vehicle::{Axle, GRAVITY_MPS2, StaticLoads, Vehicle};
+
+/// Mechanical states `[z_s, θ, z_uf, z_ur, ż_s, θ̇, ż_uf, ż_ur]`.
+const N: usize = 8;
+/// Quadratures per axle: bump absorbed, bump net, rebound absorbed, rebound net, damper.
+const Q_AXLE: usize = 5;
+/// Every integrated component.
+const DIM: usize = N + 2 * Q_AXLE;
+type Vector = [f64; DIM];
+
+/// Elements per axle, in the order of [`Kind`].
+const PER_AXLE: usize = 5;
+const ELEMENTS: usize = 2 * PER_AXLE;
+
+#[derive(Debug, Clone, Copy)]
+enum Kind {
+    Spring = 0,
+    Damper = 1,
+    Bump = 2,
+    Rebound = 3,
+    Tyre = 4,
+}
+
+/// Relative tolerance of the error control.
+pub const RELATIVE_TOLERANCE: f64 = 1e-10;
+/// Absolute tolerance on displacements (m, rad) and on velocities (m/s, rad/s).
+const ABSOLUTE_TOLERANCE: [f64; 2] = [1e-12, 1e-11];
+/// How far past a region boundary an element's argument may be before it counts as crossed
+/// (m for deflections, m/s for the damper's velocity).
+const CROSSING_TOLERANCE: f64 = 1e-11;
+/// Bisection steps locating a crossing on the continuous extension.
+const LOCATE_ITERATIONS: usize = 45;
+/// Most steps (accepted or not) in one sample interval before the run is refused.
+const MAX_STEPS_PER_SAMPLE: usize = 10_000;
+
+/// A force curve of one argument, smooth within each of its regions.
+#[derive(Debug, Clone, PartialEq)]
+enum Curve {
+    /// Piecewise linear: per segment slope and intercept.
+    Table {
+        table: Table,
+        lines: Vec<(f64, f64)>,
+    },
+    /// `0` below 0, `k·δ₀·(δ/δ₀)ⁿ` above (two regions), extended oddly below 0.
+    Power { stiffness: f64, exponent: f64 },
+}
+
+impl Curve {
+    fn table(table: Table) -> Curve {
+        let lines = (0..table.segments()).map(|s| table.line_of(s)).collect();
+        Curve::Table { table, lines }
+    }
+
+    fn segment(&self, x: f64) -> usize {
+        match self {
+            Curve::Table { table, .. } => table.segment(x),
+            Curve::Power { .. } => usize::from(x >= 0.0),
+        }
+    }
+
+    fn bounds(&self, segment: usize) -> (f64, f64) {
+        match self {
+            Curve::Table { table, .. } => table.bounds(segment),
+            Curve::Power { .. } if segment == 0 => (f64::NEG_INFINITY, 0.0),
+            Curve::Power { .. } => (0.0, f64::INFINITY),
+        }
+    }
+
+    #[inline]
+    fn eval(&self, x: f64, segment: usize) -> f64 {
+        match self {
+            Curve::Table { lines, .. } => {
+                let (s, c) = lines[segment];
+                s * x + c
+            }
+            Curve::Power { .. } if segment == 0 => 0.0,
+            Curve::Power {
+                stiffness,
+                exponent,
+            } => {
+                let r = x / STOP_REFERENCE_M;
+                stiffness * STOP_REFERENCE_M * r.signum() * r.abs().powf(*exponent)
+            }
+        }
+    }
+}
+
+/// One axle's elements, built from the vehicle and its `[suspension]` section.
+#[derive(Debug, Clone, PartialEq)]
+struct AxleModel {
+    curves: [Curve; PER_AXLE],
+    bump_travel_m: f64,
+    rebound_travel_m: f64,
+    bump_damping: f64,
+    rebound_damping: f64,
+    unsprung_mass_kg: f64,
+    /// Pitch lever of the axle's body point: `−l_f` front, `+l_r` rear.
+    arm_m: f64,
+    static_load_n: f64,
+    /// With the unilateral tyre, the tyre's region 0 is the wheel off the road.
+    unilateral: bool,
+    strike_force_n: f64,
+}
+
+fn stop_curve(stop: &Stop) -> Curve {
+    match (&stop.table, stop.stiffness_n_per_m) {
+        (Some(points), _) => {
+            let mut table = Table::from_points(points);
+            table.left_slope = 0.0;
+            Curve::table(table)
+        }
+        (None, stiffness) => Curve::Power {
+            stiffness: stiffness.unwrap_or(0.0),
+            exponent: stop.exponent,
+        },
+    }
+}
+
+impl AxleModel {
+    fn new(
+        axle: &Axle,
+        part: &AxleSuspension,
+        arm_m: f64,
+        static_load_n: f64,
+        static_sprung_n: f64,
+        contact: TyreContact,
+    ) -> AxleModel {
+        let spring = part.spring.as_ref().map_or_else(
+            || Table::line(axle.suspension_stiffness_n_per_m),
+            |s| Table::from_points(&s.table).relative(),
+        );
+        let damper = match &part.damper {
+            None => Table::line(axle.damping_ns_per_m),
+            Some(d) => match &d.table {
+                Some(points) => Table::from_points(points),
+                None => {
+                    let c = d.compression_ns_per_m.unwrap_or(axle.damping_ns_per_m);
+                    let r = d.rebound_ns_per_m.unwrap_or(axle.damping_ns_per_m);
+                    match d.knee_mps {
+                        None => Table {
+                            x: vec![0.0],
+                            y: vec![0.0],
+                            left_slope: r,
+                            right_slope: c,
+                        },
+                        Some(knee) => Table {
+                            x: vec![-knee, 0.0, knee],
+                            y: vec![-r * knee, 0.0, c * knee],
+                            left_slope: d.rebound_high_ns_per_m.unwrap_or(r),
+                            right_slope: d.compression_high_ns_per_m.unwrap_or(c),
+                        },
+                    }
+                }
+            },
+        }
+        // The stops' energy integrands change form where the motion reverses.
+        .with_breakpoint(0.0);
+        let mut tyre = part.tyre.as_ref().map_or_else(
+            || Table::line(axle.tyre_stiffness_n_per_m),
+            |t| Table::from_points(&t.table).relative(),
+        );
+        let unilateral = contact == TyreContact::Unilateral;
+        if unilateral {
+            tyre = with_lift_off(tyre, static_load_n);
+        }
+        let default_stop = suspension::default_stop(axle.suspension_stiffness_n_per_m);
+        let bump = part.bump_stop.as_ref().unwrap_or(&default_stop);
+        let rebound = part.rebound_stop.as_ref().unwrap_or(&default_stop);
+        AxleModel {
+            curves: [
+                Curve::table(spring),
+                Curve::table(damper),
+                stop_curve(bump),
+                stop_curve(rebound),
+                Curve::table(tyre),
+            ],
+            bump_travel_m: axle.bump_travel_m,
+            rebound_travel_m: axle.rebound_travel_m,
+            bump_damping: bump.damping_s_per_m,
+            rebound_damping: rebound.damping_s_per_m,
+            unsprung_mass_kg: axle.unsprung_mass_kg,
+            arm_m,
+            static_load_n,
+            unilateral,
+            strike_force_n: part
+                .strike_force_n
+                .unwrap_or_else(|| suspension::default_strike_force_n(static_sprung_n)),
+        }
+    }
+}
+
+/// The tyre's load change with a region below the compression where the load reaches 0: there
+/// the wheel is off the road and the change is `−F₀`.
+fn with_lift_off(tyre: Table, static_load_n: f64) -> Table {
+    // The compression where F₀ + ΔF = 0, on the (non-decreasing) table.
+    let target = -static_load_n;
+    let mut at = None;
+    for segment in 0..tyre.segments() {
+        let (s, c) = tyre.line_of(segment);
+        if s <= 0.0 {
+            continue;
+        }
+        let x = (target - c) / s;
+        let (lo, hi) = tyre.bounds(segment);
+        if x >= lo && x < hi {
+            at = Some(x);
+            break;
+        }
+    }
+    let Some(at) = at else {
+        // The table never falls to −F₀: the tyre never unloads fully.
+        return tyre;
+    };
+    let mut x = vec![at];
+    let mut y = vec![target];
+    for (&bx, &by) in tyre.x.iter().zip(&tyre.y) {
+        if bx > at {
+            x.push(bx);
+            y.push(by);
+        }
+    }
+    Table {
+        x,
+        y,
+        left_slope: 0.0,
+        right_slope: tyre.right_slope,
+    }
+}
+
+/// The half-car with the non-linear suspension, ready to run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Nonlinear {
+    axles: [AxleModel; 2],
+    sprung_mass_kg: f64,
+    pitch_inertia_kgm2: f64,
+}
+
+/// Forces of one axle at one instant.
+#[derive(Debug, Clone, Copy, Default)]
+struct AxleState {
+    /// Suspension force pushing body and wheel apart (N).
+    push: f64,
+    /// Tyre load change from static (N).
+    tyre: f64,
+    bump: f64,
+    rebound: f64,
+    damper: f64,
+    velocity: f64,
+    bump_deflection: f64,
+    rebound_deflection: f64,
+}
+
+/// The road under both wheels (m).
+type Road = [f64; 2];
+
+/// Where a run stands.
+struct Run {
+    t: f64,
+    x: Vector,
+    k1: Vector,
+    forces: [AxleState; 2],
+    locked: [usize; ELEMENTS],
+    h: f64,
+    steps: usize,
+    switches: usize,
+    touching: [[Option<f64>; 2]; 2],
+    /// Finished contacts: axle, stop (0 bump, 1 rebound), when.
+    touched: Vec<(usize, usize, Span)>,
+}
+
+impl Nonlinear {
+    /// The model of a vehicle (assumed valid, its section too) with a tyre model.
+    pub fn new(vehicle: &Vehicle, contact: TyreContact) -> Nonlinear {
+        let default = Suspension::default();
+        let section = vehicle.suspension.as_ref().unwrap_or(&default);
+        let loads = StaticLoads::of(vehicle);
+        let w_f = vehicle.front_weight_fraction;
+        let sprung_n = [
+            w_f * vehicle.sprung_mass_kg * GRAVITY_MPS2,
+            (1.0 - w_f) * vehicle.sprung_mass_kg * GRAVITY_MPS2,
+        ];
+        Nonlinear {
+            axles: [
+                AxleModel::new(
+                    &vehicle.front,
+                    &section.front,
+                    -vehicle.cg_to_front_axle_m(),
+                    loads.front_n,
+                    sprung_n[0],
+                    contact,
+                ),
+                AxleModel::new(
+                    &vehicle.rear,
+                    &section.rear,
+                    vehicle.cg_to_rear_axle_m(),
+                    loads.rear_n,
+                    sprung_n[1],
+                    contact,
+                ),
+            ],
+            sprung_mass_kg: vehicle.sprung_mass_kg,
+            pitch_inertia_kgm2: vehicle.pitch_inertia_kgm2,
+        }
+    }
+
+    /// Every element's argument: per axle compression, its rate, the two stop deflections and
+    /// the tyre compression.
+    #[inline]
+    fn arguments(&self, x: &Vector, road: Road) -> [f64; ELEMENTS] {
+        let mut args = [0.0; ELEMENTS];
+        for (i, a) in self.axles.iter().enumerate() {
+            let s = x[2 + i] - x[0] - a.arm_m * x[1];
+            let v = x[6 + i] - x[4] - a.arm_m * x[5];
+            let e = &mut args[i * PER_AXLE..(i + 1) * PER_AXLE];
+            e[Kind::Spring as usize] = s;
+            e[Kind::Damper as usize] = v;
+            e[Kind::Bump as usize] = s - a.bump_travel_m;
+            e[Kind::Rebound as usize] = -s - a.rebound_travel_m;
+            e[Kind::Tyre as usize] = road[i] - x[2 + i];
+        }
+        args
+    }
+
+    /// The regions every element is in.
+    fn regions(&self, x: &Vector, road: Road) -> [usize; ELEMENTS] {
+        let args = self.arguments(x, road);
+        let mut regions = [0; ELEMENTS];
+        for (e, region) in regions.iter_mut().enumerate() {
+            *region = self.curve(e).segment(args[e]);
+        }
+        regions
+    }
+
+    fn curve(&self, element: usize) -> &Curve {
+        &self.axles[element / PER_AXLE].curves[element % PER_AXLE]
+    }
+
+    /// The derivative of the state, with every element in its locked region.
+    #[inline]
+    fn derivative(
+        &self,
+        x: &Vector,
+        road: Road,
+        locked: &[usize; ELEMENTS],
+    ) -> (Vector, [AxleState; 2]) {
+        let args = self.arguments(x, road);
+        let mut forces = [AxleState::default(); 2];
+        for (i, a) in self.axles.iter().enumerate() {
+            let e = &args[i * PER_AXLE..(i + 1) * PER_AXLE];
+            let r = &locked[i * PER_AXLE..(i + 1) * PER_AXLE];
+            let v = e[Kind::Damper as usize];
+            let stop = |kind: Kind, damping: f64, rate: f64| {
+                let k = kind as usize;
+                let elastic = a.curves[k].eval(e[k], r[k]);
+                (elastic * (1.0 + damping * rate)).max(0.0)
+            };
+            let bump = stop(Kind::Bump, a.bump_damping, v);
+            let rebound = stop(Kind::Rebound, a.rebound_damping, -v);
+            let damper = a.curves[1].eval(v, r[1]);
+            let spring = a.curves[0].eval(e[0], r[0]);
+            forces[i] = AxleState {
+                push: spring + damper + bump - rebound,
+                tyre: a.curves[4].eval(e[4], r[4]),
+                bump,
+                rebound,
+                damper,
+                velocity: v,
+                bump_deflection: e[Kind::Bump as usize],
+                rebound_deflection: e[Kind::Rebound as usize],
+            };
+        }
+        let (pf, pr) = (forces[0].push, forces[1].push);
+        let (af, ar) = (&self.axles[0], &self.axles[1]);
+        let mut d = [0.0; DIM];
+        d[..4].copy_from_slice(&x[4..8]);
+        d[4] = (pf + pr) / self.sprung_mass_kg;
+        // The body point of an axle moves z_s + arm·θ, so its force has moment arm·P.
+        d[5] = (af.arm_m * pf + ar.arm_m * pr) / self.pitch_inertia_kgm2;
+        d[6] = (forces[0].tyre - pf) / af.unsprung_mass_kg;
+        d[7] = (forces[1].tyre - pr) / ar.unsprung_mass_kg;
+        for (i, f) in forces.iter().enumerate() {
+            let q = N + i * Q_AXLE;
+            let (pb, prb) = (f.bump * f.velocity, -f.rebound * f.velocity);
+            d[q] = pb.max(0.0);
+            d[q + 1] = pb;
+            d[q + 2] = prb.max(0.0);
+            d[q + 3] = prb;
+            d[q + 4] = f.damper * f.velocity;
+        }
+        (d, forces)
+    }
+
+    /// Runs from rest over the sampled road (sample times `t_s`, one road sample per wheel and
+    /// time) and fills the tracked series (as the linear model), the contact switches and the
+    /// suspension forces.
+    pub fn run_into(
+        &self,
+        t_s: &[f64],
+        road_front: &[f64],
+        road_rear: &[f64],
+        outputs: &mut [Vec<f64>; TRACKED],
+        events: &mut Vec<ContactEvent>,
+        record: &mut SuspensionForces,
+    ) -> crate::error::Result<()> {
+        assert!(
+            road_front.len() == road_rear.len() && t_s.len() == road_front.len(),
+            "one road sample per wheel and time"
+        );
+        let n = t_s.len();
+        for series in outputs.iter_mut() {
+            series.clear();
+            series.reserve(n);
+        }
+        events.clear();
+        *record = SuspensionForces::default();
+        for (axle, model) in [&mut record.front, &mut record.rear]
+            .into_iter()
+            .zip(&self.axles)
+        {
+            for stop in [&mut axle.bump_stop, &mut axle.rebound_stop] {
+                stop.strike_force_n = model.strike_force_n;
+            }
+            for series in [
+                &mut axle.stop_force_n,
+                &mut axle.damper_force_n,
+                &mut axle.tyre_load_n,
+            ] {
+                series.reserve(n);
+            }
+        }
+        let first_input = road_front
+            .iter()
+            .zip(road_rear)
+            .position(|(&f, &r)| f != 0.0 || r != 0.0)
+            .unwrap_or(n);
+        let start = first_input.saturating_sub(1);
+        let x = [0.0; DIM];
+        let zero_road = [0.0; 2];
+        let locked = self.regions(&x, zero_road);
+        let (k1, forces) = self.derivative(&x, zero_road, &locked);
+        let dt = t_s.get(1).map_or(1.0, |t1| t1 - t_s[0]);
+        let mut run = Run {
+            t: t_s.get(start).copied().unwrap_or(0.0),
+            x,
+            k1,
+            forces,
+            locked,
+            h: dt,
+            steps: 0,
+            switches: 0,
+            touching: [[None; 2]; 2],
+            touched: Vec::new(),
+        };
+        // At rest before the road rises: the static forces.
+        for &t in &t_s[..start] {
+            self.push_sample(&run, outputs, record, t);
+        }
+        for k in start..n {
+            self.push_sample(&run, outputs, record, t_s[k]);
+            if k + 1 == n {
+                break;
+            }
+            let u0 = [road_front[k], road_rear[k]];
+            let u1 = [road_front[k + 1], road_rear[k + 1]];
+            self.interval(&mut run, t_s[k], t_s[k + 1], u0, u1, events, record)?;
+        }
+        let end = t_s.last().copied().unwrap_or(0.0);
+        for &(axle, which, span) in &run.touched {
+            let axle = if axle == 0 {
+                &mut record.front
+            } else {
+                &mut record.rear
+            };
+            let stop = if which == 0 {
+                &mut axle.bump_stop
+            } else {
+                &mut axle.rebound_stop
+            };
+            stop.contacts.push(span);
+        }
+        for (axle, touching) in [&mut record.front, &mut record.rear]
+            .into_iter()
+            .zip(run.touching)
+        {
+            for (stop, since) in [&mut axle.bump_stop, &mut axle.rebound_stop]
+                .into_iter()
+                .zip(touching)
+            {
+                if let Some(start_s) = since {
+                    stop.contacts.push(Span {
+                        start_s,
+                        end_s: end,
+                    });
+                }
+                stop.contact_s = stop.contacts.iter().map(|s| s.end_s - s.start_s).sum();
+            }
+        }
+        for (i, axle) in [&mut record.front, &mut record.rear]
+            .into_iter()
+            .enumerate()
+        {
+            let q = N + i * Q_AXLE;
+            axle.bump_stop.energy_absorbed_j = run.x[q];
+            axle.bump_stop.energy_dissipated_j = run.x[q + 1];
+            axle.rebound_stop.energy_absorbed_j = run.x[q + 2];
+            axle.rebound_stop.energy_dissipated_j = run.x[q + 3];
+            axle.damper.energy_dissipated_j = run.x[q + 4];
+        }
+        record.steps = run.steps;
+        record.switches = run.switches;
+        Ok(())
+    }
+
+    fn push_sample(
+        &self,
+        run: &Run,
+        outputs: &mut [Vec<f64>; TRACKED],
+        record: &mut SuspensionForces,
+        t: f64,
+    ) {
+        let x = &run.x;
+        let lf = -self.axles[0].arm_m;
+        let lr = self.axles[1].arm_m;
+        outputs[0].push(run.k1[4]);
+        outputs[1].push(x[1].to_degrees());
+        outputs[2].push(x[2] - x[0] + lf * x[1]);
+        outputs[3].push(x[3] - x[0] - lr * x[1]);
+        outputs[4].push(x[0]);
+        for (i, axle) in [&mut record.front, &mut record.rear]
+            .into_iter()
+            .enumerate()
+        {
+            let f = &run.forces[i];
+            axle.stop_force_n.push(f.bump - f.rebound);
+            axle.damper_force_n.push(f.damper);
+            axle.tyre_load_n.push(self.axles[i].static_load_n + f.tyre);
+            note_peaks(axle, f, t);
+        }
+    }
+
+    /// Advances over one sample interval, the road linear from `u0` to `u1`.
+    #[allow(clippy::too_many_arguments)]
+    fn interval(
+        &self,
+        run: &mut Run,
+        t0: f64,
+        t1: f64,
+        u0: Road,
+        u1: Road,
+        events: &mut Vec<ContactEvent>,
+        record: &mut SuspensionForces,
+    ) -> crate::error::Result<()> {
+        let span = t1 - t0;
+        let rate = [(u1[0] - u0[0]) / span, (u1[1] - u0[1]) / span];
+        let road = |t: f64| {
+            let tau = t - t0;
+            [u0[0] + rate[0] * tau, u0[1] + rate[1] * tau]
+        };
+        run.t = t0;
+        let mut attempts = 0;
+        while t1 - run.t > 1e-12 * span {
+            attempts += 1;
+            if attempts > MAX_STEPS_PER_SAMPLE {
+                return Err(crate::error::Error::numerical(format!(
+                    "the non-linear suspension needed more than {MAX_STEPS_PER_SAMPLE} steps between two samples near {:.4} s; check the vehicle's suspension tables and stops",
+                    t0
+                )));
+            }
+            let remaining = t1 - run.t;
+            let mut h = run.h.min(remaining);
+            if remaining - h < 1e-9 * span {
+                h = remaining;
+            }
+            let trial = self.trial(run, h, &road);
+            let err = error_norm(&run.x, &trial);
+            if !err.is_finite() || err > 1.0 {
+                let factor = if err.is_finite() {
+                    (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+                } else {
+                    0.1
+                };
+                run.h = h * factor;
+                continue;
+            }
+            let grow = if err == 0.0 {
+                5.0
+            } else {
+                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+            };
+            // A region left during the step?
+            if let Some((element, sigma)) = self.first_crossing(run, &trial, h, &road) {
+                let hs = (sigma * h).max(1e-15 * span).min(h);
+                let cut = if hs < h {
+                    self.trial(run, hs, &road)
+                } else {
+                    trial
+                };
+                let t_new = run.t + hs;
+                self.accept(run, cut, hs, road(t_new));
+                self.switch(run, element, road(t_new), events, t_new);
+                let (k1, forces) = self.derivative(&run.x, road(t_new), &run.locked);
+                run.k1 = k1;
+                run.forces = forces;
+                run.switches += 1;
+                // Keep the step size the error control chose.
+                run.h = h.max(hs);
+            } else {
+                let t_new = run.t + h;
+                self.accept(run, trial, h, road(t_new));
+                run.h = h * grow;
+            }
+            for (i, axle) in [&mut record.front, &mut record.rear]
+                .into_iter()
+                .enumerate()
+            {
+                note_peaks(axle, &run.forces[i], run.t);
+            }
+        }
+        run.t = t1;
+        Ok(())
+    }
+
+    fn accept(&self, run: &mut Run, trial: Trial, h: f64, _road: Road) {
+        run.x = trial.x;
+        run.k1 = trial.k[6];
+        run.forces = trial.forces;
+        run.t += h;
+        run.steps += 1;
+    }
+
+    /// Moves `element` into the region it has crossed into, recording a stop touch or release
+    /// and a tyre leaving or regaining the road.
+    fn switch(
+        &self,
+        run: &mut Run,
+        element: usize,
+        road: Road,
+        events: &mut Vec<ContactEvent>,
+        t: f64,
+    ) {
+        let args = self.arguments(&run.x, road);
+        let curve = self.curve(element);
+        let old = run.locked[element];
+        let (lo, _) = curve.bounds(old);
+        let mut new = curve.segment(args[element]);
+        if new == old {
+            new = if args[element] < lo + CROSSING_TOLERANCE {
+                old.saturating_sub(1)
+            } else {
+                old + 1
+            };
+        }
+        run.locked[element] = new;
+        let (axle, kind) = (element / PER_AXLE, element % PER_AXLE);
+        let wheel = Wheel::BOTH[axle];
+        if kind == Kind::Tyre as usize && self.axles[axle].unilateral && (old == 0) != (new == 0) {
+            events.push(ContactEvent {
+                wheel,
+                change: if new == 0 {
+                    ContactChange::LiftOff
+                } else {
+                    ContactChange::Landing
+                },
+                time_s: t,
+            });
+        }
+        if kind == Kind::Bump as usize || kind == Kind::Rebound as usize {
+            let which = usize::from(kind == Kind::Rebound as usize);
+            let slot = &mut run.touching[axle][which];
+            match (old == 0, new == 0) {
+                (true, false) => *slot = Some(t),
+                (false, true) => {
+                    if let Some(start_s) = slot.take() {
+                        run.touched.push((axle, which, Span { start_s, end_s: t }));
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+}
+
+/// One Dormand–Prince step, not yet accepted.
+struct Trial {
+    x: Vector,
+    err: Vector,
+    k: [Vector; 7],
+    forces: [AxleState; 2],
+}
+
+// Dormand–Prince 5(4) (Hairer, Nørsett & Wanner, Solving ODEs I, §II.5 and its dopri5 code).
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+/// `x + h·Σ aᵢ·kᵢ`.
+#[inline]
+fn combine(x: &Vector, h: f64, terms: &[(f64, &Vector)]) -> Vector {
+    let mut y = *x;
+    for (a, k) in terms {
+        let ha = h * a;
+        for (yi, ki) in y.iter_mut().zip(k.iter()) {
+            *yi += ha * ki;
+        }
+    }
+    y
+}
+
+impl Nonlinear {
+    fn trial(&self, run: &Run, h: f64, road: &impl Fn(f64) -> Road) -> Trial {
+        let (x, t, locked) = (&run.x, run.t, &run.locked);
+        let f = |y: &Vector, tt: f64| self.derivative(y, road(tt), locked);
+        let k1 = run.k1;
+        let (k2, _) = f(&combine(x, h, &[(A21, &k1)]), t + C2 * h);
+        let (k3, _) = f(&combine(x, h, &[(A31, &k1), (A32, &k2)]), t + C3 * h);
+        let (k4, _) = f(
+            &combine(x, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
+            t + C4 * h,
+        );
+        let (k5, _) = f(
+            &combine(x, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+            t + C5 * h,
+        );
+        let (k6, _) = f(
+            &combine(
+                x,
+                h,
+                &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+            ),
+            t + h,
+        );
+        let y = combine(
+            x,
+            h,
+            &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+        );
+        let (k7, forces) = f(&y, t + h);
+        let zero = [0.0; DIM];
+        let err = combine(
+            &zero,
+            h,
+            &[
+                (E1, &k1),
+                (E3, &k3),
+                (E4, &k4),
+                (E5, &k5),
+                (E6, &k6),
+                (E7, &k7),
+            ],
+        );
+        Trial {
+            x: y,
+            err,
+            k: [k1, k2, k3, k4, k5, k6, k7],
+            forces,
+        }
+    }
+
+    /// The earliest element to leave its region during the step `trial` of length `h`, and
+    /// the share of the step just past where it does.
+    fn first_crossing(
+        &self,
+        run: &Run,
+        trial: &Trial,
+        h: f64,
+        road: &impl Fn(f64) -> Road,
+    ) -> Option<(usize, f64)> {
+        let dense = Dense::new(&run.x, trial, h);
+        let margin = |args: &[f64; ELEMENTS], e: usize| {
+            let (lo, hi) = self.curve(e).bounds(run.locked[e]);
+            (args[e] - lo).min(hi - args[e])
+        };
+        let at = |sigma: f64| {
+            let x = if sigma == 1.0 {
+                trial.x
+            } else {
+                dense.at(sigma)
+            };
+            self.arguments(&x, road(run.t + sigma * h))
+        };
+        let (end, mid) = (at(1.0), at(0.5));
+        let mut best: Option<(usize, f64)> = None;
+        for e in 0..ELEMENTS {
+            let beyond = if margin(&mid, e) < -CROSSING_TOLERANCE {
+                0.5
+            } else if margin(&end, e) < -CROSSING_TOLERANCE {
+                1.0
+            } else {
+                continue;
+            };
+            let (mut lo, mut hi) = (0.0, beyond);
+            if best.is_some_and(|(_, s)| s <= lo) {
+                continue;
+            }
+            for _ in 0..LOCATE_ITERATIONS {
+                let sigma = 0.5 * (lo + hi);
+                if margin(&at(sigma), e) < -0.5 * CROSSING_TOLERANCE {
+                    hi = sigma;
+                } else {
+                    lo = sigma;
+                }
+            }
+            if best.is_none_or(|(_, s)| hi < s) {
+                best = Some((e, hi));
+            }
+        }
+        best
+    }
+}
+
+/// The continuous extension of a Dormand–Prince step (order 4).
+struct Dense {
+    r: [[f64; N]; 5],
+}
+
+impl Dense {
+    fn new(x0: &Vector, trial: &Trial, h: f64) -> Dense {
+        let k = &trial.k;
+        let mut r = [[0.0; N]; 5];
+        for i in 0..N {
+            let diff = trial.x[i] - x0[i];
+            let b = h * k[0][i] - diff;
+            r[0][i] = x0[i];
+            r[1][i] = diff;
+            r[2][i] = b;
+            r[3][i] = diff - h * k[6][i] - b;
+            r[4][i] = h
+                * (D1 * k[0][i]
+                    + D3 * k[2][i]
+                    + D4 * k[3][i]
+                    + D5 * k[4][i]
+                    + D6 * k[5][i]
+                    + D7 * k[6][i]);
+        }
+        Dense { r }
+    }
+
+    fn at(&self, sigma: f64) -> Vector {
+        let s1 = 1.0 - sigma;
+        let mut x = [0.0; DIM];
+        for (i, xi) in x.iter_mut().take(N).enumerate() {
+            let r = |j: usize| self.r[j][i];
+            *xi = r(0) + sigma * (r(1) + s1 * (r(2) + sigma * (r(3) + s1 * r(4))));
+        }
+        x
+    }
+}
+
+/// The error of a step against the tolerances (accepted at most 1), over the motion's states.
+fn error_norm(x0: &Vector, trial: &Trial) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..N {
+        let atol = ABSOLUTE_TOLERANCE[i / 4];
+        let scale = atol + RELATIVE_TOLERANCE * x0[i].abs().max(trial.x[i].abs());
+        let e = trial.err[i] / scale;
+        sum += e * e;
+    }
+    (sum / N as f64).sqrt()
+}
+
+fn raise(peak: &mut Peak, value: f64, t: f64) {
+    if value > peak.value {
+        *peak = Peak { value, time_s: t };
+    }
+}
+
+fn note_peaks(axle: &mut AxleForces, f: &AxleState, t: f64) {
+    raise(&mut axle.bump_stop.peak_force, f.bump, t);
+    raise(&mut axle.rebound_stop.peak_force, f.rebound, t);
+    raise(&mut axle.bump_stop.peak_deflection, f.bump_deflection, t);
+    raise(
+        &mut axle.rebound_stop.peak_deflection,
+        f.rebound_deflection,
+        t,
+    );
+    if f.damper >= 0.0 {
+        raise(&mut axle.damper.peak_compression_force, f.damper, t);
+    } else {
+        raise(&mut axle.damper.peak_rebound_force, -f.damper, t);
+    }
+}

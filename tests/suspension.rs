@@ -1,0 +1,235 @@
+//! The non-linear suspension: equal to the paper's linear model when it is linear, and equal to
+//! an independent fine-step RK4 when the stops are struck.
+
+use bumpsim::model::suspension::SuspensionModel;
+use bumpsim::{Bump, ProfileMode, Scenario, TyreContact, presets, simulate};
+
+fn scenario(name: &str, length_m: f64, height_m: f64, kmh: f64) -> Scenario {
+    let mut vehicle = presets::vehicle(name).unwrap();
+    vehicle.suspension = None;
+    Scenario::new(
+        vehicle,
+        Bump::Circular { length_m, height_m },
+        ProfileMode::Exact,
+        kmh,
+    )
+}
+
+fn max_difference(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn with_every_element_linear_and_no_stop_reached_it_equals_the_linear_model() {
+    for (name, length, height, kmh) in [
+        ("C", 4.0, 0.06, 50.0),
+        ("A", 3.0, 0.08, 30.0),
+        ("E", 0.9, 0.05, 20.0),
+    ] {
+        let linear = scenario(name, length, height, kmh);
+        let mut nonlinear = linear.clone();
+        nonlinear.suspension = SuspensionModel::Nonlinear;
+        let (a, b) = (simulate(&linear).unwrap(), simulate(&nonlinear).unwrap());
+        let forces = b.forces.as_ref().unwrap();
+        assert_eq!(
+            forces.front.bump_stop.peak_force.value, 0.0,
+            "{name}: no stop reached"
+        );
+        assert_eq!(forces.rear.bump_stop.peak_force.value, 0.0, "{name}");
+        assert_eq!(forces.front.rebound_stop.peak_force.value, 0.0, "{name}");
+        for (x, y, what) in [
+            (
+                &a.vertical_acceleration_mps2,
+                &b.vertical_acceleration_mps2,
+                "accel",
+            ),
+            (&a.pitch_deg, &b.pitch_deg, "pitch"),
+            (&a.front_compression_m, &b.front_compression_m, "front"),
+            (&a.rear_compression_m, &b.rear_compression_m, "rear"),
+            (&a.bounce_m, &b.bounce_m, "bounce"),
+        ] {
+            let d = max_difference(x, y);
+            eprintln!("{name} {what}: {d:e} steps {}", forces.steps);
+            assert!(d <= 1e-9, "{name} {what}: {d:e}");
+        }
+    }
+}
+
+use bumpsim::model::suspension::{AxleSuspension, Damper, Stop, Suspension};
+use bumpsim::{StaticLoads, Vehicle};
+
+/// A damper with asymmetric coefficients and a knee, a progressive damped bump stop and a
+/// linear stiff rebound stop: every kind of kink the integrator handles.
+fn nonlinear_section() -> Suspension {
+    let axle = AxleSuspension {
+        damper: Some(Damper {
+            compression_ns_per_m: Some(1200.0),
+            rebound_ns_per_m: Some(3600.0),
+            knee_mps: Some(0.15),
+            compression_high_ns_per_m: Some(500.0),
+            rebound_high_ns_per_m: Some(1500.0),
+            table: None,
+        }),
+        bump_stop: Some(Stop {
+            stiffness_n_per_m: Some(300_000.0),
+            exponent: 2.5,
+            table: None,
+            damping_s_per_m: 0.8,
+        }),
+        rebound_stop: Some(Stop {
+            stiffness_n_per_m: Some(500_000.0),
+            exponent: 1.0,
+            table: None,
+            damping_s_per_m: 0.0,
+        }),
+        ..AxleSuspension::default()
+    };
+    Suspension {
+        model: SuspensionModel::Nonlinear,
+        source: String::new(),
+        front: axle.clone(),
+        rear: axle,
+    }
+}
+
+/// The same model written out independently: forces from the section above, state
+/// `[z_s, θ, z_uf, z_ur, ż_s, θ̇, ż_uf, ż_ur]`.
+fn reference_derivative(v: &Vehicle, unilateral: bool, x: &[f64; 8], road: [f64; 2]) -> [f64; 8] {
+    let lf = (1.0 - v.front_weight_fraction) * v.wheelbase_m;
+    let lr = v.front_weight_fraction * v.wheelbase_m;
+    let loads = StaticLoads::of(v);
+    let damper = |u: f64| {
+        let (low, high, knee) = if u >= 0.0 {
+            (1200.0, 500.0, 0.15)
+        } else {
+            (3600.0, 1500.0, 0.15)
+        };
+        let a = u.abs();
+        u.signum()
+            * if a <= knee {
+                low * a
+            } else {
+                low * knee + high * (a - knee)
+            }
+    };
+    let stop = |delta: f64, rate: f64, k: f64, n: f64, alpha: f64| {
+        if delta <= 0.0 {
+            0.0
+        } else {
+            (k * 0.01 * (delta / 0.01).powf(n) * (1.0 + alpha * rate)).max(0.0)
+        }
+    };
+    let axle = |a: &bumpsim::Axle, s: f64, sv: f64, zu: f64, r: f64, f0: f64| {
+        let push = a.suspension_stiffness_n_per_m * s
+            + damper(sv)
+            + stop(s - a.bump_travel_m, sv, 300_000.0, 2.5, 0.8)
+            - stop(-s - a.rebound_travel_m, -sv, 500_000.0, 1.0, 0.0);
+        let mut tyre = a.tyre_stiffness_n_per_m * (r - zu);
+        if unilateral && f0 + tyre < 0.0 {
+            tyre = -f0;
+        }
+        (push, tyre)
+    };
+    let sf = x[2] - x[0] + lf * x[1];
+    let sr = x[3] - x[0] - lr * x[1];
+    let vf = x[6] - x[4] + lf * x[5];
+    let vr = x[7] - x[4] - lr * x[5];
+    let (pf, tf) = axle(&v.front, sf, vf, x[2], road[0], loads.front_n);
+    let (pr, tr) = axle(&v.rear, sr, vr, x[3], road[1], loads.rear_n);
+    [
+        x[4],
+        x[5],
+        x[6],
+        x[7],
+        (pf + pr) / v.sprung_mass_kg,
+        (-lf * pf + lr * pr) / v.pitch_inertia_kgm2,
+        (tf - pf) / v.front.unsprung_mass_kg,
+        (tr - pr) / v.rear.unsprung_mass_kg,
+    ]
+}
+
+/// Fine-step classical RK4 over the sampled road (read linearly between samples), returning the
+/// front and rear compressions and the bounce at the sample times.
+fn reference_run(s: &Scenario, r: &bumpsim::Response, substeps: usize) -> [Vec<f64>; 3] {
+    let unilateral = s.tyre_contact == TyreContact::Unilateral;
+    let v = &s.vehicle;
+    let lf = (1.0 - v.front_weight_fraction) * v.wheelbase_m;
+    let lr = v.front_weight_fraction * v.wheelbase_m;
+    let mut x = [0.0; 8];
+    let mut out = [Vec::new(), Vec::new(), Vec::new()];
+    let n = r.t_s.len();
+    for k in 0..n {
+        out[0].push(x[2] - x[0] + lf * x[1]);
+        out[1].push(x[3] - x[0] - lr * x[1]);
+        out[2].push(x[0]);
+        if k + 1 == n {
+            break;
+        }
+        let dt = r.t_s[k + 1] - r.t_s[k];
+        let h = dt / substeps as f64;
+        let road = |tau: f64| {
+            let w = tau / dt;
+            [
+                r.road_front_m[k] * (1.0 - w) + r.road_front_m[k + 1] * w,
+                r.road_rear_m[k] * (1.0 - w) + r.road_rear_m[k + 1] * w,
+            ]
+        };
+        for j in 0..substeps {
+            let tau = j as f64 * h;
+            let add = |x: &[f64; 8], k: &[f64; 8], c: f64| {
+                let mut y = *x;
+                for i in 0..8 {
+                    y[i] += c * k[i];
+                }
+                y
+            };
+            let k1 = reference_derivative(v, unilateral, &x, road(tau));
+            let k2 =
+                reference_derivative(v, unilateral, &add(&x, &k1, h / 2.0), road(tau + h / 2.0));
+            let k3 =
+                reference_derivative(v, unilateral, &add(&x, &k2, h / 2.0), road(tau + h / 2.0));
+            let k4 = reference_derivative(v, unilateral, &add(&x, &k3, h), road(tau + h));
+            for i in 0..8 {
+                x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn with_the_stops_struck_it_agrees_with_an_independent_fine_step_rk4() {
+    for (kmh, contact) in [(30.0, TyreContact::Linear), (50.0, TyreContact::Unilateral)] {
+        let mut s = scenario("D", 0.9, 0.1, kmh);
+        s.vehicle.suspension = Some(nonlinear_section());
+        s.suspension = SuspensionModel::Nonlinear;
+        s.tyre_contact = contact;
+        let r = simulate(&s).unwrap();
+        let forces = r.forces.as_ref().unwrap();
+        assert!(
+            forces.front.bump_stop.peak_force.value > 1000.0,
+            "the front stop is struck"
+        );
+        let reference = reference_run(&s, &r, 64);
+        for (mine, theirs, what) in [
+            (&r.front_compression_m, &reference[0], "front compression"),
+            (&r.rear_compression_m, &reference[1], "rear compression"),
+            (&r.bounce_m, &reference[2], "bounce"),
+        ] {
+            let peak = theirs.iter().map(|v| v.abs()).fold(0.0, f64::max);
+            let d = max_difference(mine, theirs) / peak;
+            eprintln!(
+                "{kmh} {contact:?} {what}: {d:e} (peak {peak:e}), steps {} switches {}",
+                forces.steps, forces.switches
+            );
+            assert!(
+                d <= 1e-6,
+                "{kmh} km/h {contact:?} {what}: {d:e} of the peak"
+            );
+        }
+    }
+}
