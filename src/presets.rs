@@ -110,7 +110,9 @@ pub(crate) fn toml_error(text: &str, path: &Path, error: &toml::de::Error) -> Er
 
 /// The line on which a dotted key (`front.damping_ns_per_m`) is written, if it can be found.
 pub(crate) fn line_of_key(text: &str, dotted: &str) -> Option<usize> {
-    let (table, key) = match dotted.split_once('.') {
+    // `suspension.front.damper.table[2][1]` is the key `table` of `[suspension.front.damper]`.
+    let dotted = dotted.split(['[', ' ']).next().unwrap_or(dotted);
+    let (table, key) = match dotted.rsplit_once('.') {
         Some((table, key)) => (Some(table), key),
         None => (None, dotted),
     };

@@ -14,6 +14,7 @@ use crate::model::road::{InputKey, InputValue, RampShape, Shape};
 use crate::model::scenario::Scenario;
 use crate::model::studies::sweep::{SweepRange, SweepVariable};
 use crate::model::studies::validation::ModelOptions;
+use crate::model::suspension::SuspensionModel;
 use crate::model::vehicle::Vehicle;
 use crate::presets;
 use crate::units;
@@ -184,6 +185,31 @@ impl From<ContactArg> for TyreContact {
     }
 }
 
+/// The suspension model on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SuspensionArg {
+    /// The paper's linear spring and damper, without stops.
+    Linear,
+    /// The vehicle's non-linear suspension: elastic bump and rebound stops, asymmetric damper, tables.
+    Nonlinear,
+}
+
+impl From<SuspensionArg> for SuspensionModel {
+    fn from(arg: SuspensionArg) -> Self {
+        match arg {
+            SuspensionArg::Linear => SuspensionModel::Linear,
+            SuspensionArg::Nonlinear => SuspensionModel::Nonlinear,
+        }
+    }
+}
+
+/// Applies `--suspension` to a vehicle (nothing when it is not given: the file decides).
+pub fn apply_suspension(vehicle: &mut Vehicle, suspension: Option<SuspensionArg>) {
+    if let Some(model) = suspension {
+        vehicle.prefer_suspension(model.into());
+    }
+}
+
 /// The bump, speed and model options shared by every simulating subcommand.
 #[derive(Debug, Clone, Args)]
 pub struct ScenarioArgs {
@@ -249,6 +275,9 @@ pub struct ModelArgs {
     /// Low-pass the simulated vertical acceleration before its peak and peak count are taken: a zero-phase 2nd-order Butterworth with this cutoff, above 0 and below the Nyquist frequency 1/(2·time step) (20, 20Hz). Off by default.
     #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
     pub lowpass: Option<String>,
+    /// Suspension model: the paper's linear spring and damper without stops, or the vehicle's non-linear suspension (elastic bump and rebound stops, asymmetric damper, tables; defaults where its file has no [suspension] section). Default: what the vehicle file asks for, linear for the built-in vehicles.
+    #[arg(long, value_enum, value_name = "MODEL")]
+    pub suspension: Option<SuspensionArg>,
 }
 
 impl ModelArgs {
@@ -432,6 +461,7 @@ impl ScenarioArgs {
         }
         let mut vehicle = presets::resolve_vehicle(vehicle_spec)?;
         apply_overrides(&mut vehicle, &self.model.overrides)?;
+        apply_suspension(&mut vehicle, self.model.suspension);
         let bump = self.bump()?;
         let speed_mps = units::parse_speed_mps("speed", &self.speed)?;
         Scenario::validate_speed(speed_mps)?;
@@ -731,6 +761,9 @@ pub struct CheckArgs {
     /// Tyre model: the paper's linear tyre, or one that cannot pull.
     #[arg(long, value_enum, default_value_t = ContactArg::Linear)]
     pub tyre_contact: ContactArg,
+    /// Suspension model: linear (the paper's, no stops) or nonlinear (elastic stops: a strike is counted by the stop's force); default: what the vehicle file asks for.
+    #[arg(long, value_enum, value_name = "MODEL")]
+    pub suspension: Option<SuspensionArg>,
     /// Output: a readable report or one JSON document. Exit status 0 when every check passes, 1 when one fails.
     #[arg(long, value_enum, default_value_t = CheckFormat::Table)]
     pub format: CheckFormat,

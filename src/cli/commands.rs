@@ -250,6 +250,7 @@ pub(super) fn validate(args: &ValidateArgs) -> Result<Output> {
     let table = presets::paper_table3()?;
     let mut vehicle = presets::resolve_vehicle(args.vehicle.as_deref().unwrap_or(&table.vehicle))?;
     apply_overrides(&mut vehicle, &args.model.overrides)?;
+    crate::cli::args::apply_suspension(&mut vehicle, args.model.suspension);
     let options = args.model.options()?;
     let report = validation::evaluate(&table.rows, &vehicle, &options, &mut Simulator::new())?;
     report.check_finite()?;
@@ -301,6 +302,7 @@ pub(super) fn check(args: &CheckArgs) -> Result<Output> {
             time_step: None,
             overrides: args.overrides.clone(),
             lowpass: None,
+            suspension: args.suspension,
         },
         tyre_contact: args.tyre_contact,
     };

@@ -120,12 +120,19 @@ fn fill(vehicle: &Vehicle, response: &Response, weighting: &WkFilter, assessment
 
 #[inline(always)]
 fn fill_inline(vehicle: &Vehicle, r: &Response, weighting: &WkFilter, a: &mut Assessment) {
-    let scan = tyre::load_series(
+    let mut scan = tyre::load_series(
         vehicle,
         r,
         &mut a.front_tyre_load_n,
         &mut a.rear_tyre_load_n,
     );
+    if let Some(forces) = &r.forces {
+        // The non-linear run knows its tyre loads (a tyre table is not the linear rate).
+        a.front_tyre_load_n.clone_from(&forces.front.tyre_load_n);
+        a.rear_tyre_load_n.clone_from(&forces.rear.tyre_load_n);
+        scan.front_load = tyre::extremes(&a.front_tyre_load_n);
+        scan.rear_load = tyre::extremes(&a.rear_tyre_load_n);
+    }
     a.safety = safety::assess_scanned(vehicle, r, &a.front_tyre_load_n, &a.rear_tyre_load_n, &scan);
     let sums = weighting.weigh_inline(
         &r.vertical_acceleration_mps2,

@@ -538,7 +538,10 @@ impl Nonlinear {
                         end_s: end,
                     });
                 }
-                stop.contact_s = stop.contacts.iter().map(|s| s.end_s - s.start_s).sum();
+                stop.contact_s = stop
+                    .contacts
+                    .iter()
+                    .fold(0.0, |sum, s| sum + (s.end_s - s.start_s));
             }
         }
         for (i, axle) in [&mut record.front, &mut record.rear]

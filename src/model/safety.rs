@@ -6,6 +6,7 @@ use std::fmt;
 use serde::Serialize;
 
 use crate::model::contact::{ContactChange, ContactEvent, TyreContact, Wheel};
+use crate::model::forces::{AxleForces, StopRecord};
 use crate::model::metrics::Peak;
 use crate::model::response::Response;
 use crate::model::tyre::{self, Extremes, LoadScan};
@@ -82,14 +83,24 @@ pub struct TravelLimit {
     /// `travel_m − peak` (m): what was left, or, when negative, how far past the stop the
     /// model (which has no stop) went.
     pub margin_m: f64,
-    /// The stretches beyond the stop.
+    /// The stretches beyond the stop: past the travel with the linear model, with the stop's
+    /// force above its strike threshold with the non-linear one.
     pub exceeded: Vec<Interval>,
+    /// With the non-linear suspension, the elastic stop's record (force, contact, energy);
+    /// the verdict then counts a strike by force, not by travel.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stop: Option<StopRecord>,
 }
 
 impl TravelLimit {
-    /// True when the stop was reached.
+    /// True when the stop was struck: the travel used up with the linear model (which has no
+    /// stop), the stop's force above its strike threshold with the non-linear one (touching
+    /// it lightly is part of its normal work).
     pub fn hit(&self) -> bool {
-        self.margin_m < 0.0
+        match &self.stop {
+            Some(stop) => stop.struck(),
+            None => self.margin_m < 0.0,
+        }
     }
 
     /// When the stop was first reached.
@@ -145,6 +156,9 @@ pub struct SafetyWarning {
     pub interval: Interval,
     /// How far beyond the stop (m) for a travel warning; 0 for lift-off.
     pub excess_m: f64,
+    /// With the non-linear suspension, the stop's peak force (N) for a stop warning.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stop_force_n: Option<f64>,
 }
 
 /// The kinds of [`SafetyWarning`].
@@ -191,6 +205,7 @@ impl Safety {
                     kind: WarningKind::Airborne,
                     interval,
                     excess_m: 0.0,
+                    stop_force_n: None,
                 });
             }
             for (limit, kind) in [
@@ -203,6 +218,7 @@ impl Safety {
                         kind,
                         interval,
                         excess_m: -limit.margin_m,
+                        stop_force_n: limit.stop.as_ref().map(|s| s.peak_force.value),
                     });
                 }
             }
@@ -222,6 +238,20 @@ impl fmt::Display for SafetyWarning {
                 self.wheel.name(),
                 self.interval.duration_s() * 1e3
             ),
+            WarningKind::BumpStop | WarningKind::ReboundStop if self.stop_force_n.is_some() => {
+                write!(
+                    f,
+                    "{} {} stop struck {start:.3}–{end:.3} s: up to {:.1} kN, {:.1} mm into the stop",
+                    self.wheel.name(),
+                    if self.kind == WarningKind::BumpStop {
+                        "bump"
+                    } else {
+                        "rebound"
+                    },
+                    self.stop_force_n.unwrap_or(0.0) * 1e-3,
+                    self.excess_m * 1e3
+                )
+            }
             WarningKind::BumpStop => write!(
                 f,
                 "{} bump stop struck {start:.3}–{end:.3} s, up to {:.1} mm beyond the travel",
@@ -275,12 +305,21 @@ fn peak_at(t_s: &[f64], (value, at): (f64, usize)) -> Peak {
     }
 }
 
+/// The stretches where a stop's force is above its strike threshold.
+fn struck_intervals(t_s: &[f64], stop: &StopRecord, force_n: &[f64], sign: f64) -> Vec<Interval> {
+    if !stop.struck() {
+        return Vec::new();
+    }
+    negative_intervals(t_s, |k| stop.strike_force_n - sign * force_n[k])
+}
+
 #[inline(always)]
 fn travel_limits(
     axle: &Axle,
     t_s: &[f64],
     compression_m: &[f64],
     compression: &Extremes,
+    forces: Option<&AxleForces>,
 ) -> [TravelLimit; 2] {
     let bump = axle.bump_travel_m;
     let most = peak_at(t_s, compression.max);
@@ -293,6 +332,7 @@ fn travel_limits(
         } else {
             Vec::new()
         },
+        stop: None,
     };
     let rebound = axle.rebound_travel_m;
     let extension = Peak {
@@ -308,8 +348,20 @@ fn travel_limits(
         } else {
             Vec::new()
         },
+        stop: None,
     };
-    [bump_stop, rebound_stop]
+    let mut limits = [bump_stop, rebound_stop];
+    if let Some(forces) = forces {
+        // The stop's net force series is the bump stop's force positive, the rebound's negative.
+        for (limit, (record, sign)) in limits
+            .iter_mut()
+            .zip([(&forces.bump_stop, 1.0), (&forces.rebound_stop, -1.0)])
+        {
+            limit.exceeded = struck_intervals(t_s, record, &forces.stop_force_n, sign);
+            limit.stop = Some(record.clone());
+        }
+    }
+    limits
 }
 
 /// The safety record of a response of `vehicle` with its tyre-load series (from
@@ -367,7 +419,12 @@ pub(crate) fn assess_scanned(
             TyreContact::Linear => Vec::new(),
             TyreContact::Unilateral => flights(&response.contact_events, wheel, end_s),
         };
-        let [bump_stop, rebound_stop] = travel_limits(axle, t, compression, compression_scan);
+        let forces = response.forces.as_ref().map(|f| match wheel {
+            Wheel::Front => &f.front,
+            Wheel::Rear => &f.rear,
+        });
+        let [bump_stop, rebound_stop] =
+            travel_limits(axle, t, compression, compression_scan, forces);
         WheelSafety {
             static_load_n,
             min_load,

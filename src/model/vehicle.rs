@@ -383,6 +383,19 @@ impl Vehicle {
             .map_or(SuspensionModel::Linear, |s| s.model)
     }
 
+    /// Makes `model` the one this vehicle's runs use by default (see
+    /// [`Vehicle::preferred_suspension`]); asking for the non-linear model of a vehicle without a
+    /// `[suspension]` section gives it the default one (linear spring and damper, the default
+    /// stops past its travels).
+    pub fn prefer_suspension(&mut self, model: SuspensionModel) {
+        if model == SuspensionModel::Linear && self.suspension.is_none() {
+            return;
+        }
+        self.suspension
+            .get_or_insert_with(Suspension::default)
+            .model = model;
+    }
+
     /// A copy with every damping coefficient (linear and non-linear, dampers only, not the
     /// stops) scaled by `factor`: `0.6` is a damper worn by 40 %.
     pub fn with_damping_scaled(&self, factor: f64) -> Vehicle {

@@ -8,11 +8,18 @@ use crate::model::scenario::Scenario;
 /// Columns of `bumpsim run --format csv`, in order (SPEC §6).
 pub const SERIES_HEADER: &str = "t_s,vertical_acceleration_mps2,pitch_deg,front_compression_m,rear_compression_m,road_front_m,road_rear_m";
 
+/// Columns added after [`SERIES_HEADER`] with the non-linear suspension.
+pub const SUSPENSION_HEADER: &str = ",front_stop_force_n,rear_stop_force_n,front_damper_force_n,rear_damper_force_n,front_tyre_load_n,rear_tyre_load_n";
+
 /// The time series, one row per sample. Numbers use the shortest text that reads back to the
-/// same `f64`.
+/// same `f64`. With the non-linear suspension each row goes on with the stop, damper and tyre
+/// forces ([`SUSPENSION_HEADER`]).
 pub fn series(response: &Response) -> String {
     let mut out = String::with_capacity(response.len() * 96);
     out.push_str(SERIES_HEADER);
+    if response.forces.is_some() {
+        out.push_str(SUSPENSION_HEADER);
+    }
     out.push('\n');
     for k in 0..response.len() {
         let _ = writeln!(
@@ -26,6 +33,19 @@ pub fn series(response: &Response) -> String {
             response.road_front_m[k],
             response.road_rear_m[k],
         );
+        if let Some(f) = &response.forces {
+            out.pop();
+            let _ = writeln!(
+                out,
+                ",{},{},{},{},{},{}",
+                f.front.stop_force_n[k],
+                f.rear.stop_force_n[k],
+                f.front.damper_force_n[k],
+                f.rear.damper_force_n[k],
+                f.front.tyre_load_n[k],
+                f.rear.tyre_load_n[k],
+            );
+        }
     }
     out
 }

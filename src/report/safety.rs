@@ -5,6 +5,7 @@ use std::fmt::Write;
 
 use crate::model::assess::Assessment;
 use crate::model::contact::TyreContact;
+use crate::model::forces::{StopRecord, SuspensionForces};
 use crate::model::response::Response;
 use crate::model::safety::{TravelLimit, WheelSafety};
 use crate::model::scenario::Scenario;
@@ -38,6 +39,61 @@ fn travel_used(limit: &TravelLimit) -> String {
         limit.travel_m * 1e3,
         if limit.hit() { " STRUCK" } else { "" }
     )
+}
+
+fn stop_cell(stop: &StopRecord) -> String {
+    if stop.contacts.is_empty() {
+        return "not touched".to_string();
+    }
+    format!(
+        "{:.1} kN, {:.1} ms, {:.0} J",
+        stop.peak_force.value * 1e-3,
+        stop.contact_s * 1e3,
+        stop.energy_absorbed_j
+    )
+}
+
+/// The non-linear suspension's rows: each stop's peak force, time in contact and the energy it
+/// took in, and the dampers' peak forces.
+fn suspension_rows(out: &mut String, forces: &SuspensionForces) {
+    let (f, r) = (&forces.front, &forces.rear);
+    let rows = [
+        (
+            "bump stop (peak, contact, in)",
+            stop_cell(&f.bump_stop),
+            stop_cell(&r.bump_stop),
+        ),
+        (
+            "rebound stop",
+            stop_cell(&f.rebound_stop),
+            stop_cell(&r.rebound_stop),
+        ),
+        (
+            "stop strike threshold",
+            format!("{:.1} kN", f.bump_stop.strike_force_n * 1e-3),
+            format!("{:.1} kN", r.bump_stop.strike_force_n * 1e-3),
+        ),
+        (
+            "damper peak compr./rebound",
+            format!(
+                "{:.2} / {:.2} kN",
+                f.damper.peak_compression_force.value * 1e-3,
+                f.damper.peak_rebound_force.value * 1e-3
+            ),
+            format!(
+                "{:.2} / {:.2} kN",
+                r.damper.peak_compression_force.value * 1e-3,
+                r.damper.peak_rebound_force.value * 1e-3
+            ),
+        ),
+    ];
+    let _ = writeln!(
+        out,
+        "non-linear suspension: elastic stops past the travels, the vehicle's damper"
+    );
+    for (label, front, rear) in rows {
+        let _ = writeln!(out, "{label:<26}{front:>28}{rear:>28}");
+    }
 }
 
 /// The safety and comfort sections of the `bumpsim run` table.
@@ -81,6 +137,9 @@ pub fn run_table(response: &Response, assessment: &Assessment) -> String {
     for (label, front, rear) in rows {
         let _ = writeln!(out, "{label:<26}{front:>28}{rear:>28}");
     }
+    if let Some(forces) = &response.forces {
+        suspension_rows(&mut out, forces);
+    }
     let warnings = s.warnings();
     if warnings.is_empty() {
         let _ = writeln!(
@@ -97,7 +156,7 @@ pub fn run_table(response: &Response, assessment: &Assessment) -> String {
                 "        the linear tyre pulls the wheel down while it is off the road, so the model is not valid there; --tyre-contact unilateral lets it fly"
             );
         }
-        if s.any_stop_hit() {
+        if s.any_stop_hit() && response.forces.is_none() {
             let _ = writeln!(
                 out,
                 "        the model has no stops: past a stop its numbers are those of a car with unlimited travel (travel from the vehicle file, default {} m bump, {} m rebound)",

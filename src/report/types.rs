@@ -6,6 +6,7 @@
 //! is printed as `null` is an `Option` without `skip_serializing_if`; a key that some reports
 //! omit has `skip_serializing_if`.
 
+use crate::model::forces::{StopRecord, SuspensionForces};
 use serde::Serialize;
 
 use crate::model::assess::Assessment;
@@ -199,6 +200,9 @@ pub struct TravelReport<'a> {
     pub margin_m: f64,
     pub first_hit_s: Option<f64>,
     pub intervals_s: Intervals<'a>,
+    /// With the non-linear suspension only: the elastic stop (peak force, contact, energy).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stop: Option<&'a StopRecord>,
 }
 
 impl<'a> TravelReport<'a> {
@@ -211,6 +215,7 @@ impl<'a> TravelReport<'a> {
             margin_m: limit.margin_m,
             first_hit_s: limit.first_hit_s(),
             intervals_s: Intervals(&limit.exceeded),
+            stop: limit.stop.as_ref(),
         }
     }
 }
@@ -327,6 +332,12 @@ pub struct RunReport<'a> {
     pub tyre_contact: &'static str,
     pub safety: SafetyReport<'a>,
     pub comfort: ComfortReport,
+    /// `"nonlinear"` with the non-linear suspension; absent with the paper's linear model.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub suspension: Option<&'static str>,
+    /// With the non-linear suspension: per axle its stops and damper.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub suspension_forces: Option<&'a SuspensionForces>,
 }
 
 impl<'a> RunReport<'a> {
@@ -362,6 +373,8 @@ impl<'a> RunReport<'a> {
             tyre_contact: response.tyre_contact.name(),
             safety: SafetyReport::new(assessment),
             comfort: ComfortReport::new(assessment),
+            suspension: response.forces.as_ref().map(|_| response.suspension.name()),
+            suspension_forces: response.forces.as_ref(),
         }
     }
 }
