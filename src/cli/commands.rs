@@ -1,6 +1,7 @@
 //! One function per subcommand: each turns its parsed arguments into a study, runs it and
 //! hands back what to print, formatted by `crate::report`.
 
+use crate::model::suspension::SuspensionModel;
 use std::io::Write;
 
 use super::args::*;
@@ -252,9 +253,24 @@ pub(super) fn validate(args: &ValidateArgs) -> Result<Output> {
     apply_overrides(&mut vehicle, &args.model.overrides)?;
     crate::cli::args::apply_suspension(&mut vehicle, args.model.suspension);
     let options = args.model.options()?;
-    let report = validation::evaluate(&table.rows, &vehicle, &options, &mut Simulator::new())?;
+    let mut simulator = Simulator::new();
+    let report = validation::evaluate(&table.rows, &vehicle, &options, &mut simulator)?;
     report.check_finite()?;
+    let nonlinear = vehicle.preferred_suspension() == SuspensionModel::Nonlinear;
     Ok(Output::Text(match args.format {
+        Format::Table if nonlinear => {
+            // The paper's table with its own model, then both side by side.
+            let mut linear_vehicle = vehicle.clone();
+            linear_vehicle.prefer_suspension(SuspensionModel::Linear);
+            let linear =
+                validation::evaluate(&table.rows, &linear_vehicle, &options, &mut simulator)?;
+            linear.check_finite()?;
+            format!(
+                "{}\n{}",
+                report::validation::table(&table, &linear),
+                report::validation::suspension_comparison(&linear, &report)
+            )
+        }
         Format::Table => report::validation::table(&table, &report),
         Format::Json => report::json::to_text(&ValidationJson::new(&table, &report)),
         Format::Csv => report::validation::csv(&report),

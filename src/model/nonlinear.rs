@@ -104,6 +104,13 @@ impl Curve {
         }
     }
 
+    fn segments(&self) -> usize {
+        match self {
+            Curve::Table { table, .. } => table.segments(),
+            Curve::Power { .. } => 2,
+        }
+    }
+
     fn bounds(&self, segment: usize) -> (f64, f64) {
         match self {
             Curve::Table { table, .. } => table.bounds(segment),
@@ -690,13 +697,15 @@ impl Nonlinear {
         let args = self.arguments(&run.x, road);
         let curve = self.curve(element);
         let old = run.locked[element];
-        let (lo, _) = curve.bounds(old);
+        let (lo, hi) = curve.bounds(old);
         let mut new = curve.segment(args[element]);
         if new == old {
-            new = if args[element] < lo + CROSSING_TOLERANCE {
+            // The argument sits on the boundary (within the tolerance): cross the nearer one.
+            let arg = args[element];
+            new = if arg - lo < hi - arg {
                 old.saturating_sub(1)
             } else {
-                old + 1
+                (old + 1).min(curve.segments() - 1)
             };
         }
         run.locked[element] = new;

@@ -296,6 +296,29 @@ pub fn sensitivity_table(scenario: &Scenario, analysis: &Sensitivity, signal: Si
         }
         out.push('\n');
     }
+    let worn = &analysis.worn_damper;
+    let _ = write!(
+        out,
+        "{:<44}",
+        format!(
+            "worn dampers (damping × {})",
+            trim_float(worn.damping_factor)
+        )
+    );
+    for change in worn.change_pct {
+        let _ = write!(out, "{:>16}", signed_percent(Some(change)));
+    }
+    out.push('\n');
+    if let Some([new, worn]) = worn.bump_stop_force_n {
+        let _ = writeln!(
+            out,
+            "bump-stop peak force front/rear: {:.1}/{:.1} kN new, {:.1}/{:.1} kN worn",
+            new[0] * 1e-3,
+            new[1] * 1e-3,
+            worn[0] * 1e-3,
+            worn[1] * 1e-3
+        );
+    }
     out
 }
 
@@ -333,6 +356,7 @@ pub fn sensitivity_json(scenario: &Scenario, analysis: &Sensitivity, signal: Sig
         "sorted_by": signal.peak_key(),
         "base_peaks": Value::Object(base),
         "rows": analysis.sorted_by(signal).into_iter().map(row_json).collect::<Vec<_>>(),
+        "worn_damper": analysis.worn_damper,
     })
 }
 

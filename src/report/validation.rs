@@ -173,6 +173,75 @@ pub fn table(table: &ValidationTable, report: &ValidationReport) -> String {
     out
 }
 
+/// Table 3 with the non-linear suspension beside the linear one (`bumpsim validate
+/// --suspension nonlinear`): per case the measured peak, both models' peaks and errors, and the
+/// peak force of each bump stop (`–` when it is not touched).
+pub fn suspension_comparison(linear: &ValidationReport, nonlinear: &ValidationReport) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "Table 3 with the non-linear suspension (elastic stops, asymmetric damper) beside the linear one"
+    );
+    let header = format!(
+        "{:<19}{:>10}   {:^19}   {:^19}   {:^15}",
+        "", "", "linear (paper)", "non-linear", "bump stop kN"
+    );
+    let _ = writeln!(out, "{}", header.trim_end());
+    let _ = writeln!(
+        out,
+        "{:<11}{:<8}{:>10}   {:>10}{:>9}   {:>10}{:>9}   {:>7}{:>8}",
+        "bump (cm)", "speed", "measured", "m/s²", "error", "m/s²", "error", "front", "rear"
+    );
+    let stop = |row: &CaseResult, front: bool| {
+        row.response
+            .forces
+            .as_ref()
+            .map(|f| if front { &f.front } else { &f.rear })
+            .filter(|a| !a.bump_stop.contacts.is_empty())
+            .map_or("–".to_string(), |a| {
+                format!("{:.1}", a.bump_stop.peak_force.value * 1e-3)
+            })
+    };
+    for (a, b) in linear.rows.iter().zip(&nonlinear.rows) {
+        let case = &a.case;
+        let _ = writeln!(
+            out,
+            "{:<11}{:<8}{:>10.1}   {:>10.3}{:>+8.1}%   {:>10.3}{:>+8.1}%   {:>7}{:>8}",
+            case.bump,
+            format!("{} km/h", trim_float(case.speed_kmh)),
+            case.measured_mps2,
+            a.simulated_mps2,
+            a.error_pct,
+            b.simulated_mps2,
+            b.error_pct,
+            stop(b, true),
+            stop(b, false),
+        );
+    }
+    let (l, n) = (&linear.summary, &nonlinear.summary);
+    let _ = writeln!(
+        out,
+        "{:<29}   {:>19}%   {:>18.1}%",
+        "mean |error|",
+        format!("{:.1}", l.mean_abs_error_pct),
+        n.mean_abs_error_pct
+    );
+    let _ = writeln!(
+        out,
+        "{:<29}   {:>19}%   {:>18.1}%",
+        "max |error|",
+        format!("{:.1}", l.max_abs_error_pct),
+        n.max_abs_error_pct
+    );
+    out.push('\n');
+    push_wrapped(
+        &mut out,
+        "model:",
+        "non-linear: the vehicle's [suspension] section (for the built-in D: estimates, not measurements of the paper's car; see docs/model-and-validation.md)",
+    );
+    out
+}
+
 /// Width of the notes under the table.
 const NOTE_WIDTH: usize = 100;
 

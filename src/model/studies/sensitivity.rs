@@ -56,6 +56,25 @@ pub struct Sensitivity {
     pub base_peaks: [f64; 4],
     /// One row per input, in input order (see [`Sensitivity::sorted_by`]).
     pub rows: Vec<SensitivityRow>,
+    /// The same scenario with worn dampers: every damping coefficient × [`WORN_DAMPING_FACTOR`].
+    pub worn_damper: WornDamper,
+}
+
+/// Damping left in a worn damper: −40 %, about where periodic inspection rejects a damper
+/// (EUSAMA-type test benches and the German §29 inspection flag dampers well below new).
+pub const WORN_DAMPING_FACTOR: f64 = 0.6;
+
+/// What worn dampers do to the scenario: the change of each peak, and with the non-linear
+/// suspension the bump stops' peak forces before and after.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WornDamper {
+    /// Damping kept (0.6: −40 %).
+    pub damping_factor: f64,
+    /// Change of each peak (in [`Signal::ALL`] order, % of the base peak).
+    pub change_pct: [f64; 4],
+    /// With the non-linear suspension: the largest bump-stop force, front and rear (N), new
+    /// then worn.
+    pub bump_stop_force_n: Option<[[f64; 2]; 2]>,
 }
 
 impl Sensitivity {
@@ -153,10 +172,10 @@ pub fn analyse_filtered(
     analyse_with_progress(simulator, base, step, lowpass_hz, &mut || {})
 }
 
-/// Scenarios one analysis runs, or skips when a moved input is not allowed: the base and two
-/// per input.
+/// Scenarios one analysis runs, or skips when a moved input is not allowed: the base, two per
+/// input and the worn dampers.
 pub fn scenario_count() -> usize {
-    1 + 2 * (PARAMETERS.len() + SweepVariable::ALL.len())
+    2 + 2 * (PARAMETERS.len() + SweepVariable::ALL.len())
 }
 
 /// [`analyse_filtered`], calling `on_scenario` after each of its [`scenario_count`] scenarios
@@ -178,6 +197,15 @@ pub fn analyse_with_progress(
         Ok(response.peaks.values())
     };
     let base_peaks = peaks_of(base, &mut response)?;
+    let stop_forces = |response: &Response| {
+        response.forces.as_ref().map(|f| {
+            [
+                f.front.bump_stop.peak_force.value,
+                f.rear.bump_stop.peak_force.value,
+            ]
+        })
+    };
+    let base_stops = stop_forces(&response);
     on_scenario();
     let mut changes = |scenario: Option<Scenario>| -> Result<Option<[f64; 4]>> {
         let Some(scenario) = scenario else {
@@ -208,9 +236,20 @@ pub fn analyse_with_progress(
             plus_pct,
         });
     }
+    let worn = Scenario {
+        vehicle: base.vehicle.with_damping_scaled(WORN_DAMPING_FACTOR),
+        ..base.clone()
+    };
+    let change_pct = changes(Some(worn))?.unwrap_or_default();
+    let worn_damper = WornDamper {
+        damping_factor: WORN_DAMPING_FACTOR,
+        change_pct,
+        bump_stop_force_n: base_stops.zip(stop_forces(&response)).map(|(a, b)| [a, b]),
+    };
     Ok(Sensitivity {
         step,
         base_peaks,
         rows,
+        worn_damper,
     })
 }
