@@ -1,12 +1,14 @@
 //! Simulation speed: one default scenario with its discretization cached, its assessment
 //! (tyre loads, safety, comfort), the unilateral tyre, a sweep of the four categories over
 //! 100 speeds, and two other bumps (a flat-top with short ramps, and a module seen through an
-//! enveloping tyre).
+//! enveloping tyre), and the non-linear suspension against the linear model on a case that
+//! strikes the stops.
 //!
 //! `cargo bench --bench simulate`
 
 use std::hint::black_box;
 
+use bumpsim::model::suspension::SuspensionModel;
 use bumpsim::{
     Assessment, Bump, ProfileMode, Response, Scenario, Simulator, TyreContact, bumps, presets,
 };
@@ -125,5 +127,44 @@ fn other_bumps(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, default_scenario, sweep, other_bumps);
+/// The paper's 10 × 90 cm case at 30 km/h on the segment D car, which passes the front stop:
+/// the linear model, then the non-linear suspension (elastic stops struck, asymmetric damper).
+fn nonlinear_suspension(c: &mut Criterion) {
+    let mut simulator = Simulator::new();
+    let linear = Scenario::new(
+        presets::vehicle("D").unwrap(),
+        Bump::Circular {
+            length_m: 0.9,
+            height_m: 0.1,
+        },
+        ProfileMode::Exact,
+        30.0,
+    );
+    let nonlinear = Scenario {
+        suspension: SuspensionModel::Nonlinear,
+        ..linear.clone()
+    };
+    let mut response = Response::default();
+    for (name, s) in [
+        ("suspension/linear_D_90cm_10cm_30kmh", &linear),
+        ("suspension/nonlinear_D_90cm_10cm_30kmh_stops", &nonlinear),
+    ] {
+        simulator.simulate_into(s, &mut response).unwrap();
+        c.bench_function(name, |b| {
+            b.iter(|| {
+                simulator
+                    .simulate_into(black_box(s), &mut response)
+                    .unwrap()
+            })
+        });
+    }
+}
+
+criterion_group!(
+    benches,
+    default_scenario,
+    sweep,
+    other_bumps,
+    nonlinear_suspension
+);
 criterion_main!(benches);

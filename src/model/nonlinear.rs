@@ -508,9 +508,19 @@ impl Nonlinear {
         for &t in &t_s[..start] {
             self.push_sample(&run, outputs, record, t);
         }
+        // After the last road sample that is not zero the road is flat under both wheels.
+        let flat_from = road_front
+            .iter()
+            .zip(road_rear)
+            .rposition(|(&f, &r)| f != 0.0 || r != 0.0)
+            .map_or(0, |i| i + 1);
         for k in start..n {
             self.push_sample(&run, outputs, record, t_s[k]);
             if k + 1 == n {
+                break;
+            }
+            if k >= flat_from {
+                self.free_tail(&mut run, t_s, k, outputs, events, record)?;
                 break;
             }
             let u0 = [road_front[k], road_rear[k]];
@@ -574,10 +584,23 @@ impl Nonlinear {
         record: &mut SuspensionForces,
         t: f64,
     ) {
-        let x = &run.x;
+        self.push_state(&run.x, &run.k1, &run.forces, outputs, record, t);
+    }
+
+    /// Appends one sample: the tracked signals of state `x` (with its derivative `d`) and the
+    /// forces.
+    fn push_state(
+        &self,
+        x: &Vector,
+        d: &Vector,
+        forces: &[AxleState; 2],
+        outputs: &mut [Vec<f64>; TRACKED],
+        record: &mut SuspensionForces,
+        t: f64,
+    ) {
         let lf = -self.axles[0].arm_m;
         let lr = self.axles[1].arm_m;
-        outputs[0].push(run.k1[4]);
+        outputs[0].push(d[4]);
         outputs[1].push(x[1].to_degrees());
         outputs[2].push(x[2] - x[0] + lf * x[1]);
         outputs[3].push(x[3] - x[0] - lr * x[1]);
@@ -586,12 +609,90 @@ impl Nonlinear {
             .into_iter()
             .enumerate()
         {
-            let f = &run.forces[i];
+            let f = &forces[i];
             axle.stop_force_n.push(f.bump - f.rebound);
             axle.damper_force_n.push(f.damper);
             axle.tyre_load_n.push(self.axles[i].static_load_n + f.tyre);
             note_peaks(axle, f, t);
         }
+    }
+
+    /// Takes one accepted step from `run.t` of at most `max_h` (shorter where an element
+    /// leaves its region: the step then ends just past the crossing and the element switches).
+    /// Returns what the outputs between its ends need: its start, length, dense output and the
+    /// regions it ran in. `span` scales the tolerances on time.
+    fn step(
+        &self,
+        run: &mut Run,
+        max_h: f64,
+        span: f64,
+        road: &impl Fn(f64) -> Road,
+        events: &mut Vec<ContactEvent>,
+    ) -> crate::error::Result<Accepted> {
+        for _ in 0..MAX_STEPS_PER_SAMPLE {
+            let mut h = run.h.min(max_h);
+            if max_h - h < 1e-9 * span {
+                h = max_h;
+            }
+            let trial = self.trial(run, h, road);
+            let err = error_norm(&run.x, &trial);
+            if !err.is_finite() || err > 1.0 {
+                let factor = if err.is_finite() {
+                    (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+                } else {
+                    0.1
+                };
+                run.h = h * factor;
+                continue;
+            }
+            let grow = if err == 0.0 {
+                5.0
+            } else {
+                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+            };
+            let (t0, x0, locked) = (run.t, run.x, run.locked);
+            // A region left during the step?
+            let accepted = if let Some((element, sigma)) = self.first_crossing(run, &trial, h, road)
+            {
+                let hs = (sigma * h).max(1e-15 * span).min(h);
+                let cut = if hs < h {
+                    self.trial(run, hs, road)
+                } else {
+                    trial
+                };
+                let dense = Dense::new(&x0, &cut, hs);
+                self.accept(run, cut, hs);
+                let t_new = run.t;
+                self.switch(run, element, road(t_new), events, t_new);
+                let (k1, forces) = self.derivative(&run.x, road(t_new), &run.locked);
+                run.k1 = k1;
+                run.forces = forces;
+                run.switches += 1;
+                // Keep the step size the error control chose.
+                run.h = h.max(hs);
+                Accepted {
+                    t0,
+                    h: hs,
+                    dense,
+                    locked,
+                }
+            } else {
+                let dense = Dense::new(&x0, &trial, h);
+                self.accept(run, trial, h);
+                run.h = (h * grow).min(MAX_STEP_S);
+                Accepted {
+                    t0,
+                    h,
+                    dense,
+                    locked,
+                }
+            };
+            return Ok(accepted);
+        }
+        Err(crate::error::Error::numerical(format!(
+            "the non-linear suspension's step fell below any useful size near {:.4} s; check the vehicle's suspension tables and stops",
+            run.t
+        )))
     }
 
     /// Advances over one sample interval, the road linear from `u0` to `u1`.
@@ -613,70 +714,66 @@ impl Nonlinear {
             [u0[0] + rate[0] * tau, u0[1] + rate[1] * tau]
         };
         run.t = t0;
-        let mut attempts = 0;
+        let mut steps = 0;
         while t1 - run.t > 1e-12 * span {
-            attempts += 1;
-            if attempts > MAX_STEPS_PER_SAMPLE {
+            steps += 1;
+            if steps > MAX_STEPS_PER_SAMPLE {
                 return Err(crate::error::Error::numerical(format!(
-                    "the non-linear suspension needed more than {MAX_STEPS_PER_SAMPLE} steps between two samples near {:.4} s; check the vehicle's suspension tables and stops",
-                    t0
+                    "the non-linear suspension needed more than {MAX_STEPS_PER_SAMPLE} steps between two samples near {t0:.4} s; check the vehicle's suspension tables and stops"
                 )));
             }
-            let remaining = t1 - run.t;
-            let mut h = run.h.min(remaining);
-            if remaining - h < 1e-9 * span {
-                h = remaining;
-            }
-            let trial = self.trial(run, h, &road);
-            let err = error_norm(&run.x, &trial);
-            if !err.is_finite() || err > 1.0 {
-                let factor = if err.is_finite() {
-                    (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
-                } else {
-                    0.1
-                };
-                run.h = h * factor;
-                continue;
-            }
-            let grow = if err == 0.0 {
-                5.0
-            } else {
-                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
-            };
-            // A region left during the step?
-            if let Some((element, sigma)) = self.first_crossing(run, &trial, h, &road) {
-                let hs = (sigma * h).max(1e-15 * span).min(h);
-                let cut = if hs < h {
-                    self.trial(run, hs, &road)
-                } else {
-                    trial
-                };
-                let t_new = run.t + hs;
-                self.accept(run, cut, hs, road(t_new));
-                self.switch(run, element, road(t_new), events, t_new);
-                let (k1, forces) = self.derivative(&run.x, road(t_new), &run.locked);
-                run.k1 = k1;
-                run.forces = forces;
-                run.switches += 1;
-                // Keep the step size the error control chose.
-                run.h = h.max(hs);
-            } else {
-                let t_new = run.t + h;
-                self.accept(run, trial, h, road(t_new));
-                run.h = h * grow;
-            }
-            for (i, axle) in [&mut record.front, &mut record.rear]
-                .into_iter()
-                .enumerate()
-            {
-                note_peaks(axle, &run.forces[i], run.t);
-            }
+            self.step(run, t1 - run.t, span, &road, events)?;
+            note_all_peaks(record, &run.forces, run.t);
         }
         run.t = t1;
         Ok(())
     }
 
-    fn accept(&self, run: &mut Run, trial: Trial, h: f64, _road: Road) {
+    /// The free motion once the road is flat under both wheels, from sample `k` (already
+    /// output) on: steps as long as the error control allows (up to [`MAX_STEP_S`]), each
+    /// sample inside a step read off its continuous extension.
+    #[allow(clippy::too_many_arguments)]
+    fn free_tail(
+        &self,
+        run: &mut Run,
+        t_s: &[f64],
+        k: usize,
+        outputs: &mut [Vec<f64>; TRACKED],
+        events: &mut Vec<ContactEvent>,
+        record: &mut SuspensionForces,
+    ) -> crate::error::Result<()> {
+        let n = t_s.len();
+        let dt = t_s[k + 1] - t_s[k];
+        let flat = |_: f64| [0.0; 2];
+        let end = t_s[n - 1];
+        let mut next = k + 1;
+        run.t = t_s[k];
+        let mut steps = 0usize;
+        while next < n {
+            steps += 1;
+            if steps > MAX_STEPS_PER_SAMPLE * (n - k) {
+                return Err(crate::error::Error::numerical(
+                    "the non-linear suspension took too many steps after the bump; check the vehicle's suspension tables and stops",
+                ));
+            }
+            let step = self.step(run, end - run.t, dt, &flat, events)?;
+            let t_end = step.t0 + step.h;
+            while next < n && t_s[next] <= t_end + 1e-9 * dt {
+                if t_end - t_s[next] <= 1e-9 * dt {
+                    self.push_sample(run, outputs, record, t_s[next]);
+                } else {
+                    let x = step.dense.at((t_s[next] - step.t0) / step.h);
+                    let (d, forces) = self.derivative(&x, [0.0; 2], &step.locked);
+                    self.push_state(&x, &d, &forces, outputs, record, t_s[next]);
+                }
+                next += 1;
+            }
+            note_all_peaks(record, &run.forces, run.t);
+        }
+        Ok(())
+    }
+
+    fn accept(&self, run: &mut Run, trial: Trial, h: f64) {
         run.x = trial.x;
         run.k1 = trial.k[6];
         run.forces = trial.forces;
@@ -735,6 +832,27 @@ impl Nonlinear {
                 _ => {}
             }
         }
+    }
+}
+
+/// An accepted step, with what reading inside it needs.
+struct Accepted {
+    t0: f64,
+    h: f64,
+    dense: Dense,
+    locked: [usize; ELEMENTS],
+}
+
+/// Longest step (s): short enough that a damper cannot reverse twice within one step unseen
+/// (a wheel-hop period is 60–100 ms; crossings are checked at the quarter points).
+const MAX_STEP_S: f64 = 0.01;
+
+fn note_all_peaks(record: &mut SuspensionForces, forces: &[AxleState; 2], t: f64) {
+    for (axle, f) in [&mut record.front, &mut record.rear]
+        .into_iter()
+        .zip(forces)
+    {
+        note_peaks(axle, f, t);
     }
 }
 
@@ -869,14 +987,18 @@ impl Nonlinear {
             };
             self.arguments(&x, road(run.t + sigma * h))
         };
-        let (end, mid) = (at(1.0), at(0.5));
+        let probes = [
+            (0.25, at(0.25)),
+            (0.5, at(0.5)),
+            (0.75, at(0.75)),
+            (1.0, at(1.0)),
+        ];
         let mut best: Option<(usize, f64)> = None;
         for e in 0..ELEMENTS {
-            let beyond = if margin(&mid, e) < -CROSSING_TOLERANCE {
-                0.5
-            } else if margin(&end, e) < -CROSSING_TOLERANCE {
-                1.0
-            } else {
+            let Some(&(beyond, _)) = probes
+                .iter()
+                .find(|(_, args)| margin(args, e) < -CROSSING_TOLERANCE)
+            else {
                 continue;
             };
             let (mut lo, mut hi) = (0.0, beyond);
