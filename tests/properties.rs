@@ -154,6 +154,70 @@ fn assert_clean(error: &Error) {
     );
 }
 
+/// A `[suspension]` section with every value drawn from its accepted range.
+fn suspension() -> impl Strategy<Value = bumpsim::model::suspension::Suspension> {
+    use bumpsim::model::suspension::{
+        AxleSuspension, Damper, Stop, Suspension, SuspensionModel, bounds,
+    };
+    let range = |(lo, hi): (f64, f64)| in_range(lo.max(1e-3), hi);
+    let stop = (
+        range(bounds::STOP_STIFFNESS),
+        range(bounds::EXPONENT),
+        range(bounds::STOP_DAMPING),
+    )
+        .prop_map(|(k, n, alpha)| Stop {
+            stiffness_n_per_m: Some(k),
+            exponent: n,
+            table: None,
+            damping_s_per_m: alpha,
+        });
+    let axle = (
+        range(bounds::DAMPING),
+        range(bounds::DAMPING),
+        range(bounds::KNEE),
+        range(bounds::DAMPING),
+        stop.clone(),
+        stop,
+    )
+        .prop_map(|(c, r, knee, high, bump, rebound)| AxleSuspension {
+            damper: Some(Damper {
+                compression_ns_per_m: Some(c),
+                rebound_ns_per_m: Some(r),
+                knee_mps: Some(knee),
+                compression_high_ns_per_m: Some(high),
+                rebound_high_ns_per_m: None,
+                table: None,
+            }),
+            bump_stop: Some(bump),
+            rebound_stop: Some(rebound),
+            ..AxleSuspension::default()
+        });
+    (axle.clone(), axle).prop_map(|(front, rear)| Suspension {
+        model: SuspensionModel::Nonlinear,
+        source: String::new(),
+        front,
+        rear,
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+
+    #[test]
+    fn every_accepted_nonlinear_suspension_gives_finite_outputs_or_a_clean_refusal(
+        scenario in scenario(),
+        section in suspension(),
+    ) {
+        let mut scenario = scenario;
+        scenario.vehicle.suspension = Some(section);
+        scenario.suspension = bumpsim::model::suspension::SuspensionModel::Nonlinear;
+        prop_assert!(scenario.vehicle.validate().is_ok(), "the generator stays inside the bounds");
+        if let Err(error) = bounded(scenario) {
+            assert_clean(&error);
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
 

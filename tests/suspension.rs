@@ -233,3 +233,132 @@ fn with_the_stops_struck_it_agrees_with_an_independent_fine_step_rk4() {
         }
     }
 }
+
+#[test]
+fn the_presets_carry_an_optional_section_and_stay_linear_by_default() {
+    for vehicle in presets::builtin_vehicles() {
+        let section = vehicle
+            .suspension
+            .as_ref()
+            .expect("every preset has a section");
+        assert_eq!(section.model, SuspensionModel::Linear, "{}", vehicle.name);
+        assert_eq!(vehicle.preferred_suspension(), SuspensionModel::Linear);
+        let damper = section.front.damper.as_ref().unwrap();
+        let ratio = damper.rebound_ns_per_m.unwrap() / damper.compression_ns_per_m.unwrap();
+        assert!(
+            (2.0..=4.0).contains(&ratio),
+            "{}: rebound {ratio} × compression",
+            vehicle.name
+        );
+        // Their mean is the paper's coefficient: the linear model is the equivalent damper.
+        let mean = 0.5 * (damper.rebound_ns_per_m.unwrap() + damper.compression_ns_per_m.unwrap());
+        assert_eq!(mean, vehicle.front.damping_ns_per_m);
+        let s = Scenario::new(
+            vehicle.clone(),
+            Bump::PAPER_EXAMPLE,
+            ProfileMode::Exact,
+            50.0,
+        );
+        assert_eq!(s.suspension, SuspensionModel::Linear);
+        // A vehicle file written back reads back the same, section included.
+        let text = presets::vehicle_to_toml(&vehicle);
+        let again = presets::parse_vehicle(&text, std::path::Path::new("x.toml")).unwrap();
+        assert_eq!(again, vehicle);
+    }
+}
+
+#[test]
+fn an_elastic_stop_gives_back_what_it_took_and_worn_dampers_strike_harder() {
+    let mut s = scenario("D", 0.9, 0.1, 30.0);
+    let mut section = nonlinear_section();
+    for axle in [&mut section.front, &mut section.rear] {
+        axle.bump_stop.as_mut().unwrap().damping_s_per_m = 0.0;
+    }
+    s.vehicle.suspension = Some(section);
+    s.suspension = SuspensionModel::Nonlinear;
+    let r = simulate(&s).unwrap();
+    let stop = &r.forces.as_ref().unwrap().front.bump_stop;
+    assert!(stop.energy_absorbed_j > 10.0, "{}", stop.energy_absorbed_j);
+    assert!(
+        stop.energy_dissipated_j.abs() < 1e-6 * stop.energy_absorbed_j,
+        "an elastic stop returns its energy: {} of {} J",
+        stop.energy_dissipated_j,
+        stop.energy_absorbed_j
+    );
+    assert_eq!(stop.contacts.len(), 1);
+    let span = stop.contacts[0];
+    assert!((span.end_s - span.start_s - stop.contact_s).abs() < 1e-15);
+    // The stop's force at first touch is zero, and it is touched where the compression reaches
+    // the travel.
+    let worn = Scenario {
+        vehicle: s.vehicle.with_damping_scaled(0.6),
+        ..s.clone()
+    };
+    let rw = simulate(&worn).unwrap();
+    let worn_stop = &rw.forces.as_ref().unwrap().front.bump_stop;
+    assert!(worn_stop.peak_force.value > stop.peak_force.value);
+    let d = worn
+        .vehicle
+        .suspension
+        .as_ref()
+        .unwrap()
+        .front
+        .damper
+        .as_ref()
+        .unwrap();
+    assert!((d.rebound_ns_per_m.unwrap() - 0.6 * 3600.0).abs() < 1e-9);
+    assert!((worn.vehicle.front.damping_ns_per_m - 0.6 * 3500.0).abs() < 1e-9);
+}
+
+#[test]
+fn tables_that_reproduce_the_linear_elements_give_the_linear_model() {
+    use bumpsim::model::suspension::TableCurve;
+    let linear = scenario("C", 4.0, 0.06, 50.0);
+    let v = &linear.vehicle;
+    let (k, c, kt) = (
+        v.front.suspension_stiffness_n_per_m,
+        v.front.damping_ns_per_m,
+        v.front.tyre_stiffness_n_per_m,
+    );
+    let axle = AxleSuspension {
+        damper: Some(Damper {
+            table: Some(vec![[-1.0, -c], [0.0, 0.0], [0.5, 0.5 * c], [1.0, c]]),
+            ..Damper::default()
+        }),
+        // A total-force table: only its change from ride height is used.
+        spring: Some(TableCurve {
+            table: vec![
+                [-0.2, 5000.0 - 0.2 * k],
+                [0.0, 5000.0],
+                [0.03, 5000.0 + 0.03 * k],
+                [0.2, 5000.0 + 0.2 * k],
+            ],
+        }),
+        tyre: Some(TableCurve {
+            table: vec![[-0.1, -0.1 * kt], [0.01, 0.01 * kt], [0.1, 0.1 * kt]],
+        }),
+        ..AxleSuspension::default()
+    };
+    let mut nonlinear = linear.clone();
+    nonlinear.vehicle.suspension = Some(Suspension {
+        model: SuspensionModel::Nonlinear,
+        source: String::new(),
+        front: axle.clone(),
+        rear: axle,
+    });
+    nonlinear.suspension = SuspensionModel::Nonlinear;
+    assert!(nonlinear.vehicle.validate().is_ok());
+    let (a, b) = (simulate(&linear).unwrap(), simulate(&nonlinear).unwrap());
+    assert!(
+        b.forces.as_ref().unwrap().switches > 0,
+        "the breakpoints are crossed"
+    );
+    for (x, y) in [
+        (&a.vertical_acceleration_mps2, &b.vertical_acceleration_mps2),
+        (&a.front_compression_m, &b.front_compression_m),
+        (&a.rear_compression_m, &b.rear_compression_m),
+    ] {
+        let d = max_difference(x, y);
+        assert!(d <= 1e-9, "{d:e}");
+    }
+}

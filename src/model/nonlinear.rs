@@ -78,6 +78,13 @@ const CROSSING_TOLERANCE: f64 = 1e-11;
 const LOCATE_ITERATIONS: usize = 45;
 /// Most steps (accepted or not) in one sample interval before the run is refused.
 const MAX_STEPS_PER_SAMPLE: usize = 10_000;
+/// Most steps (accepted or not) in a whole run: this many per sample on average, plus
+/// [`STEP_ALLOWANCE`]. An explicit integrator needs steps below about 3/ω of the fastest motion;
+/// inside the parameter bounds that can be microseconds (a 1 kg wheel with 10⁶ N·s/m of
+/// damping), and such a run is refused rather than left to take hours.
+const MAX_STEPS_PER_SAMPLE_ON_AVERAGE: usize = 20;
+/// See [`MAX_STEPS_PER_SAMPLE_ON_AVERAGE`].
+const STEP_ALLOWANCE: usize = 100_000;
 
 /// A force curve of one argument, smooth within each of its regions.
 #[derive(Debug, Clone, PartialEq)]
@@ -315,6 +322,9 @@ struct Run {
     locked: [usize; ELEMENTS],
     h: f64,
     steps: usize,
+    /// Steps tried, accepted or not, and how many the run may try.
+    tried: usize,
+    budget: usize,
     switches: usize,
     touching: [[Option<f64>; 2]; 2],
     /// Finished contacts: axle, stop (0 bump, 1 rebound), when.
@@ -500,6 +510,8 @@ impl Nonlinear {
             locked,
             h: dt,
             steps: 0,
+            tried: 0,
+            budget: MAX_STEPS_PER_SAMPLE_ON_AVERAGE * n + STEP_ALLOWANCE,
             switches: 0,
             touching: [[None; 2]; 2],
             touched: Vec::new(),
@@ -630,6 +642,15 @@ impl Nonlinear {
         events: &mut Vec<ContactEvent>,
     ) -> crate::error::Result<Accepted> {
         for _ in 0..MAX_STEPS_PER_SAMPLE {
+            run.tried += 1;
+            if run.tried > run.budget {
+                return Err(crate::error::Error::numerical(format!(
+                    "the non-linear suspension of this vehicle moves too fast for its integrator ({} steps by {:.4} s, steps of {} µs); its stiffest element (a stop, the tyre, or strong damping on a light wheel) needs a softer value, or use the linear suspension",
+                    run.tried - 1,
+                    run.t,
+                    crate::error::num(run.h * 1e6)
+                )));
+            }
             let mut h = run.h.min(max_h);
             if max_h - h < 1e-9 * span {
                 h = max_h;
