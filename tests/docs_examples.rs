@@ -584,6 +584,18 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
             "--bump",
             "paper-10x90",
             "--speed",
+            "30",
+            "--suspension",
+            "nonlinear",
+        ],
+        &["sensitivity", "--suspension", "nonlinear"],
+        &[
+            "run",
+            "--vehicle",
+            "D",
+            "--bump",
+            "paper-10x90",
+            "--speed",
             "50",
         ],
         &[
@@ -666,6 +678,7 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
     }
     let csv_commands: &[&[&str]] = &[
         &["run"],
+        &["run", "--suspension", "nonlinear"],
         &["compare", "--vehicles", "A"],
         &["sweep", "--vehicles", "C", "--speed", "10:20:10"],
         &["sweep", "--vehicles", "C", "--height", "2cm:4cm:2cm"],

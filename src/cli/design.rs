@@ -82,6 +82,9 @@ pub struct DesignArgs {
     /// Tyre model.
     #[arg(long, value_enum, default_value_t = ContactArg::Linear)]
     pub tyre_contact: ContactArg,
+    /// Suspension model of every vehicle: linear (the paper's, no stops) or nonlinear (elastic stops, a strike counted by force); default: what each vehicle file asks for.
+    #[arg(long, value_enum, value_name = "MODEL")]
+    pub suspension: Option<crate::cli::args::SuspensionArg>,
     /// Feasible designs listed in the table, best first (0 lists them all).
     #[arg(long, value_name = "N", default_value = "10")]
     pub top: String,
@@ -272,6 +275,9 @@ impl DesignArgs {
                     response_kmh: kmh.expect("required"),
                 },
             });
+        }
+        for member in &mut fleet {
+            crate::cli::args::apply_suspension(&mut member.vehicle, self.suspension);
         }
         batch::check_vehicle_count("--vehicles, --through and --emergency", fleet.len())?;
         let request = DesignRequest {

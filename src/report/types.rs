@@ -6,7 +6,10 @@
 //! is printed as `null` is an `Option` without `skip_serializing_if`; a key that some reports
 //! omit has `skip_serializing_if`.
 
+use std::borrow::Cow;
+
 use crate::model::forces::{StopRecord, SuspensionForces};
+use crate::model::suspension::SuspensionModel;
 use serde::Serialize;
 
 use crate::model::assess::Assessment;
@@ -62,11 +65,24 @@ impl SignalValues {
     }
 }
 
+/// The vehicle as reports show it: its `[suspension]` section only when the non-linear model
+/// is asked for, so that a run of the paper's linear model reports what it always did.
+pub fn as_reported(vehicle: &Vehicle) -> Cow<'_, Vehicle> {
+    if vehicle.suspension.is_some() && vehicle.preferred_suspension() == SuspensionModel::Linear {
+        Cow::Owned(Vehicle {
+            suspension: None,
+            ..vehicle.clone()
+        })
+    } else {
+        Cow::Borrowed(vehicle)
+    }
+}
+
 /// The vehicle with its derived axle positions beside every parameter.
 #[derive(Debug, Clone, Serialize)]
 pub struct VehicleReport<'a> {
     #[serde(flatten)]
-    pub vehicle: &'a Vehicle,
+    pub vehicle: Cow<'a, Vehicle>,
     pub cg_to_front_axle_m: f64,
     pub cg_to_rear_axle_m: f64,
 }
@@ -74,7 +90,7 @@ pub struct VehicleReport<'a> {
 impl<'a> VehicleReport<'a> {
     pub fn new(vehicle: &'a Vehicle) -> VehicleReport<'a> {
         VehicleReport {
-            vehicle,
+            vehicle: as_reported(vehicle),
             cg_to_front_axle_m: vehicle.cg_to_front_axle_m(),
             cg_to_rear_axle_m: vehicle.cg_to_rear_axle_m(),
         }
@@ -504,7 +520,7 @@ pub struct StopStrikeReport {
 #[derive(Debug, Clone, Serialize)]
 pub struct ValidationJson<'a> {
     pub table: TableSource<'a>,
-    pub vehicle: &'a Vehicle,
+    pub vehicle: Cow<'a, Vehicle>,
     pub profile: &'static str,
     pub points_per_half: Option<u32>,
     pub time_step_s: Option<f64>,
@@ -526,7 +542,7 @@ impl<'a> ValidationJson<'a> {
                 measurement: &table.measurement,
                 vehicle: &table.vehicle,
             },
-            vehicle: &report.vehicle,
+            vehicle: as_reported(&report.vehicle),
             profile,
             points_per_half,
             time_step_s: report.options.time_step_s,
