@@ -269,5 +269,11 @@ pub fn compare_table(results: &[(Scenario, Response, Assessment)]) -> String {
         out,
         "min load as a share of the static load (below 0: the wheel leaves the road); margins left to the stops, negative when struck"
     );
+    if results.iter().any(|(_, r, _)| r.forces.is_some()) {
+        let _ = writeln!(
+            out,
+            "non-linear suspension: a negative margin is how far into the elastic stop; a strike is counted by the stop's force (`run` shows it)"
+        );
+    }
     out
 }
