@@ -73,3 +73,27 @@ fn the_readme_states_the_bump_speed_and_sample_limits() {
         );
     }
 }
+
+#[test]
+fn the_limits_page_states_the_suspension_ranges_as_the_code_checks_them() {
+    use bumpsim::model::suspension::bounds;
+    let page = readme();
+    let range = |(lo, hi): (f64, f64)| format!("{} to {}", num(lo), num(hi));
+    for (what, bound, unit) in [
+        ("damper coefficients", bounds::DAMPING, " N·s/m"),
+        ("knee", bounds::KNEE, ""),
+        ("stop stiffness", bounds::STOP_STIFFNESS, " N/m"),
+        ("exponent", bounds::EXPONENT, ""),
+        ("Hunt–Crossley damping", bounds::STOP_DAMPING, " s/m"),
+        ("strike\nforce", bounds::STRIKE_FORCE, " N"),
+    ] {
+        let text = format!("{what} {}{unit}", range(bound));
+        let flat = page.replace('\n', " ");
+        assert!(
+            flat.contains(&text.replace('\n', " ")),
+            "docs/limits.md lacks `{text}`"
+        );
+    }
+    let (min, max) = bounds::TABLE_POINTS;
+    assert!(page.contains(&format!("tables {min} to {max} points")));
+}
