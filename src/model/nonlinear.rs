@@ -676,12 +676,14 @@ impl Nonlinear {
             let accepted = if let Some((element, sigma)) = self.first_crossing(run, &trial, h, road)
             {
                 let hs = (sigma * h).max(1e-15 * span).min(h);
+                let retaken;
                 let cut = if hs < h {
-                    self.trial(run, hs, road)
+                    retaken = self.trial(run, hs, road);
+                    &retaken
                 } else {
-                    trial
+                    &trial
                 };
-                let dense = Dense::new(&x0, &cut, hs);
+                let dense = Dense::new(&x0, cut, hs);
                 self.accept(run, cut, hs);
                 let t_new = run.t;
                 self.switch(run, element, road(t_new), events, t_new);
@@ -699,7 +701,7 @@ impl Nonlinear {
                 }
             } else {
                 let dense = Dense::new(&x0, &trial, h);
-                self.accept(run, trial, h);
+                self.accept(run, &trial, h);
                 run.h = (h * grow).min(MAX_STEP_S);
                 Accepted {
                     t0,
@@ -794,7 +796,7 @@ impl Nonlinear {
         Ok(())
     }
 
-    fn accept(&self, run: &mut Run, trial: Trial, h: f64) {
+    fn accept(&self, run: &mut Run, trial: &Trial, h: f64) {
         run.x = trial.x;
         run.k1 = trial.k[6];
         run.forces = trial.forces;
