@@ -14,6 +14,7 @@ use crate::model::road::{InputKey, InputValue, RampShape, Shape};
 use crate::model::scenario::Scenario;
 use crate::model::studies::sweep::{SweepRange, SweepVariable};
 use crate::model::studies::validation::ModelOptions;
+use crate::model::suspension::SuspensionModel;
 use crate::model::vehicle::Vehicle;
 use crate::presets;
 use crate::units;
@@ -214,6 +215,31 @@ impl From<ContactArg> for TyreContact {
     }
 }
 
+/// The suspension model on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SuspensionArg {
+    /// The paper's linear spring and damper, without stops.
+    Linear,
+    /// The vehicle's non-linear suspension: elastic bump and rebound stops, asymmetric damper, tables.
+    Nonlinear,
+}
+
+impl From<SuspensionArg> for SuspensionModel {
+    fn from(arg: SuspensionArg) -> Self {
+        match arg {
+            SuspensionArg::Linear => SuspensionModel::Linear,
+            SuspensionArg::Nonlinear => SuspensionModel::Nonlinear,
+        }
+    }
+}
+
+/// Applies `--suspension` to a vehicle (nothing when it is not given: the file decides).
+pub fn apply_suspension(vehicle: &mut Vehicle, suspension: Option<SuspensionArg>) {
+    if let Some(model) = suspension {
+        vehicle.prefer_suspension(model.into());
+    }
+}
+
 /// The bump and model options every command takes (`run`, `compare`, `sweep`, `sensitivity`,
 /// `check`, `validate`): one definition, flattened into each, so that a flag means the same
 /// everywhere. [`BumpArgs::scenario`] turns them into the model's [`Scenario`].
@@ -343,6 +369,9 @@ pub struct ModelArgs {
     /// Low-pass the simulated vertical acceleration before its peak and peak count are taken: a zero-phase 2nd-order Butterworth with this cutoff, above 0 and below the Nyquist frequency 1/(2·time step) (20, 20Hz). Off by default.
     #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
     pub lowpass: Option<String>,
+    /// Suspension model: the paper's linear spring and damper without stops, or the vehicle's non-linear suspension (elastic bump and rebound stops, asymmetric damper, tables; defaults where its file has no [suspension] section). Default: what the vehicle file asks for, linear for the built-in vehicles.
+    #[arg(long, value_enum, value_name = "MODEL")]
+    pub suspension: Option<SuspensionArg>,
 }
 
 impl ModelArgs {
@@ -741,6 +770,7 @@ impl BumpArgs {
         speed_mps: f64,
     ) -> Result<Scenario> {
         apply_overrides(&mut vehicle, &self.model.overrides)?;
+        apply_suspension(&mut vehicle, self.model.suspension);
         Scenario::validate_speed(speed_mps)?;
         let mut scenario = Scenario::new(vehicle, bump, self.profile_mode()?, 0.0);
         scenario.speed_mps = speed_mps;

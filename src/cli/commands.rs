@@ -1,6 +1,7 @@
 //! One function per subcommand: each turns its parsed arguments into a study, runs it and
 //! hands back what to print, formatted by `crate::report`.
 
+use crate::model::suspension::SuspensionModel;
 use std::io::Write;
 
 use super::args::*;
@@ -79,6 +80,12 @@ fn full_scenario(
         ));
     }
     let (scenario, preset_lateral) = scenario_args.full_scenario(vehicle)?;
+    if scenario.vehicle.preferred_suspension() == SuspensionModel::Nonlinear {
+        return Err(crate::error::Error::input(
+            "suspension",
+            "the full vehicle has the paper's linear suspension only; drop --suspension nonlinear (or use the half-car)",
+        ));
+    }
     let full = crate::model::fullcar::FullScenario {
         scenario,
         lateral: layout.lateral(preset_lateral)?,
@@ -378,6 +385,7 @@ pub(super) fn validate(args: &ValidateArgs, context: &Context) -> Result<Output>
         _ => context.vehicle(spec)?,
     };
     apply_overrides(&mut vehicle, &args.road.model.overrides)?;
+    crate::cli::args::apply_suspension(&mut vehicle, args.road.model.suspension);
     let options = args.road.validation_options()?;
     // A file of cases can ask for any amount of work: it is counted before anything runs.
     let mut units = 0.0;
@@ -401,9 +409,24 @@ pub(super) fn validate(args: &ValidateArgs, context: &Context) -> Result<Output>
         units,
         "split the cases over several files or drop the slowest (a low speed over a long bump)",
     )?;
-    let report = validation::evaluate(&table.rows, &vehicle, &options, &mut Simulator::new())?;
+    let mut simulator = Simulator::new();
+    let report = validation::evaluate(&table.rows, &vehicle, &options, &mut simulator)?;
     report.check_finite()?;
+    let nonlinear = vehicle.preferred_suspension() == SuspensionModel::Nonlinear;
     Ok(Output::Text(match args.format {
+        Format::Table if nonlinear => {
+            // The paper's table with its own model, then both side by side.
+            let mut linear_vehicle = vehicle.clone();
+            linear_vehicle.prefer_suspension(SuspensionModel::Linear);
+            let linear =
+                validation::evaluate(&table.rows, &linear_vehicle, &options, &mut simulator)?;
+            linear.check_finite()?;
+            format!(
+                "{}\n{}",
+                report::validation::table(&table, &linear),
+                report::validation::suspension_comparison(&linear, &report)
+            )
+        }
         Format::Table => report::validation::table(&table, &report),
         Format::Json => report::json::to_text(&ValidationJson::new(&table, &report)),
         Format::Csv => report::validation::csv(&report),

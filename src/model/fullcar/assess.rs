@@ -253,7 +253,7 @@ pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
             TyreContact::Unilateral => flights(&full.contact_events, corner, end_s),
         };
         let [bump_stop, rebound_stop] =
-            crate::model::safety::travel_limits(axle, t, compression, &compression_scan);
+            crate::model::safety::travel_limits(axle, t, compression, &compression_scan, None);
         wheels[i] = WheelSafety {
             static_load_n: f0,
             min_load,
