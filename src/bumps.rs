@@ -24,8 +24,9 @@ use serde::Deserialize;
 
 use crate::error::{Error, Result};
 use crate::model::road::Bump;
-use crate::model::road::{InputKey, InputKind, InputValue, ProfileTable, RampShape, Shape};
+use crate::model::road::{InputKey, InputKind, InputValue, RampShape, Shape};
 use crate::presets::{line_of_key, toml_error};
+use crate::profile_csv::{CsvOptions, ProfileCsv, read_profile_csv};
 
 /// The built-in bump presets, in listing order, with the text of their files.
 pub const BUILTIN_BUMPS: &[(&str, &str)] = &[
@@ -284,67 +285,27 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
 
 /// Reads a bump profile from a CSV file (see [`parse_profile_csv`]).
 pub fn load_profile_csv(path: &Path) -> Result<Bump> {
+    Ok(Bump::profile_table(
+        load_profile_csv_with(path, &CsvOptions::default())?.table,
+    ))
+}
+
+/// Reads a bump profile from a CSV file as `options` say, with what was assumed to read it
+/// (see [`crate::profile_csv`]).
+pub fn load_profile_csv_with(path: &Path, options: &CsvOptions) -> Result<ProfileCsv> {
     let text = crate::files::read_text(path, "profile file")?;
-    parse_profile_csv(&text, path)
+    read_profile_csv(&text, path, options)
 }
 
 /// Parses a bump profile: one `x,height` pair per line, in metres, x strictly increasing, the
 /// first and last height 0. Blank lines and lines starting with `#` are skipped, and so is a
-/// first line that is not numbers (a header such as `x_m,height_m`). Errors name the file and
-/// the line.
+/// first line that is not numbers (a header such as `x_m,height_m`); the separator, decimal
+/// mark, columns and unit are found as [`crate::profile_csv`] describes. Errors name the file,
+/// the line and the column.
 pub fn parse_profile_csv(text: &str, path: &Path) -> Result<Bump> {
-    let at_line = |line: Option<usize>, message: String| Error::File {
-        path: path.to_path_buf(),
-        line,
-        message,
-    };
-    let mut points = Vec::new();
-    let mut lines = Vec::new();
-    let mut seen_content = false;
-    for (i, raw) in text.lines().enumerate() {
-        let line_no = i + 1;
-        let line = raw.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        let first_content = !seen_content;
-        seen_content = true;
-        let numbers: Vec<Option<f64>> = fields.iter().map(|f| f.parse::<f64>().ok()).collect();
-        if first_content && numbers.iter().all(Option::is_none) {
-            continue; // a header line
-        }
-        if fields.len() != 2 {
-            return Err(at_line(
-                Some(line_no),
-                format!(
-                    "expected 2 values separated by a comma (x, height in metres), found {}",
-                    fields.len()
-                ),
-            ));
-        }
-        for (name, (field, number)) in ["x", "height"].iter().zip(fields.iter().zip(&numbers)) {
-            if number.is_none() {
-                return Err(at_line(
-                    Some(line_no),
-                    format!("{name} `{field}` is not a number (write metres, e.g. 0.05)"),
-                ));
-            }
-        }
-        points.push((
-            numbers[0].unwrap_or_default(),
-            numbers[1].unwrap_or_default(),
-        ));
-        lines.push(line_no);
-    }
-    let source = path.display().to_string();
-    let table = ProfileTable::new(source, points).map_err(|e| {
-        at_line(
-            e.index.and_then(|i| lines.get(i).copied()),
-            e.message.clone(),
-        )
-    })?;
-    Ok(Bump::profile_table(table))
+    Ok(Bump::profile_table(
+        read_profile_csv(text, path, &CsvOptions::default())?.table,
+    ))
 }
 
 #[cfg(test)]

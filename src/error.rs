@@ -241,7 +241,7 @@ mod tests {
         let err = crate::units::parse_length_m("length", "50 k\n\0").unwrap_err();
         assert_eq!(
             err.to_string(),
-            "invalid length: `50 k\\n\\u{0}` is not a length; write a number, optionally with a unit (4, 4m, 60cm, 600mm)"
+            "invalid length: `50 k\\n\\u{0}` is not a length; write a number, optionally with a unit (4, 4m, 60cm, 600mm, 3in, 12ft)"
         );
         let err = Error::File {
             path: PathBuf::from("a\rb.toml"),

@@ -42,11 +42,12 @@ mod format;
 #[doc(hidden)]
 pub mod fuzzing;
 pub mod presets;
+pub mod profile_csv;
 pub mod progress;
 mod reference;
 mod report;
 pub mod tui;
-mod units;
+pub mod units;
 
 // The scenario, its run and its result.
 pub use error::{Error, Result};
@@ -63,7 +64,7 @@ pub use model::road::{
     ProfileMode, RampShape, RoadProfile, Shape, ShapeInput,
 };
 pub use model::safety::{Interval, Safety, SafetyWarning, TravelLimit, WarningKind, WheelSafety};
-pub use model::scenario::{ProfilePlot, Scenario, WheelEvents};
+pub use model::scenario::{ProfilePlot, ResolutionWarning, Scenario, Timing, WheelEvents};
 pub use model::simulate::{Simulator, simulate};
 pub use model::studies::validation::{
     CaseResult, MeasuredCase, ModelOptions, Summary, ValidationReport, ValidationTable,

@@ -215,14 +215,18 @@ fn a_csv_profile_is_read_with_header_comments_and_blank_lines() {
 #[test]
 fn csv_errors_name_the_file_and_the_line() {
     let cases: [(&str, usize, &str); 9] = [
-        ("0,0\n0.5,0.04,1\n1,0\n", 2, "expected 2 values"),
-        ("0,0\n0.5;0.04\n1,0\n", 2, "expected 2 values"),
+        ("0,0\n0.5,0.04,1\n1,0\n", 2, "3 field(s) where line 1 has 2"),
+        ("0,0\n0.5;0.04\n1,0\n", 2, "1 field(s) where line 1 has 2"),
         (
             "x,h\n0,0\n0.5,abc\n1,0\n",
             3,
-            "height `abc` is not a number",
+            "column 2 (height): `abc` is not a number",
         ),
-        ("0,0\nhalf,0.04\n1,0\n", 2, "x `half` is not a number"),
+        (
+            "0,0\nhalf,0.04\n1,0\n",
+            2,
+            "column 1 (x): `half` is not a number",
+        ),
         ("0,0\n0.5,0.04\n0.4,0.02\n1,0\n", 3, "increase"),
         ("0,0.01\n0.5,0.04\n1,0\n", 1, "start at road level"),
         ("0,0\n0.5,0.04\n1,0.002\n", 3, "end at road level"),

@@ -376,7 +376,7 @@ impl Sums {
                 time_s: time(self.peak_at),
             },
             crest_factor: if rms > 0.0 { self.peak / rms } else { 0.0 },
-            duration_s: self.samples as f64 * time_step_s,
+            duration_s: run_duration(t_s, self.samples, time_step_s),
             band: ComfortBand::of(mtvv.value),
         }
     }
@@ -585,7 +585,8 @@ pub struct Comfort {
     /// Crest factor: largest |a_w| over the weighted r.m.s., §6.2.1 (above 9 the r.m.s. alone
     /// understates a shock, and the MTVV and VDV are the measures to read).
     pub crest_factor: f64,
-    /// Duration the r.m.s. and VDV are taken over (s).
+    /// Duration of the run the r.m.s. and VDV are taken over (s): from the first sample to the
+    /// last, the run's own duration (the r.m.s. is the mean square over its samples).
     pub duration_s: f64,
     /// Annex C reaction to the MTVV. The run-length-independent MTVV is used rather than the
     /// whole-run r.m.s., because a bump is a transient: ISO 2631-1 §6.3 recommends the running
@@ -692,6 +693,15 @@ pub fn mtvv(t_s: &[f64], values: &[f64], time_step_s: f64, window_s: f64) -> Pea
     }
 }
 
+/// The duration of a run of `samples` samples: the time of its last sample, read from `t_s`
+/// so that it is the very number the run reports.
+fn run_duration(t_s: &[f64], samples: usize, time_step_s: f64) -> f64 {
+    match samples.checked_sub(1) {
+        Some(last) => t_s.get(last).copied().unwrap_or(last as f64 * time_step_s),
+        None => 0.0,
+    }
+}
+
 /// Sum of squares, over independent lanes so that it vectorizes.
 #[inline(always)]
 fn sum_of_squares(values: &[f64]) -> f64 {
@@ -731,7 +741,7 @@ pub fn assess(t_s: &[f64], weighted: &[f64], time_step_s: f64) -> Comfort {
         } else {
             0.0
         },
-        duration_s: n as f64 * time_step_s,
+        duration_s: run_duration(t_s, n, time_step_s),
         band: ComfortBand::of(mtvv.value),
     }
 }

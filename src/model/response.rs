@@ -47,6 +47,22 @@ pub struct Response {
     /// The low-pass applied to the vertical acceleration, if any (see
     /// [`Response::apply_lowpass`]); `None` as simulated.
     pub lowpass: Option<AppliedLowpass>,
+    /// Where the road under each wheel has a corner (its slope jumps), so that extremes of the
+    /// tyre loads, which have a corner there too, are read at the corner rather than at the
+    /// nearest sample (see [`crate::assess`]).
+    pub road_corners: RoadCorners,
+}
+
+/// The instants a wheel passes a corner of the road (where the slope jumps: the foot of a
+/// circular bump, the vertices of a measured profile), with the road height there.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RoadCorners {
+    /// When the front wheel passes each corner (s), increasing.
+    pub front_s: Vec<f64>,
+    /// When the rear wheel passes each corner (s), increasing.
+    pub rear_s: Vec<f64>,
+    /// The road height at each corner (m).
+    pub height_m: Vec<f64>,
 }
 
 impl Response {

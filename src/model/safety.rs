@@ -361,9 +361,28 @@ pub(crate) fn assess_scanned(
                 &scan.rear_compression,
             ),
         };
-        let (min_load, max_load) = (peak_at(t, load_scan.min), peak_at(t, load_scan.max));
+        let (min_load, max_load) = match tyre_contact {
+            // The linear tyre's load is the road less the wheel, and the road has corners:
+            // an extreme there falls between samples.
+            TyreContact::Linear => {
+                let axle = &tyre::tyre_axles(vehicle)[wheel as usize];
+                (
+                    refine_at_corners(response, wheel, axle, load_scan.min, Extreme::Lowest),
+                    refine_at_corners(response, wheel, axle, load_scan.max, Extreme::Highest),
+                )
+            }
+            TyreContact::Unilateral => (peak_at(t, load_scan.min), peak_at(t, load_scan.max)),
+        };
         let airborne = match tyre_contact {
-            TyreContact::Linear if min_load.value < 0.0 => negative_intervals(t, |k| load[k]),
+            TyreContact::Linear if min_load.value < 0.0 => {
+                let mut airborne = negative_intervals(t, |k| load[k]);
+                if airborne.is_empty() {
+                    // Only the corner itself pulls: the stretch around it, read linearly
+                    // between it and the samples either side.
+                    airborne.push(corner_interval(t, load, min_load));
+                }
+                airborne
+            }
             TyreContact::Linear => Vec::new(),
             TyreContact::Unilateral => flights(&response.contact_events, wheel, end_s),
         };
@@ -387,6 +406,88 @@ pub(crate) fn assess_scanned(
         tyre_contact,
         front: wheel(Wheel::Front),
         rear: wheel(Wheel::Rear),
+    }
+}
+
+/// Which extreme [`refine_at_corners`] looks for.
+#[derive(Clone, Copy, PartialEq)]
+enum Extreme {
+    Lowest,
+    Highest,
+}
+
+/// The sampled extreme `(value, at)` of a wheel's linear tyre load, or the load at a corner of
+/// the road within a sample of it when that is more extreme.
+///
+/// The load `F₀ + k₂·(z_r − z_u)` has a corner wherever the road `z_r` has one, and its
+/// extreme is often there (the rear tyre's lightest instant over a circular bump is where the
+/// wheel runs off the bump's far edge); samples straddle the corner and miss it by up to a
+/// slope times a step. At the corner the road height is known exactly and the wheel's height
+/// `z_u` (smooth there: the road enters its acceleration, not its position) is interpolated by
+/// a cubic through the four samples around it.
+fn refine_at_corners(
+    response: &Response,
+    wheel: Wheel,
+    axle: &tyre::TyreAxle,
+    (value, at): (f64, usize),
+    extreme: Extreme,
+) -> Peak {
+    let t = &response.t_s;
+    let mut best = peak_at(t, (value, at));
+    let corners = &response.road_corners;
+    let (times, compression) = match wheel {
+        Wheel::Front => (&corners.front_s, &response.front_compression_m),
+        Wheel::Rear => (&corners.rear_s, &response.rear_compression_m),
+    };
+    let n = t.len();
+    let dt = response.time_step_s;
+    if n < 4 || times.is_empty() || dt.is_nan() || dt <= 0.0 {
+        return best;
+    }
+    let (lo, hi) = (t[at.saturating_sub(1)], t[(at + 1).min(n - 1)]);
+    let arm = axle.arm_m * std::f64::consts::PI / 180.0;
+    let wheel_height =
+        |k: usize| compression[k] + response.bounce_m[k] + arm * response.pitch_deg[k];
+    let first = times.partition_point(|&c| c < lo);
+    for (i, &tc) in times.iter().enumerate().skip(first) {
+        if tc > hi {
+            break;
+        }
+        let k0 = ((tc / dt).floor() as usize).clamp(1, n - 3);
+        let u = (tc - t[k0]) / dt;
+        // Lagrange weights of the samples k0 − 1 … k0 + 2 at k0 + u.
+        let w = [
+            -u * (u - 1.0) * (u - 2.0) / 6.0,
+            (u + 1.0) * (u - 1.0) * (u - 2.0) / 2.0,
+            -(u + 1.0) * u * (u - 2.0) / 2.0,
+            (u + 1.0) * u * (u - 1.0) / 6.0,
+        ];
+        let z_u: f64 = (0..4).map(|j| w[j] * wheel_height(k0 - 1 + j)).sum();
+        let load = axle.static_load_n + axle.tyre_stiffness_n_per_m * (corners.height_m[i] - z_u);
+        let better = match extreme {
+            Extreme::Lowest => load < best.value,
+            Extreme::Highest => load > best.value,
+        };
+        if better && load.is_finite() {
+            best = Peak {
+                value: load,
+                time_s: tc,
+            };
+        }
+    }
+    best
+}
+
+/// The stretch around a corner where the load is negative while no sample is: read linearly
+/// from the corner's load to the samples either side.
+fn corner_interval(t: &[f64], load: &[f64], corner: Peak) -> Interval {
+    let n = t.len();
+    let dt = t.get(1).copied().unwrap_or(1.0);
+    let k = ((corner.time_s / dt).floor() as usize).min(n.saturating_sub(2));
+    let (t0, l0, t1, l1) = (t[k], load[k], t[k + 1], load[k + 1]);
+    Interval {
+        start_s: zero_crossing(t0, l0, corner.time_s, corner.value),
+        end_s: zero_crossing(corner.time_s, corner.value, t1, l1),
     }
 }
 

@@ -10,7 +10,7 @@ use crate::error::{Error, Result, at_least, num, require_finite, require_positiv
 use crate::model::contact::TyreContact;
 use crate::model::road::bump::{Bump, ProfileMode};
 use crate::model::road::envelope::EnvelopedProfile;
-use crate::model::road::surface::RoadProfile;
+use crate::model::road::surface::{RoadProfile, Segment};
 use crate::model::vehicle::Vehicle;
 
 /// Distance from the front wheel to the bump when the simulation starts, at rest (m).
@@ -24,6 +24,12 @@ pub const DEFAULT_TIME_STEP_S: f64 = 1e-3;
 pub const MIN_TIME_STEP_S: f64 = 1e-6;
 /// A wheel's passage over the bump is resolved by at least this many time steps.
 pub const MIN_STEPS_ON_BUMP: f64 = 200.0;
+/// Each straight segment of a profile given point by point is crossed in at least this many
+/// time steps by the automatic step. The road is read linearly between samples, so a sample
+/// interval that holds a corner of the profile misreads the road there; with this many steps
+/// on the shortest segment a spike of two such segments (2 cm wide, 3 cm high, at 50 km/h) is
+/// within 0.2 % of the converged peaks (tests/time_step.rs).
+pub const MIN_STEPS_ON_SEGMENT: f64 = 20.0;
 /// Highest speed accepted (km/h).
 pub const MAX_SPEED_KMH: f64 = 300.0;
 /// Largest number of samples a scenario may need: about 2 M samples of seven signals is the
@@ -67,6 +73,14 @@ pub fn check_speed_kmh(field: &str, kmh: f64) -> Result<()> {
     Ok(())
 }
 
+/// `value` rounded to 12 significant digits: what a unit conversion's last-bit noise hides.
+pub fn tidy(value: f64) -> f64 {
+    if !value.is_finite() || value == 0.0 {
+        return value;
+    }
+    format!("{value:.11e}").parse().unwrap_or(value)
+}
+
 /// Converts km/h to m/s.
 pub fn kmh_to_mps(kmh: f64) -> f64 {
     kmh / 3.6
@@ -91,9 +105,11 @@ impl Scenario {
         }
     }
 
-    /// Speed in km/h.
+    /// Speed in km/h, as typed: the trip through m/s (30 km/h is 8.333… m/s, and back
+    /// 30.000000000000004) is undone by rounding to 12 significant digits, far below any
+    /// speed's precision, so that reports echo `30`, and 30 mph reads 48.28032.
     pub fn speed_kmh(&self) -> f64 {
-        mps_to_kmh(self.speed_mps)
+        tidy(mps_to_kmh(self.speed_mps))
     }
 
     /// Checks the speed: positive and at most [`MAX_SPEED_KMH`].
@@ -134,6 +150,10 @@ impl Scenario {
         let on_bump_s = profile.extent_m() / v;
         let feature_s = profile.shortest_feature_m().min(profile.extent_m()) / v;
         let coarsest = feature_s / MIN_STEPS_ON_BUMP;
+        let segment = profile.shortest_segment_m();
+        let segment_coarsest =
+            segment.map_or(f64::INFINITY, |s| s.length_m / v / MIN_STEPS_ON_SEGMENT);
+        let mut resolution = None;
         let time_step_s = match self.time_step_s {
             Some(dt) => {
                 require_finite("time step", dt)?;
@@ -165,9 +185,19 @@ impl Scenario {
                         ),
                     ));
                 }
+                if let Some(segment) = segment
+                    && dt > segment_coarsest * (1.0 + 1e-12)
+                {
+                    resolution = Some(ResolutionWarning {
+                        segment,
+                        time_step_s: dt,
+                        crossing_s: segment.length_m / v,
+                        resolving_step_s: automatic_step(segment_coarsest),
+                    });
+                }
                 dt
             }
-            None => automatic_step(coarsest),
+            None => automatic_step(coarsest.min(segment_coarsest)),
         };
         let front_on_s = LEAD_IN_M / v;
         let rear_on_s = (LEAD_IN_M + self.vehicle.wheelbase_m) / v;
@@ -187,6 +217,7 @@ impl Scenario {
         }
         Ok(Timing {
             time_step_s,
+            resolution,
             samples: steps as usize + 1,
             events: WheelEvents {
                 front_on_s,
@@ -211,9 +242,14 @@ impl Scenario {
         }
         let distance_m = LEAD_IN_M + self.vehicle.wheelbase_m + profile.extent_m();
         let feature_m = profile.shortest_feature_m().min(profile.extent_m());
+        let segment_m = profile
+            .shortest_segment_m()
+            .map_or(f64::INFINITY, |s| s.length_m);
         let fits = |kmh: f64| {
             let v = kmh_to_mps(kmh);
-            let dt = automatic_step(feature_m / v / MIN_STEPS_ON_BUMP);
+            let dt = automatic_step(
+                (feature_m / v / MIN_STEPS_ON_BUMP).min(segment_m / v / MIN_STEPS_ON_SEGMENT),
+            );
             ((distance_m / v + SETTLE_S) / dt).ceil() < MAX_SAMPLES as f64
         };
         // The whole km/h nearest the requested speed that fits, and the unbroken run of
@@ -262,10 +298,42 @@ fn automatic_step(coarsest: f64) -> f64 {
 pub struct Timing {
     /// The time step (s).
     pub time_step_s: f64,
+    /// Set when a time step given by the user is coarser than the profile's shortest segment
+    /// needs (the run goes ahead; the user should be told).
+    pub resolution: Option<ResolutionWarning>,
     /// Samples in the run, the one at t = 0 included.
     pub samples: usize,
     /// When each wheel meets and leaves the bump.
     pub events: WheelEvents,
+}
+
+/// A time step given by the user that crosses a profile's shortest segment in fewer than
+/// [`MIN_STEPS_ON_SEGMENT`] steps: the corners of that segment fall between samples and the
+/// peaks they cause come out low.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ResolutionWarning {
+    /// The segment.
+    pub segment: Segment,
+    /// The step given (s).
+    pub time_step_s: f64,
+    /// How long a wheel takes over the segment (s).
+    pub crossing_s: f64,
+    /// The step the automatic choice would take for it (s).
+    pub resolving_step_s: f64,
+}
+
+impl std::fmt::Display for ResolutionWarning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "a time step of {} ms under-resolves the profile's shortest segment ({} m long at x = {} m, crossed in {} ms); its corners fall between samples and the peaks they cause come out low: a time step of {} ms resolves it",
+            num(self.time_step_s * 1e3),
+            num(self.segment.length_m),
+            num(self.segment.start_m),
+            num(self.crossing_s * 1e3),
+            num(self.resolving_step_s * 1e3)
+        )
+    }
 }
 
 /// When each wheel meets and leaves the bump (s from the start of the run).

@@ -14,7 +14,7 @@ use crate::model::contact::{TyreContact, Unilateral};
 use crate::model::discretization::Discretization;
 use crate::model::halfcar::{HalfCar, State};
 use crate::model::metrics::{self, Peaks};
-use crate::model::response::Response;
+use crate::model::response::{Response, RoadCorners};
 use crate::model::road::surface::RoadProfile;
 use crate::model::scenario::{LEAD_IN_M, Scenario};
 use crate::model::vehicle::Vehicle;
@@ -174,6 +174,7 @@ impl Simulator {
             return Err(error);
         }
         r.time_step_s = dt;
+        corners_into(profile.as_ref(), v, wheelbase, &mut r.road_corners);
         r.events = timing.events;
         r.lowpass = None;
         let peaks = Peaks {
@@ -212,6 +213,18 @@ fn sample_road(
         (((behind_m + profile.extent_m()) / speed_mps / dt).ceil() as usize + 1).min(t_s.len());
     for k in first.min(last)..last {
         heights[k] = profile.height_m(speed_mps * t_s[k] - behind_m);
+    }
+}
+
+/// The instants each wheel passes a corner of the road profile, and the height there.
+fn corners_into(profile: &dyn RoadProfile, speed_mps: f64, wheelbase_m: f64, c: &mut RoadCorners) {
+    c.front_s.clear();
+    c.rear_s.clear();
+    c.height_m.clear();
+    for s in profile.corners_m() {
+        c.front_s.push((LEAD_IN_M + s) / speed_mps);
+        c.rear_s.push((LEAD_IN_M + wheelbase_m + s) / speed_mps);
+        c.height_m.push(profile.height_m(s));
     }
 }
 

@@ -188,6 +188,11 @@ impl RoadProfile for EnvelopedProfile {
         self.raw.shortest_feature_m().min(self.raw.extent_m())
     }
 
+    /// The raw profile's segments, for the same reason.
+    fn shortest_segment_m(&self) -> Option<crate::model::road::surface::Segment> {
+        self.raw.shortest_segment_m()
+    }
+
     /// A maximum of slope-S functions has slope at most S.
     fn max_slope(&self) -> f64 {
         self.raw.max_slope()

@@ -33,4 +33,4 @@ pub use limits::{
 pub use parabolic::Parabola;
 pub use polyline::Polyline;
 pub use profile::{MAX_PROFILE_POINTS, PointError, ProfileTable};
-pub use surface::RoadProfile;
+pub use surface::{RoadProfile, Segment};

@@ -10,7 +10,7 @@ use crate::model::road::limits::{
     MAX_BUMP_HEIGHT_M, MAX_BUMP_LENGTH_M, MIN_BUMP_HEIGHT_M, MIN_BUMP_LENGTH_M,
 };
 use crate::model::road::polyline::Polyline;
-use crate::model::road::surface::RoadProfile;
+use crate::model::road::surface::{RoadProfile, Segment};
 
 /// Largest number of points a profile may have.
 pub const MAX_PROFILE_POINTS: usize = 1_000_000;
@@ -238,6 +238,18 @@ impl ProfileTable {
     pub fn max_slope(&self) -> f64 {
         self.polyline.max_slope()
     }
+
+    /// The shortest segment between two points (the first when several are as short).
+    pub fn shortest_segment(&self) -> Option<Segment> {
+        self.points
+            .windows(2)
+            .zip(self.polyline.distance_m.windows(2))
+            .map(|(p, d)| Segment {
+                start_m: p[0].0,
+                length_m: d[1] - d[0],
+            })
+            .reduce(|a, b| if b.length_m < a.length_m { b } else { a })
+    }
 }
 
 impl Serialize for ProfileTable {
@@ -270,5 +282,9 @@ impl RoadProfile for SharedTable {
 
     fn corners_m(&self) -> Vec<f64> {
         self.0.polyline().corners_m()
+    }
+
+    fn shortest_segment_m(&self) -> Option<Segment> {
+        self.0.shortest_segment()
     }
 }

@@ -19,6 +19,14 @@ pub trait RoadProfile: Debug + Send + Sync {
     fn shortest_feature_m(&self) -> f64 {
         self.extent_m()
     }
+    /// The shortest straight segment between two corners of a profile given point by point
+    /// (m), which the time step must resolve by
+    /// [`MIN_STEPS_ON_SEGMENT`](crate::model::scenario::MIN_STEPS_ON_SEGMENT) steps; `None` (the
+    /// default) for a shape whose features [`RoadProfile::shortest_feature_m`] already covers.
+    /// A measured profile's spike can be a hundredth of its length.
+    fn shortest_segment_m(&self) -> Option<Segment> {
+        None
+    }
     /// An upper bound on the slope |dh/ds| (infinite when unknown, the default). The tyre
     /// enveloping filter uses it to narrow its search.
     fn max_slope(&self) -> f64 {
@@ -29,4 +37,13 @@ pub trait RoadProfile: Debug + Send + Sync {
     fn corners_m(&self) -> Vec<f64> {
         Vec::new()
     }
+}
+
+/// A straight segment of a profile: where it starts along the profile and how long it is (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    /// Where it starts, in the profile's own x (m).
+    pub start_m: f64,
+    /// Its length (m).
+    pub length_m: f64,
 }
