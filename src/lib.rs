@@ -41,6 +41,7 @@ pub mod files;
 mod format;
 #[doc(hidden)]
 pub mod fuzzing;
+pub mod plot;
 pub mod presets;
 pub mod profile_csv;
 pub mod progress;
