@@ -149,23 +149,61 @@ struct BumpFile {
     name: String,
     description: String,
     source: String,
-    design_speed_kmh: Option<f64>,
+    design_speed_kmh: Option<Typed>,
     shape: String,
-    length_m: Option<f64>,
-    height_m: Option<f64>,
-    ramp_length_m: Option<f64>,
-    plateau_length_m: Option<f64>,
+    length_m: Option<Typed>,
+    height_m: Option<Typed>,
+    ramp_length_m: Option<Typed>,
+    plateau_length_m: Option<Typed>,
     ramp_shape: Option<String>,
     file: Option<String>,
 }
 
+/// A length or speed in a bump file: a number in the key's unit (`height_m = 0.1`,
+/// `design_speed_kmh = 30`) or text with a unit (`height_m = "4in"`, `design_speed_kmh =
+/// "20mph"`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+enum Typed {
+    Number(f64),
+    Text(String),
+}
+
+impl Typed {
+    /// The length as typed; plain numbers are metres.
+    fn length(&self, field: &str) -> Result<crate::units::Quantity> {
+        match self {
+            &Typed::Number(v) => Ok(crate::units::Quantity {
+                si: v,
+                unit: "m",
+                factor: 1.0,
+                typed: v,
+            }),
+            Typed::Text(text) => crate::units::parse_length(field, text),
+        }
+    }
+
+    /// The speed as typed; plain numbers are km/h.
+    fn speed(&self, field: &str) -> Result<crate::units::Quantity> {
+        match self {
+            &Typed::Number(v) => Ok(crate::units::Quantity {
+                si: crate::model::scenario::kmh_to_mps(v),
+                unit: "km/h",
+                factor: crate::model::scenario::kmh_to_mps(1.0),
+                typed: v,
+            }),
+            Typed::Text(text) => crate::units::parse_speed(field, text),
+        }
+    }
+}
+
 impl BumpFile {
-    fn length(&self, key: InputKey) -> Option<f64> {
+    fn length(&self, key: InputKey) -> Option<&Typed> {
         match key {
-            InputKey::LengthM => self.length_m,
-            InputKey::HeightM => self.height_m,
-            InputKey::RampLengthM => self.ramp_length_m,
-            InputKey::PlateauLengthM => self.plateau_length_m,
+            InputKey::LengthM => self.length_m.as_ref(),
+            InputKey::HeightM => self.height_m.as_ref(),
+            InputKey::RampLengthM => self.ramp_length_m.as_ref(),
+            InputKey::PlateauLengthM => self.plateau_length_m.as_ref(),
             InputKey::RampShape | InputKey::File => None,
         }
     }
@@ -220,13 +258,19 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
     let mut values = Vec::new();
     for input in inputs {
         let value = match input.kind {
-            InputKind::Length { .. } => {
-                let v = file.length(input.key).ok_or_else(|| missing(input.key))?;
-                let v = input.check_length(v).map_err(|e| match e {
+            InputKind::Length { min_m, max_m, .. } => {
+                let key_error = |e: Error| match e {
                     Error::Input { message, .. } => at_key(input.key.as_str(), message),
                     other => other,
-                })?;
-                InputValue::Length(v)
+                };
+                let typed = file.length(input.key).ok_or_else(|| missing(input.key))?;
+                let q = typed.length(input.field).map_err(key_error)?;
+                // A value typed with a unit is refused in that unit.
+                if q.unit != "m" {
+                    q.check_range(input.field, min_m, max_m)
+                        .map_err(key_error)?;
+                }
+                InputValue::Length(input.check_length(q.si).map_err(key_error)?)
             }
             InputKind::Choice { .. } => {
                 let name = file
@@ -263,22 +307,37 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
     } else {
         Bump::from_inputs(shape, &values).map_err(keyed_error)?
     };
-    if let Some(v) = file.design_speed_kmh
-        && !(v.is_finite() && v > 0.0)
-    {
-        return Err(at_key(
-            "design_speed_kmh",
-            format!(
-                "{} km/h is not allowed; it must be greater than 0 km/h",
-                crate::error::num(v)
-            ),
-        ));
-    }
+    let design_speed_kmh = match &file.design_speed_kmh {
+        Some(typed) => {
+            let key_error = |e: Error| match e {
+                Error::Input { message, .. } => at_key("design_speed_kmh", message),
+                other => other,
+            };
+            let q = typed.speed("design speed").map_err(key_error)?;
+            if !(q.typed.is_finite() && q.typed > 0.0) {
+                return Err(at_key(
+                    "design_speed_kmh",
+                    format!(
+                        "{} {} is not allowed; it must be greater than 0 {}",
+                        crate::error::num(q.typed),
+                        q.unit,
+                        q.unit
+                    ),
+                ));
+            }
+            Some(if q.unit == "km/h" {
+                q.typed
+            } else {
+                crate::model::scenario::tidy(crate::model::scenario::mps_to_kmh(q.si))
+            })
+        }
+        None => None,
+    };
     Ok(BumpPreset {
         name: file.name,
         description: file.description,
         source: file.source,
-        design_speed_kmh: file.design_speed_kmh,
+        design_speed_kmh,
         bump,
     })
 }

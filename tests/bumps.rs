@@ -359,3 +359,52 @@ fn every_preset_runs_for_every_vehicle_with_and_without_enveloping() {
         }
     }
 }
+
+#[test]
+fn a_bump_file_takes_lengths_and_speeds_with_units_and_refuses_in_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("hump.toml");
+    let file = |keys: &str| {
+        format!(
+            "name = \"us-hump\"\ndescription = \"12 ft hump\"\nsource = \"ITE\"\nshape = \"parabolic\"\n{keys}"
+        )
+    };
+    std::fs::write(
+        &path,
+        file("length_m = \"12ft\"\nheight_m = \"3in\"\ndesign_speed_kmh = \"20mph\"\n"),
+    )
+    .unwrap();
+    let preset = bumps::load_bump_file(&path).unwrap();
+    assert!((preset.bump.length_m() - 3.6576).abs() < 1e-12);
+    assert!((preset.bump.height_m() - 0.0762).abs() < 1e-12);
+    assert_eq!(preset.design_speed_kmh, Some(32.18688));
+    // Plain numbers keep their keys' units.
+    std::fs::write(
+        &path,
+        file("length_m = 3.6576\nheight_m = 0.0762\ndesign_speed_kmh = 30\n"),
+    )
+    .unwrap();
+    assert_eq!(
+        bumps::load_bump_file(&path).unwrap().design_speed_kmh,
+        Some(30.0)
+    );
+    // Out of range in the unit typed, at its key.
+    std::fs::write(&path, file("length_m = \"700ft\"\nheight_m = \"3in\"\n")).unwrap();
+    let message = bumps::load_bump_file(&path).unwrap_err().to_string();
+    assert!(
+        message.ends_with(
+            ":5: key `length_m`: 700 ft is not allowed; it must be from 0.164042 ft to 656.168 ft"
+        ),
+        "{message}"
+    );
+    std::fs::write(
+        &path,
+        file("length_m = \"12 parsecs\"\nheight_m = \"3in\"\n"),
+    )
+    .unwrap();
+    let message = bumps::load_bump_file(&path).unwrap_err().to_string();
+    assert!(
+        message.contains("key `length_m`: `12 parsecs` is not a length"),
+        "{message}"
+    );
+}

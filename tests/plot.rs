@@ -121,7 +121,11 @@ fn a_compare_figure_has_one_curve_per_vehicle_and_signal() {
         .iter()
         .map(|v| outcome(v, 4.0, 0.06, 50.0))
         .collect();
-    let svg = parse(&figures::compare_figure(&outcomes));
+    let runs: Vec<_> = outcomes
+        .iter()
+        .map(|o| (&o.scenario, &o.response, &o.assessment))
+        .collect();
+    let svg = parse(&figures::compare_figure(&runs));
     assert_eq!(
         svg.curves(),
         4 * 4 + 4,

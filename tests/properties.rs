@@ -264,3 +264,28 @@ fn the_semicircle_is_accepted_and_its_edge_is_reported_vertical() {
     assert_eq!(geometry.max_slope(), bumpsim::model::road::VERTICAL_SLOPE);
     assert_eq!(geometry.max_slope_text(), "vertical");
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    /// A length or speed written in any unit reads back as typed (the same number and unit),
+    /// and its SI value written in any unit reads back to within rounding.
+    #[test]
+    fn quantities_round_trip_through_their_text(
+        value in -1e6f64..1e6,
+        length_unit in prop::sample::select(vec!["in", "ft", "mm", "cm", "m"]),
+        speed_unit in prop::sample::select(vec!["km/h", "m/s", "mph"]),
+    ) {
+        use bumpsim::units::{format_in, parse_length, parse_speed};
+        let length = parse_length("length", &format!("{value}{length_unit}")).unwrap();
+        prop_assert_eq!(length.unit, length_unit);
+        prop_assert_eq!(parse_length("length", &length.to_string()).unwrap(), length);
+        let back = parse_length("length", &format_in(length.si, length_unit)).unwrap();
+        prop_assert!((back.si - length.si).abs() <= 4.0 * f64::EPSILON * length.si.abs());
+        let speed = parse_speed("speed", &format!("{value}{speed_unit}")).unwrap();
+        prop_assert_eq!(speed.unit, speed_unit);
+        prop_assert_eq!(parse_speed("speed", &speed.to_string()).unwrap(), speed);
+        let back = parse_speed("speed", &format_in(speed.si, speed_unit)).unwrap();
+        prop_assert!((back.si - speed.si).abs() <= 4.0 * f64::EPSILON * speed.si.abs());
+    }
+}

@@ -18,10 +18,12 @@ use crate::model::vehicle::Vehicle;
 use crate::presets;
 use crate::units;
 
+use super::inputs::{self, PlotArgs, ProfileCsvArgs};
+
 const ABOUT: &str = "Predicts what a speed bump does to a vehicle: a circular bump from its length and height (or a parabolic, cosine, flat-top or measured one), a 4-degree-of-freedom half-car model (bounce, pitch, front and rear wheel), and the paper's vehicle categories A, C, D and E.";
 
 const AFTER_HELP: &str = "\
-Units: plain lengths are metres and plain speeds km/h; suffixes mm, cm, m and km/h, m/s, mph are accepted (--height 6cm, --speed 13.9m/s).
+Units: plain lengths are metres and plain speeds km/h; suffixes mm, cm, m, in, ft and km/h, m/s, mph are accepted (--height 3in, --length 12ft, --speed 20mph); a range takes one unit for all its parts (--speed 10:40:5mph).
 
 Examples:
   bumpsim                                   open the terminal UI on the default scenario
@@ -208,9 +210,12 @@ pub struct ScenarioArgs {
     /// How the flat-top ramps rise; rounded ramps are halves of the hump of that family; default straight.
     #[arg(long, value_enum, value_name = "RAMP")]
     pub ramp_shape: Option<RampArg>,
-    /// CSV file of x,height pairs in metres (x increasing, first and last height 0) for --shape profile.
+    /// CSV file of x,height pairs in metres (x increasing, first and last height 0) for --shape profile; `,`, `;` or tab separated, decimal commas, a header line, extra columns and a unit in the column names are read (see the --profile-* options).
     #[arg(long, value_name = "FILE")]
     pub profile_file: Option<std::path::PathBuf>,
+    /// How to read --profile-file.
+    #[command(flatten)]
+    pub csv: ProfileCsvArgs,
     /// See the road through the tyre: a rigid circle of the vehicle's tyre_radius_m (default 0.30 m) rolling over the bump, instead of the paper's point contact.
     #[arg(long)]
     pub enveloping: bool,
@@ -277,6 +282,8 @@ pub struct ValidateArgs {
     /// Output: a readable table with the summary, a JSON report, or one CSV row per case.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    #[command(flatten)]
+    pub export: PlotArgs,
 }
 
 /// `bumpsim run`.
@@ -290,6 +297,8 @@ pub struct RunArgs {
     /// Output: a readable table, a JSON report, or the time series as CSV.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    #[command(flatten)]
+    pub export: PlotArgs,
 }
 
 /// `bumpsim compare`.
@@ -308,6 +317,11 @@ pub struct CompareArgs {
     /// Output: the Table 2 layout, a JSON array of run reports, or one CSV row per vehicle.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    #[command(flatten)]
+    pub export: PlotArgs,
+    /// Also write the time series of every vehicle side by side to FILE as CSV: t_s, then per vehicle its four signals, tyre loads, body and wheel displacements and the road under each wheel (columns in docs/machine-interface.md); an existing file is replaced.
+    #[arg(long, value_name = "FILE.csv")]
+    pub csv: Option<std::path::PathBuf>,
 }
 
 /// `bumpsim bumps`.
@@ -356,7 +370,7 @@ impl ScenarioArgs {
                 .iter()
                 .find(|(_, given)| *given)
                 .map(|&(key, _)| flag(key));
-            if let Some(flag) = shape_given.or(input_given) {
+            if let Some(flag) = shape_given.or(input_given).or(self.csv.first_given()) {
                 return Err(Error::input(
                     "bump",
                     format!("--bump sets the whole bump; drop {flag} (or drop --bump)"),
@@ -384,6 +398,14 @@ impl ScenarioArgs {
                 ));
             }
         }
+        if let Some(flag) = self.csv.first_given()
+            && shape != Shape::Profile
+        {
+            return Err(Error::input(
+                flag.trim_start_matches('-').replace('-', " "),
+                format!("{flag} applies to --profile-file only"),
+            ));
+        }
         if shape == Shape::Profile {
             let path = self.profile_file.as_deref().ok_or_else(|| {
                 Error::input(
@@ -391,7 +413,8 @@ impl ScenarioArgs {
                     "--shape profile needs --profile-file FILE (a CSV of x,height pairs in metres)",
                 )
             })?;
-            return bumps::load_profile_csv(path);
+            let read = bumps::load_profile_csv_with(path, &self.csv.options()?)?;
+            return Ok(Bump::profile_table(read.table));
         }
         let mut values: Vec<(InputKey, InputValue)> = Vec::new();
         for (key, text) in [
@@ -402,7 +425,10 @@ impl ScenarioArgs {
         ] {
             if let Some(text) = text {
                 let field = shape.input(key).map_or(key.as_str(), |input| input.field);
-                values.push((key, InputValue::Length(units::parse_length_m(field, text)?)));
+                values.push((
+                    key,
+                    InputValue::Length(inputs::shape_length(shape, key, field, text)?),
+                ));
             }
         }
         if let Some(ramp) = self.ramp_shape {
@@ -412,6 +438,25 @@ impl ScenarioArgs {
             ));
         }
         Bump::from_inputs(shape, &values)
+    }
+
+    /// What the profile reader assumed to read `--profile-file`, one sentence each, prefixed
+    /// with the file's name (empty without a profile file, or for a plain one).
+    pub fn profile_notes(&self) -> Vec<String> {
+        let (None, Some(path)) = (&self.bump, &self.profile_file) else {
+            return Vec::new();
+        };
+        let Ok(options) = self.csv.options() else {
+            return Vec::new();
+        };
+        match bumps::load_profile_csv_with(path, &options) {
+            Ok(read) => read
+                .assumed
+                .iter()
+                .map(|a| format!("{}: read with {a}", path.display()))
+                .collect(),
+            Err(_) => Vec::new(),
+        }
     }
 
     /// The scenario for one vehicle; every value is parsed and checked.
@@ -433,7 +478,7 @@ impl ScenarioArgs {
         let mut vehicle = presets::resolve_vehicle(vehicle_spec)?;
         apply_overrides(&mut vehicle, &self.model.overrides)?;
         let bump = self.bump()?;
-        let speed_mps = units::parse_speed_mps("speed", &self.speed)?;
+        let speed_mps = inputs::speed_mps("speed", &self.speed)?;
         Scenario::validate_speed(speed_mps)?;
         let mut scenario = Scenario::new(vehicle, bump, self.profile_mode()?, 0.0);
         scenario.speed_mps = speed_mps;
@@ -556,6 +601,8 @@ pub struct SweepArgs {
     /// Output: a readable table, a JSON object with one row per point, or CSV.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    #[command(flatten)]
+    pub export: PlotArgs,
 }
 
 /// `bumpsim sensitivity`.
@@ -580,6 +627,8 @@ pub struct SensitivityArgs {
     /// Output: a readable table, a JSON object, or CSV (one row per input).
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    #[command(flatten)]
+    pub export: PlotArgs,
 }
 
 /// One of the four peaks.
@@ -630,7 +679,8 @@ pub(crate) fn split_range(args: &ScenarioArgs) -> Result<(ScenarioArgs, SweepVar
         }
     };
     let text = range_text(args, variable);
-    let parts: Vec<&str> = text.split(':').collect();
+    let parts = inputs::range_parts(variable.name(), text)?;
+    let parts: Vec<&str> = parts.iter().map(String::as_str).collect();
     let [start, stop, step] = parts.as_slice() else {
         return Err(Error::input(
             variable.name(),
@@ -734,6 +784,8 @@ pub struct CheckArgs {
     /// Output: a readable report or one JSON document. Exit status 0 when every check passes, 1 when one fails.
     #[arg(long, value_enum, default_value_t = CheckFormat::Table)]
     pub format: CheckFormat,
+    #[command(flatten)]
+    pub export: PlotArgs,
 }
 
 /// Output formats of `bumpsim check`.

@@ -20,6 +20,16 @@ use crate::report::sweep::StreamError;
 use crate::report::types::{CheckReport, RunReport, ValidationJson};
 use crate::units;
 
+use super::inputs;
+use crate::plot::figures;
+
+/// Says on stderr what the profile reader assumed about `--profile-file`.
+fn note_profile(args: &ScenarioArgs) {
+    for note in args.profile_notes() {
+        eprintln!("bumpsim: note: {note}");
+    }
+}
+
 /// What a command prints.
 pub(super) enum Output {
     Text(String),
@@ -38,11 +48,15 @@ pub(super) fn run(args: &RunArgs) -> Result<Output> {
         scenario: args.scenario.scenario(&args.vehicle)?,
         lowpass_hz: args.scenario.lowpass_hz()?,
     };
+    note_profile(&args.scenario);
+    inputs::warn_resolution(&[&run.scenario]);
+    let outcome = run.run(&mut Simulator::new())?;
+    args.export.write(|| figures::run_figure(&outcome))?;
     let RunOutcome {
         scenario,
         response,
         assessment,
-    } = run.run(&mut Simulator::new())?;
+    } = outcome;
     Ok(Output::Text(match args.format {
         Format::Table => {
             let mut text = report::table::run(&scenario, &response);
@@ -66,6 +80,8 @@ pub(super) fn compare(args: &CompareArgs) -> Result<Output> {
         .iter()
         .map(|spec| args.scenario.scenario(spec))
         .collect::<Result<Vec<_>>>()?;
+    note_profile(&args.scenario);
+    inputs::warn_resolution(&scenarios.iter().collect::<Vec<_>>());
     let (mut units, mut samples) = (0.0, 0);
     for scenario in &scenarios {
         units += batch::work_units(scenario, lowpass_hz)?;
@@ -98,6 +114,17 @@ pub(super) fn compare(args: &CompareArgs) -> Result<Output> {
         results.push((scenario, response));
         assessments.push(assessment);
     }
+    let runs: Vec<(&Scenario, &Response, &Assessment)> = results
+        .iter()
+        .zip(&assessments)
+        .map(|((s, r), a)| (s, r, a))
+        .collect();
+    args.export.write(|| figures::compare_figure(&runs))?;
+    if let Some(path) = &args.csv {
+        let text = report::csv::compare_series(&runs)?;
+        save_replacing(path, &text)?;
+    }
+    drop(runs);
     // Each response is held once (they can be long): moved, not copied, into what a format needs.
     let assessed = |results: Vec<(Scenario, Response)>| -> Vec<(Scenario, Response, Assessment)> {
         results
@@ -165,10 +192,83 @@ pub(super) fn sweep(args: &SweepArgs) -> Result<Output> {
             variable.name()
         ),
     )?;
+    note_profile(&args.scenario);
+    inputs::warn_resolution(&plan.bases.iter().collect::<Vec<_>>());
+    if args.export.plot.is_some() {
+        let figure = sweep_figure(&plan)?;
+        args.export.write(|| figure)?;
+    }
     let format = args.format;
     Ok(Output::Stream(Box::new(move |out| {
         write_sweep(&plan, format, out)
     })))
+}
+
+/// The sweep's figure: every point run and assessed (on every core), for its peaks and for the
+/// first value at which each safety criterion fails.
+fn sweep_figure(plan: &batch::SweepPlan) -> Result<crate::plot::Figure> {
+    use crate::model::studies::sweep::{self as sweep_study, SweepPoint};
+    use rayon::prelude::*;
+    let mut vehicles = Vec::new();
+    let mut crossings = Vec::new();
+    for base in &plan.bases {
+        let cases = sweep_study::scenarios(base, plan.variable, &plan.values)?;
+        let runs = cases
+            .into_par_iter()
+            .map_init(Simulator::new, |simulator, case| {
+                let outcome = Run {
+                    scenario: case.scenario,
+                    lowpass_hz: plan.lowpass_hz,
+                }
+                .run(simulator)?;
+                Ok((case.value, outcome))
+            })
+            .collect::<Vec<Result<_>>>()
+            .into_iter()
+            .collect::<Result<Vec<_>>>()?;
+        let name = base.vehicle.name.clone();
+        crossings.extend(figures::crossings_from_safety(
+            &name,
+            &runs
+                .iter()
+                .map(|(v, o)| (*v, &o.assessment.safety))
+                .collect::<Vec<_>>(),
+        ));
+        let points = runs
+            .iter()
+            .map(|(value, o)| SweepPoint {
+                value: *value,
+                peaks: o.response.peaks,
+            })
+            .collect();
+        vehicles.push((name, points));
+    }
+    let base = &plan.bases[0];
+    let title = format!(
+        "peaks against {} over {}",
+        plan.variable.name(),
+        report::describe_bump(&base.bump, base.profile)
+    );
+    Ok(figures::sweep_figure(
+        &title,
+        plan.variable,
+        &vehicles,
+        &crossings,
+    ))
+}
+
+/// Writes a file the user named, replacing one of that name.
+fn save_replacing(path: &std::path::Path, text: &str) -> Result<()> {
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => std::path::Path::new("."),
+    };
+    let name = path
+        .file_name()
+        .and_then(|n| n.to_str())
+        .ok_or_else(|| Error::input("csv", format!("`{}` is not a file name", path.display())))?;
+    let _ = crate::files::save(dir, name, text, crate::files::IfExists::Replace)?;
+    Ok(())
 }
 
 /// Writes a sweep as it is computed, a chunk of rows at a time, with its progress on stderr.
@@ -225,6 +325,16 @@ pub(super) fn sensitivity(args: &SensitivityArgs) -> Result<Output> {
     drop(progress);
     crate::finite::ensure_finite("the sensitivity analysis", &analysis)?;
     let signal = args.sort_by.signal();
+    note_profile(&args.scenario);
+    args.export.write(|| {
+        let title = format!(
+            "sensitivity of {} over {} at {} km/h",
+            scenario.vehicle.name,
+            report::describe_bump(&scenario.bump, scenario.profile),
+            report::trim_float(scenario.speed_kmh())
+        );
+        figures::sensitivity_figure(&title, &analysis, signal)
+    })?;
     Ok(Output::Text(match args.format {
         Format::Table => {
             report::sweep::sensitivity_table(&scenario, &analysis, signal)
@@ -253,6 +363,7 @@ pub(super) fn validate(args: &ValidateArgs) -> Result<Output> {
     let options = args.model.options()?;
     let report = validation::evaluate(&table.rows, &vehicle, &options, &mut Simulator::new())?;
     report.check_finite()?;
+    args.export.write(|| figures::validate_figure(&report))?;
     Ok(Output::Text(match args.format {
         Format::Table => report::validation::table(&table, &report),
         Format::Json => report::json::to_text(&ValidationJson::new(&table, &report)),
@@ -262,9 +373,9 @@ pub(super) fn validate(args: &ValidateArgs) -> Result<Output> {
 
 pub(super) fn check(args: &CheckArgs) -> Result<Output> {
     let speed_kmh = |field: &str, text: &str| -> Result<f64> {
-        Ok(crate::model::scenario::mps_to_kmh(units::parse_speed_mps(
-            field, text,
-        )?))
+        Ok(crate::model::scenario::tidy(
+            crate::model::scenario::mps_to_kmh(inputs::speed_mps(field, text)?),
+        ))
     };
     let design_speed_kmh = speed_kmh("design-speed", &args.design_speed)?;
     let mut criteria = DesignCriteria::new(design_speed_kmh);
@@ -293,6 +404,7 @@ pub(super) fn check(args: &CheckArgs) -> Result<Output> {
         plateau_length: None,
         ramp_shape: None,
         profile_file: None,
+        csv: inputs::ProfileCsvArgs::default(),
         enveloping: false,
         speed: args.design_speed.clone(),
         model: ModelArgs {
@@ -348,6 +460,15 @@ pub(super) fn check(args: &CheckArgs) -> Result<Output> {
     crate::finite::ensure_finite("the design check", &checks)?;
     let passed = checks.iter().all(|c| c.passes());
     let (bump, profile) = (scenarios[0].bump.clone(), scenarios[0].profile);
+    args.export.write(|| {
+        let title = format!(
+            "design check of {}, design speed {} km/h, legal speed {} km/h",
+            report::describe_bump(&bump, profile),
+            report::trim_float(criteria.design_speed_kmh),
+            report::trim_float(criteria.legal_speed_kmh)
+        );
+        figures::check_figure(&title, &criteria, criteria.discomfort_limit_mps2, &checks)
+    })?;
     let text = match args.format {
         CheckFormat::Table => report::check::table(&bump, profile, &criteria, &checks),
         CheckFormat::Json => {

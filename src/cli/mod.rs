@@ -4,8 +4,10 @@
 
 mod args;
 mod commands;
+mod inputs;
 
 pub use args::*;
+pub use inputs::{PlotArgs, ProfileCsvArgs, YesNo};
 
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;

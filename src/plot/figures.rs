@@ -1,7 +1,10 @@
 //! The figure of each command, built from the results its table prints.
 
+use crate::model::assess::Assessment;
 use crate::model::halfcar::Signal;
+use crate::model::response::Response;
 use crate::model::safety::Safety;
+use crate::model::scenario::Scenario;
 use crate::model::studies::check::{DesignCriteria, VehicleCheck};
 use crate::model::studies::run::RunOutcome;
 use crate::model::studies::sensitivity::Sensitivity;
@@ -164,11 +167,10 @@ fn round_to(value: f64, digits: i32) -> f64 {
 
 /// `bumpsim compare`: the four signals of several vehicles over the same bump, one colour per
 /// vehicle, the road under the first vehicle's wheels, each vehicle's verdict in the caption.
-pub fn compare_figure(outcomes: &[RunOutcome]) -> Figure {
-    let Some(first) = outcomes.first() else {
+pub fn compare_figure(outcomes: &[(&Scenario, &Response, &Assessment)]) -> Figure {
+    let Some(&(first_scenario, r0, _)) = outcomes.first() else {
         return Figure::default();
     };
-    let r0 = &first.response;
     let road = |values: &[f64], label: &str| {
         Series::line(
             label,
@@ -184,14 +186,13 @@ pub fn compare_figure(outcomes: &[RunOutcome]) -> Figure {
         .map(|signal| {
             let series = outcomes
                 .iter()
-                .map(|o| {
-                    let r = &o.response;
+                .map(|&(s, r, _)| {
                     let values = r.signal(signal);
                     let (scale, unit) = shown(signal);
                     Series::line(
                         format!(
                             "{} (peak {} {unit})",
-                            o.scenario.vehicle.name,
+                            s.vehicle.name,
                             trim_float(round_to(r.peaks.of(signal).value * scale, 4))
                         ),
                         r.t_s
@@ -202,7 +203,7 @@ pub fn compare_figure(outcomes: &[RunOutcome]) -> Figure {
                     )
                 })
                 .collect();
-            let name = &first.scenario.vehicle.name;
+            let name = &first_scenario.vehicle.name;
             let secondary = match signal {
                 Signal::RearCompression => {
                     vec![road(
@@ -226,7 +227,7 @@ pub fn compare_figure(outcomes: &[RunOutcome]) -> Figure {
             }
         })
         .collect();
-    let s = &first.scenario;
+    let s = first_scenario;
     Figure {
         title: format!(
             "{} at {} km/h",
@@ -237,8 +238,8 @@ pub fn compare_figure(outcomes: &[RunOutcome]) -> Figure {
         panels,
         caption: outcomes
             .iter()
-            .map(|o| {
-                let safety = &o.assessment.safety;
+            .map(|&(s, _, a)| {
+                let safety = &a.safety;
                 let verdict = if safety.warnings().is_empty() {
                     "stays on the road and within its travel".to_string()
                 } else {
@@ -254,10 +255,7 @@ pub fn compare_figure(outcomes: &[RunOutcome]) -> Figure {
                     }
                     what.join(", ")
                 };
-                format!(
-                    "{}: {verdict}; comfort {}",
-                    o.scenario.vehicle.name, o.assessment.comfort.band
-                )
+                format!("{}: {verdict}; comfort {}", s.vehicle.name, a.comfort.band)
             })
             .collect(),
     }

@@ -95,7 +95,7 @@ const TITLE_PX: u32 = 40;
 const CAPTION_LINE_PX: u32 = 20;
 
 /// Curve colours, told apart in print and by colour-blind readers (Okabe–Ito).
-const PALETTE: [RGBColor; 7] = [
+const PALETTE: [RGBColor; 10] = [
     RGBColor(0, 114, 178),
     RGBColor(213, 94, 0),
     RGBColor(0, 158, 115),
@@ -103,6 +103,9 @@ const PALETTE: [RGBColor; 7] = [
     RGBColor(230, 159, 0),
     RGBColor(86, 180, 233),
     RGBColor(0, 0, 0),
+    RGBColor(120, 60, 150),
+    RGBColor(140, 90, 40),
+    RGBColor(100, 100, 100),
 ];
 const ROAD: RGBColor = RGBColor(150, 150, 150);
 const MARK: RGBColor = RGBColor(120, 120, 120);
@@ -116,7 +119,7 @@ fn finite(points: &[(f64, f64)]) -> impl Iterator<Item = (f64, f64)> + '_ {
 }
 
 /// Curves drawn with more points than this are thinned to it.
-const MAX_DRAWN_POINTS: usize = 4 * WIDTH_PX as usize;
+const MAX_DRAWN_POINTS: usize = 2 * WIDTH_PX as usize;
 
 /// The points of a curve as drawn: all of them when there are few, else in each of
 /// `MAX_DRAWN_POINTS / 4` stretches of equal count the first, the lowest, the highest and the
@@ -175,18 +178,17 @@ fn draw_error(e: impl std::fmt::Display) -> Error {
 }
 
 /// Characters of caption on one line of a figure [`WIDTH_PX`] wide.
-const CAPTION_CHARS: usize = 120;
+const CAPTION_CHARS: usize = 115;
+/// Characters of title on one line.
+const TITLE_CHARS: usize = 85;
 
-/// Caption lines broken at spaces to at most [`CAPTION_CHARS`] characters, continuations
-/// indented.
-fn wrapped(lines: &[String]) -> Vec<String> {
+/// Lines broken at spaces to at most `width` characters, continuations indented.
+fn wrapped(lines: &[String], width: usize) -> Vec<String> {
     let mut out = Vec::new();
     for line in lines {
         let mut current = String::new();
         for word in line.split(' ') {
-            if !current.is_empty()
-                && current.chars().count() + 1 + word.chars().count() > CAPTION_CHARS
-            {
+            if !current.is_empty() && current.chars().count() + 1 + word.chars().count() > width {
                 out.push(std::mem::take(&mut current));
                 current.push_str("    ");
             } else if !current.is_empty() && !current.ends_with("    ") {
@@ -202,20 +204,23 @@ fn wrapped(lines: &[String]) -> Vec<String> {
 /// The figure as an SVG document.
 pub fn render_svg(figure: &Figure) -> Result<String> {
     let panels = figure.panels.len().max(1) as u32;
-    let caption = wrapped(&figure.caption);
+    let caption = wrapped(&figure.caption, CAPTION_CHARS);
+    let title = wrapped(std::slice::from_ref(&figure.title), TITLE_CHARS);
     let caption_px = CAPTION_LINE_PX * caption.len() as u32 + 10;
-    let height = TITLE_PX + PANEL_HEIGHT_PX * panels + caption_px;
+    let height = TITLE_PX * title.len() as u32 + PANEL_HEIGHT_PX * panels + caption_px;
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, (WIDTH_PX, height)).into_drawing_area();
         root.fill(&WHITE).map_err(draw_error)?;
-        let (top, rest) = root.split_vertically(TITLE_PX);
-        top.draw(&Text::new(
-            figure.title.clone(),
-            (12, 12),
-            ("sans-serif", 20).into_font().color(&BLACK),
-        ))
-        .map_err(draw_error)?;
+        let (top, rest) = root.split_vertically(TITLE_PX * title.len() as u32);
+        for (i, line) in title.iter().enumerate() {
+            top.draw(&Text::new(
+                line.clone(),
+                (12, 10 + TITLE_PX as i32 * i as i32),
+                ("sans-serif", 20).into_font().color(&BLACK),
+            ))
+            .map_err(draw_error)?;
+        }
         let (charts, bottom) = rest.split_vertically(PANEL_HEIGHT_PX * panels);
         let areas = charts.split_evenly((panels as usize, 1));
         let x_range = padded(
@@ -334,7 +339,7 @@ fn draw_panel(
         }
     }
     let (y0, y1) = (y_range.start, y_range.end);
-    for mark in &panel.marks {
+    for (i, mark) in panel.marks.iter().enumerate() {
         if !mark.x.is_finite() {
             continue;
         }
@@ -347,7 +352,8 @@ fn draw_panel(
         chart
             .draw_series(std::iter::once(Text::new(
                 mark.label.clone(),
-                (mark.x, y1),
+                // Staggered, so that the labels of marks close together stay legible.
+                (mark.x, y1 - (y1 - y0) * 0.07 * (i % 4) as f64),
                 ("sans-serif", 12).into_font().color(&MARK),
             )))
             .map_err(draw_error)?;

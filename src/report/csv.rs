@@ -30,6 +30,112 @@ pub fn series(response: &Response) -> String {
     out
 }
 
+/// The per-vehicle columns of `bumpsim compare --csv FILE`, each prefixed with the vehicle's
+/// name and a dot (`C.vertical_acceleration_mps2`), after the time column `t_s`.
+pub const COMPARE_SERIES_COLUMNS: [&str; 11] = [
+    "vertical_acceleration_mps2",
+    "pitch_deg",
+    "front_compression_m",
+    "rear_compression_m",
+    "front_tyre_load_n",
+    "rear_tyre_load_n",
+    "bounce_m",
+    "front_wheel_m",
+    "rear_wheel_m",
+    "road_front_m",
+    "road_rear_m",
+];
+
+/// The time series of several vehicles over one bump, side by side: `t_s`, then for each
+/// vehicle, in order, the columns of [`COMPARE_SERIES_COLUMNS`]. The runs must share their
+/// time step (they do unless enveloping with different tyre radii changes the road); a
+/// shorter run (a shorter wheelbase ends sooner) leaves its cells empty after its last sample.
+/// Two vehicles of the same name are told apart as `C`, `C#2`.
+pub fn compare_series(
+    runs: &[(&Scenario, &Response, &crate::model::assess::Assessment)],
+) -> crate::error::Result<String> {
+    let Some((_, first, _)) = runs.first() else {
+        return Ok(String::new());
+    };
+    if let Some((s, r, _)) = runs
+        .iter()
+        .find(|(_, r, _)| r.time_step_s != first.time_step_s)
+    {
+        return Err(crate::error::Error::input(
+            "csv",
+            format!(
+                "{} runs at a time step of {} ms and {} at {} ms, so their samples do not line up; give one with --time-step",
+                runs[0].0.vehicle.name,
+                crate::error::num(first.time_step_s * 1e3),
+                s.vehicle.name,
+                crate::error::num(r.time_step_s * 1e3)
+            ),
+        ));
+    }
+    let mut names: Vec<String> = Vec::new();
+    for (s, _, _) in runs {
+        let base = s.vehicle.name.clone();
+        let mut name = base.clone();
+        let mut n = 1;
+        while names.contains(&name) {
+            n += 1;
+            name = format!("{base}#{n}");
+        }
+        names.push(name);
+    }
+    let longest = runs.iter().map(|(_, r, _)| r.len()).max().unwrap_or(0);
+    let t_s = &runs
+        .iter()
+        .find(|(_, r, _)| r.len() == longest)
+        .map_or(first, |(_, r, _)| r)
+        .t_s;
+    let mut out = String::with_capacity(longest * runs.len() * 200);
+    out.push_str("t_s");
+    for name in &names {
+        for column in COMPARE_SERIES_COLUMNS {
+            out.push(',');
+            out.push_str(&csv_text(&format!("{name}.{column}")));
+        }
+    }
+    out.push('\n');
+    let arms: Vec<[f64; 2]> = runs
+        .iter()
+        .map(|(s, _, _)| {
+            let [f, r] = crate::model::tyre::tyre_axles(&s.vehicle);
+            let to_rad = std::f64::consts::PI / 180.0;
+            [f.arm_m * to_rad, r.arm_m * to_rad]
+        })
+        .collect();
+    for (k, t) in t_s.iter().enumerate().take(longest) {
+        let _ = write!(out, "{t}");
+        for ((_, r, a), arm) in runs.iter().zip(&arms) {
+            if k >= r.len() {
+                out.push_str(&",".repeat(COMPARE_SERIES_COLUMNS.len()));
+                continue;
+            }
+            let body = r.bounce_m[k];
+            let pitch = r.pitch_deg[k];
+            let _ = write!(
+                out,
+                ",{},{},{},{},{},{},{},{},{},{},{}",
+                r.vertical_acceleration_mps2[k],
+                pitch,
+                r.front_compression_m[k],
+                r.rear_compression_m[k],
+                a.front_tyre_load_n[k],
+                a.rear_tyre_load_n[k],
+                body,
+                r.front_compression_m[k] + body + arm[0] * pitch,
+                r.rear_compression_m[k] + body + arm[1] * pitch,
+                r.road_front_m[k],
+                r.road_rear_m[k],
+            );
+        }
+        out.push('\n');
+    }
+    Ok(out)
+}
+
 /// Columns of `bumpsim compare --format csv`.
 pub const PEAKS_HEADER: &str = "vehicle,length_m,height_m,speed_kmh,vertical_acceleration_mps2,pitch_deg,front_compression_m,rear_compression_m,peak_count,settling_time_s,paper_vertical_acceleration_mps2,paper_pitch_deg,paper_front_compression_m,paper_rear_compression_m";
 
@@ -82,5 +188,70 @@ pub fn csv_text(text: &str) -> String {
         format!("\"{}\"", text.replace('"', "\"\""))
     } else {
         text.to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::road::{Bump, ProfileMode};
+    use crate::presets;
+
+    #[test]
+    fn the_compare_series_lines_up_the_vehicles_and_places_the_wheels_where_the_loads_say() {
+        let runs: Vec<_> = ["A", "D", "A"]
+            .iter()
+            .map(|v| {
+                let s = Scenario::new(
+                    presets::vehicle(v).unwrap(),
+                    Bump::Circular {
+                        length_m: 0.9,
+                        height_m: 0.1,
+                    },
+                    ProfileMode::Exact,
+                    30.0,
+                );
+                let r = crate::simulate(&s).unwrap();
+                let a = crate::assess(&s.vehicle, &r);
+                (s, r, a)
+            })
+            .collect();
+        let refs: Vec<_> = runs.iter().map(|(s, r, a)| (s, r, a)).collect();
+        let text = compare_series(&refs).unwrap();
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        assert_eq!(header.len(), 1 + 3 * COMPARE_SERIES_COLUMNS.len());
+        assert_eq!(header[1], "A.vertical_acceleration_mps2");
+        assert_eq!(header[12], "D.vertical_acceleration_mps2");
+        assert_eq!(header[23], "A#2.vertical_acceleration_mps2");
+        let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+        let longest = runs.iter().map(|(_, r, _)| r.len()).max().unwrap();
+        assert_eq!(rows.len(), longest);
+        // The wheel is where the tyre's deflection puts it: z_u = road − (F − F₀)/k₂.
+        let (s, r, _) = &runs[1];
+        let [front, rear] = crate::model::tyre::tyre_axles(&s.vehicle);
+        let col = |name: &str| {
+            header
+                .iter()
+                .position(|h| *h == format!("D.{name}"))
+                .unwrap()
+        };
+        for k in (0..r.len()).step_by(97) {
+            let cell = |name: &str| rows[k][col(name)].parse::<f64>().unwrap();
+            for (axle, wheel, load, road) in [
+                (front, "front_wheel_m", "front_tyre_load_n", "road_front_m"),
+                (rear, "rear_wheel_m", "rear_tyre_load_n", "road_rear_m"),
+            ] {
+                let from_load =
+                    cell(road) - (cell(load) - axle.static_load_n) / axle.tyre_stiffness_n_per_m;
+                assert!((cell(wheel) - from_load).abs() < 1e-12, "{k} {wheel}");
+            }
+            assert_eq!(rows[k][0].parse::<f64>().unwrap(), r.t_s[k]);
+        }
+        // A's run is shorter (shorter wheelbase): empty cells after its end.
+        let a_len = runs[0].1.len();
+        if a_len < longest {
+            assert_eq!(rows[a_len][1], "");
+        }
     }
 }
