@@ -398,7 +398,23 @@ pub fn sensitivity_figure(title: &str, sensitivity: &Sensitivity, sort_by: Signa
             }
         })
         .collect();
-    let caption = vec![format!(
+    let mut caption = Vec::new();
+    if let Some(top) = rows.first() {
+        let i = sort_by as usize;
+        let pct = |v: Option<[f64; 4]>| {
+            v.map_or("–".to_string(), |v| format!("{:+} %", round_to(v[i], 3)))
+        };
+        caption.push(format!(
+            "verdict: the {} is most sensitive to the {} ({} for −{} %, {} for +{} %)",
+            sort_by.peak_label(),
+            top.label,
+            pct(top.minus_pct),
+            trim_float(sensitivity.step * 100.0),
+            pct(top.plus_pct),
+            trim_float(sensitivity.step * 100.0)
+        ));
+    }
+    caption.push(format!(
         "inputs by influence on the {} (x = rank): {}",
         sort_by.peak_label(),
         rows.iter()
@@ -407,7 +423,7 @@ pub fn sensitivity_figure(title: &str, sensitivity: &Sensitivity, sort_by: Signa
             .map(|(k, r)| format!("{} {}", k + 1, r.label))
             .collect::<Vec<_>>()
             .join(", ")
-    )];
+    ));
     Figure {
         title: title.to_string(),
         x_label: "input, by rank of influence".to_string(),
