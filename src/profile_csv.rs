@@ -515,13 +515,28 @@ pub fn read_profile_csv(text: &str, path: &Path, options: &CsvOptions) -> Result
                     ));
                 }
                 (None, Some((line, col, field))) if separator == Separator::Comma => {
+                    // A group of three digits after the comma reads as a thousands separator too.
+                    let thousands = field
+                        .rsplit(',')
+                        .next()
+                        .is_some_and(|g| g.len() == 3 && g.bytes().all(|b| b.is_ascii_digit()));
+                    let reading = if thousands {
+                        format!(
+                            "could be {} or {}",
+                            field.replace(',', "."),
+                            field.replace(',', "")
+                        )
+                    } else {
+                        format!(
+                            "has a comma (a decimal comma, {}?)",
+                            field.replace(',', ".")
+                        )
+                    };
                     return Err(at(
                         Some(line),
                         format!(
-                            "column {}: `{field}` could be {} or {}; in a comma-separated file bumpsim does not guess: pass --profile-decimal comma if commas are decimal marks, or write the number without a thousands separator",
+                            "column {}: `{field}` {reading}; in a comma-separated file bumpsim does not guess: pass --profile-decimal comma if commas are decimal marks, or write the number without a thousands separator",
                             col + 1,
-                            field.replace(',', "."),
-                            field.replace(',', "")
                         ),
                     ));
                 }

@@ -253,7 +253,7 @@ fn profile_options_read_the_files_people_have_and_say_what_was_assumed() {
     assert_rejected(
         &["run", "--profile-file", &fixture("ambiguous-comma.csv")],
         &[
-            "ambiguous-comma.csv:3: column 1: `0,5` could be 0.5 or 05",
+            "ambiguous-comma.csv:3: column 1: `0,5` has a comma",
             "--profile-decimal comma",
         ],
     );

@@ -189,3 +189,31 @@ fn text_that_needs_escaping_stays_well_formed() {
     let svg = parse(&figure);
     assert!(svg.has("a < b & \"c\" > d"));
 }
+
+#[test]
+fn the_figure_in_the_docs_is_the_one_bumpsim_draws() {
+    // `bumpsim run --vehicle D --bump paper-10x90 --speed 30 --plot docs/figures/run-d-10x90-30.svg`
+    let scenario = Scenario::new(
+        presets::vehicle("D").unwrap(),
+        bumpsim::bumps::bump_preset("paper-10x90").unwrap().bump,
+        ProfileMode::Exact,
+        30.0,
+    );
+    let outcome = Run {
+        scenario,
+        lowpass_hz: None,
+    }
+    .run(&mut Simulator::new())
+    .unwrap();
+    let drawn = render_svg(&figures::run_figure(&outcome)).unwrap();
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/figures/run-d-10x90-30.svg");
+    if std::env::var_os("UPDATE_DOCS").is_some() && std::env::var_os("CI").is_none() {
+        std::fs::write(&path, &drawn).unwrap();
+    }
+    let committed = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        committed == drawn,
+        "docs/figures/run-d-10x90-30.svg is stale: rerun with UPDATE_DOCS=1"
+    );
+}

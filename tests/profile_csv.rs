@@ -139,7 +139,11 @@ fn a_number_that_reads_two_ways_is_refused_with_what_to_pass() {
     let message = refusal("ambiguous-comma.csv", &CsvOptions::default());
     assert_eq!(
         message,
-        "ambiguous-comma.csv:3: column 1: `0,5` could be 0.5 or 05; in a comma-separated file bumpsim does not guess: pass --profile-decimal comma if commas are decimal marks, or write the number without a thousands separator"
+        "ambiguous-comma.csv:3: column 1: `0,5` has a comma (a decimal comma, 0.5?); in a comma-separated file bumpsim does not guess: pass --profile-decimal comma if commas are decimal marks, or write the number without a thousands separator"
+    );
+    assert!(
+        refusal("thousands-or-decimal.csv", &CsvOptions::default())
+            .starts_with("thousands-or-decimal.csv:3: column 1: `1,234` could be 1.234 or 1234;")
     );
     let options = CsvOptions {
         decimal: Some(Decimal::Comma),
