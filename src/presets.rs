@@ -83,7 +83,19 @@ pub fn load_vehicle_file(path: &Path) -> Result<Vehicle> {
 /// Every key of the format is required and unknown keys are rejected, so a typo cannot
 /// silently leave a parameter at some other value.
 pub fn parse_vehicle(text: &str, path: &Path) -> Result<Vehicle> {
-    let vehicle: Vehicle = toml::from_str(text).map_err(|e| toml_error(text, path, &e))?;
+    let vehicle: Vehicle = match lengths_with_units(text, path)? {
+        // Lengths written with a unit (`wheelbase_m = "97in"`) are converted first; the file is
+        // then read from the converted table.
+        Some(table) => {
+            use serde::Deserialize;
+            Vehicle::deserialize(table).map_err(|e| Error::File {
+                path: path.to_path_buf(),
+                line: None,
+                message: e.message().trim().replace('\n', " "),
+            })?
+        }
+        None => toml::from_str(text).map_err(|e| toml_error(text, path, &e))?,
+    };
     vehicle.validate().map_err(|e| match e {
         Error::Input { field, message } => Error::File {
             path: path.to_path_buf(),
@@ -93,6 +105,41 @@ pub fn parse_vehicle(text: &str, path: &Path) -> Result<Vehicle> {
         other => other,
     })?;
     Ok(vehicle)
+}
+
+/// A vehicle file's table with every length key (`…_m`) written as text with a unit
+/// (`"97in"`, `"250mm"`) replaced by its value in metres; `None` when there is none, so that the
+/// file is read as it is (with the line of any error).
+fn lengths_with_units(text: &str, path: &Path) -> Result<Option<toml::Table>> {
+    let Ok(mut table) = toml::from_str::<toml::Table>(text) else {
+        return Ok(None);
+    };
+    let mut changed = false;
+    let mut convert = |table: &mut toml::Table, prefix: &str| -> Result<()> {
+        for (key, value) in table.iter_mut() {
+            if let (true, toml::Value::String(typed)) = (key.ends_with("_m"), &*value) {
+                let dotted = format!("{prefix}{key}");
+                let q = crate::units::parse_length(&dotted, typed).map_err(|e| match e {
+                    Error::Input { message, .. } => Error::File {
+                        path: path.to_path_buf(),
+                        line: line_of_key(text, &dotted),
+                        message: format!("key `{dotted}`: {message}"),
+                    },
+                    other => other,
+                })?;
+                *value = toml::Value::Float(q.si);
+                changed = true;
+            }
+        }
+        Ok(())
+    };
+    convert(&mut table, "")?;
+    for axle in ["front", "rear"] {
+        if let Some(toml::Value::Table(t)) = table.get_mut(axle) {
+            convert(t, &format!("{axle}."))?;
+        }
+    }
+    Ok(changed.then_some(table))
 }
 
 /// Turns a TOML or schema error into a one-line message with the file and line.

@@ -270,7 +270,7 @@ fn bad_input_is_one_line_naming_the_field_and_exit_status_2() {
     );
     assert_rejected(
         &["run", "--height", "-1cm"],
-        &["height", "from 0.001 m to 1 m"],
+        &["height: -1 cm is not allowed", "from 0.1 cm to 100 cm"],
     );
     assert_rejected(
         &["run", "--length", "0"],

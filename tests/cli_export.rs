@@ -368,3 +368,24 @@ fn a_user_step_that_under_resolves_a_profile_is_run_with_a_warning() {
         .unwrap();
     assert!(output.status.success() && output.stderr.is_empty());
 }
+
+#[test]
+fn a_vehicle_file_takes_lengths_with_units() {
+    let base = bumpsim::presets::vehicle_to_toml(&bumpsim::presets::vehicle("C").unwrap());
+    let text = base
+        .replace("wheelbase_m = 2.47", "wheelbase_m = \"97.24in\"")
+        .replace("bump_travel_m = 0.08", "bump_travel_m = \"80mm\"");
+    assert_ne!(text, base, "{base}");
+    let v = bumpsim::presets::parse_vehicle(&text, Path::new("c.toml")).unwrap();
+    assert!((v.wheelbase_m - 2.469_896).abs() < 1e-9);
+    assert!((v.front.bump_travel_m - 0.08).abs() < 1e-12);
+    let bad = base.replace("wheelbase_m = 2.47", "wheelbase_m = \"97 parsecs\"");
+    let message = bumpsim::presets::parse_vehicle(&bad, Path::new("c.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.starts_with("c.toml:")
+            && message.contains("key `wheelbase_m`: `97 parsecs` is not a length"),
+        "{message}"
+    );
+}
