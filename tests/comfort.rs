@@ -193,7 +193,9 @@ fn rms_vdv_mtvv_and_crest_factor_of_a_pure_sine_match_their_closed_forms() {
     assert!((c.weighted_rms_mps2 - rms).abs() < 1e-12 * rms);
     assert!((c.vdv - vdv).abs() < 1e-12 * vdv);
     assert!((c.crest_factor - SQRT_2).abs() < 1e-6);
-    assert!((c.duration_s - duration).abs() < 1e-12);
+    // The run's duration: from the first sample to the last, as the run itself reports it.
+    assert_eq!(c.duration_s, *t.last().unwrap());
+    assert!((c.duration_s - (duration - dt)).abs() < 1e-12);
     // 1.2 m/s² is "uncomfortable" in Annex C (0.8 to 1.6, above the 1 of the band below).
     assert_eq!(c.band.from, ComfortReaction::Uncomfortable);
     assert_eq!(c.band.to, ComfortReaction::Uncomfortable);

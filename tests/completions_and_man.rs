@@ -41,6 +41,7 @@ fn the_parser_has_the_subcommands_the_docs_name() {
             "validate",
             "bumps",
             "check",
+            "design",
             "completions",
             "man"
         ]

@@ -68,7 +68,7 @@ fn a_user_step_coarser_than_a_segment_needs_is_run_with_a_warning_naming_it() {
     assert_eq!(warning.segment.start_m, 2.0);
     assert_eq!(
         warning.to_string(),
-        "a time step of 1 ms under-resolves the profile's shortest segment (0.01 m long at x = 2 m, crossed in 0.72 ms); its corners fall between samples and the peaks they cause come out low: a time step of 0.03125 ms resolves it"
+        "a time step of 1 ms under-resolves the profile's shortest segment (0.01 m long at x = 2 m, crossed in 0.72 ms at 50 km/h); its corners fall between samples and the peaks they cause come out low: a time step of 0.03125 ms resolves it"
     );
     // The step it names resolves it, and a step that fine draws no warning.
     let named = scenario("C", spike(), 50.0, Some(warning.resolving_step_s));

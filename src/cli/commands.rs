@@ -193,7 +193,18 @@ pub(super) fn sweep(args: &SweepArgs) -> Result<Output> {
         ),
     )?;
     note_profile(&args.scenario);
-    inputs::warn_resolution(&plan.bases.iter().collect::<Vec<_>>());
+    // A step given by the user resolves the least at the sweep's end (the highest speed, the
+    // shortest bump): warn from there.
+    let ends = plan
+        .bases
+        .iter()
+        .filter_map(|base| {
+            let last = *plan.values.last()?;
+            crate::model::studies::sweep::case(base, plan.variable, last).ok()
+        })
+        .map(|case| case.scenario)
+        .collect::<Vec<_>>();
+    inputs::warn_resolution(&plan.bases.iter().chain(&ends).collect::<Vec<_>>());
     if args.export.plot.is_some() {
         let figure = sweep_figure(&plan)?;
         args.export.write(|| figure)?;

@@ -192,6 +192,7 @@ impl Scenario {
                         segment,
                         time_step_s: dt,
                         crossing_s: segment.length_m / v,
+                        speed_kmh: self.speed_kmh(),
                         resolving_step_s: automatic_step(segment_coarsest),
                     });
                 }
@@ -318,6 +319,8 @@ pub struct ResolutionWarning {
     pub time_step_s: f64,
     /// How long a wheel takes over the segment (s).
     pub crossing_s: f64,
+    /// At this speed (km/h).
+    pub speed_kmh: f64,
     /// The step the automatic choice would take for it (s).
     pub resolving_step_s: f64,
 }
@@ -326,11 +329,12 @@ impl std::fmt::Display for ResolutionWarning {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "a time step of {} ms under-resolves the profile's shortest segment ({} m long at x = {} m, crossed in {} ms); its corners fall between samples and the peaks they cause come out low: a time step of {} ms resolves it",
+            "a time step of {} ms under-resolves the profile's shortest segment ({} m long at x = {} m, crossed in {} ms at {} km/h); its corners fall between samples and the peaks they cause come out low: a time step of {} ms resolves it",
             num(self.time_step_s * 1e3),
             num(self.segment.length_m),
             num(self.segment.start_m),
             num(self.crossing_s * 1e3),
+            num(self.speed_kmh),
             num(self.resolving_step_s * 1e3)
         )
     }
