@@ -24,8 +24,9 @@ use serde::Deserialize;
 
 use crate::error::{Error, Result};
 use crate::model::road::{Bump, Lateral, Side};
-use crate::model::road::{InputKey, InputKind, InputValue, ProfileTable, RampShape, Shape};
+use crate::model::road::{InputKey, InputKind, InputValue, RampShape, Shape};
 use crate::presets::{line_of_key, toml_error};
+use crate::profile_csv::{CsvOptions, ProfileCsv, read_profile_csv};
 
 /// The built-in bump presets, in listing order, with the text of their files.
 pub const BUILTIN_BUMPS: &[(&str, &str)] = &[
@@ -187,12 +188,12 @@ struct BumpFile {
     name: String,
     description: String,
     source: String,
-    design_speed_kmh: Option<f64>,
+    design_speed_kmh: Option<Typed>,
     shape: String,
-    length_m: Option<f64>,
-    height_m: Option<f64>,
-    ramp_length_m: Option<f64>,
-    plateau_length_m: Option<f64>,
+    length_m: Option<Typed>,
+    height_m: Option<Typed>,
+    ramp_length_m: Option<Typed>,
+    plateau_length_m: Option<Typed>,
     ramp_shape: Option<String>,
     file: Option<String>,
     width: Option<String>,
@@ -201,13 +202,51 @@ struct BumpFile {
     side: Option<String>,
 }
 
+/// A length or speed in a bump file: a number in the key's unit (`height_m = 0.1`,
+/// `design_speed_kmh = 30`) or text with a unit (`height_m = "4in"`, `design_speed_kmh =
+/// "20mph"`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+enum Typed {
+    Number(f64),
+    Text(String),
+}
+
+impl Typed {
+    /// The length as typed; plain numbers are metres.
+    fn length(&self, field: &str) -> Result<crate::units::Quantity> {
+        match self {
+            &Typed::Number(v) => Ok(crate::units::Quantity {
+                si: v,
+                unit: "m",
+                factor: 1.0,
+                typed: v,
+            }),
+            Typed::Text(text) => crate::units::parse_length(field, text),
+        }
+    }
+
+    /// The speed as typed; plain numbers are km/h.
+    fn speed(&self, field: &str) -> Result<crate::units::Quantity> {
+        match self {
+            &Typed::Number(v) => Ok(crate::units::Quantity {
+                si: crate::model::scenario::kmh_to_mps(v),
+                unit: "km/h",
+                factor: crate::model::scenario::kmh_to_mps(1.0),
+                typed: v,
+            }),
+            Typed::Text(text) => crate::units::parse_speed(field, text),
+        }
+    }
+}
+
 impl BumpFile {
-    fn length(&self, key: InputKey) -> Option<f64> {
+    fn length(&self, key: InputKey) -> Option<&Typed> {
         match key {
-            InputKey::LengthM => self.length_m,
-            InputKey::HeightM => self.height_m,
-            InputKey::RampLengthM => self.ramp_length_m,
-            InputKey::PlateauLengthM => self.plateau_length_m,
+            InputKey::LengthM => self.length_m.as_ref(),
+            InputKey::HeightM => self.height_m.as_ref(),
+            InputKey::RampLengthM => self.ramp_length_m.as_ref(),
+            InputKey::PlateauLengthM => self.plateau_length_m.as_ref(),
             InputKey::RampShape | InputKey::File => None,
         }
     }
@@ -262,13 +301,19 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
     let mut values = Vec::new();
     for input in inputs {
         let value = match input.kind {
-            InputKind::Length { .. } => {
-                let v = file.length(input.key).ok_or_else(|| missing(input.key))?;
-                let v = input.check_length(v).map_err(|e| match e {
+            InputKind::Length { min_m, max_m, .. } => {
+                let key_error = |e: Error| match e {
                     Error::Input { message, .. } => at_key(input.key.as_str(), message),
                     other => other,
-                })?;
-                InputValue::Length(v)
+                };
+                let typed = file.length(input.key).ok_or_else(|| missing(input.key))?;
+                let q = typed.length(input.field).map_err(key_error)?;
+                // A value typed with a unit is refused in that unit.
+                if q.unit != "m" {
+                    q.check_range(input.field, min_m, max_m)
+                        .map_err(key_error)?;
+                }
+                InputValue::Length(input.check_length(q.si).map_err(key_error)?)
             }
             InputKind::Choice { .. } => {
                 let name = file
@@ -305,23 +350,38 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
     } else {
         Bump::from_inputs(shape, &values).map_err(keyed_error)?
     };
-    if let Some(v) = file.design_speed_kmh
-        && !(v.is_finite() && v > 0.0)
-    {
-        return Err(at_key(
-            "design_speed_kmh",
-            format!(
-                "{} km/h is not allowed; it must be greater than 0 km/h",
-                crate::error::num(v)
-            ),
-        ));
-    }
+    let design_speed_kmh = match &file.design_speed_kmh {
+        Some(typed) => {
+            let key_error = |e: Error| match e {
+                Error::Input { message, .. } => at_key("design_speed_kmh", message),
+                other => other,
+            };
+            let q = typed.speed("design speed").map_err(key_error)?;
+            if !(q.typed.is_finite() && q.typed > 0.0) {
+                return Err(at_key(
+                    "design_speed_kmh",
+                    format!(
+                        "{} {} is not allowed; it must be greater than 0 {}",
+                        crate::error::num(q.typed),
+                        q.unit,
+                        q.unit
+                    ),
+                ));
+            }
+            Some(if q.unit == "km/h" {
+                q.typed
+            } else {
+                crate::model::scenario::tidy(crate::model::scenario::mps_to_kmh(q.si))
+            })
+        }
+        None => None,
+    };
     let lateral = lateral_of(&file, &at_key)?;
     Ok(BumpPreset {
         name: file.name,
         description: file.description,
         source: file.source,
-        design_speed_kmh: file.design_speed_kmh,
+        design_speed_kmh,
         bump,
         lateral,
     })
@@ -390,67 +450,27 @@ fn lateral_of(file: &BumpFile, at_key: &dyn Fn(&str, String) -> Error) -> Result
 
 /// Reads a bump profile from a CSV file (see [`parse_profile_csv`]).
 pub fn load_profile_csv(path: &Path) -> Result<Bump> {
+    Ok(Bump::profile_table(
+        load_profile_csv_with(path, &CsvOptions::default())?.table,
+    ))
+}
+
+/// Reads a bump profile from a CSV file as `options` say, with what was assumed to read it
+/// (see [`crate::profile_csv`]).
+pub fn load_profile_csv_with(path: &Path, options: &CsvOptions) -> Result<ProfileCsv> {
     let text = crate::files::read_text(path, "profile file")?;
-    parse_profile_csv(&text, path)
+    read_profile_csv(&text, path, options)
 }
 
 /// Parses a bump profile: one `x,height` pair per line, in metres, x strictly increasing, the
 /// first and last height 0. Blank lines and lines starting with `#` are skipped, and so is a
-/// first line that is not numbers (a header such as `x_m,height_m`). Errors name the file and
-/// the line.
+/// first line that is not numbers (a header such as `x_m,height_m`); the separator, decimal
+/// mark, columns and unit are found as [`crate::profile_csv`] describes. Errors name the file,
+/// the line and the column.
 pub fn parse_profile_csv(text: &str, path: &Path) -> Result<Bump> {
-    let at_line = |line: Option<usize>, message: String| Error::File {
-        path: path.to_path_buf(),
-        line,
-        message,
-    };
-    let mut points = Vec::new();
-    let mut lines = Vec::new();
-    let mut seen_content = false;
-    for (i, raw) in text.lines().enumerate() {
-        let line_no = i + 1;
-        let line = raw.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        let first_content = !seen_content;
-        seen_content = true;
-        let numbers: Vec<Option<f64>> = fields.iter().map(|f| f.parse::<f64>().ok()).collect();
-        if first_content && numbers.iter().all(Option::is_none) {
-            continue; // a header line
-        }
-        if fields.len() != 2 {
-            return Err(at_line(
-                Some(line_no),
-                format!(
-                    "expected 2 values separated by a comma (x, height in metres), found {}",
-                    fields.len()
-                ),
-            ));
-        }
-        for (name, (field, number)) in ["x", "height"].iter().zip(fields.iter().zip(&numbers)) {
-            if number.is_none() {
-                return Err(at_line(
-                    Some(line_no),
-                    format!("{name} `{field}` is not a number (write metres, e.g. 0.05)"),
-                ));
-            }
-        }
-        points.push((
-            numbers[0].unwrap_or_default(),
-            numbers[1].unwrap_or_default(),
-        ));
-        lines.push(line_no);
-    }
-    let source = path.display().to_string();
-    let table = ProfileTable::new(source, points).map_err(|e| {
-        at_line(
-            e.index.and_then(|i| lines.get(i).copied()),
-            e.message.clone(),
-        )
-    })?;
-    Ok(Bump::profile_table(table))
+    Ok(Bump::profile_table(
+        read_profile_csv(text, path, &CsvOptions::default())?.table,
+    ))
 }
 
 #[cfg(test)]

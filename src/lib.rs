@@ -42,12 +42,14 @@ pub mod files;
 mod format;
 #[doc(hidden)]
 pub mod fuzzing;
+pub mod plot;
 pub mod presets;
+pub mod profile_csv;
 pub mod progress;
 mod reference;
 mod report;
 pub mod tui;
-mod units;
+pub mod units;
 
 // The scenario, its run and its result.
 pub use error::{Error, Result};
@@ -68,7 +70,7 @@ pub use model::road::{
     ProfileMode, RampShape, RoadProfile, Shape, ShapeInput, Side,
 };
 pub use model::safety::{Interval, Safety, SafetyWarning, TravelLimit, WarningKind, WheelSafety};
-pub use model::scenario::{ProfilePlot, Scenario, WheelEvents};
+pub use model::scenario::{ProfilePlot, ResolutionWarning, Scenario, Timing, WheelEvents};
 pub use model::simulate::{Simulator, simulate};
 pub use model::studies::crossing::{
     ComfortableUpTo, Crossing, CrossingSpeeds, SpeedRange, crossing_speeds,
