@@ -23,9 +23,10 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use crate::error::{Error, Result};
-use crate::model::road::Bump;
-use crate::model::road::{InputKey, InputKind, InputValue, ProfileTable, RampShape, Shape};
+use crate::model::road::{Bump, Lateral, Side};
+use crate::model::road::{InputKey, InputKind, InputValue, RampShape, Shape};
 use crate::presets::{line_of_key, toml_error};
+use crate::profile_csv::{CsvOptions, ProfileCsv, read_profile_csv};
 
 /// The built-in bump presets, in listing order, with the text of their files.
 pub const BUILTIN_BUMPS: &[(&str, &str)] = &[
@@ -67,6 +68,22 @@ pub const BUILTIN_BUMPS: &[(&str, &str)] = &[
         "seminole-flat-top",
         include_str!("../presets/bumps/seminole-flat-top.toml"),
     ),
+    (
+        "flat-top-75mm",
+        include_str!("../presets/bumps/flat-top-75mm.toml"),
+    ),
+    (
+        "pr32-bus-cushion",
+        include_str!("../presets/bumps/pr32-bus-cushion.toml"),
+    ),
+    (
+        "berlin-cushion",
+        include_str!("../presets/bumps/berlin-cushion.toml"),
+    ),
+    (
+        "uk-cushion-1900",
+        include_str!("../presets/bumps/uk-cushion-1900.toml"),
+    ),
 ];
 
 /// A named bump with what it is and where its numbers come from.
@@ -80,8 +97,31 @@ pub struct BumpPreset {
     pub source: String,
     /// The speed the bump is designed for, when its source gives one (km/h).
     pub design_speed_kmh: Option<f64>,
-    /// The bump itself.
+    /// The bump itself: its profile along the road.
     pub bump: Bump,
+    /// How it extends across the road: full width (every bump of the paper, and the default
+    /// when a file does not say), a cushion or one side. Only the full-vehicle model can
+    /// cross a bump that is not full width.
+    pub lateral: Lateral,
+}
+
+impl BumpPreset {
+    /// The bump for the half-car, which needs a full-width bump: a cushion or a one-sided bump
+    /// is refused with a message naming the full-vehicle model, never run as full width.
+    pub fn full_width_bump(&self) -> Result<Bump> {
+        if self.lateral.is_full_width() {
+            Ok(self.bump.clone())
+        } else {
+            Err(Error::input(
+                "bump",
+                format!(
+                    "`{}` is a {} bump, narrower than the road: the half-car cannot cross it; use the full-vehicle model (--model full)",
+                    self.name,
+                    self.lateral.name()
+                ),
+            ))
+        }
+    }
 }
 
 /// Names of the built-in presets.
@@ -148,23 +188,65 @@ struct BumpFile {
     name: String,
     description: String,
     source: String,
-    design_speed_kmh: Option<f64>,
+    design_speed_kmh: Option<Typed>,
     shape: String,
-    length_m: Option<f64>,
-    height_m: Option<f64>,
-    ramp_length_m: Option<f64>,
-    plateau_length_m: Option<f64>,
+    length_m: Option<Typed>,
+    height_m: Option<Typed>,
+    ramp_length_m: Option<Typed>,
+    plateau_length_m: Option<Typed>,
     ramp_shape: Option<String>,
     file: Option<String>,
+    width: Option<String>,
+    plateau_width_m: Option<f64>,
+    side_ramp_ratio: Option<f64>,
+    side: Option<String>,
+}
+
+/// A length or speed in a bump file: a number in the key's unit (`height_m = 0.1`,
+/// `design_speed_kmh = 30`) or text with a unit (`height_m = "4in"`, `design_speed_kmh =
+/// "20mph"`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+enum Typed {
+    Number(f64),
+    Text(String),
+}
+
+impl Typed {
+    /// The length as typed; plain numbers are metres.
+    fn length(&self, field: &str) -> Result<crate::units::Quantity> {
+        match self {
+            &Typed::Number(v) => Ok(crate::units::Quantity {
+                si: v,
+                unit: "m",
+                factor: 1.0,
+                typed: v,
+            }),
+            Typed::Text(text) => crate::units::parse_length(field, text),
+        }
+    }
+
+    /// The speed as typed; plain numbers are km/h.
+    fn speed(&self, field: &str) -> Result<crate::units::Quantity> {
+        match self {
+            &Typed::Number(v) => Ok(crate::units::Quantity {
+                si: crate::model::scenario::kmh_to_mps(v),
+                unit: "km/h",
+                factor: crate::model::scenario::kmh_to_mps(1.0),
+                typed: v,
+            }),
+            Typed::Text(text) => crate::units::parse_speed(field, text),
+        }
+    }
 }
 
 impl BumpFile {
-    fn length(&self, key: InputKey) -> Option<f64> {
+    fn length(&self, key: InputKey) -> Option<&Typed> {
         match key {
-            InputKey::LengthM => self.length_m,
-            InputKey::HeightM => self.height_m,
-            InputKey::RampLengthM => self.ramp_length_m,
-            InputKey::PlateauLengthM => self.plateau_length_m,
+            InputKey::LengthM => self.length_m.as_ref(),
+            InputKey::HeightM => self.height_m.as_ref(),
+            InputKey::RampLengthM => self.ramp_length_m.as_ref(),
+            InputKey::PlateauLengthM => self.plateau_length_m.as_ref(),
             InputKey::RampShape | InputKey::File => None,
         }
     }
@@ -219,13 +301,19 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
     let mut values = Vec::new();
     for input in inputs {
         let value = match input.kind {
-            InputKind::Length { .. } => {
-                let v = file.length(input.key).ok_or_else(|| missing(input.key))?;
-                let v = input.check_length(v).map_err(|e| match e {
+            InputKind::Length { min_m, max_m, .. } => {
+                let key_error = |e: Error| match e {
                     Error::Input { message, .. } => at_key(input.key.as_str(), message),
                     other => other,
-                })?;
-                InputValue::Length(v)
+                };
+                let typed = file.length(input.key).ok_or_else(|| missing(input.key))?;
+                let q = typed.length(input.field).map_err(key_error)?;
+                // A value typed with a unit is refused in that unit.
+                if q.unit != "m" {
+                    q.check_range(input.field, min_m, max_m)
+                        .map_err(key_error)?;
+                }
+                InputValue::Length(input.check_length(q.si).map_err(key_error)?)
             }
             InputKind::Choice { .. } => {
                 let name = file
@@ -262,89 +350,127 @@ pub fn parse_bump(text: &str, path: &Path) -> Result<BumpPreset> {
     } else {
         Bump::from_inputs(shape, &values).map_err(keyed_error)?
     };
-    if let Some(v) = file.design_speed_kmh
-        && !(v.is_finite() && v > 0.0)
-    {
-        return Err(at_key(
-            "design_speed_kmh",
-            format!(
-                "{} km/h is not allowed; it must be greater than 0 km/h",
-                crate::error::num(v)
-            ),
-        ));
-    }
+    let design_speed_kmh = match &file.design_speed_kmh {
+        Some(typed) => {
+            let key_error = |e: Error| match e {
+                Error::Input { message, .. } => at_key("design_speed_kmh", message),
+                other => other,
+            };
+            let q = typed.speed("design speed").map_err(key_error)?;
+            if !(q.typed.is_finite() && q.typed > 0.0) {
+                return Err(at_key(
+                    "design_speed_kmh",
+                    format!(
+                        "{} {} is not allowed; it must be greater than 0 {}",
+                        crate::error::num(q.typed),
+                        q.unit,
+                        q.unit
+                    ),
+                ));
+            }
+            Some(if q.unit == "km/h" {
+                q.typed
+            } else {
+                crate::model::scenario::tidy(crate::model::scenario::mps_to_kmh(q.si))
+            })
+        }
+        None => None,
+    };
+    let lateral = lateral_of(&file, &at_key)?;
     Ok(BumpPreset {
         name: file.name,
         description: file.description,
         source: file.source,
-        design_speed_kmh: file.design_speed_kmh,
+        design_speed_kmh,
         bump,
+        lateral,
     })
+}
+
+/// The `width` keys of a bump file: `width = "full-width"` (the default), `"cushion"` with
+/// `plateau_width_m` and `side_ramp_ratio`, or `"one-sided"` with `side`.
+fn lateral_of(file: &BumpFile, at_key: &dyn Fn(&str, String) -> Error) -> Result<Lateral> {
+    let width = file.width.as_deref().unwrap_or("full-width").trim();
+    let not_for = |key: &str, present: bool| -> Result<()> {
+        if present {
+            Err(at_key(key, format!("does not apply to a {width} bump")))
+        } else {
+            Ok(())
+        }
+    };
+    let lateral = match width {
+        "full-width" => {
+            not_for("plateau_width_m", file.plateau_width_m.is_some())?;
+            not_for("side_ramp_ratio", file.side_ramp_ratio.is_some())?;
+            not_for("side", file.side.is_some())?;
+            Lateral::FullWidth
+        }
+        "cushion" => {
+            not_for("side", file.side.is_some())?;
+            let missing = |key: &str| at_key(key, "missing, required for a cushion".to_string());
+            Lateral::Cushion {
+                plateau_width_m: file
+                    .plateau_width_m
+                    .ok_or_else(|| missing("plateau_width_m"))?,
+                side_ramp_ratio: file
+                    .side_ramp_ratio
+                    .ok_or_else(|| missing("side_ramp_ratio"))?,
+            }
+        }
+        "one-sided" => {
+            not_for("plateau_width_m", file.plateau_width_m.is_some())?;
+            not_for("side_ramp_ratio", file.side_ramp_ratio.is_some())?;
+            let side = file.side.as_deref().ok_or_else(|| {
+                at_key("side", "missing, required for a one-sided bump".to_string())
+            })?;
+            Lateral::OneSided {
+                side: Side::from_name(side).map_err(|e| at_key("side", e.to_string()))?,
+            }
+        }
+        other => {
+            return Err(at_key(
+                "width",
+                format!("`{other}` is not a width; use full-width, cushion or one-sided"),
+            ));
+        }
+    };
+    lateral.validate().map_err(|e| match e {
+        Error::Input { field, message } => {
+            let key = if field == "plateau width" {
+                "plateau_width_m"
+            } else {
+                "side_ramp_ratio"
+            };
+            at_key(key, message)
+        }
+        other => other,
+    })?;
+    Ok(lateral)
 }
 
 /// Reads a bump profile from a CSV file (see [`parse_profile_csv`]).
 pub fn load_profile_csv(path: &Path) -> Result<Bump> {
+    Ok(Bump::profile_table(
+        load_profile_csv_with(path, &CsvOptions::default())?.table,
+    ))
+}
+
+/// Reads a bump profile from a CSV file as `options` say, with what was assumed to read it
+/// (see [`crate::profile_csv`]).
+pub fn load_profile_csv_with(path: &Path, options: &CsvOptions) -> Result<ProfileCsv> {
     let text = crate::files::read_text(path, "profile file")?;
-    parse_profile_csv(&text, path)
+    read_profile_csv(&text, path, options)
 }
 
 /// Parses a bump profile: one `x,height` pair per line, in metres, x strictly increasing, the
 /// first and last height 0. Blank lines and lines starting with `#` are skipped, and so is a
-/// first line that is not numbers (a header such as `x_m,height_m`). Errors name the file and
-/// the line.
+/// first line that is not numbers (a header such as `x_m,height_m`); the separator, decimal
+/// mark, columns and unit are found as [`crate::profile_csv`] describes. Errors name the file,
+/// the line and the column.
 pub fn parse_profile_csv(text: &str, path: &Path) -> Result<Bump> {
-    let at_line = |line: Option<usize>, message: String| Error::File {
-        path: path.to_path_buf(),
-        line,
-        message,
-    };
-    let mut points = Vec::new();
-    let mut lines = Vec::new();
-    let mut seen_content = false;
-    for (i, raw) in text.lines().enumerate() {
-        let line_no = i + 1;
-        let line = raw.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        let first_content = !seen_content;
-        seen_content = true;
-        let numbers: Vec<Option<f64>> = fields.iter().map(|f| f.parse::<f64>().ok()).collect();
-        if first_content && numbers.iter().all(Option::is_none) {
-            continue; // a header line
-        }
-        if fields.len() != 2 {
-            return Err(at_line(
-                Some(line_no),
-                format!(
-                    "expected 2 values separated by a comma (x, height in metres), found {}",
-                    fields.len()
-                ),
-            ));
-        }
-        for (name, (field, number)) in ["x", "height"].iter().zip(fields.iter().zip(&numbers)) {
-            if number.is_none() {
-                return Err(at_line(
-                    Some(line_no),
-                    format!("{name} `{field}` is not a number (write metres, e.g. 0.05)"),
-                ));
-            }
-        }
-        points.push((
-            numbers[0].unwrap_or_default(),
-            numbers[1].unwrap_or_default(),
-        ));
-        lines.push(line_no);
-    }
-    let source = path.display().to_string();
-    let table = ProfileTable::new(source, points).map_err(|e| {
-        at_line(
-            e.index.and_then(|i| lines.get(i).copied()),
-            e.message.clone(),
-        )
-    })?;
-    Ok(Bump::profile_table(table))
+    Ok(Bump::profile_table(
+        read_profile_csv(text, path, &CsvOptions::default())?.table,
+    ))
 }
 
 #[cfg(test)]
@@ -360,6 +486,57 @@ mod tests {
             assert!(!preset.source.is_empty() && !preset.description.is_empty());
             preset.bump.validate().unwrap();
         }
+    }
+
+    #[test]
+    fn the_cushion_presets_have_the_widths_their_sources_give() {
+        let pr32 = bump_preset("pr32-bus-cushion").unwrap();
+        assert_eq!(
+            pr32.lateral,
+            Lateral::Cushion {
+                plateau_width_m: 1.4,
+                side_ramp_ratio: 4.0
+            }
+        );
+        assert_eq!(pr32.bump.height_m(), 0.075);
+        // On/off ramps 1:8.
+        assert!((pr32.bump.length_m() - 2.0 * 0.6 - 2.5).abs() < 1e-12);
+        let base = |name: &str| {
+            let p = bump_preset(name).unwrap();
+            p.lateral.base_width_m(p.bump.height_m()).unwrap()
+        };
+        assert!((base("pr32-bus-cushion") - 2.0).abs() < 1e-12);
+        assert!((base("berlin-cushion") - 1.8).abs() < 1e-12);
+        assert!((base("uk-cushion-1900") - 1.9).abs() < 1e-12);
+        assert!((bump_preset("berlin-cushion").unwrap().bump.height_m() - 0.065).abs() < 1e-12);
+        let flat = bump_preset("flat-top-75mm").unwrap();
+        assert!(flat.lateral.is_full_width());
+        assert_eq!(flat.bump, pr32.bump);
+        // The half-car refuses a cushion rather than running it across the road.
+        let message = pr32.full_width_bump().unwrap_err().to_string();
+        assert!(message.contains("--model full"), "{message}");
+        assert_eq!(flat.full_width_bump().unwrap(), flat.bump);
+    }
+
+    #[test]
+    fn width_keys_are_checked_by_name() {
+        let flat = "shape = \"flat-top\"\nheight_m = 0.075\nramp_length_m = 0.6\nplateau_length_m = 2.5\nramp_shape = \"straight\"\n";
+        let parse =
+            |extra: &str| parse_bump(&bump_file(&format!("{flat}{extra}")), Path::new("b.toml"));
+        let message = parse("width = \"cushion\"\nplateau_width_m = 1.4\n")
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("side_ramp_ratio"), "{message}");
+        let message = parse("width = \"cushion\"\nplateau_width_m = 0.01\nside_ramp_ratio = 4\n")
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("plateau_width_m"), "{message}");
+        let message = parse("side = \"left\"\n").unwrap_err().to_string();
+        assert!(message.contains("side"), "{message}");
+        let message = parse("width = \"round\"\n").unwrap_err().to_string();
+        assert!(message.contains("width"), "{message}");
+        let one = parse("width = \"one-sided\"\nside = \"right\"\n").unwrap();
+        assert_eq!(one.lateral, Lateral::OneSided { side: Side::Right });
     }
 
     fn bump_file(shape_keys: &str) -> String {

@@ -42,12 +42,14 @@ pub mod files;
 mod format;
 #[doc(hidden)]
 pub mod fuzzing;
+pub mod plot;
 pub mod presets;
+pub mod profile_csv;
 pub mod progress;
 mod reference;
 mod report;
 pub mod tui;
-mod units;
+pub mod units;
 
 // The scenario, its run and its result.
 pub use error::{Error, Result};
@@ -56,15 +58,19 @@ pub use model::comfort::{Comfort, ComfortBand, ComfortReaction, WkFilter};
 pub use model::contact::{ContactChange, ContactEvent, TyreContact, Wheel};
 pub use model::discretization::Discretization;
 pub use model::filter::Lowpass;
+pub use model::fullcar::{
+    Corner, CornerWarning, FullAssessment, FullCar, FullResponse, FullSafety, FullScenario,
+    FullSimulator, assess_full, simulate_full,
+};
 pub use model::halfcar::{HalfCar, Signal};
 pub use model::metrics::{Oscillation, Peak, Peaks};
 pub use model::response::{AppliedLowpass, Response};
 pub use model::road::{
-    Bump, CircularSegment, EnvelopedProfile, Geometry, InputKey, InputKind, InputValue,
-    ProfileMode, RampShape, RoadProfile, Shape, ShapeInput,
+    Bump, CircularSegment, EnvelopedProfile, Geometry, InputKey, InputKind, InputValue, Lateral,
+    ProfileMode, RampShape, RoadProfile, Shape, ShapeInput, Side,
 };
 pub use model::safety::{Interval, Safety, SafetyWarning, TravelLimit, WarningKind, WheelSafety};
-pub use model::scenario::{ProfilePlot, Scenario, WheelEvents};
+pub use model::scenario::{ProfilePlot, ResolutionWarning, Scenario, Timing, WheelEvents};
 pub use model::simulate::{Simulator, simulate};
 pub use model::studies::crossing::{
     ComfortableUpTo, Crossing, CrossingSpeeds, SpeedRange, crossing_speeds,
@@ -73,4 +79,4 @@ pub use model::studies::sweep::Verdict;
 pub use model::studies::validation::{
     CaseResult, MeasuredCase, ModelOptions, Summary, ValidationReport, ValidationTable,
 };
-pub use model::vehicle::{Axle, PARAMETERS, Parameter, StaticLoads, Vehicle};
+pub use model::vehicle::{Axle, Occupant, PARAMETERS, Parameter, StaticLoads, Vehicle};

@@ -16,6 +16,43 @@ pub const BUILTIN_VEHICLES: &[(&str, &str)] = &[
     ("E", include_str!("../presets/vehicles/E.toml")),
 ];
 
+/// The fleet beyond the paper's categories, for the full-vehicle model (`--model full`) and
+/// the half-car alike: each file names its sources and marks its estimates.
+pub const FLEET_VEHICLES: &[(&str, &str)] = &[
+    (
+        "city-bus",
+        include_str!("../presets/vehicles/city-bus.toml"),
+    ),
+    (
+        "ambulance",
+        include_str!("../presets/vehicles/ambulance.toml"),
+    ),
+    (
+        "fire-engine",
+        include_str!("../presets/vehicles/fire-engine.toml"),
+    ),
+    (
+        "delivery-van",
+        include_str!("../presets/vehicles/delivery-van.toml"),
+    ),
+    ("pickup", include_str!("../presets/vehicles/pickup.toml")),
+];
+
+/// Names of the fleet presets.
+pub fn fleet_names() -> Vec<&'static str> {
+    FLEET_VEHICLES.iter().map(|&(name, _)| name).collect()
+}
+
+/// Every fleet preset, parsed.
+pub fn fleet_vehicles() -> Vec<Vehicle> {
+    FLEET_VEHICLES
+        .iter()
+        .map(|&(name, text)| {
+            parse_vehicle(text, &builtin_path(name)).expect("built-in vehicle files are tested")
+        })
+        .collect()
+}
+
 /// Names of the built-in categories.
 pub fn builtin_names() -> Vec<&'static str> {
     BUILTIN_VEHICLES.iter().map(|&(name, _)| name).collect()
@@ -35,18 +72,20 @@ fn builtin_path(name: &str) -> PathBuf {
     PathBuf::from(format!("presets/vehicles/{name}.toml"))
 }
 
-/// A built-in category by name (case-insensitive).
+/// A built-in category or fleet preset by name (case-insensitive).
 pub fn vehicle(name: &str) -> Result<Vehicle> {
     BUILTIN_VEHICLES
         .iter()
+        .chain(FLEET_VEHICLES)
         .find(|(n, _)| n.eq_ignore_ascii_case(name))
         .map(|&(n, text)| parse_vehicle(text, &builtin_path(n)))
         .unwrap_or_else(|| {
             Err(Error::input(
                 "vehicle",
                 format!(
-                    "unknown category `{name}`; use one of {} or a path to a vehicle .toml file",
-                    builtin_names().join(", ")
+                    "unknown category `{name}`; use one of {}, a fleet preset ({}) or a path to a vehicle .toml file",
+                    builtin_names().join(", "),
+                    fleet_names().join(", ")
                 ),
             ))
         })
@@ -128,6 +167,7 @@ pub fn resolve_table_vehicle(spec: &str, file: &Path) -> Result<Vehicle> {
 fn is_builtin(name: &str) -> bool {
     BUILTIN_VEHICLES
         .iter()
+        .chain(FLEET_VEHICLES)
         .any(|(n, _)| n.eq_ignore_ascii_case(name))
 }
 
@@ -142,7 +182,19 @@ pub fn load_vehicle_file(path: &Path) -> Result<Vehicle> {
 /// Every key of the format is required and unknown keys are rejected, so a typo cannot
 /// silently leave a parameter at some other value.
 pub fn parse_vehicle(text: &str, path: &Path) -> Result<Vehicle> {
-    let vehicle: Vehicle = toml::from_str(text).map_err(|e| toml_error(text, path, &e))?;
+    let vehicle: Vehicle = match lengths_with_units(text, path)? {
+        // Lengths written with a unit (`wheelbase_m = "97in"`) are converted first; the file is
+        // then read from the converted table.
+        Some(table) => {
+            use serde::Deserialize;
+            Vehicle::deserialize(table).map_err(|e| Error::File {
+                path: path.to_path_buf(),
+                line: None,
+                message: e.message().trim().replace('\n', " "),
+            })?
+        }
+        None => toml::from_str(text).map_err(|e| toml_error(text, path, &e))?,
+    };
     vehicle.validate().map_err(|e| match e {
         Error::Input { field, message } => Error::File {
             path: path.to_path_buf(),
@@ -152,6 +204,41 @@ pub fn parse_vehicle(text: &str, path: &Path) -> Result<Vehicle> {
         other => other,
     })?;
     Ok(vehicle)
+}
+
+/// A vehicle file's table with every length key (`…_m`) written as text with a unit
+/// (`"97in"`, `"250mm"`) replaced by its value in metres; `None` when there is none, so that the
+/// file is read as it is (with the line of any error).
+fn lengths_with_units(text: &str, path: &Path) -> Result<Option<toml::Table>> {
+    let Ok(mut table) = toml::from_str::<toml::Table>(text) else {
+        return Ok(None);
+    };
+    let mut changed = false;
+    let mut convert = |table: &mut toml::Table, prefix: &str| -> Result<()> {
+        for (key, value) in table.iter_mut() {
+            if let (true, toml::Value::String(typed)) = (key.ends_with("_m"), &*value) {
+                let dotted = format!("{prefix}{key}");
+                let q = crate::units::parse_length(&dotted, typed).map_err(|e| match e {
+                    Error::Input { message, .. } => Error::File {
+                        path: path.to_path_buf(),
+                        line: line_of_key(text, &dotted),
+                        message: format!("key `{dotted}`: {message}"),
+                    },
+                    other => other,
+                })?;
+                *value = toml::Value::Float(q.si);
+                changed = true;
+            }
+        }
+        Ok(())
+    };
+    convert(&mut table, "")?;
+    for axle in ["front", "rear"] {
+        if let Some(toml::Value::Table(t)) = table.get_mut(axle) {
+            convert(t, &format!("{axle}."))?;
+        }
+    }
+    Ok(changed.then_some(table))
 }
 
 /// Turns a TOML or schema error into a one-line message with the file and line.
@@ -169,7 +256,9 @@ pub(crate) fn toml_error(text: &str, path: &Path, error: &toml::de::Error) -> Er
 
 /// The line on which a dotted key (`front.damping_ns_per_m`) is written, if it can be found.
 pub(crate) fn line_of_key(text: &str, dotted: &str) -> Option<usize> {
-    let (table, key) = match dotted.split_once('.') {
+    // `suspension.front.damper.table[2][1]` is the key `table` of `[suspension.front.damper]`.
+    let dotted = dotted.split(['[', ' ']).next().unwrap_or(dotted);
+    let (table, key) = match dotted.rsplit_once('.') {
         Some((table, key)) => (Some(table), key),
         None => (None, dotted),
     };
@@ -481,6 +570,43 @@ mod tests {
             ];
             assert_eq!(&got, p, "category {name}");
         }
+    }
+
+    #[test]
+    fn every_fleet_preset_parses_names_its_sources_and_marks_its_estimates() {
+        for (&(name, text), vehicle) in FLEET_VEHICLES.iter().zip(fleet_vehicles()) {
+            assert_eq!(vehicle.name, name);
+            vehicle.validate().unwrap();
+            assert_eq!(vehicle, self::vehicle(&name.to_uppercase()).unwrap());
+            // Every value line either cites a source in brackets or says it is an estimate,
+            // unless the header says every value is one.
+            let all_estimates = text.contains("Every value is an estimate");
+            for line in text.lines() {
+                let line = line.trim();
+                let is_value = !line.starts_with('#')
+                    && line.contains(" = ")
+                    && !line.starts_with("name")
+                    && !line.starts_with("description");
+                if is_value && !all_estimates {
+                    assert!(
+                        line.contains("estimate") || line.contains('['),
+                        "{name}: `{line}` names no source and is not marked as an estimate"
+                    );
+                }
+            }
+            // Every key of the full vehicle is given, not left at its car default.
+            for key in [
+                "roll_inertia_kgm2",
+                "track_width_m",
+                "tyre_radius_m",
+                "bump_travel_m",
+            ] {
+                assert!(text.contains(key), "{name} lacks {key}");
+            }
+        }
+        assert!(fleet_names().len() >= 5);
+        let bus = self::vehicle("city-bus").unwrap();
+        assert_eq!(bus.wheelbase_m, 5.845);
     }
 
     #[test]

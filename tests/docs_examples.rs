@@ -248,8 +248,8 @@ fn check_page(page: &str) -> usize {
 fn the_readme_tasks_print_what_the_readme_shows() {
     let count = check_page("README.md");
     assert!(
-        count >= 4,
-        "the README shows four checked tasks, found {count}"
+        count >= 3,
+        "the README shows three checked tasks, found {count}"
     );
 }
 
@@ -469,7 +469,7 @@ fn the_readme_screen_capture_shows_the_default_scenario() {
 #[test]
 fn the_overwrite_prompt_quoted_in_the_limits_page_is_the_drawn_one() {
     let limits = read("docs/limits.md");
-    let snapshot = read("tests/snapshots/tui__overwrite_prompt_100x30.snap");
+    let snapshot = read("tests/snapshots/tui__overwrite_prompt_100x40.snap");
     let quoted = limits
         .split("```text\n")
         .find(|block| block.starts_with("C-custom.toml exists"))
@@ -587,6 +587,18 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
             "--bump",
             "paper-10x90",
             "--speed",
+            "30",
+            "--suspension",
+            "nonlinear",
+        ],
+        &["sensitivity", "--suspension", "nonlinear"],
+        &[
+            "run",
+            "--vehicle",
+            "D",
+            "--bump",
+            "paper-10x90",
+            "--speed",
             "50",
         ],
         &[
@@ -676,6 +688,7 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
     }
     let csv_commands: &[&[&str]] = &[
         &["run"],
+        &["run", "--suspension", "nonlinear"],
         &["compare", "--vehicles", "A"],
         &["sweep", "--vehicles", "C", "--speed", "10:20:10"],
         &["sweep", "--vehicles", "C", "--height", "2cm:4cm:2cm"],

@@ -154,6 +154,70 @@ fn assert_clean(error: &Error) {
     );
 }
 
+/// A `[suspension]` section with every value drawn from its accepted range.
+fn suspension() -> impl Strategy<Value = bumpsim::model::suspension::Suspension> {
+    use bumpsim::model::suspension::{
+        AxleSuspension, Damper, Stop, Suspension, SuspensionModel, bounds,
+    };
+    let range = |(lo, hi): (f64, f64)| in_range(lo.max(1e-3), hi);
+    let stop = (
+        range(bounds::STOP_STIFFNESS),
+        range(bounds::EXPONENT),
+        range(bounds::STOP_DAMPING),
+    )
+        .prop_map(|(k, n, alpha)| Stop {
+            stiffness_n_per_m: Some(k),
+            exponent: n,
+            table: None,
+            damping_s_per_m: alpha,
+        });
+    let axle = (
+        range(bounds::DAMPING),
+        range(bounds::DAMPING),
+        range(bounds::KNEE),
+        range(bounds::DAMPING),
+        stop.clone(),
+        stop,
+    )
+        .prop_map(|(c, r, knee, high, bump, rebound)| AxleSuspension {
+            damper: Some(Damper {
+                compression_ns_per_m: Some(c),
+                rebound_ns_per_m: Some(r),
+                knee_mps: Some(knee),
+                compression_high_ns_per_m: Some(high),
+                rebound_high_ns_per_m: None,
+                table: None,
+            }),
+            bump_stop: Some(bump),
+            rebound_stop: Some(rebound),
+            ..AxleSuspension::default()
+        });
+    (axle.clone(), axle).prop_map(|(front, rear)| Suspension {
+        model: SuspensionModel::Nonlinear,
+        source: String::new(),
+        front,
+        rear,
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+
+    #[test]
+    fn every_accepted_nonlinear_suspension_gives_finite_outputs_or_a_clean_refusal(
+        scenario in scenario(),
+        section in suspension(),
+    ) {
+        let mut scenario = scenario;
+        scenario.vehicle.suspension = Some(section);
+        scenario.suspension = bumpsim::model::suspension::SuspensionModel::Nonlinear;
+        prop_assert!(scenario.vehicle.validate().is_ok(), "the generator stays inside the bounds");
+        if let Err(error) = bounded(scenario) {
+            assert_clean(&error);
+        }
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
 
@@ -263,4 +327,89 @@ fn the_semicircle_is_accepted_and_its_edge_is_reported_vertical() {
     let geometry = bump.geometry().unwrap();
     assert_eq!(geometry.max_slope(), bumpsim::model::road::VERTICAL_SLOPE);
     assert_eq!(geometry.max_slope_text(), "vertical");
+}
+
+/// Every accepted bump layout across the road: full width, a cushion of any accepted plateau
+/// width and side gradient, or one side.
+fn lateral() -> impl Strategy<Value = bumpsim::Lateral> {
+    use bumpsim::model::road::lateral::{
+        MAX_PLATEAU_WIDTH_M, MAX_SIDE_RAMP_RATIO, MIN_PLATEAU_WIDTH_M, MIN_SIDE_RAMP_RATIO,
+    };
+    prop_oneof![
+        1 => Just(bumpsim::Lateral::FullWidth),
+        2 => (
+            in_range(MIN_PLATEAU_WIDTH_M, MAX_PLATEAU_WIDTH_M),
+            in_range(MIN_SIDE_RAMP_RATIO, MAX_SIDE_RAMP_RATIO)
+        )
+            .prop_map(|(plateau_width_m, side_ramp_ratio)| bumpsim::Lateral::Cushion {
+                plateau_width_m,
+                side_ramp_ratio,
+            }),
+        1 => prop_oneof![Just(bumpsim::Side::Left), Just(bumpsim::Side::Right)]
+            .prop_map(|side| bumpsim::Lateral::OneSided { side }),
+    ]
+}
+
+/// A full-vehicle scenario: what `full_outcome` gives, `Ok` with every output finite.
+fn full_outcome(full: bumpsim::FullScenario) -> Result<(), Error> {
+    let response = bumpsim::simulate_full(&full)?;
+    response.check_finite()?;
+    let assessment = bumpsim::assess_full(&full.scenario.vehicle, &response);
+    assessment.check_finite()?;
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+
+    #[test]
+    fn every_accepted_full_vehicle_crossing_gives_finite_outputs_or_a_clean_refusal(
+        scenario in scenario(),
+        lateral in lateral(),
+        offset_m in in_range(-bumpsim::model::road::lateral::MAX_OFFSET_M, bumpsim::model::road::lateral::MAX_OFFSET_M),
+        unilateral in 0..4u8,
+    ) {
+        let mut full = bumpsim::FullScenario::new(scenario);
+        full.lateral = lateral;
+        full.offset_m = offset_m;
+        // The unilateral full vehicle is the slow path in a debug build: one case in four.
+        if unilateral != 0 {
+            full.scenario.tyre_contact = TyreContact::Linear;
+        }
+        prop_assert!(full.lateral.validate().is_ok(), "the generator stays inside the bounds");
+        let (tx, rx) = mpsc::channel();
+        thread::spawn(move || {
+            let _ = tx.send(full_outcome(full));
+        });
+        match rx.recv_timeout(Duration::from_secs(HANG_S)) {
+            Ok(Err(error)) => assert_clean(&error),
+            Ok(Ok(())) => {}
+            Err(_) => panic!("no result after {HANG_S} s"),
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    /// A length or speed written in any unit reads back as typed (the same number and unit),
+    /// and its SI value written in any unit reads back to within rounding.
+    #[test]
+    fn quantities_round_trip_through_their_text(
+        value in -1e6f64..1e6,
+        length_unit in prop::sample::select(vec!["in", "ft", "mm", "cm", "m"]),
+        speed_unit in prop::sample::select(vec!["km/h", "m/s", "mph"]),
+    ) {
+        use bumpsim::units::{format_in, parse_length, parse_speed};
+        let length = parse_length("length", &format!("{value}{length_unit}")).unwrap();
+        prop_assert_eq!(length.unit, length_unit);
+        prop_assert_eq!(parse_length("length", &length.to_string()).unwrap(), length);
+        let back = parse_length("length", &format_in(length.si, length_unit)).unwrap();
+        prop_assert!((back.si - length.si).abs() <= 4.0 * f64::EPSILON * length.si.abs());
+        let speed = parse_speed("speed", &format!("{value}{speed_unit}")).unwrap();
+        prop_assert_eq!(speed.unit, speed_unit);
+        prop_assert_eq!(parse_speed("speed", &speed.to_string()).unwrap(), speed);
+        let back = parse_speed("speed", &format_in(speed.si, speed_unit)).unwrap();
+        prop_assert!((back.si - speed.si).abs() <= 4.0 * f64::EPSILON * speed.si.abs());
+    }
 }

@@ -9,19 +9,22 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use crate::bumps;
 use crate::error::{Error, Result};
 use crate::model::contact::TyreContact;
-use crate::model::road::{Bump, ProfileMode};
+use crate::model::road::{Bump, Lateral, ProfileMode, Side};
 use crate::model::road::{InputKey, InputValue, RampShape, Shape};
 use crate::model::scenario::Scenario;
 use crate::model::studies::sweep::{SweepRange, SweepVariable};
 use crate::model::studies::validation::ModelOptions;
+use crate::model::suspension::SuspensionModel;
 use crate::model::vehicle::Vehicle;
 use crate::presets;
 use crate::units;
 
+use super::inputs::{self, PlotArgs, ProfileCsvArgs};
+
 const ABOUT: &str = "Predicts what a speed bump does to a vehicle: a circular bump from its length and height (or a parabolic, cosine, flat-top or measured one), a 4-degree-of-freedom half-car model (bounce, pitch, front and rear wheel), and the paper's vehicle categories A, C, D and E.";
 
 const AFTER_HELP: &str = "\
-Units: plain lengths are metres and plain speeds km/h; suffixes mm, cm, m and km/h, m/s, mph are accepted (--height 6cm, --speed 13.9m/s).
+Units: plain lengths are metres and plain speeds km/h; suffixes mm, cm, m, in, ft and km/h, m/s, mph are accepted (--height 3in, --length 12ft, --speed 20mph); a range takes one unit for all its parts (--speed 10:40:5mph).
 
 Examples:
   bumpsim                                   open the terminal UI on the default scenario
@@ -214,6 +217,31 @@ impl From<ContactArg> for TyreContact {
     }
 }
 
+/// The suspension model on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SuspensionArg {
+    /// The paper's linear spring and damper, without stops.
+    Linear,
+    /// The vehicle's non-linear suspension: elastic bump and rebound stops, asymmetric damper, tables.
+    Nonlinear,
+}
+
+impl From<SuspensionArg> for SuspensionModel {
+    fn from(arg: SuspensionArg) -> Self {
+        match arg {
+            SuspensionArg::Linear => SuspensionModel::Linear,
+            SuspensionArg::Nonlinear => SuspensionModel::Nonlinear,
+        }
+    }
+}
+
+/// Applies `--suspension` to a vehicle (nothing when it is not given: the file decides).
+pub fn apply_suspension(vehicle: &mut Vehicle, suspension: Option<SuspensionArg>) {
+    if let Some(model) = suspension {
+        vehicle.prefer_suspension(model.into());
+    }
+}
+
 /// The bump and model options every command takes (`run`, `compare`, `sweep`, `sensitivity`,
 /// `check`, `validate`): one definition, flattened into each, so that a flag means the same
 /// everywhere. [`BumpArgs::scenario`] turns them into the model's [`Scenario`].
@@ -240,9 +268,12 @@ pub struct BumpArgs {
     /// How the flat-top ramps rise; rounded ramps are halves of the hump of that family; default straight.
     #[arg(long, value_enum, value_name = "RAMP")]
     pub ramp_shape: Option<RampArg>,
-    /// CSV file of x,height pairs in metres (x increasing, first and last height 0) for --shape profile.
+    /// CSV file of x,height pairs in metres (x increasing, first and last height 0) for --shape profile; `,`, `;` or tab separated, decimal commas, a header line, extra columns and a unit in the column names are read (see the --profile-* options).
     #[arg(long, value_name = "FILE")]
     pub profile_file: Option<std::path::PathBuf>,
+    /// How to read --profile-file.
+    #[command(flatten)]
+    pub csv: ProfileCsvArgs,
     /// See the road through the tyre: a rigid circle of the vehicle's tyre_radius_m (default 0.30 m) rolling over the bump, instead of the paper's point contact.
     #[arg(long)]
     pub enveloping: bool,
@@ -286,8 +317,19 @@ impl ScenarioArgs {
         if self.speed.contains(':') {
             return Err(range_refused("speed", &self.speed));
         }
-        let speed_mps = units::parse_speed_mps("speed", &self.speed)?;
+        let speed_mps = inputs::speed_mps("speed", &self.speed)?;
         self.road.scenario(vehicle, speed_mps)
+    }
+
+    /// The scenario for one vehicle over the bump's profile along the road, and how the bump
+    /// extends across it (the full vehicle's inputs); every value is parsed and checked.
+    pub fn full_scenario(&self, vehicle: Vehicle) -> Result<(Scenario, Lateral)> {
+        if self.speed.contains(':') {
+            return Err(range_refused("speed", &self.speed));
+        }
+        let speed_mps = inputs::speed_mps("speed", &self.speed)?;
+        let (bump, lateral) = self.road.bump_and_lateral()?;
+        Ok((self.road.scenario_over(vehicle, bump, speed_mps)?, lateral))
     }
 }
 
@@ -332,6 +374,9 @@ pub struct ModelArgs {
     /// Low-pass the simulated vertical acceleration before its peak and peak count are taken: a zero-phase 2nd-order Butterworth with this cutoff, above 0 and below the Nyquist frequency 1/(2·time step) (20, 20Hz). Off by default.
     #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
     pub lowpass: Option<String>,
+    /// Suspension model: the paper's linear spring and damper without stops, or the vehicle's non-linear suspension (elastic bump and rebound stops, asymmetric damper, tables; defaults where its file has no [suspension] section). Default: what the vehicle file asks for, linear for the built-in vehicles.
+    #[arg(long, value_enum, value_name = "MODEL")]
+    pub suspension: Option<SuspensionArg>,
 }
 
 impl ModelArgs {
@@ -365,6 +410,8 @@ pub struct ValidateArgs {
     /// Output: a readable table with the summary, a JSON report, or one CSV row per case.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    #[command(flatten)]
+    pub export: PlotArgs,
 }
 
 /// `bumpsim run`.
@@ -375,9 +422,158 @@ pub struct RunArgs {
     pub vehicle: String,
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The vehicle model and, for the full vehicle, the bump's width and the crossing.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
     /// Output: a readable table, a JSON report, or the time series as CSV.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    #[command(flatten)]
+    pub export: PlotArgs,
+}
+
+/// The vehicle model on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelArg {
+    /// The paper's 4-DOF half-car (the default): one wheel per axle, full-width bumps only.
+    Half,
+    /// The 7-DOF full vehicle: roll and four wheels, each reading the bump along its own track.
+    Full,
+}
+
+/// A side of the road on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SideArg {
+    /// Left of the bump's centre line.
+    Left,
+    /// Right of the bump's centre line.
+    Right,
+}
+
+/// `--model` and the full vehicle's options (`bumpsim run`).
+#[derive(Debug, Clone, Args)]
+pub struct LayoutArgs {
+    /// Vehicle model: the paper's half-car, or the full vehicle (bounce, pitch, roll, four wheels).
+    #[arg(long = "model", value_enum, default_value_t = ModelArg::Half)]
+    pub vehicle_model: ModelArg,
+    /// Full vehicle: its centre line's lateral offset from the bump's, left positive, -10 m to 10 m; metres unless a unit is given; default 0.
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub offset: Option<String>,
+    /// Full vehicle: make the bump a speed cushion with a plateau this wide across the road, 0.1 m to 10 m (the on/off ramps are the flat-top's ramps).
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub cushion_width: Option<String>,
+    /// Full vehicle: the cushion's side ramps, as 1:N or N (run per rise), 1:1 to 1:100; default 1:4.
+    #[arg(long, value_name = "1:N", allow_hyphen_values = true)]
+    pub side_ramp: Option<String>,
+    /// Full vehicle: the bump covers only this side of its centre line.
+    #[arg(long, value_enum, value_name = "SIDE")]
+    pub one_sided: Option<SideArg>,
+}
+
+impl LayoutArgs {
+    /// True with `--model full`.
+    pub fn is_full(&self) -> bool {
+        self.vehicle_model == ModelArg::Full
+    }
+
+    /// The bump across the road from the options, or `preset` (from `--bump`) when none is
+    /// given; options that need the full vehicle are refused with the half-car.
+    pub fn lateral(&self, preset: Lateral) -> Result<Lateral> {
+        let given = [
+            ("--offset", self.offset.is_some()),
+            ("--cushion-width", self.cushion_width.is_some()),
+            ("--side-ramp", self.side_ramp.is_some()),
+            ("--one-sided", self.one_sided.is_some()),
+        ];
+        if !self.is_full() {
+            if let Some((flag, _)) = given.iter().find(|(_, g)| *g) {
+                return Err(Error::input(
+                    "model",
+                    format!("{flag} needs the full vehicle: add --model full"),
+                ));
+            }
+            return Ok(Lateral::FullWidth);
+        }
+        let lateral = match (&self.cushion_width, self.one_sided) {
+            (Some(_), Some(_)) => {
+                return Err(Error::input(
+                    "one-sided",
+                    "a bump is a cushion (--cushion-width) or one-sided (--one-sided), not both",
+                ));
+            }
+            (Some(width), None) => {
+                let plateau_width_m = units::parse_length_m("cushion width", width)?;
+                let side_ramp_ratio = match &self.side_ramp {
+                    Some(text) => parse_gradient("side ramp", text)?,
+                    None => 4.0,
+                };
+                Lateral::Cushion {
+                    plateau_width_m,
+                    side_ramp_ratio,
+                }
+            }
+            (None, Some(side)) => {
+                if self.side_ramp.is_some() {
+                    return Err(Error::input(
+                        "side ramp",
+                        "--side-ramp belongs to a cushion (--cushion-width)",
+                    ));
+                }
+                Lateral::OneSided {
+                    side: match side {
+                        SideArg::Left => Side::Left,
+                        SideArg::Right => Side::Right,
+                    },
+                }
+            }
+            (None, None) => {
+                if self.side_ramp.is_some() {
+                    return Err(Error::input(
+                        "side ramp",
+                        "--side-ramp belongs to a cushion: give --cushion-width too",
+                    ));
+                }
+                preset
+            }
+        };
+        lateral.validate()?;
+        Ok(lateral)
+    }
+
+    /// The lateral offset (m), 0 when not given.
+    pub fn offset_m(&self) -> Result<f64> {
+        match &self.offset {
+            Some(text) => {
+                let offset = units::parse_length_m("offset", text)?;
+                crate::model::fullcar::check_offset(offset)?;
+                Ok(offset)
+            }
+            None => Ok(0.0),
+        }
+    }
+}
+
+/// A gradient typed as `1:N` or `N` (horizontal run per unit rise).
+fn parse_gradient(field: &str, text: &str) -> Result<f64> {
+    let run = match text.trim().split_once(':') {
+        Some((rise, run)) if rise.trim() == "1" => run.trim(),
+        Some(_) => {
+            return Err(Error::input(
+                field,
+                format!("`{text}` is not a gradient; write it as 1:N, e.g. 1:4"),
+            ));
+        }
+        None => text.trim(),
+    };
+    run.parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite())
+        .ok_or_else(|| {
+            Error::input(
+                field,
+                format!("`{text}` is not a gradient; write it as 1:N, e.g. 1:4"),
+            )
+        })
 }
 
 /// `bumpsim compare`.
@@ -393,9 +589,17 @@ pub struct CompareArgs {
     pub vehicles: Vec<String>,
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The vehicle model and, for the full vehicle, the bump's width and the crossing.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
     /// Output: the Table 2 layout, a JSON array of run reports, or one CSV row per vehicle.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    #[command(flatten)]
+    pub export: PlotArgs,
+    /// Also write the time series of every vehicle side by side to FILE as CSV: t_s, then per vehicle its four signals, tyre loads, body and wheel displacements and the road under each wheel (columns in docs/machine-interface.md); an existing file is replaced.
+    #[arg(long, value_name = "FILE.csv")]
+    pub csv: Option<std::path::PathBuf>,
 }
 
 /// `bumpsim bumps`.
@@ -457,8 +661,24 @@ impl BumpArgs {
 
     /// The bump from `--bump`, or from `--shape` and its inputs; every value is parsed and
     /// checked.
+    /// The half-car needs a full-width bump: a cushion or one-sided preset is refused.
     pub fn bump(&self) -> Result<Bump> {
-        Ok(self.given_bump()?.bump)
+        let given = self.given_bump()?;
+        if let Some(preset) = &given.preset {
+            preset.full_width_bump()?;
+        }
+        Ok(given.bump)
+    }
+
+    /// The bump's profile along the road and how it extends across it: a preset's own
+    /// layout (a cushion, a one-sided bump), else the full width. For the full vehicle.
+    pub fn bump_and_lateral(&self) -> Result<(Bump, Lateral)> {
+        let given = self.given_bump()?;
+        let lateral = given
+            .preset
+            .as_ref()
+            .map_or(Lateral::FullWidth, |p| p.lateral);
+        Ok((given.bump, lateral))
     }
 
     /// The model options of a validation (every option but the bump's geometry).
@@ -485,7 +705,7 @@ impl BumpArgs {
                 .iter()
                 .find(|(_, given)| *given)
                 .map(|&(key, _)| flag(key));
-            if let Some(flag) = shape_given.or(input_given) {
+            if let Some(flag) = shape_given.or(input_given).or(self.csv.first_given()) {
                 return Err(Error::input(
                     "bump",
                     format!("--bump sets the whole bump; drop {flag} (or drop --bump)"),
@@ -518,6 +738,14 @@ impl BumpArgs {
             }
         }
         let plain = |bump| GivenBump { bump, preset: None };
+        if let Some(flag) = self.csv.first_given()
+            && shape != Shape::Profile
+        {
+            return Err(Error::input(
+                flag.trim_start_matches('-').replace('-', " "),
+                format!("{flag} applies to --profile-file only"),
+            ));
+        }
         if shape == Shape::Profile {
             let path = self.profile_file.as_deref().ok_or_else(|| {
                 Error::input(
@@ -525,7 +753,8 @@ impl BumpArgs {
                     "--shape profile needs --profile-file FILE (a CSV of x,height pairs in metres)",
                 )
             })?;
-            return bumps::load_profile_csv(path).map(plain);
+            let read = bumps::load_profile_csv_with(path, &self.csv.options()?)?;
+            return Ok(plain(Bump::profile_table(read.table)));
         }
         let mut values: Vec<(InputKey, InputValue)> = Vec::new();
         for (key, text) in [
@@ -536,7 +765,10 @@ impl BumpArgs {
         ] {
             if let Some(text) = text {
                 let field = shape.input(key).map_or(key.as_str(), |input| input.field);
-                values.push((key, InputValue::Length(units::parse_length_m(field, text)?)));
+                values.push((
+                    key,
+                    InputValue::Length(inputs::shape_length(shape, key, field, text)?),
+                ));
             }
         }
         if let Some(ramp) = self.ramp_shape {
@@ -546,6 +778,25 @@ impl BumpArgs {
             ));
         }
         Bump::from_inputs(shape, &values).map(plain)
+    }
+
+    /// What the profile reader assumed to read `--profile-file`, one sentence each, prefixed
+    /// with the file's name (empty without a profile file, or for a plain one).
+    pub fn profile_notes(&self) -> Vec<String> {
+        let (None, Some(path)) = (&self.bump, &self.profile_file) else {
+            return Vec::new();
+        };
+        let Ok(options) = self.csv.options() else {
+            return Vec::new();
+        };
+        match bumps::load_profile_csv_with(path, &options) {
+            Ok(read) => read
+                .assumed
+                .iter()
+                .map(|a| format!("{}: read with {a}", path.display()))
+                .collect(),
+            Err(_) => Vec::new(),
+        }
     }
 
     /// The scenario of `vehicle` (the `--set` overrides applied to it) over the bump at
@@ -564,6 +815,7 @@ impl BumpArgs {
         speed_mps: f64,
     ) -> Result<Scenario> {
         apply_overrides(&mut vehicle, &self.model.overrides)?;
+        apply_suspension(&mut vehicle, self.model.suspension);
         Scenario::validate_speed(speed_mps)?;
         let mut scenario = Scenario::new(vehicle, bump, self.profile_mode()?, 0.0);
         scenario.speed_mps = speed_mps;
@@ -686,6 +938,8 @@ pub struct SweepArgs {
     /// Output: a readable table, a JSON object with one row per point, or CSV.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    #[command(flatten)]
+    pub export: PlotArgs,
 }
 
 /// `bumpsim sensitivity`.
@@ -710,6 +964,8 @@ pub struct SensitivityArgs {
     /// Output: a readable table, a JSON object, or CSV (one row per input).
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    #[command(flatten)]
+    pub export: PlotArgs,
 }
 
 /// One of the four peaks.
@@ -760,7 +1016,8 @@ pub(crate) fn split_range(args: &ScenarioArgs) -> Result<(ScenarioArgs, SweepVar
         }
     };
     let text = range_text(args, variable);
-    let parts: Vec<&str> = text.split(':').collect();
+    let parts = inputs::range_parts(variable.name(), text)?;
+    let parts: Vec<&str> = parts.iter().map(String::as_str).collect();
     let [start, stop, step] = parts.as_slice() else {
         return Err(Error::input(
             variable.name(),
@@ -849,6 +1106,8 @@ pub struct CheckArgs {
     /// Output: a readable report or one JSON document. Exit status 0 when every check passes, 1 when one fails.
     #[arg(long, value_enum, default_value_t = CheckFormat::Table)]
     pub format: CheckFormat,
+    #[command(flatten)]
+    pub export: PlotArgs,
 }
 
 /// Output formats of `bumpsim check`.

@@ -1,6 +1,7 @@
 //! One function per subcommand: each turns its parsed arguments into a study, runs it and
 //! hands back what to print, formatted by `crate::report`.
 
+use crate::model::suspension::SuspensionModel;
 use std::io::Write;
 
 use super::args::*;
@@ -21,6 +22,16 @@ use crate::report::sweep::StreamError;
 use crate::report::types::{CheckReport, RunReport, ValidationJson};
 use crate::units;
 
+use super::inputs;
+use crate::plot::figures;
+
+/// Says on stderr what the profile reader assumed about `--profile-file`.
+fn note_profile(args: &ScenarioArgs) {
+    for note in args.road.profile_notes() {
+        eprintln!("bumpsim: note: {note}");
+    }
+}
+
 /// What a command prints.
 pub(super) enum Output {
     Text(String),
@@ -35,15 +46,25 @@ pub(super) type StreamWriter =
     Box<dyn FnOnce(&mut dyn Write) -> std::result::Result<(), StreamError>>;
 
 pub(super) fn run(args: &RunArgs, context: &Context) -> Result<Output> {
+    if args.layout.is_full() {
+        return run_full(args, context);
+    }
+    // Refuses the full vehicle's options without --model full.
+    args.layout
+        .lateral(crate::model::road::Lateral::FullWidth)?;
     let run = Run {
         scenario: args.scenario.scenario(context.vehicle(&args.vehicle)?)?,
         lowpass_hz: args.scenario.road.lowpass_hz()?,
     };
+    note_profile(&args.scenario);
+    inputs::warn_resolution(&[&run.scenario]);
+    let outcome = run.run(&mut Simulator::new())?;
+    args.export.write(|| figures::run_figure(&outcome))?;
     let RunOutcome {
         scenario,
         response,
         assessment,
-    } = run.run(&mut Simulator::new())?;
+    } = outcome;
     Ok(Output::Text(match args.format {
         Format::Table => {
             let mut text = report::table::run(&scenario, &response);
@@ -60,13 +81,113 @@ pub(super) fn run(args: &RunArgs, context: &Context) -> Result<Output> {
     }))
 }
 
+/// The full-vehicle scenario of `vehicle` from the shared options and the layout options.
+fn full_scenario(
+    scenario_args: &crate::cli::args::ScenarioArgs,
+    layout: &crate::cli::args::LayoutArgs,
+    vehicle: crate::model::vehicle::Vehicle,
+) -> Result<crate::model::fullcar::FullScenario> {
+    if scenario_args.road.model.lowpass.is_some() {
+        return Err(crate::error::Error::input(
+            "lowpass",
+            "--lowpass is not available with --model full yet; drop it",
+        ));
+    }
+    let (scenario, preset_lateral) = scenario_args.full_scenario(vehicle)?;
+    if scenario.vehicle.preferred_suspension() == SuspensionModel::Nonlinear {
+        return Err(crate::error::Error::input(
+            "suspension",
+            "the full vehicle has the paper's linear suspension only; drop --suspension nonlinear (or use the half-car)",
+        ));
+    }
+    let full = crate::model::fullcar::FullScenario {
+        scenario,
+        lateral: layout.lateral(preset_lateral)?,
+        offset_m: layout.offset_m()?,
+    };
+    full.validate()?;
+    Ok(full)
+}
+
+/// `bumpsim compare --model full`: every vehicle over one bump, on four wheels each.
+fn compare_full(args: &CompareArgs, context: &Context) -> Result<Output> {
+    use crate::model::fullcar::{FullSimulator, assess_full};
+    let specs = vehicle_specs(&args.vehicles)?;
+    let scenarios = specs
+        .iter()
+        .map(|spec| full_scenario(&args.scenario, &args.layout, context.vehicle(spec)?))
+        .collect::<Result<Vec<_>>>()?;
+    let samples: usize = scenarios
+        .iter()
+        .map(|s| s.scenario.run_timing().map(|t| t.samples))
+        .sum::<Result<usize>>()?;
+    let advice = "compare fewer vehicles at a time (--vehicles)";
+    // Four wheels' series and loads: about twice the half-car's memory per sample.
+    batch::check_held_samples("compare", samples * 2, advice)?;
+    let runs = {
+        use rayon::prelude::*;
+        scenarios
+            .into_par_iter()
+            .map_init(FullSimulator::new, |simulator, full| {
+                let response = simulator.simulate(&full)?;
+                let assessment = assess_full(&full.scenario.vehicle, &response);
+                assessment.check_finite()?;
+                Ok((full, response, assessment))
+            })
+            .collect::<Vec<Result<_>>>()
+    };
+    let runs = runs.into_iter().collect::<Result<Vec<_>>>()?;
+    Ok(Output::Text(match args.format {
+        Format::Table => report::full::compare_table(&runs),
+        Format::Json => report::json::to_text(
+            &runs
+                .iter()
+                .map(|(f, r, a)| {
+                    report::full::FullRunReport::new(f, r, a, args.scenario.road.bump.as_deref())
+                })
+                .collect::<Vec<_>>(),
+        ),
+        Format::Csv => report::full::compare_csv(&runs),
+    }))
+}
+
+/// `bumpsim run --model full`: the full vehicle over the bump, with its width and offset.
+fn run_full(args: &RunArgs, context: &Context) -> Result<Output> {
+    use crate::model::fullcar::{FullSimulator, assess_full};
+    let full = full_scenario(
+        &args.scenario,
+        &args.layout,
+        context.vehicle(&args.vehicle)?,
+    )?;
+    let response = FullSimulator::new().simulate(&full)?;
+    let assessment = assess_full(&full.scenario.vehicle, &response);
+    assessment.check_finite()?;
+    Ok(Output::Text(match args.format {
+        Format::Table => report::full::table(&full, &response, &assessment),
+        Format::Json => report::json::to_text(&report::full::FullRunReport::new(
+            &full,
+            &response,
+            &assessment,
+            args.scenario.road.bump.as_deref(),
+        )),
+        Format::Csv => report::full::series(&response, &assessment),
+    }))
+}
+
 pub(super) fn compare(args: &CompareArgs, context: &Context) -> Result<Output> {
+    if args.layout.is_full() {
+        return compare_full(args, context);
+    }
+    args.layout
+        .lateral(crate::model::road::Lateral::FullWidth)?;
     let specs = vehicle_specs(&args.vehicles)?;
     let lowpass_hz = args.scenario.road.lowpass_hz()?;
     let scenarios = specs
         .iter()
         .map(|spec| args.scenario.scenario(context.vehicle(spec)?))
         .collect::<Result<Vec<_>>>()?;
+    note_profile(&args.scenario);
+    inputs::warn_resolution(&scenarios.iter().collect::<Vec<_>>());
     let (mut units, mut samples) = (0.0, 0);
     for scenario in &scenarios {
         units += batch::assessed_work_units(scenario, lowpass_hz)?;
@@ -99,6 +220,17 @@ pub(super) fn compare(args: &CompareArgs, context: &Context) -> Result<Output> {
         results.push((scenario, response));
         assessments.push(assessment);
     }
+    let runs: Vec<(&Scenario, &Response, &Assessment)> = results
+        .iter()
+        .zip(&assessments)
+        .map(|((s, r), a)| (s, r, a))
+        .collect();
+    args.export.write(|| figures::compare_figure(&runs))?;
+    if let Some(path) = &args.csv {
+        let text = report::csv::compare_series(&runs)?;
+        save_replacing(path, &text)?;
+    }
+    drop(runs);
     // Each response is held once (they can be long): moved, not copied, into what a format needs.
     let assessed = |results: Vec<(Scenario, Response)>| -> Vec<(Scenario, Response, Assessment)> {
         results
@@ -166,10 +298,95 @@ pub(super) fn sweep(args: &SweepArgs, context: &Context) -> Result<Output> {
             variable.name()
         ),
     )?;
+    note_profile(&args.scenario);
+    // A step given by the user resolves the least at the sweep's end (the highest speed, the
+    // shortest bump): warn from there.
+    let ends = plan
+        .bases
+        .iter()
+        .filter_map(|base| {
+            let last = *plan.values.last()?;
+            crate::model::studies::sweep::case(base, plan.variable, last).ok()
+        })
+        .map(|case| case.scenario)
+        .collect::<Vec<_>>();
+    inputs::warn_resolution(&plan.bases.iter().chain(&ends).collect::<Vec<_>>());
+    if args.export.plot.is_some() {
+        let figure = sweep_figure(&plan)?;
+        args.export.write(|| figure)?;
+    }
     let format = args.format;
     Ok(Output::Stream(Box::new(move |out| {
         write_sweep(&plan, format, out)
     })))
+}
+
+/// The sweep's figure: every point run and assessed (on every core), for its peaks and for the
+/// first value at which each safety criterion fails.
+fn sweep_figure(plan: &batch::SweepPlan) -> Result<crate::plot::Figure> {
+    use crate::model::studies::sweep::{self as sweep_study, SweepPoint};
+    use rayon::prelude::*;
+    let mut vehicles = Vec::new();
+    let mut crossings = Vec::new();
+    for base in &plan.bases {
+        let cases = sweep_study::scenarios(base, plan.variable, &plan.values)?;
+        let runs = cases
+            .into_par_iter()
+            .map_init(Simulator::new, |simulator, case| {
+                let outcome = Run {
+                    scenario: case.scenario,
+                    lowpass_hz: plan.lowpass_hz,
+                }
+                .run(simulator)?;
+                Ok((case.value, outcome))
+            })
+            .collect::<Vec<Result<_>>>()
+            .into_iter()
+            .collect::<Result<Vec<_>>>()?;
+        let name = base.vehicle.name.clone();
+        crossings.extend(figures::crossings_from_safety(
+            &name,
+            &runs
+                .iter()
+                .map(|(v, o)| (*v, &o.assessment.safety))
+                .collect::<Vec<_>>(),
+        ));
+        let points = runs
+            .iter()
+            .map(|(value, o)| SweepPoint {
+                value: *value,
+                peaks: o.response.peaks,
+                verdict: crate::model::studies::sweep::Verdict::of(&o.assessment),
+            })
+            .collect();
+        vehicles.push((name, points));
+    }
+    let base = &plan.bases[0];
+    let title = format!(
+        "peaks against {} over {}",
+        plan.variable.name(),
+        report::describe_bump(&base.bump, base.profile)
+    );
+    Ok(figures::sweep_figure(
+        &title,
+        plan.variable,
+        &vehicles,
+        &crossings,
+    ))
+}
+
+/// Writes a file the user named, replacing one of that name.
+fn save_replacing(path: &std::path::Path, text: &str) -> Result<()> {
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => std::path::Path::new("."),
+    };
+    let name = path
+        .file_name()
+        .and_then(|n| n.to_str())
+        .ok_or_else(|| Error::input("csv", format!("`{}` is not a file name", path.display())))?;
+    let _ = crate::files::save(dir, name, text, crate::files::IfExists::Replace)?;
+    Ok(())
 }
 
 /// Writes a sweep as it is computed, a chunk of rows at a time, with its progress on stderr.
@@ -226,6 +443,16 @@ pub(super) fn sensitivity(args: &SensitivityArgs, context: &Context) -> Result<O
     drop(progress);
     crate::finite::ensure_finite("the sensitivity analysis", &analysis)?;
     let signal = args.sort_by.signal();
+    note_profile(&args.scenario);
+    args.export.write(|| {
+        let title = format!(
+            "sensitivity of {} over {} at {} km/h",
+            scenario.vehicle.name,
+            report::describe_bump(&scenario.bump, scenario.profile),
+            report::trim_float(scenario.speed_kmh())
+        );
+        figures::sensitivity_figure(&title, &analysis, signal)
+    })?;
     Ok(Output::Text(match args.format {
         Format::Table => {
             report::sweep::sensitivity_table(&scenario, &analysis, signal)
@@ -280,6 +507,7 @@ pub(super) fn validate(args: &ValidateArgs, context: &Context) -> Result<Output>
         _ => context.vehicle(spec)?,
     };
     apply_overrides(&mut vehicle, &args.road.model.overrides)?;
+    crate::cli::args::apply_suspension(&mut vehicle, args.road.model.suspension);
     let options = args.road.validation_options()?;
     // A file of cases can ask for any amount of work: it is counted before anything runs.
     let mut units = 0.0;
@@ -303,9 +531,25 @@ pub(super) fn validate(args: &ValidateArgs, context: &Context) -> Result<Output>
         units,
         "split the cases over several files or drop the slowest (a low speed over a long bump)",
     )?;
-    let report = validation::evaluate(&table.rows, &vehicle, &options, &mut Simulator::new())?;
+    let mut simulator = Simulator::new();
+    let report = validation::evaluate(&table.rows, &vehicle, &options, &mut simulator)?;
     report.check_finite()?;
+    args.export.write(|| figures::validate_figure(&report))?;
+    let nonlinear = vehicle.preferred_suspension() == SuspensionModel::Nonlinear;
     Ok(Output::Text(match args.format {
+        Format::Table if nonlinear => {
+            // The paper's table with its own model, then both side by side.
+            let mut linear_vehicle = vehicle.clone();
+            linear_vehicle.prefer_suspension(SuspensionModel::Linear);
+            let linear =
+                validation::evaluate(&table.rows, &linear_vehicle, &options, &mut simulator)?;
+            linear.check_finite()?;
+            format!(
+                "{}\n{}",
+                report::validation::table(&table, &linear),
+                report::validation::suspension_comparison(&linear, &report)
+            )
+        }
         Format::Table => report::validation::table(&table, &report),
         Format::Json => report::json::to_text(&ValidationJson::new(&table, &report)),
         Format::Csv => report::validation::csv(&report),
@@ -314,9 +558,9 @@ pub(super) fn validate(args: &ValidateArgs, context: &Context) -> Result<Output>
 
 pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
     let speed_kmh = |field: &str, text: &str| -> Result<f64> {
-        Ok(crate::model::scenario::mps_to_kmh(units::parse_speed_mps(
-            field, text,
-        )?))
+        Ok(crate::model::scenario::tidy(
+            crate::model::scenario::mps_to_kmh(inputs::speed_mps(field, text)?),
+        ))
     };
     // The bump first: a preset may carry the design speed.
     let given = args.road.given_bump()?;
@@ -415,6 +659,16 @@ pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
     let passed = checks.iter().all(|c| c.passes());
     let base = &scenarios[0];
     let preset_name = args.road.bump.as_deref();
+    let (bump, profile) = (scenarios[0].bump.clone(), scenarios[0].profile);
+    args.export.write(|| {
+        let title = format!(
+            "design check of {}, design speed {} km/h, legal speed {} km/h",
+            report::describe_bump(&bump, profile),
+            report::trim_float(criteria.design_speed_kmh),
+            report::trim_float(criteria.legal_speed_kmh)
+        );
+        figures::check_figure(&title, &criteria, criteria.discomfort_limit_mps2, &checks)
+    })?;
     let text = match args.format {
         CheckFormat::Table => {
             report::check::table(base, &criteria, &design_speed_from, preset_name, &checks)

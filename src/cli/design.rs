@@ -285,6 +285,9 @@ impl DesignArgs {
                 },
             });
         }
+        for member in &mut fleet {
+            crate::cli::args::apply_suspension(&mut member.vehicle, self.model.suspension);
+        }
         batch::check_vehicle_count("--vehicles, --through and --emergency", fleet.len())?;
         let Some(first) = fleet.first() else {
             return Err(Error::input(

@@ -5,9 +5,11 @@
 mod args;
 mod commands;
 mod design;
+mod inputs;
 mod map;
 
 pub use args::*;
+pub use inputs::{PlotArgs, ProfileCsvArgs, YesNo};
 
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;

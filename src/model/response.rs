@@ -5,9 +5,11 @@
 use crate::error::Result;
 use crate::model::contact::{ContactEvent, TyreContact};
 use crate::model::filter::Lowpass;
+use crate::model::forces::SuspensionForces;
 use crate::model::halfcar::Signal;
 use crate::model::metrics::{self, Oscillation, Peak, Peaks};
 use crate::model::scenario::WheelEvents;
+use crate::model::suspension::SuspensionModel;
 
 /// The simulated response: time series of the four signals and the road under each wheel,
 /// sampled every `time_step_s` from t = 0 (at rest, front wheel [`LEAD_IN_M`](crate::model::scenario::LEAD_IN_M) before the bump).
@@ -38,6 +40,11 @@ pub struct Response {
     /// With the unilateral tyre, every instant a wheel left or regained the road, in time
     /// order (empty with the linear tyre).
     pub contact_events: Vec<ContactEvent>,
+    /// The suspension model the run used.
+    pub suspension: SuspensionModel,
+    /// With the non-linear suspension, its stop, damper and tyre forces (`None` with the
+    /// paper's linear model).
+    pub forces: Option<SuspensionForces>,
     /// When the wheels meet and leave the bump.
     pub events: WheelEvents,
     /// The paper's Table 2 maxima, with their times.
@@ -47,6 +54,22 @@ pub struct Response {
     /// The low-pass applied to the vertical acceleration, if any (see
     /// [`Response::apply_lowpass`]); `None` as simulated.
     pub lowpass: Option<AppliedLowpass>,
+    /// Where the road under each wheel has a corner (its slope jumps), so that extremes of the
+    /// tyre loads, which have a corner there too, are read at the corner rather than at the
+    /// nearest sample (see [`crate::assess`]).
+    pub road_corners: RoadCorners,
+}
+
+/// The instants a wheel passes a corner of the road (where the slope jumps: the foot of a
+/// circular bump, the vertices of a measured profile), with the road height there.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RoadCorners {
+    /// When the front wheel passes each corner (s), increasing.
+    pub front_s: Vec<f64>,
+    /// When the rear wheel passes each corner (s), increasing.
+    pub rear_s: Vec<f64>,
+    /// The road height at each corner (m).
+    pub height_m: Vec<f64>,
 }
 
 impl Response {
@@ -64,6 +87,9 @@ impl Response {
     /// error names the signal.
     pub fn check_finite(&self) -> Result<()> {
         self.check_finite_series()?;
+        if let Some(forces) = &self.forces {
+            forces.check_finite()?;
+        }
         crate::finite::ensure_finite("the peaks", &self.peaks)?;
         crate::finite::ensure_finite("the oscillation count", &self.oscillation)
     }

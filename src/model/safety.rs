@@ -6,6 +6,7 @@ use std::fmt;
 use serde::Serialize;
 
 use crate::model::contact::{ContactChange, ContactEvent, TyreContact, Wheel};
+use crate::model::forces::{AxleForces, StopRecord};
 use crate::model::metrics::Peak;
 use crate::model::response::Response;
 use crate::model::tyre::{self, Extremes, LoadScan};
@@ -82,14 +83,24 @@ pub struct TravelLimit {
     /// `travel_m − peak` (m): what was left, or, when negative, how far past the stop the
     /// model (which has no stop) went.
     pub margin_m: f64,
-    /// The stretches beyond the stop.
+    /// The stretches beyond the stop: past the travel with the linear model, with the stop's
+    /// force above its strike threshold with the non-linear one.
     pub exceeded: Vec<Interval>,
+    /// With the non-linear suspension, the elastic stop's record (force, contact, energy);
+    /// the verdict then counts a strike by force, not by travel.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stop: Option<StopRecord>,
 }
 
 impl TravelLimit {
-    /// True when the stop was reached.
+    /// True when the stop was struck: the travel used up with the linear model (which has no
+    /// stop), the stop's force above its strike threshold with the non-linear one (touching
+    /// it lightly is part of its normal work).
     pub fn hit(&self) -> bool {
-        self.margin_m < 0.0
+        match &self.stop {
+            Some(stop) => stop.struck(),
+            None => self.margin_m < 0.0,
+        }
     }
 
     /// When the stop was first reached.
@@ -145,6 +156,9 @@ pub struct SafetyWarning {
     pub interval: Interval,
     /// How far beyond the stop (m) for a travel warning; 0 for lift-off.
     pub excess_m: f64,
+    /// With the non-linear suspension, the stop's peak force (N) for a stop warning.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stop_force_n: Option<f64>,
 }
 
 /// The kinds of [`SafetyWarning`].
@@ -191,6 +205,7 @@ impl Safety {
                     kind: WarningKind::Airborne,
                     interval,
                     excess_m: 0.0,
+                    stop_force_n: None,
                 });
             }
             for (limit, kind) in [
@@ -203,6 +218,7 @@ impl Safety {
                         kind,
                         interval,
                         excess_m: -limit.margin_m,
+                        stop_force_n: limit.stop.as_ref().map(|s| s.peak_force.value),
                     });
                 }
             }
@@ -222,6 +238,20 @@ impl fmt::Display for SafetyWarning {
                 self.wheel.name(),
                 self.interval.duration_s() * 1e3
             ),
+            WarningKind::BumpStop | WarningKind::ReboundStop if self.stop_force_n.is_some() => {
+                write!(
+                    f,
+                    "{} {} stop struck {start:.3}–{end:.3} s: up to {:.1} kN, {:.1} mm into the stop",
+                    self.wheel.name(),
+                    if self.kind == WarningKind::BumpStop {
+                        "bump"
+                    } else {
+                        "rebound"
+                    },
+                    self.stop_force_n.unwrap_or(0.0) * 1e-3,
+                    self.excess_m * 1e3
+                )
+            }
             WarningKind::BumpStop => write!(
                 f,
                 "{} bump stop struck {start:.3}–{end:.3} s, up to {:.1} mm beyond the travel",
@@ -268,19 +298,28 @@ pub fn flights(events: &[ContactEvent], wheel: Wheel, end_s: f64) -> Vec<Interva
     flights
 }
 
-fn peak_at(t_s: &[f64], (value, at): (f64, usize)) -> Peak {
+pub(crate) fn peak_at(t_s: &[f64], (value, at): (f64, usize)) -> Peak {
     Peak {
         value,
         time_s: t_s.get(at).copied().unwrap_or(0.0),
     }
 }
 
+/// The stretches where a stop's force is above its strike threshold.
+fn struck_intervals(t_s: &[f64], stop: &StopRecord, force_n: &[f64], sign: f64) -> Vec<Interval> {
+    if !stop.struck() {
+        return Vec::new();
+    }
+    negative_intervals(t_s, |k| stop.strike_force_n - sign * force_n[k])
+}
+
 #[inline(always)]
-fn travel_limits(
+pub(crate) fn travel_limits(
     axle: &Axle,
     t_s: &[f64],
     compression_m: &[f64],
     compression: &Extremes,
+    forces: Option<&AxleForces>,
 ) -> [TravelLimit; 2] {
     let bump = axle.bump_travel_m;
     let most = peak_at(t_s, compression.max);
@@ -293,6 +332,7 @@ fn travel_limits(
         } else {
             Vec::new()
         },
+        stop: None,
     };
     let rebound = axle.rebound_travel_m;
     let extension = Peak {
@@ -308,8 +348,20 @@ fn travel_limits(
         } else {
             Vec::new()
         },
+        stop: None,
     };
-    [bump_stop, rebound_stop]
+    let mut limits = [bump_stop, rebound_stop];
+    if let Some(forces) = forces {
+        // The stop's net force series is the bump stop's force positive, the rebound's negative.
+        for (limit, (record, sign)) in limits
+            .iter_mut()
+            .zip([(&forces.bump_stop, 1.0), (&forces.rebound_stop, -1.0)])
+        {
+            limit.exceeded = struck_intervals(t_s, record, &forces.stop_force_n, sign);
+            limit.stop = Some(record.clone());
+        }
+    }
+    limits
 }
 
 /// The safety record of a response of `vehicle` with its tyre-load series (from
@@ -361,13 +413,37 @@ pub(crate) fn assess_scanned(
                 &scan.rear_compression,
             ),
         };
-        let (min_load, max_load) = (peak_at(t, load_scan.min), peak_at(t, load_scan.max));
+        let (min_load, max_load) = match tyre_contact {
+            // The linear tyre's load is the road less the wheel, and the road has corners:
+            // an extreme there falls between samples.
+            TyreContact::Linear => {
+                let axle = &tyre::tyre_axles(vehicle)[wheel as usize];
+                (
+                    refine_at_corners(response, wheel, axle, load_scan.min, Extreme::Lowest),
+                    refine_at_corners(response, wheel, axle, load_scan.max, Extreme::Highest),
+                )
+            }
+            TyreContact::Unilateral => (peak_at(t, load_scan.min), peak_at(t, load_scan.max)),
+        };
         let airborne = match tyre_contact {
-            TyreContact::Linear if min_load.value < 0.0 => negative_intervals(t, |k| load[k]),
+            TyreContact::Linear if min_load.value < 0.0 => {
+                let mut airborne = negative_intervals(t, |k| load[k]);
+                if airborne.is_empty() {
+                    // Only the corner itself pulls: the stretch around it, read linearly
+                    // between it and the samples either side.
+                    airborne.push(corner_interval(t, load, min_load));
+                }
+                airborne
+            }
             TyreContact::Linear => Vec::new(),
             TyreContact::Unilateral => flights(&response.contact_events, wheel, end_s),
         };
-        let [bump_stop, rebound_stop] = travel_limits(axle, t, compression, compression_scan);
+        let forces = response.forces.as_ref().map(|f| match wheel {
+            Wheel::Front => &f.front,
+            Wheel::Rear => &f.rear,
+        });
+        let [bump_stop, rebound_stop] =
+            travel_limits(axle, t, compression, compression_scan, forces);
         WheelSafety {
             static_load_n,
             min_load,
@@ -387,6 +463,88 @@ pub(crate) fn assess_scanned(
         tyre_contact,
         front: wheel(Wheel::Front),
         rear: wheel(Wheel::Rear),
+    }
+}
+
+/// Which extreme [`refine_at_corners`] looks for.
+#[derive(Clone, Copy, PartialEq)]
+enum Extreme {
+    Lowest,
+    Highest,
+}
+
+/// The sampled extreme `(value, at)` of a wheel's linear tyre load, or the load at a corner of
+/// the road within a sample of it when that is more extreme.
+///
+/// The load `F₀ + k₂·(z_r − z_u)` has a corner wherever the road `z_r` has one, and its
+/// extreme is often there (the rear tyre's lightest instant over a circular bump is where the
+/// wheel runs off the bump's far edge); samples straddle the corner and miss it by up to a
+/// slope times a step. At the corner the road height is known exactly and the wheel's height
+/// `z_u` (smooth there: the road enters its acceleration, not its position) is interpolated by
+/// a cubic through the four samples around it.
+fn refine_at_corners(
+    response: &Response,
+    wheel: Wheel,
+    axle: &tyre::TyreAxle,
+    (value, at): (f64, usize),
+    extreme: Extreme,
+) -> Peak {
+    let t = &response.t_s;
+    let mut best = peak_at(t, (value, at));
+    let corners = &response.road_corners;
+    let (times, compression) = match wheel {
+        Wheel::Front => (&corners.front_s, &response.front_compression_m),
+        Wheel::Rear => (&corners.rear_s, &response.rear_compression_m),
+    };
+    let n = t.len();
+    let dt = response.time_step_s;
+    if n < 4 || times.is_empty() || dt.is_nan() || dt <= 0.0 {
+        return best;
+    }
+    let (lo, hi) = (t[at.saturating_sub(1)], t[(at + 1).min(n - 1)]);
+    let arm = axle.arm_m * std::f64::consts::PI / 180.0;
+    let wheel_height =
+        |k: usize| compression[k] + response.bounce_m[k] + arm * response.pitch_deg[k];
+    let first = times.partition_point(|&c| c < lo);
+    for (i, &tc) in times.iter().enumerate().skip(first) {
+        if tc > hi {
+            break;
+        }
+        let k0 = ((tc / dt).floor() as usize).clamp(1, n - 3);
+        let u = (tc - t[k0]) / dt;
+        // Lagrange weights of the samples k0 − 1 … k0 + 2 at k0 + u.
+        let w = [
+            -u * (u - 1.0) * (u - 2.0) / 6.0,
+            (u + 1.0) * (u - 1.0) * (u - 2.0) / 2.0,
+            -(u + 1.0) * u * (u - 2.0) / 2.0,
+            (u + 1.0) * u * (u - 1.0) / 6.0,
+        ];
+        let z_u: f64 = (0..4).map(|j| w[j] * wheel_height(k0 - 1 + j)).sum();
+        let load = axle.static_load_n + axle.tyre_stiffness_n_per_m * (corners.height_m[i] - z_u);
+        let better = match extreme {
+            Extreme::Lowest => load < best.value,
+            Extreme::Highest => load > best.value,
+        };
+        if better && load.is_finite() {
+            best = Peak {
+                value: load,
+                time_s: tc,
+            };
+        }
+    }
+    best
+}
+
+/// The stretch around a corner where the load is negative while no sample is: read linearly
+/// from the corner's load to the samples either side.
+fn corner_interval(t: &[f64], load: &[f64], corner: Peak) -> Interval {
+    let n = t.len();
+    let dt = t.get(1).copied().unwrap_or(1.0);
+    let k = ((corner.time_s / dt).floor() as usize).min(n.saturating_sub(2));
+    let (t0, l0, t1, l1) = (t[k], load[k], t[k + 1], load[k + 1]);
+    Interval {
+        start_s: zero_crossing(t0, l0, corner.time_s, corner.value),
+        end_s: zero_crossing(corner.time_s, corner.value, t1, l1),
     }
 }
 

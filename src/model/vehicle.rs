@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, at_least, at_most, num, num_apart, require_finite};
+use crate::model::suspension::{Suspension, SuspensionModel};
 
 /// Standard gravity (m/s²), for static loads.
 pub const GRAVITY_MPS2: f64 = 9.81;
@@ -37,6 +38,16 @@ pub struct Axle {
     /// Optional in a file; [`DEFAULT_REBOUND_TRAVEL_M`] when absent.
     #[serde(default = "default_rebound_travel_m")]
     pub rebound_travel_m: f64,
+    /// Distance between the axle's left and right wheel centres (m), for the full-vehicle
+    /// model (twin tyres: the centre of each pair). Optional in a file;
+    /// [`DEFAULT_TRACK_WIDTH_M`] when absent. The half-car does not use it.
+    #[serde(default = "default_track_width_m")]
+    pub track_width_m: f64,
+    /// The axle's anti-roll bar alone (N·m per radian of body roll relative to the axle), for
+    /// the full-vehicle model; the springs' own roll stiffness comes on top. Optional in a
+    /// file; 0 (no bar) when absent. The half-car does not use it.
+    #[serde(default = "default_anti_roll_stiffness_nm_per_rad")]
+    pub anti_roll_stiffness_nm_per_rad: f64,
 }
 
 /// Bump (compression) travel assumed when a vehicle file gives none (m). The paper gives no
@@ -53,6 +64,29 @@ fn default_bump_travel_m() -> f64 {
 
 fn default_rebound_travel_m() -> f64 {
     DEFAULT_REBOUND_TRAVEL_M
+}
+
+/// Track width assumed when a vehicle file gives none (m): a mid-size passenger car's
+/// 1.50–1.60 m, rounded down. Only the full-vehicle model uses it; give the real value for any
+/// other vehicle (a bus's is about 2.1 m).
+pub const DEFAULT_TRACK_WIDTH_M: f64 = 1.50;
+/// Anti-roll bar stiffness assumed when a vehicle file gives none (N·m/rad): no bar.
+pub const DEFAULT_ANTI_ROLL_STIFFNESS_NM_PER_RAD: f64 = 0.0;
+/// Roll inertia of the sprung mass assumed when a vehicle file gives none (kg·m²): an
+/// estimate for a mid-size car (about 1500 kg with a roll radius of gyration near 0.55 m).
+/// Only the full-vehicle model uses it; give the real value for any other vehicle.
+pub const DEFAULT_ROLL_INERTIA_KGM2: f64 = 450.0;
+
+fn default_track_width_m() -> f64 {
+    DEFAULT_TRACK_WIDTH_M
+}
+
+fn default_anti_roll_stiffness_nm_per_rad() -> f64 {
+    DEFAULT_ANTI_ROLL_STIFFNESS_NM_PER_RAD
+}
+
+fn default_roll_inertia_kgm2() -> f64 {
+    DEFAULT_ROLL_INERTIA_KGM2
 }
 
 /// A vehicle as the half-car model sees it. Field names are the keys of a vehicle file.
@@ -76,10 +110,82 @@ pub struct Vehicle {
     /// [`DEFAULT_TYRE_RADIUS_M`]. The point-contact model does not use it.
     #[serde(default = "default_tyre_radius_m")]
     pub tyre_radius_m: f64,
+    /// Roll moment of inertia J_x of the sprung mass about the longitudinal axis through its
+    /// centre of gravity (kg·m²), for the full-vehicle model. Optional in a file;
+    /// [`DEFAULT_ROLL_INERTIA_KGM2`] when absent. The half-car does not use it.
+    #[serde(default = "default_roll_inertia_kgm2")]
+    pub roll_inertia_kgm2: f64,
     /// Front axle.
     pub front: Axle,
     /// Rear axle.
     pub rear: Axle,
+    /// The non-linear suspension (stops, asymmetric damper, tables); optional in a file, and
+    /// used only when a run asks for [`SuspensionModel::Nonlinear`] (or the section's `model`
+    /// key does). See [`crate::model::suspension`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub suspension: Option<Suspension>,
+    /// Occupant points (`[[occupant]]` tables in a file, optional): where the full-vehicle
+    /// model reads a seat's vertical acceleration and its ISO 2631-1 comfort. The half-car does
+    /// not use them.
+    #[serde(default, rename = "occupant", skip_serializing_if = "Vec::is_empty")]
+    pub occupants: Vec<Occupant>,
+}
+
+/// A point on the body where an occupant sits (a seat), from the centre of gravity in the
+/// body's axes: x forward, y to the left, z up (m).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Occupant {
+    /// What the point is (`driver`, `rear seat`).
+    pub name: String,
+    /// Forward of the centre of gravity (m).
+    pub x_m: f64,
+    /// To the left of it (m).
+    pub y_m: f64,
+    /// Above it (m); small-angle vertical acceleration does not depend on it.
+    pub z_m: f64,
+}
+
+/// Farthest an occupant point may be from the centre of gravity along x (m): the half-length of
+/// the longest vehicle the wheelbase bound allows.
+pub const MAX_OCCUPANT_X_M: f64 = 15.0;
+/// Farthest sideways (m): half the widest track with room for a body overhang.
+pub const MAX_OCCUPANT_Y_M: f64 = 2.0;
+/// Farthest up or down (m).
+pub const MAX_OCCUPANT_Z_M: f64 = 5.0;
+/// Most occupant points a vehicle may have.
+pub const MAX_OCCUPANTS: usize = 16;
+
+impl Occupant {
+    /// Checks the point: a name, and each coordinate finite and within its bound.
+    pub fn validate(&self) -> Result<()> {
+        if self.name.trim().is_empty() {
+            return Err(Error::input(
+                "occupant.name",
+                "an occupant point needs a name",
+            ));
+        }
+        for (key, value, max) in [
+            ("occupant.x_m", self.x_m, MAX_OCCUPANT_X_M),
+            ("occupant.y_m", self.y_m, MAX_OCCUPANT_Y_M),
+            ("occupant.z_m", self.z_m, MAX_OCCUPANT_Z_M),
+        ] {
+            require_finite(key, value)?;
+            if value.abs() > max {
+                return Err(Error::input(
+                    key,
+                    format!(
+                        "{} m is not allowed for `{}`; it must be from -{} m to {} m",
+                        num(value),
+                        self.name,
+                        num(max),
+                        num(max)
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Which axle a parameter belongs to.
@@ -131,6 +237,14 @@ const DAMPING: Bound = Bound::new(0.0, 1e6);
 const TYRE_STIFFNESS: Bound = Bound::new(1_000.0, 1e8);
 /// Suspension travel to a stop (m).
 const TRAVEL: Bound = Bound::new(0.001, 1.0);
+/// The roll inertia (kg·m²): a small car's body is a few hundred, a loaded 12 m bus's about
+/// 2·10⁴, a 40 t truck's below 10⁵.
+const ROLL_INERTIA: Bound = Bound::new(1.0, 1e7);
+/// A track width (m): a quadricycle's 0.5 m to the 2.55 m legal width of a bus or truck, with
+/// room above.
+const TRACK_WIDTH: Bound = Bound::new(0.5, 3.0);
+/// An anti-roll bar (N·m/rad): none up to 10⁷, beyond a heavy truck axle's bar.
+const ANTI_ROLL: Bound = Bound::new(0.0, 1e7);
 
 /// Describes one numeric vehicle parameter: the key used in files and on the command line, how
 /// to read and write it, and what values it may take. The one list of parameters that the file
@@ -240,6 +354,13 @@ pub const PARAMETERS: &[Parameter] = &[
         tyre_radius_m
     ),
     vehicle_param!(
+        "roll_inertia_kgm2",
+        "roll inertia",
+        "kg·m²",
+        ROLL_INERTIA,
+        roll_inertia_kgm2
+    ),
+    vehicle_param!(
         "front.unsprung_mass_kg",
         "front unsprung mass",
         "kg",
@@ -280,6 +401,20 @@ pub const PARAMETERS: &[Parameter] = &[
         "m",
         TRAVEL,
         front.rebound_travel_m
+    ),
+    vehicle_param!(
+        "front.track_width_m",
+        "front track width",
+        "m",
+        TRACK_WIDTH,
+        front.track_width_m
+    ),
+    vehicle_param!(
+        "front.anti_roll_stiffness_nm_per_rad",
+        "front anti-roll bar",
+        "N·m/rad",
+        ANTI_ROLL,
+        front.anti_roll_stiffness_nm_per_rad
     ),
     vehicle_param!(
         "rear.unsprung_mass_kg",
@@ -323,6 +458,20 @@ pub const PARAMETERS: &[Parameter] = &[
         TRAVEL,
         rear.rebound_travel_m
     ),
+    vehicle_param!(
+        "rear.track_width_m",
+        "rear track width",
+        "m",
+        TRACK_WIDTH,
+        rear.track_width_m
+    ),
+    vehicle_param!(
+        "rear.anti_roll_stiffness_nm_per_rad",
+        "rear anti-roll bar",
+        "N·m/rad",
+        ANTI_ROLL,
+        rear.anti_roll_stiffness_nm_per_rad
+    ),
 ];
 
 impl Vehicle {
@@ -353,6 +502,21 @@ impl Vehicle {
         for parameter in PARAMETERS {
             parameter.check((parameter.get)(self))?;
         }
+        if self.occupants.len() > MAX_OCCUPANTS {
+            return Err(Error::input(
+                "occupant",
+                format!(
+                    "{} occupant points given; at most {MAX_OCCUPANTS} are accepted",
+                    self.occupants.len()
+                ),
+            ));
+        }
+        for occupant in &self.occupants {
+            occupant.validate()?;
+        }
+        if let Some(suspension) = &self.suspension {
+            suspension.validate()?;
+        }
         Ok(())
     }
 
@@ -364,6 +528,58 @@ impl Vehicle {
     /// Distance from the centre of gravity to the rear axle, `l_r = w_f·wheelbase` (m).
     pub fn cg_to_rear_axle_m(&self) -> f64 {
         self.front_weight_fraction * self.wheelbase_m
+    }
+
+    /// The suspension model a run of this vehicle uses when none is asked for: the `model` key
+    /// of its `[suspension]` section, the paper's linear model without one.
+    pub fn preferred_suspension(&self) -> SuspensionModel {
+        self.suspension
+            .as_ref()
+            .map_or(SuspensionModel::Linear, |s| s.model)
+    }
+
+    /// Makes `model` the one this vehicle's runs use by default (see
+    /// [`Vehicle::preferred_suspension`]); asking for the non-linear model of a vehicle without a
+    /// `[suspension]` section gives it the default one (linear spring and damper, the default
+    /// stops past its travels).
+    pub fn prefer_suspension(&mut self, model: SuspensionModel) {
+        if model == SuspensionModel::Linear && self.suspension.is_none() {
+            return;
+        }
+        self.suspension
+            .get_or_insert_with(Suspension::default)
+            .model = model;
+    }
+
+    /// A copy with every damping coefficient (linear and non-linear, dampers only, not the
+    /// stops) scaled by `factor`: `0.6` is a damper worn by 40 %.
+    pub fn with_damping_scaled(&self, factor: f64) -> Vehicle {
+        let mut v = self.clone();
+        v.front.damping_ns_per_m *= factor;
+        v.rear.damping_ns_per_m *= factor;
+        if let Some(s) = &mut v.suspension {
+            for axle in [&mut s.front, &mut s.rear] {
+                if let Some(d) = &mut axle.damper {
+                    for c in [
+                        &mut d.compression_ns_per_m,
+                        &mut d.rebound_ns_per_m,
+                        &mut d.compression_high_ns_per_m,
+                        &mut d.rebound_high_ns_per_m,
+                    ]
+                    .into_iter()
+                    .flatten()
+                    {
+                        *c *= factor;
+                    }
+                    if let Some(table) = &mut d.table {
+                        for point in table {
+                            point[1] *= factor;
+                        }
+                    }
+                }
+            }
+        }
+        v
     }
 
     /// The parameter values as an array in [`PARAMETERS`] order (used as a cache key).
@@ -472,6 +688,8 @@ mod tests {
                 tyre_stiffness_n_per_m: 200_000.0,
                 bump_travel_m: DEFAULT_BUMP_TRAVEL_M,
                 rebound_travel_m: DEFAULT_REBOUND_TRAVEL_M,
+                track_width_m: DEFAULT_TRACK_WIDTH_M,
+                anti_roll_stiffness_nm_per_rad: 0.0,
             };
             Vehicle {
                 name: "test".into(),
@@ -481,8 +699,11 @@ mod tests {
                 sprung_mass_kg: 950.0,
                 pitch_inertia_kgm2: 1000.0,
                 tyre_radius_m: DEFAULT_TYRE_RADIUS_M,
+                roll_inertia_kgm2: DEFAULT_ROLL_INERTIA_KGM2,
                 front: axle,
                 rear: axle,
+                occupants: Vec::new(),
+                suspension: None,
             }
         }
     }

@@ -7,6 +7,10 @@
 //! is printed as `null` is an `Option` without `skip_serializing_if`; a key that some reports
 //! omit has `skip_serializing_if`.
 
+use std::borrow::Cow;
+
+use crate::model::forces::{StopRecord, SuspensionForces};
+use crate::model::suspension::SuspensionModel;
 use serde::Serialize;
 
 use crate::model::assess::Assessment;
@@ -78,11 +82,24 @@ impl SignalValues {
     }
 }
 
+/// The vehicle as reports show it: its `[suspension]` section only when the non-linear model
+/// is asked for, so that a run of the paper's linear model reports what it always did.
+pub fn as_reported(vehicle: &Vehicle) -> Cow<'_, Vehicle> {
+    if vehicle.suspension.is_some() && vehicle.preferred_suspension() == SuspensionModel::Linear {
+        Cow::Owned(Vehicle {
+            suspension: None,
+            ..vehicle.clone()
+        })
+    } else {
+        Cow::Borrowed(vehicle)
+    }
+}
+
 /// The vehicle with its derived axle positions beside every parameter.
 #[derive(Debug, Clone, Serialize)]
 pub struct VehicleReport<'a> {
     #[serde(flatten)]
-    pub vehicle: &'a Vehicle,
+    pub vehicle: Cow<'a, Vehicle>,
     pub cg_to_front_axle_m: f64,
     pub cg_to_rear_axle_m: f64,
 }
@@ -90,7 +107,7 @@ pub struct VehicleReport<'a> {
 impl<'a> VehicleReport<'a> {
     pub fn new(vehicle: &'a Vehicle) -> VehicleReport<'a> {
         VehicleReport {
-            vehicle,
+            vehicle: as_reported(vehicle),
             cg_to_front_axle_m: vehicle.cg_to_front_axle_m(),
             cg_to_rear_axle_m: vehicle.cg_to_rear_axle_m(),
         }
@@ -216,6 +233,9 @@ pub struct TravelReport<'a> {
     pub margin_m: f64,
     pub first_hit_s: Option<f64>,
     pub intervals_s: Intervals<'a>,
+    /// With the non-linear suspension only: the elastic stop (peak force, contact, energy).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stop: Option<&'a StopRecord>,
 }
 
 impl<'a> TravelReport<'a> {
@@ -228,6 +248,7 @@ impl<'a> TravelReport<'a> {
             margin_m: limit.margin_m,
             first_hit_s: limit.first_hit_s(),
             intervals_s: Intervals(&limit.exceeded),
+            stop: limit.stop.as_ref(),
         }
     }
 }
@@ -344,6 +365,12 @@ pub struct RunReport<'a> {
     pub tyre_contact: &'static str,
     pub safety: SafetyReport<'a>,
     pub comfort: ComfortReport,
+    /// `"nonlinear"` with the non-linear suspension; absent with the paper's linear model.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub suspension: Option<&'static str>,
+    /// With the non-linear suspension: per axle its stops and damper.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub suspension_forces: Option<&'a SuspensionForces>,
 }
 
 impl<'a> RunReport<'a> {
@@ -379,6 +406,8 @@ impl<'a> RunReport<'a> {
             tyre_contact: response.tyre_contact.name(),
             safety: SafetyReport::new(assessment),
             comfort: ComfortReport::new(assessment),
+            suspension: response.forces.as_ref().map(|_| response.suspension.name()),
+            suspension_forces: response.forces.as_ref(),
         }
     }
 }
@@ -613,7 +642,7 @@ pub struct StopStrikeReport {
 #[derive(Debug, Clone, Serialize)]
 pub struct ValidationJson<'a> {
     pub table: TableSource<'a>,
-    pub vehicle: &'a Vehicle,
+    pub vehicle: Cow<'a, Vehicle>,
     pub profile: &'static str,
     pub points_per_half: Option<u32>,
     pub time_step_s: Option<f64>,
@@ -635,7 +664,7 @@ impl<'a> ValidationJson<'a> {
                 measurement: &table.measurement,
                 vehicle: &table.vehicle,
             },
-            vehicle: &report.vehicle,
+            vehicle: as_reported(&report.vehicle),
             profile,
             points_per_half,
             time_step_s: report.options.time_step_s,
@@ -835,6 +864,8 @@ pub struct SensitivityReport<'a> {
     pub base_peaks: SignalValues,
     pub rows: Vec<SensitivityRowReport<'a>>,
     pub lowpass_hz: Option<f64>,
+    /// The run with every damping coefficient × 0.6 (a worn damper), beside the base.
+    pub worn_damper: &'a crate::model::studies::sensitivity::WornDamper,
 }
 
 impl<'a> SensitivityReport<'a> {
@@ -849,6 +880,7 @@ impl<'a> SensitivityReport<'a> {
             bump: BumpReport::new(&scenario.bump, scenario.profile),
             speed_kmh: scenario.speed_kmh(),
             step_pct: analysis.step * 100.0,
+            worn_damper: &analysis.worn_damper,
             sorted_by: signal.peak_key(),
             base_peaks: SignalValues::of(analysis.base_peaks),
             rows: analysis

@@ -15,6 +15,7 @@ pub mod cosine;
 pub mod envelope;
 pub mod flat_top;
 pub mod inputs;
+pub mod lateral;
 pub mod limits;
 pub mod parabolic;
 pub mod polyline;
@@ -27,10 +28,11 @@ pub use cosine::CosineHump;
 pub use envelope::{EnvelopedProfile, MAX_TYRE_RADIUS_M};
 pub use flat_top::{FlatTop, MIN_RAMP_LENGTH_M, RampShape};
 pub use inputs::{InputKey, InputKind, InputValue, Shape, ShapeInput};
+pub use lateral::{CappedLine, Lateral, Side};
 pub use limits::{
     MAX_BUMP_HEIGHT_M, MAX_BUMP_LENGTH_M, MIN_BUMP_HEIGHT_M, MIN_BUMP_LENGTH_M, VERTICAL_SLOPE,
 };
 pub use parabolic::Parabola;
 pub use polyline::Polyline;
 pub use profile::{MAX_PROFILE_POINTS, PointError, ProfileTable};
-pub use surface::RoadProfile;
+pub use surface::{RoadProfile, Segment};
