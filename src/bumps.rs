@@ -174,6 +174,39 @@ pub fn resolve_bump(spec: &str) -> Result<BumpPreset> {
     }
 }
 
+/// A bump file's text for `bump` (a shape with dimensions, not a measured profile), in the
+/// form [`parse_bump`] reads: `name`, `description`, `source`, `shape` and the shape's inputs
+/// in metres, so that `--bump FILE` gives the same bump back. `None` for a profile, whose
+/// points are in their own CSV file.
+pub fn bump_to_toml(name: &str, description: &str, source: &str, bump: &Bump) -> Option<String> {
+    let shape = bump.shape();
+    if shape == crate::model::road::Shape::Profile {
+        return None;
+    }
+    let quoted = |text: &str| toml::Value::String(text.to_string()).to_string();
+    let mut text = format!(
+        "name = {}\ndescription = {}\nsource = {}\nshape = {}\n",
+        quoted(name),
+        quoted(description),
+        quoted(source),
+        quoted(shape.name())
+    );
+    for input in shape.inputs() {
+        match bump.input(input.key)? {
+            InputValue::Length(v) => text.push_str(&format!(
+                "{} = {}\n",
+                input.key.as_str(),
+                toml::Value::Float(v)
+            )),
+            InputValue::Choice(choice) => {
+                text.push_str(&format!("{} = {}\n", input.key.as_str(), quoted(choice)))
+            }
+            InputValue::File(_) => return None,
+        }
+    }
+    Some(text)
+}
+
 /// Reads and checks a bump file.
 pub fn load_bump_file(path: &Path) -> Result<BumpPreset> {
     let text = crate::files::read_text(path, "bump file")?;

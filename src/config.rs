@@ -38,6 +38,9 @@ pub struct Config {
     pub ascii: Option<bool>,
     /// Take mouse clicks and the wheel (the terminal's own text selection then needs Shift).
     pub mouse: Option<bool>,
+    /// Where the app exports files (a bump saved with `b`): a directory, relative to the
+    /// configuration file's directory; unset: the current directory.
+    pub export_dir: Option<PathBuf>,
 }
 
 /// A speed as a number of km/h or a text with a unit.
@@ -74,6 +77,8 @@ pub struct Settings {
     pub ascii: Option<bool>,
     /// Mouse input.
     pub mouse: bool,
+    /// Where the app exports files, when the file says.
+    pub export_dir: Option<PathBuf>,
 }
 
 /// `config.toml` in the platform's config directory, or the file named by [`CONFIG_ENV`].
@@ -140,6 +145,7 @@ pub fn parse(text: &str, path: &Path, vehicles_dir: Option<&Path>) -> Result<Set
         palette: config.theme.unwrap_or_default(),
         ascii: config.ascii,
         mouse: config.mouse.unwrap_or(false),
+        export_dir: config.export_dir.as_ref().map(|dir| base.join(dir)),
     })
 }
 

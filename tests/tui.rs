@@ -2223,3 +2223,71 @@ fn enter_on_the_design_map_simulates_the_design() {
     );
     assert_eq!(response.peaks, bumpsim::simulate(scenario).unwrap().peaks);
 }
+
+#[test]
+fn b_saves_the_bump_as_a_file_that_bump_reads_back_and_never_over_another() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = Harness::with_options(
+        100,
+        30,
+        Options {
+            export_dir: Some(dir.path().to_path_buf()),
+            ..Options::default()
+        },
+    );
+    // A design of the design view, taken into the simulation view.
+    h.press(KeyCode::Char('5'));
+    h.press(KeyCode::Right);
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Enter);
+    h.press(KeyCode::Char('b'));
+    let path = dir.path().join("circular-5.25cm-4.5m.toml");
+    let text = h.text();
+    assert!(text.contains("bump saved as"), "{text}");
+    let saved = bumpsim::bumps::load_bump_file(&path).unwrap();
+    assert_eq!(saved.bump, h.app.inputs.values.bump);
+    assert_eq!(saved.name, "circular-5.25cm-4.5m");
+    // `bumpsim run --bump FILE` gives the peaks on screen.
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_bumpsim"))
+        .args([
+            "run",
+            "--vehicle",
+            "C",
+            "--speed",
+            "50",
+            "--format",
+            "json",
+            "--bump",
+        ])
+        .arg(&path)
+        .output()
+        .unwrap();
+    assert!(output.status.success(), "{output:?}");
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let (_, response) = &h.app.simulation.shown[0];
+    assert_eq!(
+        json["peaks"]["vertical_acceleration_mps2"]
+            .as_f64()
+            .unwrap(),
+        response.peaks.vertical_acceleration.value
+    );
+    assert_eq!(
+        json["peaks"]["rear_compression_m"].as_f64().unwrap(),
+        response.peaks.rear_compression.value
+    );
+    // Again: a new name, the first file untouched.
+    let before = std::fs::read_to_string(&path).unwrap();
+    h.press(KeyCode::Char('b'));
+    let second = dir.path().join("circular-5.25cm-4.5m-2.toml");
+    assert_eq!(
+        bumpsim::bumps::load_bump_file(&second).unwrap().name,
+        "circular-5.25cm-4.5m-2"
+    );
+    assert_eq!(std::fs::read_to_string(&path).unwrap(), before);
+    // A flat-top keeps its ramp shape and plateau.
+    let flat =
+        bumpsim::model::road::Bump::default_of(bumpsim::model::road::Shape::FlatTop).unwrap();
+    let text = bumpsim::bumps::bump_to_toml("t", "d", "s", &flat).unwrap();
+    let read = bumpsim::bumps::parse_bump(&text, std::path::Path::new("t.toml")).unwrap();
+    assert_eq!(read.bump, flat);
+}

@@ -73,6 +73,10 @@ pub struct Cli {
     /// config directory, e.g. ~/.config/bumpsim/config.toml].
     #[arg(long, value_name = "FILE")]
     pub config: Option<std::path::PathBuf>,
+    /// Terminal UI: where `b` saves the bump as a bump file [default: the configuration's
+    /// export_dir, else the current directory].
+    #[arg(long, value_name = "DIR")]
+    pub export_dir: Option<std::path::PathBuf>,
     /// Directory of user vehicle files: the terminal UI lists them beside the categories and its
     /// vehicle form saves there; every command takes a vehicle of it by name (--vehicle
     /// my-car) [default: the platform's config directory, e.g. ~/.config/bumpsim/vehicles].

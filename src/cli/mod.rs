@@ -84,6 +84,7 @@ fn tui_options(cli: Cli) -> Result<crate::tui::app::Options> {
         mouse: cli.mouse || settings.mouse,
         state_dir: crate::tui::session::default_dir(),
         fresh: cli.fresh,
+        export_dir: cli.export_dir.or_else(|| settings.export_dir.clone()),
         settings,
     })
 }

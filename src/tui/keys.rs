@@ -124,6 +124,8 @@ pub enum Action {
     MapDown,
     /// Take the design under the map's cursor into the simulation view.
     TakeDesign,
+    /// Save the bump of the inputs as a bump file in the export directory.
+    SaveBump,
 }
 
 /// Where a binding applies.
@@ -336,6 +338,13 @@ pub const BINDINGS: &[Binding] = &[
         action: Action::ShowDesign,
         scope: Scope::Global,
         help: "design view: a metric over two bump dimensions, the feasible designs marked",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch('b')],
+        action: Action::SaveBump,
+        scope: Scope::Global,
+        help: "save the bump as a bump file (.toml, for --bump FILE) in the export directory; never over an existing file",
         hint: None,
     },
     Binding {

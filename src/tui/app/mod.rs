@@ -108,6 +108,8 @@ pub struct Options {
     pub state_dir: Option<PathBuf>,
     /// Start from the defaults and the configuration, not from the last session.
     pub fresh: bool,
+    /// Where files are exported (the bump file of `b`); `None` is the current directory.
+    pub export_dir: Option<PathBuf>,
 }
 
 /// The pane that has keyboard focus.
@@ -281,6 +283,8 @@ pub struct App {
     pub state_dir: Option<PathBuf>,
     /// Mouse clicks and the wheel are taken.
     pub mouse: bool,
+    /// Where files are exported; `None` is the current directory.
+    pub export_dir: Option<PathBuf>,
 }
 
 impl App {
@@ -329,6 +333,7 @@ impl App {
             default_vehicle,
             state_dir: options.state_dir,
             mouse: options.mouse,
+            export_dir: options.export_dir,
         };
         if let Some(dir) = app.state_dir.clone()
             && !options.fresh
@@ -578,6 +583,7 @@ impl App {
                 return Effect::RECOMPUTE;
             }
             Action::MarkCategories => return self.vehicles.mark_categories(),
+            Action::SaveBump => return self.save_bump(),
             Action::Back => self.focus = Focus::Vehicles,
             _ => {}
         }
@@ -611,6 +617,86 @@ impl App {
                 is_error: false,
             })
         }
+    }
+
+    /// Saves the bump of the inputs as a bump file in the export directory, under its preset's
+    /// name or its shape and dimensions (`circular-6cm-4m.toml`), with `-2`, `-3`, … when that
+    /// file exists: an existing file is never replaced.
+    fn save_bump(&mut self) -> Effect {
+        let error = |text: String| {
+            Effect::notice(Notice {
+                text,
+                is_error: true,
+            })
+        };
+        let values = &self.inputs.values;
+        let bump = &values.bump;
+        let shape = bump.shape().name();
+        let dims = format!(
+            "{}cm-{}m",
+            crate::format::trim_float((bump.height_m() * 1e4).round() / 100.0),
+            crate::format::trim_float((bump.length_m() * 1e3).round() / 1e3)
+        );
+        let base: String = values
+            .preset
+            .clone()
+            .unwrap_or_else(|| format!("{shape}-{dims}"))
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || c == '.' || c == '-' || c == '_' {
+                    c
+                } else {
+                    '-'
+                }
+            })
+            .collect();
+        let description = format!("{shape} bump, {dims}, saved from the bumpsim terminal app");
+        let Some(text) =
+            crate::bumps::bump_to_toml(&base, &description, "bumpsim terminal app", bump)
+        else {
+            return error(
+                "a measured profile is already a file: its CSV is the bump (--profile-file)".into(),
+            );
+        };
+        let dir = self
+            .export_dir
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("."));
+        for n in 1..=99 {
+            let name = if n == 1 {
+                base.clone()
+            } else {
+                format!("{base}-{n}")
+            };
+            // The name inside the file is the file's, so that the two never disagree.
+            let text = text.replacen(
+                &format!("name = \"{base}\""),
+                &format!("name = \"{name}\""),
+                1,
+            );
+            match crate::files::save(
+                &dir,
+                &format!("{name}.toml"),
+                &text,
+                crate::files::IfExists::Keep,
+            ) {
+                Ok(crate::files::Saved::Written(path)) => {
+                    return Effect::notice(Notice {
+                        text: format!(
+                            "bump saved as {} (bumpsim run --bump FILE)",
+                            crate::format::printable(&path.display().to_string())
+                        ),
+                        is_error: false,
+                    });
+                }
+                Ok(crate::files::Saved::Exists(_)) => continue,
+                Err(e) => return error(format!("bump not saved: {e}")),
+            }
+        }
+        error(format!(
+            "bump not saved: {base}.toml to {base}-99.toml all exist in {}",
+            dir.display()
+        ))
     }
 
     /// Sets the scenario back to the defaults (the configuration's, else the built-in ones):
