@@ -223,6 +223,17 @@ mod tests {
     }
 
     #[test]
+    fn the_export_directory_is_relative_to_the_file() {
+        let settings = parse_text("export_dir = \"exports\"\n").unwrap();
+        assert_eq!(
+            settings.export_dir,
+            Some(PathBuf::from("/home/u/.config/bumpsim/exports"))
+        );
+        let absolute = parse_text("export_dir = \"/tmp/out\"\n").unwrap();
+        assert_eq!(absolute.export_dir, Some(PathBuf::from("/tmp/out")));
+    }
+
+    #[test]
     fn every_key_is_read() {
         let settings = parse_text(
             "vehicle = \"D\"\nbump = \"es-crossing-30\"\nspeed = \"30 mph\"\ntheme = \"light\"\nascii = true\nmouse = true\n",
