@@ -238,3 +238,58 @@ fn bad_design_input_is_refused_with_the_field() {
         &["height", "at most 200"],
     );
 }
+
+/// A bus route (Australian guidance for humps on bus routes: a 100 mm raised platform 8 m long,
+/// 2.0 m and 2.5 m ramps acceptable for buses up to 24 km/h, the 2.5 m ramps letting cars go
+/// too fast): the search finds ramps that carry the city bus comfortably at 24 km/h while the
+/// cars are punished at 45 km/h, and the longest ramps fail only on the cars' punishment.
+#[test]
+fn a_bus_route_platform_carries_the_bus_and_still_calms_the_cars() {
+    let (code, stdout, stderr) = run(&[
+        "design",
+        "--height",
+        "0.1",
+        "--ramp-length",
+        "1:3:0.5",
+        "--plateau-length",
+        "8",
+        "--design-speed",
+        "25",
+        "--vehicles",
+        "A,C,D,E",
+        "--through",
+        "city-bus@24",
+        "--speed-step",
+        "2",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let report: Value = serde_json::from_str(&stdout).unwrap();
+    let designs = report["designs"].as_array().unwrap();
+    let bus = |d: &Value| -> Value {
+        d["vehicles"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|v| v["vehicle"] == "city-bus")
+            .unwrap()
+            .clone()
+    };
+    let feasible: Vec<&Value> = designs.iter().filter(|d| d["feasible"] == true).collect();
+    assert!(!feasible.is_empty());
+    for d in &feasible {
+        let b = bus(d);
+        assert_eq!(b["role"], "through");
+        assert!(b["peak_at_comfort_speed_mps2"].as_f64().unwrap() <= 4.905);
+    }
+    let longest = designs.last().unwrap();
+    assert_eq!(longest["values"][0], 3.0);
+    assert_eq!(longest["feasible"], false);
+    assert!(bus(longest)["fails"].as_array().unwrap().is_empty());
+    for v in longest["vehicles"].as_array().unwrap() {
+        for f in v["fails"].as_array().unwrap() {
+            assert_eq!(f, "effect", "{v}");
+        }
+    }
+}
