@@ -143,3 +143,49 @@ fn bad_axes_are_refused_with_the_flag() {
         &["metric", "min-load-ratio"],
     );
 }
+
+#[test]
+fn the_heat_map_is_an_svg_with_a_cell_per_grid_point_and_the_region_outlined() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("map.svg");
+    let path_text = path.to_str().unwrap();
+    stdout_of(&[
+        "map",
+        "--vehicle",
+        "A",
+        "--shape",
+        "flat-top",
+        "--plateau-length",
+        "4",
+        "--speed",
+        "30",
+        "--x",
+        "ramp-length=0.5:2:0.5",
+        "--y",
+        "height=4cm:10cm:2cm",
+        "--plot",
+        path_text,
+    ]);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let rects = doc.descendants().filter(|n| n.has_tag_name("rect")).count();
+    // 16 cells, the colour key and the background at least.
+    assert!(rects >= 16 + 40, "{rects}");
+    let texts: Vec<String> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text().map(|t| t.trim().to_string()))
+        .collect();
+    let all = texts.join(" ");
+    assert!(
+        all.contains("ramp-length (m)") && all.contains("height (m)"),
+        "{all}"
+    );
+    assert!(all.contains("black outline: comfortable"), "{all}");
+    // The steep, tall corner leaves the road: crossed; the gentle one is comfortable: outlined.
+    assert!(texts.iter().any(|t| t == "×"));
+    assert!(
+        doc.descendants()
+            .any(|n| n.has_tag_name("polyline") || n.has_tag_name("path"))
+    );
+}

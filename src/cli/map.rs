@@ -31,6 +31,17 @@ pub struct MapArgs {
     /// The bump (the axes' inputs replace its dimensions), speed (unless an axis is the speed) and model.
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The peak vertical acceleration above which a cell is not comfortable, for the outline of --plot; m/s² unless g is given.
+    #[arg(
+        long,
+        value_name = "ACCEL",
+        default_value = "0.5g",
+        allow_hyphen_values = true
+    )]
+    pub discomfort_limit: String,
+    /// Also write the map to FILE as an SVG heat map of --metric, the unsafe cells crossed and the comfortable and safe region outlined; an existing file is replaced.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<std::path::PathBuf>,
     /// Output: the metric as a grid (unsafe cells marked !), one JSON document, or CSV with one row per cell and every metric.
     #[arg(long, value_enum, default_value_t = MapFormat::Table)]
     pub format: MapFormat,
@@ -106,6 +117,8 @@ pub(super) fn map(args: &MapArgs, context: &Context) -> Result<Output> {
     map::check_axes(&x, &y)?;
     let base = args.scenario.scenario(context.vehicle(&args.vehicle)?)?;
     let lowpass_hz = args.scenario.road.lowpass_hz()?;
+    let limit = units::parse_acceleration_mps2("discomfort-limit", &args.discomfort_limit)?;
+    crate::error::require_positive("discomfort-limit", limit, "m/s²")?;
     // The work: each cell priced as its own run, from the largest corner of the grid.
     let cells = x.values.len() * y.values.len();
     let corner = (0..y.values.len())
@@ -130,6 +143,34 @@ pub(super) fn map(args: &MapArgs, context: &Context) -> Result<Output> {
     let result = map::map(&base, lowpass_hz, x, y, &|| progress.inc(1))?;
     drop(progress);
     crate::finite::ensure_finite("the map", &result)?;
+    if let Some(path) = &args.plot {
+        let title = format!(
+            "{} for {}: {} × {} of a {} bump (otherwise as {}){}",
+            metric.label(),
+            result.vehicle,
+            result.y.input.name(),
+            result.x.input.name(),
+            base.bump.shape().name(),
+            crate::report::describe_bump(&base.bump, base.profile),
+            if result.x.input == MapInput::Speed || result.y.input == MapInput::Speed {
+                String::new()
+            } else {
+                format!(" at {} km/h", crate::report::trim_float(base.speed_kmh()))
+            }
+        );
+        let criterion = format!(
+            "comfortable (peak at most {} m/s²) and safe at the cell's own speed",
+            crate::report::trim_float(limit)
+        );
+        let svg = crate::plot::heatmap::heatmap_svg(
+            &title,
+            &result,
+            metric,
+            &result.comfortable_and_safe(limit),
+            &criterion,
+        )?;
+        crate::plot::save_svg_text(&svg, path)?;
+    }
     Ok(Output::Text(match args.format {
         MapFormat::Table => crate::report::map::table(&base, &result, metric),
         MapFormat::Json => crate::report::map::json(&base, &result)?,

@@ -10,6 +10,7 @@
 //! system's font configuration; the viewer draws the text in its own sans-serif font.
 
 pub mod figures;
+pub mod heatmap;
 
 use plotters::prelude::*;
 
@@ -91,7 +92,7 @@ pub struct Figure {
 pub const WIDTH_PX: u32 = 960;
 /// Height of each panel (px).
 pub const PANEL_HEIGHT_PX: u32 = 260;
-const TITLE_PX: u32 = 40;
+pub(crate) const TITLE_PX: u32 = 40;
 const CAPTION_LINE_PX: u32 = 20;
 
 /// Curve colours, told apart in print and by colour-blind readers (Okabe–Ito).
@@ -173,17 +174,17 @@ fn padded(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
     lo - 0.05 * span..hi + 0.05 * span
 }
 
-fn draw_error(e: impl std::fmt::Display) -> Error {
+pub(crate) fn draw_error(e: impl std::fmt::Display) -> Error {
     Error::numerical(format!("cannot draw the figure: {e}"))
 }
 
 /// Characters of caption on one line of a figure [`WIDTH_PX`] wide.
-const CAPTION_CHARS: usize = 115;
+pub(crate) const CAPTION_CHARS: usize = 115;
 /// Characters of title on one line.
 const TITLE_CHARS: usize = 85;
 
 /// Lines broken at spaces to at most `width` characters, continuations indented.
-fn wrapped(lines: &[String], width: usize) -> Vec<String> {
+pub(crate) fn wrapped(lines: &[String], width: usize) -> Vec<String> {
     let mut out = Vec::new();
     for line in lines {
         let mut current = String::new();
@@ -386,7 +387,11 @@ fn draw_panel(
 /// Writes a figure to `path` (through [`crate::files::save`], replacing a file of that name:
 /// the user named it).
 pub fn save_svg(figure: &Figure, path: &std::path::Path) -> Result<std::path::PathBuf> {
-    let svg = render_svg(figure)?;
+    save_svg_text(&render_svg(figure)?, path)
+}
+
+/// Writes an SVG document already drawn to `path`, as [`save_svg`] does.
+pub fn save_svg_text(svg: &str, path: &std::path::Path) -> Result<std::path::PathBuf> {
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => std::path::Path::new("."),
@@ -395,7 +400,7 @@ pub fn save_svg(figure: &Figure, path: &std::path::Path) -> Result<std::path::Pa
         .file_name()
         .and_then(|n| n.to_str())
         .ok_or_else(|| Error::input("plot", format!("`{}` is not a file name", path.display())))?;
-    match crate::files::save(dir, name, &svg, crate::files::IfExists::Replace)? {
+    match crate::files::save(dir, name, svg, crate::files::IfExists::Replace)? {
         crate::files::Saved::Written(p) | crate::files::Saved::Exists(p) => Ok(p),
     }
 }

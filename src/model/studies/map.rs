@@ -232,6 +232,23 @@ impl Map {
             .collect()
     }
 
+    /// The cells that are comfortable and safe at their own speed: no wheel off the road, no
+    /// stop struck, and the peak vertical acceleration at most `discomfort_limit_mps2`.
+    pub fn comfortable_and_safe(&self, discomfort_limit_mps2: f64) -> Vec<Vec<bool>> {
+        self.cells
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|c| {
+                        c.is_some_and(|c| {
+                            c.safe && c.vertical_acceleration_mps2 <= discomfort_limit_mps2
+                        })
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
     /// The smallest and largest value of the metric over the filled cells.
     pub fn range(&self, metric: MapMetric) -> Option<(f64, f64)> {
         self.values(metric)
