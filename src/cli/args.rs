@@ -374,7 +374,7 @@ pub struct ModelArgs {
     /// Low-pass the simulated vertical acceleration before its peak and peak count are taken: a zero-phase 2nd-order Butterworth with this cutoff, above 0 and below the Nyquist frequency 1/(2·time step) (20, 20Hz). Off by default.
     #[arg(long, value_name = "HZ", allow_hyphen_values = true)]
     pub lowpass: Option<String>,
-    /// Suspension model: the paper's linear spring and damper without stops, or the vehicle's non-linear suspension (elastic bump and rebound stops, asymmetric damper, tables; defaults where its file has no [suspension] section). Default: what the vehicle file asks for, linear for the built-in vehicles.
+    /// Suspension model: the paper's linear spring and damper without stops, or the vehicle's non-linear suspension (elastic bump and rebound stops, asymmetric damper, tables; defaults where its file has no `[suspension]` section). Default: what the vehicle file asks for, linear for the built-in vehicles.
     #[arg(long, value_enum, value_name = "MODEL")]
     pub suspension: Option<SuspensionArg>,
 }

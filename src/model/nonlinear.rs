@@ -22,7 +22,7 @@
 //! slope) between them: a table's breakpoints, a stop's first touch, a damper's change of
 //! direction (its compression and rebound coefficients differ), a tyre leaving the road. Inside
 //! a stop the force is a power law `k·δ₀·(δ/δ₀)ⁿ`, which is not piecewise linear, so the exact
-//! per-state exponentials of the unilateral tyre ([`crate::model::contact`]) do not extend to
+//! per-state exponentials of the unilateral tyre (`model::contact`) do not extend to
 //! it. bumpsim therefore integrates with an embedded Runge–Kutta pair of orders 5 and 4
 //! (Dormand–Prince, with its continuous extension), with *region locking*: during a step every
 //! element keeps the formula of the region it started in (extended smoothly past its bounds),

@@ -383,7 +383,7 @@ impl AxleSuspension {
 }
 
 /// A piecewise-linear function: points, and the slopes it is extended with beyond them.
-/// Segment `i` (0 ≤ i ≤ n) covers `[x[i−1], x[i])`, with x[−1] = −∞ and x[n] = +∞.
+/// Segment `i` (0 ≤ i ≤ n) covers `[x[i−1], x[i])`, with `x[−1] = −∞` and `x[n] = +∞`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Table {
     /// Breakpoints, strictly increasing (may be empty: a line through the origin).

@@ -1,7 +1,7 @@
 //! The full vehicle with unilateral tyres: each of the four wheels pushes on the road but never
 //! pulls, so each can leave it and land again on its own.
 //!
-//! The same method as the half-car's ([`crate::model::contact`]): sixteen contact states (each
+//! The same method as the half-car's (`model::contact`): sixteen contact states (each
 //! wheel on or off the road), each a linear system integrated exactly by the first-order hold
 //! with a constant fifth input carrying the static load an airborne tyre no longer supports; a
 //! switch is located inside the step by a safeguarded Newton iteration on the exact flow,
