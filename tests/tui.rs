@@ -2106,3 +2106,27 @@ fn eight_compared_vehicles_all_keep_their_key_and_row_at_80x24() {
     }
     insta::assert_snapshot!("eight_vehicles_80x24", h.frame());
 }
+
+#[test]
+fn g_goes_to_the_design_speed_of_the_bump_preset() {
+    let mut h = Harness::new(100, 30);
+    choose_preset(&mut h, "es-crossing-40");
+    assert_eq!(h.app.inputs.values.speed_kmh, 50.0);
+    h.press(KeyCode::Char('g'));
+    assert_eq!(h.app.inputs.values.speed_kmh, 40.0);
+    assert_eq!(h.app.inputs.field, bumpsim::tui::app::Field::Speed);
+    // The run follows: the simulation is of the new speed.
+    let (scenario, _) = h.app.simulation.selected().unwrap();
+    assert!((scenario.speed_kmh() - 40.0).abs() < 1e-9);
+    // A bump that is not a preset has no design speed: the speed stays, and the pane says why.
+    h.press(KeyCode::Up);
+    while h.app.inputs.field != bumpsim::tui::app::Field::Preset {
+        h.press(KeyCode::Up);
+    }
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Right); // a dimension changed: the bump is no preset any more
+    h.press(KeyCode::Char('g'));
+    assert_eq!(h.app.inputs.values.speed_kmh, 40.0);
+    assert!(h.text().contains("no design speed"), "{}", h.text());
+}

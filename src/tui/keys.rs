@@ -85,6 +85,8 @@ pub enum Action {
     DeleteToStart,
     /// Delete the word before the cursor.
     DeleteWord,
+    /// Set the speed to the design speed of the preset the bump came from.
+    DesignSpeed,
     /// Set the selected input back to its default.
     ResetField,
     /// Set the whole scenario back to the defaults: vehicle, bump, speed, model options, no
@@ -392,6 +394,13 @@ pub const BINDINGS: &[Binding] = &[
         scope: Scope::Inputs,
         help: "type a value (6cm, 30km/h, 13.9m/s; a preset or file name on preset and shape); toggles profile, tyre, ramp shape",
         hint: Some("type"),
+    },
+    Binding {
+        keys: &[ch('g')],
+        action: Action::DesignSpeed,
+        scope: Scope::Inputs,
+        help: "go to the design speed of the bump's preset (shown beside its name)",
+        hint: None,
     },
     Binding {
         keys: &[ch('r')],

@@ -296,6 +296,7 @@ impl InputsPane {
                 self.step_field(step, vehicle)
             }
             Action::ResetField => self.reset_field(vehicle),
+            Action::DesignSpeed => self.to_design_speed(vehicle),
             Action::Edit if self.field.cycles() => self.step_field(1.0, vehicle),
             Action::Edit => {
                 self.editor = Some(Editor::new(self.values.edit_text(self.field)));
@@ -462,6 +463,24 @@ impl InputsPane {
     /// own default); the preset and shape rows take the default bump. Refused, with its
     /// message, when the default does not fit the other inputs (a default height on a short
     /// bump).
+    /// Sets the speed to the design speed of the bump's preset; says so when it has none.
+    fn to_design_speed(&mut self, vehicle: &Vehicle) -> Effect {
+        let Some(speed_kmh) = self.preset_design_speed() else {
+            self.error = Some(match &self.values.preset {
+                Some(name) => format!("the preset {name} gives no design speed"),
+                None => "the bump is not a preset: it has no design speed".to_string(),
+            });
+            return Effect::NONE;
+        };
+        let mut candidate = self.values.clone();
+        candidate.speed_kmh = speed_kmh;
+        self.field = Field::Speed;
+        match self.adopt(candidate, vehicle) {
+            Ok(()) => Effect::RECOMPUTE,
+            Err(_) => Effect::NONE,
+        }
+    }
+
     fn reset_field(&mut self, vehicle: &Vehicle) -> Effect {
         let mut candidate = self.values.clone();
         let defaults = &self.defaults;
