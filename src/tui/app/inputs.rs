@@ -296,7 +296,7 @@ impl InputsPane {
                 self.step_field(step, vehicle)
             }
             Action::ResetField => self.reset_field(vehicle),
-            Action::DesignSpeed => self.to_design_speed(vehicle),
+            Action::DesignSpeed => self.go_to_design_speed(vehicle),
             Action::Edit if self.field.cycles() => self.step_field(1.0, vehicle),
             Action::Edit => {
                 self.editor = Some(Editor::new(self.values.edit_text(self.field)));
@@ -464,7 +464,7 @@ impl InputsPane {
     /// message, when the default does not fit the other inputs (a default height on a short
     /// bump).
     /// Sets the speed to the design speed of the bump's preset; says so when it has none.
-    fn to_design_speed(&mut self, vehicle: &Vehicle) -> Effect {
+    fn go_to_design_speed(&mut self, vehicle: &Vehicle) -> Effect {
         let Some(speed_kmh) = self.preset_design_speed() else {
             self.error = Some(match &self.values.preset {
                 Some(name) => format!("the preset {name} gives no design speed"),
