@@ -2291,3 +2291,27 @@ fn b_saves_the_bump_as_a_file_that_bump_reads_back_and_never_over_another() {
     let read = bumpsim::bumps::parse_bump(&text, std::path::Path::new("t.toml")).unwrap();
     assert_eq!(read.bump, flat);
 }
+
+#[test]
+fn g_goes_to_the_design_speed_of_the_bump_preset() {
+    let mut h = Harness::new(100, 30);
+    choose_preset(&mut h, "es-crossing-40");
+    assert_eq!(h.app.inputs.values.speed_kmh, 50.0);
+    h.press(KeyCode::Char('g'));
+    assert_eq!(h.app.inputs.values.speed_kmh, 40.0);
+    assert_eq!(h.app.inputs.field, bumpsim::tui::app::Field::Speed);
+    // The run follows: the simulation is of the new speed.
+    let (scenario, _) = h.app.simulation.selected().unwrap();
+    assert!((scenario.speed_kmh() - 40.0).abs() < 1e-9);
+    // A bump that is not a preset has no design speed: the speed stays, and the pane says why.
+    h.press(KeyCode::Up);
+    while h.app.inputs.field != bumpsim::tui::app::Field::Preset {
+        h.press(KeyCode::Up);
+    }
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Right); // a dimension changed: the bump is no preset any more
+    h.press(KeyCode::Char('g'));
+    assert_eq!(h.app.inputs.values.speed_kmh, 40.0);
+    assert!(h.text().contains("no design speed"), "{}", h.text());
+}
