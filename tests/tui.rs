@@ -131,7 +131,7 @@ fn help_overlay_lists_every_binding() {
     h.press(KeyCode::Char('?'));
     // Everything there is to see, scrolling down to the end.
     let mut text = h.text();
-    for _ in 0..40 {
+    for _ in 0..80 {
         h.press(KeyCode::Down);
         text.push_str(&h.text());
     }
@@ -148,7 +148,7 @@ fn help_overlay_lists_every_binding() {
         let line = format!("{:<width$}{}", binding.keys_label(), start.join(" "));
         assert!(text.contains(&line), "help lacks `{line}`:\n{text}");
     }
-    for _ in 0..40 {
+    for _ in 0..80 {
         h.press(KeyCode::Up);
     }
     insta::assert_snapshot!("help_120x40", h.frame());

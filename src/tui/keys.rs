@@ -116,6 +116,12 @@ pub enum Action {
     ShowDesign,
     /// Draw the design map in the next metric.
     NextMetric,
+    /// Raise the design view's legal speed (the speed that must be punished) by 5 km/h.
+    LegalFaster,
+    /// Lower it by 5 km/h.
+    LegalSlower,
+    /// The next rule for "unpleasant at the legal speed": ISO reactions, then the 0.5 g peak.
+    NextPunishment,
     /// Move the design map's cursor one cell left (a smaller horizontal dimension).
     MapLeft,
     /// Move the design map's cursor one cell right.
@@ -677,6 +683,27 @@ pub const BINDINGS: &[Binding] = &[
         scope: Scope::Validation,
         help: "low-pass the simulated acceleration: off, 30, 20, 10 Hz",
         hint: Some("filter"),
+    },
+    Binding {
+        keys: &[ch('>')],
+        action: Action::LegalFaster,
+        scope: Scope::Design,
+        help: "criteria: legal speed 5 km/h higher (the design speed is the speed input)",
+        hint: Some("legal"),
+    },
+    Binding {
+        keys: &[ch('<')],
+        action: Action::LegalSlower,
+        scope: Scope::Design,
+        help: "criteria: legal speed 5 km/h lower (at least 5 km/h above the design speed)",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch('u')],
+        action: Action::NextPunishment,
+        scope: Scope::Design,
+        help: "criteria: how the legal speed must punish (ISO reaction fairly, uncomfortable, very; or the 0.5 g peak)",
+        hint: Some("punish"),
     },
     Binding {
         keys: &[ch('m')],

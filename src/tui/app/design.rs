@@ -9,6 +9,7 @@
 //! cursor starts on the current bump's cell.
 
 use crate::error::Error;
+use crate::model::comfort::ComfortReaction;
 use crate::model::road::Bump;
 use crate::model::road::flat_top::RampShape;
 use crate::model::road::inputs::{InputKey, InputKind, InputValue, Shape};
@@ -119,7 +120,11 @@ impl Grid {
     /// The design search over the grid for the fleet of `scenarios` (every vehicle on screen,
     /// each calmed), at the design speed `speed_kmh` with the legal speed 20 km/h above it;
     /// the model options are those of the selected (last) scenario.
-    pub fn request(&self, scenarios: &[Scenario], speed_kmh: f64) -> Result<DesignRequest, Error> {
+    pub fn request(
+        &self,
+        scenarios: &[Scenario],
+        criteria: crate::model::studies::check::DesignCriteria,
+    ) -> Result<DesignRequest, Error> {
         let template = scenarios
             .last()
             .cloned()
@@ -151,7 +156,7 @@ impl Grid {
                     role: Role::Calmed,
                 })
                 .collect(),
-            criteria: DesignRequest::criteria_for(speed_kmh),
+            criteria,
             template,
         };
         request.validate()?;
@@ -223,7 +228,23 @@ pub struct Design {
     pub grid: Option<Grid>,
     /// The cell under the cursor: (column, row counted from the lowest height).
     pub cursor: (usize, usize),
+    /// The legal speed is the design speed (the speed input) plus this (km/h).
+    pub legal_margin_kmh: f64,
+    /// How the legal speed must punish: an ISO 2631-1 reaction of the MTVV, or `None` for the
+    /// peak beyond 0.5 g.
+    pub legal_reaction: Option<ComfortReaction>,
 }
+
+/// The rules for "unpleasant at the legal speed" the view cycles through (`None`: the peak).
+const PUNISHMENTS: [Option<ComfortReaction>; 4] = [
+    Some(ComfortReaction::FairlyUncomfortable),
+    Some(ComfortReaction::Uncomfortable),
+    Some(ComfortReaction::VeryUncomfortable),
+    None,
+];
+
+/// Steps of the legal speed (km/h), and the nearest it may come to the design speed.
+const LEGAL_STEP_KMH: f64 = 5.0;
 
 impl Default for Design {
     /// The peak vertical acceleration; no grid yet.
@@ -232,6 +253,8 @@ impl Default for Design {
             metric: MapMetric::Acceleration,
             grid: None,
             cursor: (0, 0),
+            legal_margin_kmh: crate::model::studies::check::DEFAULT_LEGAL_MARGIN_KMH,
+            legal_reaction: Some(crate::model::studies::design::DEFAULT_LEGAL_REACTION),
         }
     }
 }
@@ -250,6 +273,26 @@ impl Design {
     /// Applies an action of the design tab's or its map's scope. [`Action::TakeDesign`] is
     /// the app's (it changes the inputs and the tab).
     pub fn handle(&mut self, action: Action) -> Effect {
+        match action {
+            Action::LegalFaster => {
+                self.legal_margin_kmh = (self.legal_margin_kmh + LEGAL_STEP_KMH).min(200.0);
+                return Effect::RECOMPUTE;
+            }
+            Action::LegalSlower => {
+                self.legal_margin_kmh =
+                    (self.legal_margin_kmh - LEGAL_STEP_KMH).max(LEGAL_STEP_KMH);
+                return Effect::RECOMPUTE;
+            }
+            Action::NextPunishment => {
+                let i = PUNISHMENTS
+                    .iter()
+                    .position(|p| *p == self.legal_reaction)
+                    .map_or(0, |i| (i + 1) % PUNISHMENTS.len());
+                self.legal_reaction = PUNISHMENTS[i];
+                return Effect::RECOMPUTE;
+            }
+            _ => {}
+        }
         let Some(grid) = &self.grid else {
             return Effect::NONE;
         };
@@ -268,6 +311,17 @@ impl Design {
             _ => return Effect::NONE,
         };
         Effect::NONE
+    }
+
+    /// The design criteria at the design speed `speed_kmh`: the design study's defaults, with
+    /// the legal speed and the punishment rule chosen in the view (the legal speed at most
+    /// 300 km/h).
+    pub fn criteria(&self, speed_kmh: f64) -> crate::model::studies::check::DesignCriteria {
+        let mut criteria = DesignRequest::criteria_for(speed_kmh);
+        criteria.legal_speed_kmh =
+            (speed_kmh + self.legal_margin_kmh).min(crate::model::scenario::MAX_SPEED_KMH);
+        criteria.legal_reaction = self.legal_reaction;
+        criteria
     }
 
     /// The bump under the cursor, when the shape allows it.
@@ -290,7 +344,7 @@ impl Design {
             .ok_or_else(|| Error::input("vehicle", "no vehicle selected"))?;
         let (x, y) = grid.axes();
         Ok(Analysis::Design {
-            request: Box::new(grid.request(scenarios, speed_kmh)?),
+            request: Box::new(grid.request(scenarios, self.criteria(speed_kmh))?),
             scenario,
             x,
             y,
@@ -339,6 +393,34 @@ mod tests {
     }
 
     #[test]
+    fn the_criteria_keys_change_the_legal_speed_and_the_punishment() {
+        let mut design = Design::default();
+        let base = design.criteria(30.0);
+        assert_eq!((base.design_speed_kmh, base.legal_speed_kmh), (30.0, 50.0));
+        assert_eq!(base.legal_reaction, Some(ComfortReaction::Uncomfortable));
+        assert_eq!(design.handle(Action::LegalFaster), Effect::RECOMPUTE);
+        assert_eq!(design.criteria(30.0).legal_speed_kmh, 55.0);
+        for _ in 0..10 {
+            let _ = design.handle(Action::LegalSlower);
+        }
+        // Never at or below the design speed.
+        assert_eq!(design.criteria(30.0).legal_speed_kmh, 35.0);
+        assert_eq!(design.criteria(298.0).legal_speed_kmh, 300.0);
+        let _ = design.handle(Action::NextPunishment);
+        assert_eq!(
+            design.criteria(30.0).legal_reaction,
+            Some(ComfortReaction::VeryUncomfortable)
+        );
+        let _ = design.handle(Action::NextPunishment);
+        assert_eq!(design.criteria(30.0).legal_reaction, None);
+        let _ = design.handle(Action::NextPunishment);
+        assert_eq!(
+            design.criteria(30.0).legal_reaction,
+            Some(ComfortReaction::FairlyUncomfortable)
+        );
+    }
+
+    #[test]
     fn a_flat_top_maps_height_against_ramp_length_and_keeps_its_plateau() {
         let bump = Bump::default_of(Shape::FlatTop).unwrap();
         let grid = Grid::around(&bump).unwrap();
@@ -351,7 +433,7 @@ mod tests {
                     crate::model::road::ProfileMode::Exact,
                     30.0,
                 )],
-                30.0,
+                Design::default().criteria(30.0),
             )
             .unwrap();
         assert_eq!(request.fixed.len(), 1);

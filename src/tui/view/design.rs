@@ -163,6 +163,7 @@ pub fn render(
     let speeds = (
         request.criteria.design_speed_kmh,
         request.criteria.legal_speed_kmh,
+        request.criteria.legal_reaction,
     );
     let lines = map_lines(design, grid, (map, outcome, speeds), &ranges, theme, inner);
     frame.render_widget(Paragraph::new(lines).block(block), area);
@@ -199,7 +200,11 @@ fn designs_by_cell<'a>(
 fn map_lines<'a>(
     design: &Design,
     grid: &Grid,
-    (map, outcome, (design_kmh, legal_kmh)): (&Map, &DesignOutcome, (f64, f64)),
+    (map, outcome, (design_kmh, legal_kmh, punish)): (
+        &Map,
+        &DesignOutcome,
+        (f64, f64, Option<crate::model::comfort::ComfortReaction>),
+    ),
     ranges: &str,
     theme: &Theme,
     inner: Rect,
@@ -219,7 +224,7 @@ fn map_lines<'a>(
         .map(|d| d.vehicles.iter().map(|v| v.vehicle.as_str()).collect())
         .unwrap_or_default();
     let mut head = vec![Line::styled(ranges.to_string(), theme.dim)];
-    let fleet_line = format!(
+    let mut fleet_line = format!(
         "{} of {} feasible for {} at {}/{} km/h",
         feasible,
         outcome.designs.len(),
@@ -227,14 +232,27 @@ fn map_lines<'a>(
         trim_float(design_kmh),
         trim_float(legal_kmh),
     );
-    head.push(Line::styled(
-        fleet_line,
-        if feasible == 0 {
-            theme.error
-        } else {
-            theme.dim
-        },
-    ));
+    // How the legal speed must punish: on the same line when it fits, else on its own.
+    let punishment = match punish {
+        Some(r) => format!("punished from {}", r.label()),
+        None => "punished from a peak of 0.5 g".to_string(),
+    };
+    let own_line = fleet_line.chars().count() + punishment.chars().count() + 3 > width;
+    if !own_line {
+        fleet_line = format!("{fleet_line} · {punishment}");
+    }
+    let style = if feasible == 0 {
+        theme.error
+    } else {
+        theme.dim
+    };
+    head.push(Line::styled(fleet_line, style));
+    if own_line {
+        head.push(Line::styled(
+            format!("at {} km/h {punishment} (u, < >)", trim_float(legal_kmh)),
+            theme.dim,
+        ));
+    }
     // The grid, the highest bump on top; each cell two rows high when the pane has the room
     // (the marks and the row's label on the first).
     let rows = map.y.values.len();
