@@ -304,6 +304,8 @@ impl DesignArgs {
         );
         template.enveloping = self.enveloping;
         template.tyre_contact = self.tyre_contact.into();
+        // The criteria echo the tyre model the runs use (reports print both).
+        criteria.tyre_contact = template.tyre_contact;
         template.time_step_s = options.time_step_s;
         let request = DesignRequest {
             shape,
