@@ -327,7 +327,7 @@ pub(super) fn design(args: &DesignArgs, context: &Context) -> Result<Output> {
     let top = units::parse_count("top", &args.top, 0, u32::MAX)? as usize;
     // The work, estimated as for a check: every design and vehicle at every speed checked,
     // priced with the largest bump of the grid at each speed.
-    let (designs, speeds) = request.size();
+    let designs = request.design_count();
     let mut units = 0.0;
     if let Some(bump) = request.largest_bump() {
         for member in &request.fleet {
@@ -344,7 +344,6 @@ pub(super) fn design(args: &DesignArgs, context: &Context) -> Result<Output> {
         "search fewer designs (larger steps), fewer vehicles, or a coarser --speed-step",
     )?;
     let progress = Progress::new("design", designs * request.fleet.len());
-    let _ = speeds;
     let outcome = design::design(&request, &|| progress.inc(1))?;
     drop(progress);
     crate::finite::ensure_finite("the design", &outcome)?;

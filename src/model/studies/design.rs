@@ -383,7 +383,7 @@ impl DesignRequest {
             })?;
             input.check_length(*value)?;
         }
-        let count: usize = self.free.iter().map(|d| d.steps).product();
+        let count = self.design_count();
         if count > MAX_DESIGNS {
             return Err(Error::input(
                 "free dimensions",
@@ -495,16 +495,10 @@ impl DesignRequest {
             .find_map(|values| self.bump_at(values))
     }
 
-    /// The designs that would be simulated and the scenarios (vehicle × speed) each needs:
-    /// what a front end uses to estimate the work before starting.
-    pub fn size(&self) -> (usize, usize) {
-        let designs: usize = self.free.iter().map(|d| d.steps).product();
-        let speeds: usize = self
-            .fleet
-            .iter()
-            .map(|m| self.member_criteria(m.role).speeds_kmh().len())
-            .sum();
-        (designs, speeds)
+    /// The combinations of the grid (valid bumps or not): what a front end uses, with
+    /// [`DesignRequest::member_speeds_kmh`], to estimate the work before starting.
+    pub fn design_count(&self) -> usize {
+        self.free.iter().map(|d| d.steps).product()
     }
 }
 
@@ -606,7 +600,7 @@ pub fn design(request: &DesignRequest, on_check: &(dyn Fn() + Sync)) -> Result<D
         .into_iter()
         .filter_map(|values| request.bump_at(&values).map(|b| (values, b)))
         .collect();
-    let skipped = request.free.iter().map(|d| d.steps).product::<usize>() - candidates.len();
+    let skipped = request.design_count() - candidates.len();
     let jobs: Vec<(usize, usize)> = (0..candidates.len())
         .flat_map(|d| (0..request.fleet.len()).map(move |m| (d, m)))
         .collect();

@@ -51,9 +51,9 @@ impl MapInput {
         }
     }
 
-    /// A copy of the scenario with this input set to `value` (km/h or m), checked; `Ok(None)`
-    /// when the bump's shape does not allow the value with the others (a height above L/2),
-    /// which a map leaves as an empty cell.
+    /// Sets this input of the scenario to `value` (km/h or m): `Ok(false)` when the bump's
+    /// shape does not allow the value with the others (a height above L/2), which a map leaves
+    /// as an empty cell; an error when the shape has no such input.
     fn apply(self, scenario: &mut Scenario, value: f64) -> Result<bool> {
         match self {
             MapInput::Speed => {
