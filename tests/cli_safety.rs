@@ -352,3 +352,105 @@ fn help_describes_the_new_options() {
         assert!(check.contains(flag), "{flag}: {check}");
     }
 }
+
+/// `check` and `design` read their criteria through one definition: the same options with the
+/// same words, and `check` takes `design`'s two rules (`--safe-up-to`, `--legal-reaction`).
+#[test]
+fn check_takes_designs_criteria_options_and_reports_them() {
+    let base = [
+        "check",
+        "--length",
+        "0.6",
+        "--height",
+        "0.07",
+        "--design-speed",
+        "10",
+        "--legal-speed",
+        "50",
+        "--vehicles",
+        "D",
+        "--speed-step",
+        "5",
+        "--format",
+        "json",
+    ];
+    let default: Value = serde_json::from_str(&output(&base).1).unwrap();
+    assert_eq!(default["safety_speed"], "legal");
+    assert_eq!(default["legal_reaction"], Value::Null);
+    let from = default["vehicles"][0]["lift_off_from_kmh"]
+        .as_f64()
+        .unwrap();
+    assert!(
+        from > 10.0,
+        "lift-off from {from} km/h, above the design speed"
+    );
+
+    // Safe up to the design speed: the lift-off above it no longer fails the check.
+    let mut args = base.to_vec();
+    args.extend(["--safe-up-to", "design"]);
+    let design: Value = serde_json::from_str(&output(&args).1).unwrap();
+    assert_eq!(design["safety_speed"], "design");
+    assert_eq!(design["vehicles"][0]["wheels_stay_on_the_road"], true);
+    assert_eq!(design["vehicles"][0]["lift_off_from_kmh"], Value::Null);
+
+    // The legal speed judged by the ISO reaction: the verdict follows the MTVV's band.
+    let mut args = base.to_vec();
+    args.extend(["--legal-reaction", "extremely-uncomfortable"]);
+    let reaction: Value = serde_json::from_str(&output(&args).1).unwrap();
+    assert_eq!(reaction["legal_reaction"], "extremely_uncomfortable");
+    let mtvv = reaction["vehicles"][0]["at_legal_speed"]["mtvv_mps2"]
+        .as_f64()
+        .unwrap();
+    assert_eq!(
+        reaction["vehicles"][0]["unpleasant_at_legal_speed"],
+        mtvv > 2.0,
+        "MTVV {mtvv} m/s² against the 2 m/s² of extremely uncomfortable"
+    );
+    // The table says the rule it applied.
+    let mut args = base[..base.len() - 2].to_vec();
+    args.extend([
+        "--legal-reaction",
+        "uncomfortable",
+        "--safe-up-to",
+        "design",
+    ]);
+    let table = output(&args).1;
+    assert!(
+        table.contains("reaction at least \"uncomfortable\""),
+        "{table}"
+    );
+    assert!(
+        table.contains("wheels on the road up to 10 km/h"),
+        "{table}"
+    );
+
+    let mut args = base.to_vec();
+    args.extend(["--legal-reaction", "grumpy"]);
+    let (code, _, stderr) = output(&args);
+    assert_eq!(code, Some(2));
+    assert!(stderr.contains("legal-reaction"), "{stderr}");
+
+    // One definition: both commands' help describe the criteria options in the same words.
+    let option_text = |help: &str, flag: &str| -> String {
+        let start = help
+            .find(&format!("      {flag}"))
+            .unwrap_or_else(|| panic!("{flag}"));
+        help[start..].lines().take(3).collect::<Vec<_>>().join("\n")
+    };
+    let check = stdout_of(&["check", "--help"]);
+    let design = stdout_of(&["design", "--help"]);
+    for flag in [
+        "--design-speed",
+        "--legal-speed",
+        "--discomfort-limit",
+        "--legal-reaction",
+        "--safe-up-to",
+        "--speed-step",
+    ] {
+        assert_eq!(
+            option_text(&check, flag),
+            option_text(&design, flag),
+            "{flag}"
+        );
+    }
+}

@@ -8,10 +8,12 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use crate::bumps;
 use crate::error::{Error, Result};
+use crate::model::comfort::ComfortReaction;
 use crate::model::contact::TyreContact;
 use crate::model::road::{Bump, Lateral, ProfileMode, Side};
 use crate::model::road::{InputKey, InputValue, RampShape, Shape};
 use crate::model::scenario::Scenario;
+use crate::model::studies::check::{DesignCriteria, SafetySpeed};
 use crate::model::studies::sweep::{SweepRange, SweepVariable};
 use crate::model::studies::validation::ModelOptions;
 use crate::model::suspension::SuspensionModel;
@@ -1077,12 +1079,9 @@ pub struct CheckArgs {
     /// The bump and model options, as for `run`.
     #[command(flatten)]
     pub road: BumpArgs,
-    /// The speed the bump is designed for, above 0 and at most 300 km/h; km/h unless a unit is given [default: the --bump preset's design speed, when it has one].
-    #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
-    pub design_speed: Option<String>,
-    /// The legal speed of the road, at least the design speed; default the design speed + 20 km/h.
-    #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
-    pub legal_speed: Option<String>,
+    /// What safe, comfortable and effective mean: the options `design` takes too.
+    #[command(flatten)]
+    pub criteria: CriteriaArgs,
     /// Comma-separated categories, vehicle files or saved vehicles' names.
     #[arg(
         long,
@@ -1091,6 +1090,30 @@ pub struct CheckArgs {
         default_value = "A,C,D,E"
     )]
     pub vehicles: Vec<String>,
+    /// Output: a readable report or one JSON document. Exit status 0 when every check passes, 1 when one fails.
+    #[arg(long, value_enum, default_value_t = CheckFormat::Table)]
+    pub format: CheckFormat,
+    #[command(flatten)]
+    pub export: PlotArgs,
+}
+
+/// The criteria of a bump's verdict, shared by `check` and `design` so that both read them
+/// alike: the design and legal speeds, the discomfort limit, how the legal speed must punish,
+/// up to which speed safety is demanded, and the spacing of the speeds checked.
+///
+/// Where the two commands' defaults differ (`--legal-reaction`, `--safe-up-to`), the option has
+/// no clap default and each command supplies its own through [`CriteriaDefaults`]: `check`
+/// verifies a bump against the BRRC's reading (safe up to the legal speed, punished by the peak),
+/// `design` searches for one that calms without harming (safe up to each vehicle's comfort speed,
+/// punished by an ISO 2631-1 reaction).
+#[derive(Debug, Clone, Args)]
+pub struct CriteriaArgs {
+    /// The speed the bump is designed for, above 0 and at most 300 km/h; km/h unless a unit is given [check's default: the --bump preset's design speed, when it has one].
+    #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
+    pub design_speed: Option<String>,
+    /// The legal speed of the road, at least the design speed; default the design speed + 20 km/h.
+    #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
+    pub legal_speed: Option<String>,
     /// Discomfort limit on the peak vertical acceleration at the centre of gravity; m/s² unless g is given. Default 0.5g, the Belgian Road Research Centre's limit for road humps.
     #[arg(
         long,
@@ -1099,7 +1122,13 @@ pub struct CheckArgs {
         allow_hyphen_values = true
     )]
     pub discomfort_limit: String,
-    /// Spacing of the speeds checked for lift-off and stop strikes, from this value up to the legal speed; km/h unless a unit is given. The crossing speeds are bisected from these to 0.1 km/h.
+    /// How the legal speed must punish: an ISO 2631-1 reaction the MTVV must reach (uncomfortable, very-uncomfortable, ...) or `peak` for the peak beyond the discomfort limit [default: peak for check, uncomfortable for design].
+    #[arg(long, value_name = "REACTION|peak")]
+    pub legal_reaction: Option<String>,
+    /// Up to which speed no wheel may leave the road and no stop be struck: each vehicle's comfort speed, or the legal speed [default: legal for check, design for design].
+    #[arg(long, value_enum)]
+    pub safe_up_to: Option<SafeUpTo>,
+    /// Spacing of the speeds checked for lift-off and stop strikes, from this value up to the legal speed; km/h unless a unit is given. `check` bisects its crossing speeds from these to 0.1 km/h.
     #[arg(
         long,
         value_name = "SPEED",
@@ -1107,11 +1136,87 @@ pub struct CheckArgs {
         allow_hyphen_values = true
     )]
     pub speed_step: String,
-    /// Output: a readable report or one JSON document. Exit status 0 when every check passes, 1 when one fails.
-    #[arg(long, value_enum, default_value_t = CheckFormat::Table)]
-    pub format: CheckFormat,
-    #[command(flatten)]
-    pub export: PlotArgs,
+}
+
+/// `--safe-up-to`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SafeUpTo {
+    /// Each vehicle's comfort speed (the design speed for the calmed vehicles).
+    Design,
+    /// The legal speed.
+    Legal,
+}
+
+/// A command's defaults for the [`CriteriaArgs`] without a clap default.
+#[derive(Debug, Clone, Copy)]
+pub struct CriteriaDefaults {
+    /// `--legal-reaction` when not given (`None`: the peak).
+    pub legal_reaction: Option<ComfortReaction>,
+    /// `--safe-up-to` when not given.
+    pub safety_speed: SafetySpeed,
+}
+
+impl CriteriaDefaults {
+    /// `check`'s: safe up to the legal speed, punished by the peak beyond the discomfort limit.
+    pub const CHECK: CriteriaDefaults = CriteriaDefaults {
+        legal_reaction: None,
+        safety_speed: SafetySpeed::Legal,
+    };
+    /// `design`'s: safe up to each vehicle's comfort speed, punished by an uncomfortable ride.
+    pub const DESIGN: CriteriaDefaults = CriteriaDefaults {
+        legal_reaction: Some(crate::model::studies::design::DEFAULT_LEGAL_REACTION),
+        safety_speed: SafetySpeed::Design,
+    };
+}
+
+impl CriteriaArgs {
+    /// The criteria for `design_speed_kmh` (the `--design-speed` given, or the one a command
+    /// found elsewhere), every option parsed in the unit typed and checked; an error names the
+    /// option (`--legal-speed`), not the model's word for it.
+    pub fn criteria(
+        &self,
+        design_speed_kmh: f64,
+        defaults: CriteriaDefaults,
+        lowpass_hz: Option<f64>,
+        tyre_contact: TyreContact,
+    ) -> Result<DesignCriteria> {
+        let mut criteria = DesignCriteria::new(design_speed_kmh);
+        if let Some(text) = &self.legal_speed {
+            criteria.legal_speed_kmh = speed_kmh("legal-speed", text)?;
+        }
+        criteria.speed_step_kmh = speed_kmh("speed-step", &self.speed_step)?;
+        criteria.discomfort_limit_mps2 =
+            units::parse_acceleration_mps2("discomfort-limit", &self.discomfort_limit)?;
+        criteria.legal_reaction = match &self.legal_reaction {
+            Some(text) => super::design::parse_reaction("legal-reaction", text)?,
+            None => defaults.legal_reaction,
+        };
+        criteria.safety_speed = match self.safe_up_to {
+            Some(SafeUpTo::Design) => SafetySpeed::Design,
+            Some(SafeUpTo::Legal) => SafetySpeed::Legal,
+            None => defaults.safety_speed,
+        };
+        criteria.lowpass_hz = lowpass_hz;
+        criteria.tyre_contact = tyre_contact;
+        criteria.validate().map_err(|e| match &e {
+            Error::Input { field, .. } => {
+                match CRITERIA_OPTIONS.iter().find(|(name, _)| name == field) {
+                    Some((_, option)) => as_option(e, option),
+                    None => e,
+                }
+            }
+            _ => e,
+        })?;
+        Ok(criteria)
+    }
+}
+
+/// A speed option in km/h, read in the unit typed (bounds said in that unit) and tidied so that
+/// `30` reads back as 30, not 30.000000000000004.
+pub(crate) fn speed_kmh(field: &str, text: &str) -> Result<f64> {
+    Ok(crate::model::scenario::tidy(
+        crate::model::scenario::mps_to_kmh(super::inputs::speed_mps(field, text)?),
+    ))
 }
 
 /// Output formats of `bumpsim check`.

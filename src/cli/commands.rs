@@ -11,7 +11,7 @@ use crate::model::assess::Assessment;
 use crate::model::response::Response;
 use crate::model::scenario::Scenario;
 use crate::model::simulate::Simulator;
-use crate::model::studies::check::{self as design_check, DesignCriteria};
+use crate::model::studies::check as design_check;
 use crate::model::studies::run::{Run, RunOutcome};
 use crate::model::studies::validation;
 use crate::presets;
@@ -20,7 +20,6 @@ use crate::report;
 use crate::report::check::DesignSpeedFrom;
 use crate::report::sweep::StreamError;
 use crate::report::types::{CheckReport, RunReport, ValidationJson};
-use crate::units;
 
 use super::inputs;
 use crate::plot::figures;
@@ -557,15 +556,10 @@ pub(super) fn validate(args: &ValidateArgs, context: &Context) -> Result<Output>
 }
 
 pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
-    let speed_kmh = |field: &str, text: &str| -> Result<f64> {
-        Ok(crate::model::scenario::tidy(
-            crate::model::scenario::mps_to_kmh(inputs::speed_mps(field, text)?),
-        ))
-    };
     // The bump first: a preset may carry the design speed.
     let given = args.road.given_bump()?;
     let preset = given.preset.as_ref();
-    let (design_speed_kmh, design_speed_from) = match (&args.design_speed, preset) {
+    let (design_speed_kmh, design_speed_from) = match (&args.criteria.design_speed, preset) {
         (Some(text), _) => (speed_kmh("design-speed", text)?, DesignSpeedFrom::Option),
         (None, Some(p)) if p.design_speed_kmh.is_some() => (
             p.design_speed_kmh.unwrap_or_default(),
@@ -587,24 +581,13 @@ pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
             ));
         }
     };
-    let mut criteria = DesignCriteria::new(design_speed_kmh);
-    if let Some(text) = &args.legal_speed {
-        criteria.legal_speed_kmh = speed_kmh("legal-speed", text)?;
-    }
-    criteria.speed_step_kmh = speed_kmh("speed-step", &args.speed_step)?;
-    criteria.discomfort_limit_mps2 =
-        units::parse_acceleration_mps2("discomfort-limit", &args.discomfort_limit)?;
-    criteria.lowpass_hz = args.road.lowpass_hz()?;
-    criteria.tyre_contact = args.road.tyre_contact.into();
+    let mut criteria = args.criteria.criteria(
+        design_speed_kmh,
+        CriteriaDefaults::CHECK,
+        args.road.lowpass_hz()?,
+        args.road.tyre_contact.into(),
+    )?;
     criteria.crossing_tolerance_kmh = Some(crate::model::studies::crossing::DEFAULT_TOLERANCE_KMH);
-    criteria.validate().map_err(|e| match &e {
-        Error::Input { field, .. } => match CRITERIA_OPTIONS.iter().find(|(name, _)| name == field)
-        {
-            Some((_, option)) => as_option(e, option),
-            None => e,
-        },
-        _ => e,
-    })?;
     // The bump, profile, model options and vehicles go through the same parser and checks as
     // `run`.
     let specs = vehicle_specs(&args.vehicles)?;

@@ -2,15 +2,17 @@
 
 use clap::{Args, ValueEnum};
 
-use super::args::{ContactArg, Context, ModelArgs, RampArg, ShapeArg, apply_overrides};
+use super::args::{
+    ContactArg, Context, CriteriaArgs, CriteriaDefaults, ModelArgs, RampArg, ShapeArg,
+    apply_overrides, speed_kmh,
+};
 use super::commands::Output;
 use crate::batch;
 use crate::error::{Error, Result};
 use crate::model::comfort::ComfortReaction;
 use crate::model::road::Bump;
 use crate::model::road::inputs::{InputKey, Shape};
-use crate::model::scenario::{Scenario, kmh_to_mps, mps_to_kmh};
-use crate::model::studies::check::SafetySpeed;
+use crate::model::scenario::{Scenario, kmh_to_mps};
 use crate::model::studies::design::{self, DesignRequest, FreeDimension, Member, Role};
 use crate::model::studies::sweep::SweepRange;
 use crate::progress::Progress;
@@ -37,12 +39,9 @@ pub struct DesignArgs {
     /// A flat-top's plateau length: a value or min:max:step.
     #[arg(long, value_name = "L|MIN:MAX:STEP", allow_hyphen_values = true)]
     pub plateau_length: Option<String>,
-    /// The speed the bump is designed for; km/h unless a unit is given.
-    #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
-    pub design_speed: String,
-    /// The legal speed of the road; default the design speed + 20 km/h.
-    #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
-    pub legal_speed: Option<String>,
+    /// What safe, comfortable and effective mean: the options `check` takes too (--design-speed is required here).
+    #[command(flatten)]
+    pub criteria: CriteriaArgs,
     /// Vehicles to calm (categories or files): comfortable at the design speed, punished at the legal speed.
     #[arg(
         long,
@@ -57,28 +56,6 @@ pub struct DesignArgs {
     /// An emergency vehicle and the speed it must cross comfortably to keep its delay small: VEHICLE@SPEED; repeatable.
     #[arg(long, value_name = "VEHICLE@SPEED")]
     pub emergency: Vec<String>,
-    /// Discomfort limit on the peak vertical acceleration at the comfort speed; m/s² unless g is given.
-    #[arg(
-        long,
-        value_name = "ACCEL",
-        default_value = "0.5g",
-        allow_hyphen_values = true
-    )]
-    pub discomfort_limit: String,
-    /// How the legal speed must punish: an ISO 2631-1 reaction the MTVV must reach (uncomfortable, very-uncomfortable, ...) or `peak` for the peak beyond the discomfort limit (as `check`).
-    #[arg(long, value_name = "REACTION|peak", default_value = "uncomfortable")]
-    pub legal_reaction: String,
-    /// Up to which speed no wheel may leave the road and no stop be struck: each vehicle's comfort speed, or the legal speed (as `check`).
-    #[arg(long, value_enum, default_value_t = SafeUpTo::Design)]
-    pub safe_up_to: SafeUpTo,
-    /// Spacing of the speeds checked for safety; km/h unless a unit is given.
-    #[arg(
-        long,
-        value_name = "SPEED",
-        default_value = "1",
-        allow_hyphen_values = true
-    )]
-    pub speed_step: String,
     /// Tyre model: the paper's linear tyre, or one that cannot pull.
     #[arg(long, value_enum, default_value_t = ContactArg::Linear)]
     pub tyre_contact: ContactArg,
@@ -94,15 +71,6 @@ pub struct DesignArgs {
     /// Output: a readable report, one JSON document, or CSV with one row per design. Exit status 0 when a design is feasible, 1 when none is.
     #[arg(long, value_enum, default_value_t = DesignFormat::Table)]
     pub format: DesignFormat,
-}
-
-/// `--safe-up-to`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum SafeUpTo {
-    /// Each vehicle's comfort speed (the design speed for the calmed vehicles).
-    Design,
-    /// The legal speed.
-    Legal,
 }
 
 /// Output formats of `bumpsim design`.
@@ -182,10 +150,6 @@ fn parse_dimension(flag: &str, key: InputKey, text: &str) -> Result<DimensionTex
     }
 }
 
-fn speed_kmh(flag: &str, text: &str) -> Result<f64> {
-    Ok(mps_to_kmh(units::parse_speed_mps(flag, text)?))
-}
-
 /// `VEHICLE@SPEED`, the speed optional when `required` is false.
 fn vehicle_at(flag: &str, text: &str, required: bool) -> Result<(String, Option<f64>)> {
     match text.rsplit_once('@') {
@@ -235,21 +199,20 @@ impl DesignArgs {
                 ),
             ));
         }
-        let design_speed_kmh = speed_kmh("design-speed", &self.design_speed)?;
-        let mut criteria = DesignRequest::criteria_for(design_speed_kmh);
-        if let Some(text) = &self.legal_speed {
-            criteria.legal_speed_kmh = speed_kmh("legal-speed", text)?;
-        }
-        criteria.speed_step_kmh = speed_kmh("speed-step", &self.speed_step)?;
-        criteria.discomfort_limit_mps2 =
-            units::parse_acceleration_mps2("discomfort-limit", &self.discomfort_limit)?;
-        let options = self.model.options()?;
-        criteria.lowpass_hz = options.lowpass_hz;
-        criteria.legal_reaction = parse_reaction("legal-reaction", &self.legal_reaction)?;
-        criteria.safety_speed = match self.safe_up_to {
-            SafeUpTo::Design => SafetySpeed::Design,
-            SafeUpTo::Legal => SafetySpeed::Legal,
+        let Some(design_speed) = &self.criteria.design_speed else {
+            return Err(Error::input(
+                "design-speed",
+                "give --design-speed SPEED, the speed the bump is to calm traffic to",
+            ));
         };
+        let design_speed_kmh = speed_kmh("design-speed", design_speed)?;
+        let options = self.model.options()?;
+        let mut criteria = self.criteria.criteria(
+            design_speed_kmh,
+            CriteriaDefaults::DESIGN,
+            options.lowpass_hz,
+            self.tyre_contact.into(),
+        )?;
         let vehicle = |spec: &str| -> Result<crate::model::vehicle::Vehicle> {
             let mut vehicle = context.vehicle(spec)?;
             apply_overrides(&mut vehicle, &self.model.overrides)?;

@@ -204,9 +204,10 @@ pub fn table(
     checks: &[VehicleCheck],
 ) -> String {
     let mut out = String::new();
-    let (design, legal) = (
+    let (design, legal, safe) = (
         trim_float(criteria.design_speed_kmh),
         trim_float(criteria.legal_speed_kmh),
+        trim_float(criteria.safety_limit_kmh()),
     );
     let named = preset.map_or(String::new(), |p| {
         format!(" (--bump {})", super::printable(p))
@@ -214,7 +215,7 @@ pub fn table(
     let _ = writeln!(out, "bump    {}{named}", describe_road(base));
     let _ = writeln!(
         out,
-        "speeds  design {design} km/h (from {}), legal {legal} km/h; safety checked every {} km/h up to {legal} km/h, {} tyre",
+        "speeds  design {design} km/h (from {}), legal {legal} km/h; safety checked every {} km/h up to {safe} km/h, {} tyre",
         design_speed_from.text(),
         trim_float(criteria.speed_step_kmh),
         base.tyre_contact.name()
@@ -225,6 +226,14 @@ pub fn table(
         criteria.discomfort_limit_mps2,
         trim_float(criteria.discomfort_limit_mps2 / crate::model::vehicle::GRAVITY_MPS2)
     );
+    if let Some(reaction) = criteria.legal_reaction {
+        let _ = writeln!(
+            out,
+            "effect  unpleasant at the legal speed: ISO 2631-1 reaction at least \"{}\" (MTVV ≥ {} m/s²)",
+            reaction.label(),
+            trim_float(reaction.range_mps2().0)
+        );
+    }
     let limit = criteria.discomfort_limit_mps2;
     for check in checks {
         let (d, l) = (&check.at_design_speed, &check.at_legal_speed);
@@ -247,9 +256,13 @@ pub fn table(
             Some(v) => format!("; beyond the limit from {} km/h", trim_float(v)),
             None => String::new(),
         };
+        let reaction = match criteria.legal_reaction {
+            None => String::new(),
+            Some(_) => format!("; ISO 2631-1: {} (MTVV {:.3} m/s²)", l.band, l.mtvv_mps2),
+        };
         let _ = writeln!(
             out,
-            "  {:<34}{}  peak {:.3} m/s² {} the limit{from}",
+            "  {:<34}{}  peak {:.3} m/s² {} the limit{reaction}{from}",
             format!("unpleasant at {legal} km/h"),
             verdict(check.unpleasant_at_legal_speed),
             l.peak_acceleration_mps2,
@@ -274,7 +287,7 @@ pub fn table(
         let _ = writeln!(
             out,
             "  {:<34}{}  {lift}",
-            format!("wheels on the road up to {legal} km/h"),
+            format!("wheels on the road up to {safe} km/h"),
             verdict(check.wheels_stay_on_the_road()),
         );
         let stops = match check.stop_strike_from_kmh {
@@ -303,7 +316,7 @@ pub fn table(
         let _ = writeln!(
             out,
             "  {:<34}{}  {stops}",
-            format!("no stop struck up to {legal} km/h"),
+            format!("no stop struck up to {safe} km/h"),
             verdict(check.suspension_within_travel()),
         );
         if let Some(crossings) = &check.crossings {

@@ -21,7 +21,7 @@ use crate::model::response::Response;
 use crate::model::road::{Bump, Geometry, ProfileMode};
 use crate::model::safety::{Interval, TravelLimit, WarningKind, WheelSafety};
 use crate::model::scenario::{Scenario, WheelEvents};
-use crate::model::studies::check::{DesignCriteria, SpeedResult, VehicleCheck};
+use crate::model::studies::check::{DesignCriteria, SafetySpeed, SpeedResult, VehicleCheck};
 use crate::model::studies::crossing::{Crossing, CrossingSpeeds};
 use crate::model::studies::sensitivity::Sensitivity;
 use crate::model::studies::sweep::{SweepPoint, SweepVariable};
@@ -421,6 +421,12 @@ pub struct CheckReport<'a> {
     pub legal_speed_kmh: f64,
     pub speed_step_kmh: f64,
     pub discomfort_limit_mps2: f64,
+    /// Up to which speed no wheel may leave the road and no stop be struck: `"legal"` or
+    /// `"design"` (`--safe-up-to`).
+    pub safety_speed: SafetySpeed,
+    /// The ISO 2631-1 reaction the MTVV must reach at the legal speed, or `null` for the peak
+    /// beyond the discomfort limit (`--legal-reaction`).
+    pub legal_reaction: Option<ComfortReaction>,
     pub tyre_contact: &'static str,
     /// Every check passes for every vehicle.
     pub pass: bool,
@@ -448,6 +454,8 @@ impl<'a> CheckReport<'a> {
             legal_speed_kmh: criteria.legal_speed_kmh,
             speed_step_kmh: criteria.speed_step_kmh,
             discomfort_limit_mps2: criteria.discomfort_limit_mps2,
+            safety_speed: criteria.safety_speed,
+            legal_reaction: criteria.legal_reaction,
             tyre_contact: base.tyre_contact.name(),
             pass: checks.iter().all(VehicleCheck::passes),
             vehicles: checks.iter().map(VehicleCheckReport::new).collect(),
