@@ -28,20 +28,44 @@
 //! element keeps the formula of the region it started in (extended smoothly past its bounds),
 //! so the right-hand side the step sees is smooth and the error estimate is honest. When an
 //! element's argument leaves its region during a step, the crossing is located on the
-//! continuous extension (bisection to 2⁻⁴⁵ of the step), the step is retaken to just past it,
+//! continuous extension (regula falsi, Illinois variant), the step is retaken to just past it,
 //! and the element switches region. High order is kept across every kink, and the error is
 //! controlled everywhere (relative tolerance [`RELATIVE_TOLERANCE`]). The road is read linearly
 //! between its samples, as in the linear model, and no step crosses a sample time, so the
 //! outputs fall on the same sample times. Energies are integrated as extra (quadrature) states
 //! of the same steps.
 //!
-//! The tolerance is tight enough that with every element linear the result equals the exact
-//! linear model to about 10⁻¹¹ (a test asks for 10⁻⁹), and a run with stops agrees with an
-//! independent fine-step RK4 to 10⁻⁶ of the peak (a test).
+//! Most of a run needs none of that: where no stop pushes and every element's formula in its
+//! region is a line (the springs, the tyres, a damper on one side of its direction change and
+//! its knee, a wheel in the air), the motion is a linear system `ẋ = A·x + B·[z_rf, z_rr, 1]`
+//! and each sample interval is stepped *exactly*, with that region's first-order-hold
+//! exponential as in the linear model ([`FohStep`]). The step is kept when every element's
+//! argument stays inside its region over the interval: at its end, and on the cubic Hermite
+//! interpolant through both ends' values and rates (its extrema checked), up to the crossing
+//! tolerance. Otherwise (a kink crossed, a stop touched, a power law in force) that interval
+//! goes to the Dormand–Prince pair above. A breakpoint between two equal lines (a linear
+//! table's points, the damper's direction change when its coefficients are equal) is no kink:
+//! the element changes segment within the exact step. The damper's energy in an exact step is
+//! the 3-point Gauss–Legendre quadrature of `F·ṡ` on the same Hermite interpolant (the stops'
+//! are 0 there). Each region's exponential is taken once per vehicle, region and time step and
+//! kept in a per-thread cache ([`clear_region_cache`]), so a sweep, a study or the interface
+//! pays for it once.
+//!
+//! The tolerance is tight enough that a run with stops agrees with an independent fine-step
+//! RK4 to 10⁻⁶ of the peak (a test; about 4·10⁻⁹ in it), and with every element linear the run
+//! is the linear model's exact step in every interval, equal to it to about 10⁻¹³ (a test asks
+//! for 10⁻⁹).
+
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::rc::Rc;
+
+use nalgebra::SMatrix;
 
 use crate::model::contact::{ContactChange, ContactEvent, TyreContact, Wheel};
+use crate::model::discretization::{FohStep, accumulate};
 use crate::model::forces::{AxleForces, Span, SuspensionForces};
-use crate::model::halfcar::TRACKED;
+use crate::model::halfcar::{StateMatrix, TRACKED};
 use crate::model::metrics::Peak;
 use crate::model::suspension::{self, AxleSuspension, STOP_REFERENCE_M, Stop, Suspension, Table};
 use crate::model::vehicle::{Axle, GRAVITY_MPS2, StaticLoads, Vehicle};
@@ -74,8 +98,10 @@ const ABSOLUTE_TOLERANCE: [f64; 2] = [1e-12, 1e-11];
 /// How far past a region boundary an element's argument may be before it counts as crossed
 /// (m for deflections, m/s for the damper's velocity).
 const CROSSING_TOLERANCE: f64 = 1e-11;
-/// Bisection steps locating a crossing on the continuous extension.
-const LOCATE_ITERATIONS: usize = 45;
+/// Most iterations locating a crossing on the continuous extension.
+const LOCATE_ITERATIONS: usize = 60;
+/// The smallest bracket of a located crossing, as a share of the step.
+const LOCATE_BRACKET: f64 = 2.842_170_943_040_400_7e-14; // 2⁻⁴⁵
 /// Most steps (accepted or not) in one sample interval before the run is refused.
 const MAX_STEPS_PER_SAMPLE: usize = 10_000;
 /// Most steps (accepted or not) in a whole run: this many per sample on average, plus
@@ -126,6 +152,45 @@ impl Curve {
         }
     }
 
+    /// The segment's line `(slope, intercept)` where the curve is linear there.
+    fn line(&self, segment: usize) -> Option<(f64, f64)> {
+        match self {
+            Curve::Table { lines, .. } => Some(lines[segment]),
+            Curve::Power { .. } if segment == 0 => Some((0.0, 0.0)),
+            Curve::Power { .. } => None,
+        }
+    }
+
+    /// Per segment, the bounds of the run of neighbouring segments that share its formula
+    /// (a breakpoint between equal lines is no kink), and that run's number.
+    fn groups(&self) -> Vec<Group> {
+        let n = self.segments();
+        let mut groups: Vec<Group> = Vec::with_capacity(n);
+        for segment in 0..n {
+            let same = segment > 0
+                && self.line(segment).is_some()
+                && self.line(segment) == self.line(segment - 1);
+            if same {
+                let id = groups[segment - 1].id;
+                groups.push(Group {
+                    id,
+                    bounds: groups[segment - 1].bounds,
+                });
+                let hi = self.bounds(segment).1;
+                for g in groups.iter_mut().filter(|g| g.id == id) {
+                    g.bounds.1 = hi;
+                }
+            } else {
+                let id = groups.last().map_or(0, |g| g.id + 1);
+                groups.push(Group {
+                    id,
+                    bounds: self.bounds(segment),
+                });
+            }
+        }
+        groups
+    }
+
     #[inline]
     fn eval(&self, x: f64, segment: usize) -> f64 {
         match self {
@@ -145,10 +210,19 @@ impl Curve {
     }
 }
 
+/// A run of neighbouring segments of a curve with one formula.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Group {
+    id: usize,
+    bounds: (f64, f64),
+}
+
 /// One axle's elements, built from the vehicle and its `[suspension]` section.
 #[derive(Debug, Clone, PartialEq)]
 struct AxleModel {
     curves: [Curve; PER_AXLE],
+    /// Per element and segment, its group of equal formulas ([`Curve::groups`]).
+    groups: [Vec<Group>; PER_AXLE],
     bump_travel_m: f64,
     rebound_travel_m: f64,
     bump_damping: f64,
@@ -226,14 +300,16 @@ impl AxleModel {
         let default_stop = suspension::default_stop(axle.suspension_stiffness_n_per_m);
         let bump = part.bump_stop.as_ref().unwrap_or(&default_stop);
         let rebound = part.rebound_stop.as_ref().unwrap_or(&default_stop);
+        let curves = [
+            Curve::table(spring),
+            Curve::table(damper),
+            stop_curve(bump),
+            stop_curve(rebound),
+            Curve::table(tyre),
+        ];
         AxleModel {
-            curves: [
-                Curve::table(spring),
-                Curve::table(damper),
-                stop_curve(bump),
-                stop_curve(rebound),
-                Curve::table(tyre),
-            ],
+            groups: std::array::from_fn(|k| curves[k].groups()),
+            curves,
             bump_travel_m: axle.bump_travel_m,
             rebound_travel_m: axle.rebound_travel_m,
             bump_damping: bump.damping_s_per_m,
@@ -526,17 +602,23 @@ impl Nonlinear {
             .zip(road_rear)
             .rposition(|(&f, &r)| f != 0.0 || r != 0.0)
             .map_or(0, |i| i + 1);
+        let mut exact = ExactSteps::default();
         for k in start..n {
             self.push_sample(&run, outputs, record, t_s[k]);
             if k + 1 == n {
                 break;
             }
-            if k >= flat_from {
-                self.free_tail(&mut run, t_s, k, outputs, events, record)?;
-                break;
+            let (u0, u1) = if k >= flat_from {
+                ([0.0; 2], [0.0; 2])
+            } else {
+                (
+                    [road_front[k], road_rear[k]],
+                    [road_front[k + 1], road_rear[k + 1]],
+                )
+            };
+            if self.exact_interval(&mut run, &mut exact, dt, t_s[k], t_s[k + 1], u0, u1) {
+                continue;
             }
-            let u0 = [road_front[k], road_rear[k]];
-            let u1 = [road_front[k + 1], road_rear[k + 1]];
             self.interval(&mut run, t_s[k], t_s[k + 1], u0, u1, events, record)?;
         }
         let end = t_s.last().copied().unwrap_or(0.0);
@@ -631,8 +713,7 @@ impl Nonlinear {
 
     /// Takes one accepted step from `run.t` of at most `max_h` (shorter where an element
     /// leaves its region: the step then ends just past the crossing and the element switches).
-    /// Returns what the outputs between its ends need: its start, length, dense output and the
-    /// regions it ran in. `span` scales the tolerances on time.
+    /// `span` scales the tolerances on time.
     fn step(
         &self,
         run: &mut Run,
@@ -640,7 +721,7 @@ impl Nonlinear {
         span: f64,
         road: &impl Fn(f64) -> Road,
         events: &mut Vec<ContactEvent>,
-    ) -> crate::error::Result<Accepted> {
+    ) -> crate::error::Result<()> {
         for _ in 0..MAX_STEPS_PER_SAMPLE {
             run.tried += 1;
             if run.tried > run.budget {
@@ -671,10 +752,8 @@ impl Nonlinear {
             } else {
                 (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
             };
-            let (t0, x0, locked) = (run.t, run.x, run.locked);
             // A region left during the step?
-            let accepted = if let Some((element, sigma)) = self.first_crossing(run, &trial, h, road)
-            {
+            if let Some((element, sigma)) = self.first_crossing(run, &trial, h, road) {
                 let hs = (sigma * h).max(1e-15 * span).min(h);
                 let retaken;
                 let cut = if hs < h {
@@ -683,7 +762,6 @@ impl Nonlinear {
                 } else {
                     &trial
                 };
-                let dense = Dense::new(&x0, cut, hs);
                 self.accept(run, cut, hs);
                 let t_new = run.t;
                 self.switch(run, element, road(t_new), events, t_new);
@@ -693,24 +771,11 @@ impl Nonlinear {
                 run.switches += 1;
                 // Keep the step size the error control chose.
                 run.h = h.max(hs);
-                Accepted {
-                    t0,
-                    h: hs,
-                    dense,
-                    locked,
-                }
             } else {
-                let dense = Dense::new(&x0, &trial, h);
                 self.accept(run, &trial, h);
                 run.h = (h * grow).min(MAX_STEP_S);
-                Accepted {
-                    t0,
-                    h,
-                    dense,
-                    locked,
-                }
-            };
-            return Ok(accepted);
+            }
+            return Ok(());
         }
         Err(crate::error::Error::numerical(format!(
             "the non-linear suspension's step fell below any useful size near {:.4} s; check the vehicle's suspension tables and stops",
@@ -749,50 +814,6 @@ impl Nonlinear {
             note_all_peaks(record, &run.forces, run.t);
         }
         run.t = t1;
-        Ok(())
-    }
-
-    /// The free motion once the road is flat under both wheels, from sample `k` (already
-    /// output) on: steps as long as the error control allows (up to [`MAX_STEP_S`]), each
-    /// sample inside a step read off its continuous extension.
-    #[allow(clippy::too_many_arguments)]
-    fn free_tail(
-        &self,
-        run: &mut Run,
-        t_s: &[f64],
-        k: usize,
-        outputs: &mut [Vec<f64>; TRACKED],
-        events: &mut Vec<ContactEvent>,
-        record: &mut SuspensionForces,
-    ) -> crate::error::Result<()> {
-        let n = t_s.len();
-        let dt = t_s[k + 1] - t_s[k];
-        let flat = |_: f64| [0.0; 2];
-        let end = t_s[n - 1];
-        let mut next = k + 1;
-        run.t = t_s[k];
-        let mut steps = 0usize;
-        while next < n {
-            steps += 1;
-            if steps > MAX_STEPS_PER_SAMPLE * (n - k) {
-                return Err(crate::error::Error::numerical(
-                    "the non-linear suspension took too many steps after the bump; check the vehicle's suspension tables and stops",
-                ));
-            }
-            let step = self.step(run, end - run.t, dt, &flat, events)?;
-            let t_end = step.t0 + step.h;
-            while next < n && t_s[next] <= t_end + 1e-9 * dt {
-                if t_end - t_s[next] <= 1e-9 * dt {
-                    self.push_sample(run, outputs, record, t_s[next]);
-                } else {
-                    let x = step.dense.at((t_s[next] - step.t0) / step.h);
-                    let (d, forces) = self.derivative(&x, [0.0; 2], &step.locked);
-                    self.push_state(&x, &d, &forces, outputs, record, t_s[next]);
-                }
-                next += 1;
-            }
-            note_all_peaks(record, &run.forces, run.t);
-        }
         Ok(())
     }
 
@@ -856,14 +877,6 @@ impl Nonlinear {
             }
         }
     }
-}
-
-/// An accepted step, with what reading inside it needs.
-struct Accepted {
-    t0: f64,
-    h: f64,
-    dense: Dense,
-    locked: [usize; ELEMENTS],
 }
 
 /// Longest step (s): short enough that a damper cannot reverse twice within one step unseen
@@ -1024,16 +1037,55 @@ impl Nonlinear {
             else {
                 continue;
             };
-            let (mut lo, mut hi) = (0.0, beyond);
+            // From the last probe still inside; the crossing is where the margin passes
+            // −tol/2, found by the Illinois variant of regula falsi (superlinear, and never
+            // leaving the bracket), down to a margin within [−tol, −tol/2) or a bracket of
+            // 2⁻⁴⁵ of the step.
+            let mut lo = beyond - 0.25;
             if best.is_some_and(|(_, s)| s <= lo) {
                 continue;
             }
-            for _ in 0..LOCATE_ITERATIONS {
-                let sigma = 0.5 * (lo + hi);
-                if margin(&at(sigma), e) < -0.5 * CROSSING_TOLERANCE {
-                    hi = sigma;
+            let g = |sigma: f64| {
+                let args = if sigma == 0.0 {
+                    self.arguments(&run.x, road(run.t))
                 } else {
-                    lo = sigma;
+                    at(sigma)
+                };
+                margin(&args, e) + 0.5 * CROSSING_TOLERANCE
+            };
+            let mut hi = beyond;
+            let (mut g_lo, mut g_hi) = (g(lo), g(hi));
+            let mut g_hi_true = g_hi;
+            if g_lo < 0.0 {
+                // Already past within the tolerance at the probe: the crossing is there.
+                hi = lo;
+            } else {
+                let mut side = 0;
+                for _ in 0..LOCATE_ITERATIONS {
+                    if g_hi_true >= -0.5 * CROSSING_TOLERANCE || hi - lo <= LOCATE_BRACKET {
+                        break;
+                    }
+                    let mut sigma = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+                    if !(sigma > lo && sigma < hi) {
+                        sigma = 0.5 * (lo + hi);
+                    }
+                    let gs = g(sigma);
+                    if gs < 0.0 {
+                        hi = sigma;
+                        g_hi = gs;
+                        g_hi_true = gs;
+                        if side == -1 {
+                            g_lo *= 0.5;
+                        }
+                        side = -1;
+                    } else {
+                        lo = sigma;
+                        g_lo = gs;
+                        if side == 1 {
+                            g_hi *= 0.5;
+                        }
+                        side = 1;
+                    }
                 }
             }
             if best.is_none_or(|(_, s)| hi < s) {
@@ -1041,6 +1093,388 @@ impl Nonlinear {
             }
         }
         best
+    }
+}
+
+/// Inputs of a region's linear system: the road under each wheel and a constant 1 that
+/// carries the intercepts of the elements' lines.
+const REGION_INPUTS: usize = 3;
+const REGION_AUGMENTED: usize = N + 2 * REGION_INPUTS;
+
+/// The exact first-order-hold step of one region over one sample interval.
+type RegionStep = FohStep<REGION_INPUTS>;
+
+/// A region's step as the cache holds it: `None` when the region's exponential cannot be
+/// taken (the run then integrates that region with the Dormand–Prince pair).
+type CachedStep = Option<Rc<RegionStep>>;
+
+/// Entries in this thread's cache of region steps before it is emptied.
+const REGION_CACHE_CAPACITY: usize = 512;
+
+/// The cache key: the region's system matrix, its input matrix and the step, bit for bit.
+type RegionKey = [u64; N * N + N * REGION_INPUTS + 1];
+
+thread_local! {
+    /// Region steps by content: a sweep, a study or the interface re-running one vehicle at
+    /// one time step meets the same few regions every run.
+    static REGION_STEPS: RefCell<HashMap<RegionKey, CachedStep>> = RefCell::new(HashMap::new());
+}
+
+/// Forgets this thread's cached region steps (the exponentials of the piecewise-linear
+/// regions): a benchmark of a first run calls it before each run.
+pub fn clear_region_cache() {
+    REGION_STEPS.with(|cache| cache.borrow_mut().clear());
+}
+
+/// Everything an exact step of one region needs, for one run.
+struct RegionData {
+    step: Rc<RegionStep>,
+    /// The region's system `ẋ = A·x + B·[z_rf, z_rr, 1]`.
+    a: StateMatrix,
+    b: SMatrix<f64, N, REGION_INPUTS>,
+    /// Each element's line in the region (the stops' is 0).
+    lines: [(f64, f64); ELEMENTS],
+    /// Each element's segment bounds, and the bounds of its group of equal formulas.
+    segments: [(f64, f64); ELEMENTS],
+    groups: [(f64, f64); ELEMENTS],
+}
+
+/// The regions one run has met, by their segments and step, and the one it is in.
+#[derive(Default)]
+struct ExactSteps {
+    seen: Vec<([usize; ELEMENTS], u64, Option<Rc<RegionData>>)>,
+    current: Option<usize>,
+}
+
+/// Hermite basis weights of the cubic on a step at the 3-point Gauss–Legendre nodes, for the
+/// damper's energy: `(node weight, h00, h10, h01, h11)`.
+const GAUSS_HERMITE: [(f64, f64, f64, f64, f64); 3] = {
+    // Nodes 1/2 ∓ √15/10 and 1/2, weights 5/18, 5/18, 8/18 (on [0, 1]).
+    const D: f64 = 0.387_298_334_620_741_7; // √15 / 10
+    const fn basis(t: f64, w: f64) -> (f64, f64, f64, f64, f64) {
+        let t2 = t * t;
+        let t3 = t2 * t;
+        (
+            w,
+            2.0 * t3 - 3.0 * t2 + 1.0,
+            t3 - 2.0 * t2 + t,
+            -2.0 * t3 + 3.0 * t2,
+            t3 - t2,
+        )
+    }
+    [
+        basis(0.5 - D, 5.0 / 18.0),
+        basis(0.5, 8.0 / 18.0),
+        basis(0.5 + D, 5.0 / 18.0),
+    ]
+};
+
+/// True when the cubic Hermite interpolant from `a0` (slope `m0`, per unit step) to `a1`
+/// (slope `m1`) stays within `[lo − tol, hi + tol]` on the step.
+fn hermite_within(a0: f64, a1: f64, m0: f64, m1: f64, (lo, hi): (f64, f64), tol: f64) -> bool {
+    let (lo, hi) = (lo - tol, hi + tol);
+    let inside = |v: f64| v >= lo && v <= hi;
+    if !inside(a0) || !inside(a1) {
+        return false;
+    }
+    // The Hermite weights of the slopes are at most 4/27 in size.
+    let slack = 4.0 / 27.0 * (m0.abs() + m1.abs());
+    if a0.min(a1) - slack >= lo && a0.max(a1) + slack <= hi {
+        return true;
+    }
+    // p(τ) = a0 + m0·τ + c2·τ² + c3·τ³: check its extrema inside the step.
+    let c2 = 3.0 * (a1 - a0) - 2.0 * m0 - m1;
+    let c3 = 2.0 * (a0 - a1) + m0 + m1;
+    let p = |t: f64| a0 + t * (m0 + t * (c2 + t * c3));
+    // p'(τ) = m0 + 2·c2·τ + 3·c3·τ².
+    let (qa, qb, qc) = (3.0 * c3, 2.0 * c2, m0);
+    let mut roots = [f64::NAN; 2];
+    if qa.abs() <= 1e-14 * (qb.abs() + qc.abs()) {
+        if qb != 0.0 {
+            roots[0] = -qc / qb;
+        }
+    } else {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc >= 0.0 {
+            let sq = disc.sqrt();
+            let q = -0.5 * (qb + qb.signum() * sq);
+            roots = [q / qa, if q != 0.0 { qc / q } else { f64::NAN }];
+        }
+    }
+    roots
+        .iter()
+        .filter(|t| **t > 0.0 && **t < 1.0)
+        .all(|&t| inside(p(t)))
+}
+
+impl Nonlinear {
+    /// True when every element's formula in its region is linear and no stop pushes: then
+    /// the motion is a linear system and is stepped exactly.
+    fn linear_region(&self, locked: &[usize; ELEMENTS]) -> bool {
+        (0..ELEMENTS).all(|e| {
+            let line = self.curve(e).line(locked[e]);
+            match e % PER_AXLE {
+                k if k == Kind::Bump as usize || k == Kind::Rebound as usize => {
+                    line == Some((0.0, 0.0))
+                }
+                _ => line.is_some(),
+            }
+        })
+    }
+
+    fn group(&self, element: usize, segment: usize) -> Group {
+        self.axles[element / PER_AXLE].groups[element % PER_AXLE][segment]
+    }
+
+    /// The region's linear system `ẋ = A·x + B·[z_rf, z_rr, 1]` (the mechanical states).
+    fn region_system(&self, locked: &[usize; ELEMENTS]) -> (StateMatrix, SMatrix<f64, N, 3>) {
+        let mut a = StateMatrix::zeros();
+        let mut b = SMatrix::<f64, N, REGION_INPUTS>::zeros();
+        for i in 0..4 {
+            a[(i, 4 + i)] = 1.0;
+        }
+        let line = |e: usize| self.curve(e).line(locked[e]).unwrap_or((0.0, 0.0));
+        let (ms, j) = (self.sprung_mass_kg, self.pitch_inertia_kgm2);
+        for (i, axle) in self.axles.iter().enumerate() {
+            let base = i * PER_AXLE;
+            let (ks, cs) = line(base + Kind::Spring as usize);
+            let (kd, cd) = line(base + Kind::Damper as usize);
+            let (kt, ct) = line(base + Kind::Tyre as usize);
+            let arm = axle.arm_m;
+            // The push P = ks·s + kd·ṡ + cs + cd, s = z_u − z_s − arm·θ.
+            let mut grad = [0.0; N];
+            grad[0] = -ks;
+            grad[1] = -ks * arm;
+            grad[2 + i] = ks;
+            grad[4] = -kd;
+            grad[5] = -kd * arm;
+            grad[6 + i] = kd;
+            let c = cs + cd;
+            let mu = axle.unsprung_mass_kg;
+            for (col, g) in grad.iter().enumerate() {
+                a[(4, col)] += g / ms;
+                a[(5, col)] += arm * g / j;
+                a[(6 + i, col)] -= g / mu;
+            }
+            // The tyre pushes the wheel up with kt·(z_r − z_u) + ct.
+            a[(6 + i, 2 + i)] -= kt / mu;
+            b[(6 + i, i)] = kt / mu;
+            b[(4, 2)] += c / ms;
+            b[(5, 2)] += arm * c / j;
+            b[(6 + i, 2)] = (ct - c) / mu;
+        }
+        (a, b)
+    }
+
+    /// The exact step of the locked region over `h`, from the run's own list or this
+    /// thread's cache; `None` where the region is not linear (or its exponential cannot be
+    /// taken).
+    fn region_data(
+        &self,
+        seen: &mut ExactSteps,
+        locked: &[usize; ELEMENTS],
+        h: f64,
+    ) -> Option<Rc<RegionData>> {
+        let bits = h.to_bits();
+        if let Some(i) = seen.current
+            && seen.seen[i].0 == *locked
+            && seen.seen[i].1 == bits
+        {
+            return seen.seen[i].2.clone();
+        }
+        if let Some(i) = seen
+            .seen
+            .iter()
+            .position(|(l, b, _)| *b == bits && l == locked)
+        {
+            seen.current = Some(i);
+            return seen.seen[i].2.clone();
+        }
+        if !self.linear_region(locked) {
+            seen.seen.push((*locked, bits, None));
+            seen.current = Some(seen.seen.len() - 1);
+            return None;
+        }
+        let (a, b) = self.region_system(locked);
+        let mut key: RegionKey = [0; N * N + N * REGION_INPUTS + 1];
+        for (k, v) in key
+            .iter_mut()
+            .zip(a.iter().chain(b.iter()).map(|v| v.to_bits()).chain([bits]))
+        {
+            *k = v;
+        }
+        let step = REGION_STEPS.with(|cache| {
+            let mut cache = cache.borrow_mut();
+            if let Some(step) = cache.get(&key) {
+                return step.clone();
+            }
+            if cache.len() >= REGION_CACHE_CAPACITY {
+                cache.clear();
+            }
+            let step = RegionStep::checked::<REGION_AUGMENTED>(&a, &b, h)
+                .ok()
+                .map(Rc::new);
+            cache.insert(key, step.clone());
+            step
+        });
+        let data = step.map(|step| {
+            Rc::new(RegionData {
+                step,
+                a,
+                b,
+                lines: std::array::from_fn(|e| self.curve(e).line(locked[e]).unwrap_or((0.0, 0.0))),
+                segments: std::array::from_fn(|e| self.curve(e).bounds(locked[e])),
+                groups: std::array::from_fn(|e| self.group(e, locked[e]).bounds),
+            })
+        });
+        seen.seen.push((*locked, bits, data.clone()));
+        seen.current = Some(seen.seen.len() - 1);
+        data
+    }
+
+    /// The rates of the elements' arguments at state `x` with derivative `d`, the road rising
+    /// at `road_rate`.
+    #[inline]
+    fn rates(&self, x: &Vector, d: &Vector, road_rate: Road) -> [f64; ELEMENTS] {
+        let mut rates = [0.0; ELEMENTS];
+        for (i, a) in self.axles.iter().enumerate() {
+            let v = x[6 + i] - x[4] - a.arm_m * x[5];
+            let dv = d[6 + i] - d[4] - a.arm_m * d[5];
+            let r = &mut rates[i * PER_AXLE..(i + 1) * PER_AXLE];
+            r[Kind::Spring as usize] = v;
+            r[Kind::Damper as usize] = dv;
+            r[Kind::Bump as usize] = v;
+            r[Kind::Rebound as usize] = -v;
+            r[Kind::Tyre as usize] = road_rate[i] - x[6 + i];
+        }
+        rates
+    }
+
+    /// Steps over one sample interval exactly when the run is in a linear region and stays
+    /// in it (its elements' arguments, on their cubic Hermite interpolants over the interval,
+    /// keep within their regions' bounds up to the crossing tolerance). Returns false, with the
+    /// run untouched, where the interval must be left to the Dormand–Prince pair: a
+    /// non-linear region (a stop pushing, a power law), or a kink crossed in the interval.
+    /// An interval that is the run's sample step `dt` up to rounding is stepped by `dt`'s
+    /// step, so that one exponential serves each region.
+    #[allow(clippy::too_many_arguments)]
+    fn exact_interval(
+        &self,
+        run: &mut Run,
+        seen: &mut ExactSteps,
+        dt: f64,
+        t0: f64,
+        t1: f64,
+        u0: Road,
+        u1: Road,
+    ) -> bool {
+        let mut h = t1 - t0;
+        if (h - dt).abs() <= 1e-9 * dt {
+            h = dt;
+        }
+        let Some(region) = self.region_data(seen, &run.locked, h) else {
+            return false;
+        };
+        let (v0, v1) = ([u0[0], u0[1], 1.0], [u1[0], u1[1], 1.0]);
+        let mut x1 = run.x;
+        {
+            let step = &region.step;
+            let mut next = [0.0; N];
+            accumulate(&mut next, step.phi.as_slice(), &run.x[..N]);
+            accumulate(&mut next, step.gamma0.as_slice(), &v0);
+            accumulate(&mut next, step.gamma1.as_slice(), &v1);
+            x1[..N].copy_from_slice(&next);
+        }
+        let args1 = self.arguments(&x1, u1);
+        let mut locked = run.locked;
+        let mut changes = 0;
+        for e in 0..ELEMENTS {
+            let arg = args1[e];
+            let (lo, hi) = region.groups[e];
+            if arg < lo - CROSSING_TOLERANCE || arg > hi + CROSSING_TOLERANCE {
+                return false;
+            }
+            let (lo, hi) = region.segments[e];
+            if arg < lo || arg >= hi {
+                // A breakpoint between equal lines: the element changes segment, not formula.
+                let segment = self.curve(e).segment(arg);
+                if self.group(e, segment).id == self.group(e, locked[e]).id {
+                    locked[e] = segment;
+                    changes += 1;
+                }
+            }
+        }
+        // The derivative and the forces at the end, from the region's lines.
+        let mut d1 = [0.0; DIM];
+        d1[..4].copy_from_slice(&x1[4..N]);
+        {
+            let mut acc = [0.0; N];
+            accumulate(&mut acc, region.a.as_slice(), &x1[..N]);
+            accumulate(&mut acc, region.b.as_slice(), &v1);
+            d1[4..N].copy_from_slice(&acc[4..N]);
+        }
+        let mut forces = [AxleState::default(); 2];
+        for (i, f) in forces.iter_mut().enumerate() {
+            let base = i * PER_AXLE;
+            let line = |k: Kind, x: f64| {
+                let (slope, c) = region.lines[base + k as usize];
+                slope * x + c
+            };
+            let e = &args1[base..base + PER_AXLE];
+            let v = e[Kind::Damper as usize];
+            let damper = line(Kind::Damper, v);
+            *f = AxleState {
+                push: line(Kind::Spring, e[Kind::Spring as usize]) + damper,
+                tyre: line(Kind::Tyre, e[Kind::Tyre as usize]),
+                bump: 0.0,
+                rebound: 0.0,
+                damper,
+                velocity: v,
+                bump_deflection: e[Kind::Bump as usize],
+                rebound_deflection: e[Kind::Rebound as usize],
+            };
+            d1[N + i * Q_AXLE + 4] = damper * v;
+        }
+        let args0 = self.arguments(&run.x, u0);
+        let road_rate = [(u1[0] - u0[0]) / h, (u1[1] - u0[1]) / h];
+        let rates0 = self.rates(&run.x, &run.k1, road_rate);
+        let rates1 = self.rates(&x1, &d1, road_rate);
+        for e in 0..ELEMENTS {
+            let bounds = region.groups[e];
+            if (bounds.0.is_finite() || bounds.1.is_finite())
+                && !hermite_within(
+                    args0[e],
+                    args1[e],
+                    h * rates0[e],
+                    h * rates1[e],
+                    bounds,
+                    CROSSING_TOLERANCE,
+                )
+            {
+                return false;
+            }
+        }
+        // The damper's energy, ∫ F·ṡ dt with F = k·ṡ + c, on the Hermite interpolant of ṡ.
+        for i in 0..2 {
+            let e = i * PER_AXLE + Kind::Damper as usize;
+            let (k, c) = region.lines[e];
+            let (s0, s1) = (args0[e], args1[e]);
+            let (m0, m1) = (h * rates0[e], h * rates1[e]);
+            let mut energy = 0.0;
+            for (w, h00, h10, h01, h11) in GAUSS_HERMITE {
+                let v = h00 * s0 + h10 * m0 + h01 * s1 + h11 * m1;
+                energy += w * (k * v + c) * v;
+            }
+            x1[N + i * Q_AXLE + 4] += h * energy;
+        }
+        run.x = x1;
+        run.k1 = d1;
+        run.forces = forces;
+        run.locked = locked;
+        run.t = t1;
+        run.steps += 1;
+        run.switches += changes;
+        true
     }
 }
 
