@@ -134,6 +134,8 @@ pub enum Action {
     TakeDesign,
     /// Save the bump of the inputs as a bump file in the export directory.
     SaveBump,
+    /// Switch the non-linear suspension (stops, asymmetric damper) on or off.
+    ToggleSuspension,
 }
 
 /// Where a binding applies.
@@ -353,6 +355,13 @@ pub const BINDINGS: &[Binding] = &[
         action: Action::SaveBump,
         scope: Scope::Global,
         help: "save the bump as a bump file (.toml, for --bump FILE) in the export directory; never over an existing file",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch('n')],
+        action: Action::ToggleSuspension,
+        scope: Scope::Global,
+        help: "non-linear suspension on or off: elastic bump and rebound stops, asymmetric damper (off: each vehicle file's choice, linear for the presets)",
         hint: None,
     },
     Binding {

@@ -8,6 +8,7 @@ use crate::model::road::InputKey;
 use crate::model::road::{Bump, ProfileMode};
 use crate::model::road::{InputKind, InputValue, Shape, ShapeInput};
 use crate::model::scenario::{Scenario, mps_to_kmh};
+use crate::model::suspension::SuspensionModel;
 use crate::model::vehicle::Vehicle;
 use crate::tui::app::editor::{Editor, Typed};
 use crate::tui::app::{Effect, position, step_index};
@@ -35,6 +36,9 @@ pub enum Field {
     Enveloping,
     /// The paper's linear tyre, or one that never pulls (the wheel can leave the road).
     Contact,
+    /// The non-linear suspension (stops, asymmetric damper, tables), shown while it is on
+    /// (see [`crate::tui::app::suspension`]).
+    Suspension,
 }
 
 impl Field {
@@ -49,6 +53,7 @@ impl Field {
             Field::Points => "points",
             Field::Enveloping => "tyre",
             Field::Contact => "contact",
+            Field::Suspension => "susp.",
         }
     }
 
@@ -75,7 +80,7 @@ impl Field {
 
     fn cycles(self) -> bool {
         match self {
-            Field::Profile | Field::Enveloping | Field::Contact => true,
+            Field::Profile | Field::Enveloping | Field::Contact | Field::Suspension => true,
             Field::Dimension(key) => matches!(
                 shape_input(key).map(|i| i.kind),
                 Some(InputKind::Choice { .. })
@@ -107,6 +112,8 @@ pub struct Inputs {
     pub enveloping: bool,
     /// The tyre model.
     pub tyre_contact: TyreContact,
+    /// The non-linear suspension for every vehicle (`Linear`: each vehicle's own choice).
+    pub suspension: SuspensionModel,
 }
 
 impl Default for Inputs {
@@ -120,6 +127,7 @@ impl Default for Inputs {
             points: ProfileMode::DEFAULT_POINTS,
             enveloping: false,
             tyre_contact: TyreContact::Linear,
+            suspension: SuspensionModel::Linear,
         }
     }
 }
@@ -145,6 +153,9 @@ impl Inputs {
         }
         fields.push(Field::Enveloping);
         fields.push(Field::Contact);
+        if self.suspension == SuspensionModel::Nonlinear {
+            fields.push(Field::Suspension);
+        }
         fields
     }
 
@@ -185,6 +196,7 @@ impl Inputs {
                 TyreContact::Unilateral => "unilateral (can lift)",
             }
             .to_string(),
+            Field::Suspension => crate::tui::app::suspension::text(self.suspension).to_string(),
         }
     }
 
@@ -194,6 +206,9 @@ impl Inputs {
             Scenario::new(vehicle, self.bump.clone(), self.profile(), self.speed_kmh);
         scenario.enveloping = self.enveloping;
         scenario.tyre_contact = self.tyre_contact;
+        if self.suspension == SuspensionModel::Nonlinear {
+            scenario.suspension = SuspensionModel::Nonlinear;
+        }
         scenario.validate()?;
         Ok(scenario)
     }
@@ -429,6 +444,10 @@ impl InputsPane {
                 };
                 Ok(())
             }
+            Field::Suspension => {
+                candidate.suspension = crate::tui::app::suspension::other(candidate.suspension);
+                Ok(())
+            }
             Field::Points => {
                 let value = i64::from(candidate.points) + step as i64;
                 match u32::try_from(value)
@@ -515,6 +534,7 @@ impl InputsPane {
             Field::Points => candidate.points = defaults.points,
             Field::Enveloping => candidate.enveloping = defaults.enveloping,
             Field::Contact => candidate.tyre_contact = defaults.tyre_contact,
+            Field::Suspension => candidate.suspension = defaults.suspension,
         }
         candidate.preset = if candidate.bump == defaults.bump {
             defaults.preset.clone()
@@ -548,6 +568,7 @@ impl InputsPane {
             Ok(_) => {
                 self.values = candidate;
                 self.error = None;
+                crate::tui::app::suspension::keep_selection(self);
                 Ok(())
             }
             Err(error) => {
@@ -614,7 +635,7 @@ impl InputsPane {
             }
             Field::Points => units::parse_count(label, text, 1, ProfileMode::MAX_POINTS)
                 .map(|v| candidate.points = v),
-            Field::Profile | Field::Enveloping | Field::Contact => Ok(()),
+            Field::Profile | Field::Enveloping | Field::Contact | Field::Suspension => Ok(()),
         };
         parsed.map(|()| candidate).map_err(|e| e.to_string())
     }

@@ -56,6 +56,7 @@ pub mod quit;
 pub mod sensitivity;
 pub mod simulation;
 pub mod studies;
+pub mod suspension;
 pub mod sweep;
 pub mod sync;
 pub mod validation;
@@ -584,6 +585,9 @@ impl App {
             }
             Action::MarkCategories => return self.vehicles.mark_categories(),
             Action::SaveBump => return self.save_bump(),
+            Action::ToggleSuspension => {
+                return suspension::toggle(&mut self.inputs, self.vehicles.selected());
+            }
             Action::Back => self.focus = Focus::Vehicles,
             _ => {}
         }

@@ -220,5 +220,7 @@ fn inputs_from(
         points: state.points,
         enveloping: state.enveloping,
         tyre_contact,
+        // Not kept between sessions: a session starts with each vehicle's own model.
+        suspension: crate::model::suspension::SuspensionModel::Linear,
     })
 }

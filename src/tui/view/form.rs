@@ -16,7 +16,9 @@ use crate::tui::view::{pane, wrap_words};
 const WIDTH: u16 = 66;
 
 /// Draws the form over the main screen; a save that would replace a file asks at its foot.
-pub fn render(frame: &mut Frame, form: &Form, vehicles: &Vehicles, theme: &Theme) {
+/// With the non-linear suspension on, the foot also says where its parameters are edited
+/// (the vehicle file's `[suspension]` section) and which it will use.
+pub fn render(frame: &mut Frame, form: &Form, vehicles: &Vehicles, theme: &Theme, nonlinear: bool) {
     let area = frame.area();
     let width = WIDTH.min(area.width.saturating_sub(2));
     let vehicle = vehicles.selected();
@@ -76,6 +78,14 @@ pub fn render(frame: &mut Frame, form: &Form, vehicles: &Vehicles, theme: &Theme
             let text = match &vehicles.dir {
                 Some(dir) => format!("Ctrl-S saves to {}", dir.display()),
                 None => "no vehicles directory: start with --vehicles-dir DIR to save".to_string(),
+            };
+            let text = if nonlinear {
+                format!(
+                    "{} · {text}",
+                    crate::tui::app::suspension::form_note(vehicle)
+                )
+            } else {
+                text
             };
             wrap_words(&text, inner_width)
                 .into_iter()

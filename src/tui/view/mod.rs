@@ -29,6 +29,7 @@ mod plot;
 mod quit;
 mod sensitivity;
 mod simulation;
+mod suspension;
 mod sweep;
 mod validation;
 mod vehicles;
@@ -201,7 +202,14 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
         footer::render_keys(frame, &app.scopes(), theme, keys);
         match &app.overlay {
             Some(Overlay::Help(help)) => help::render(frame, theme, help.offset),
-            Some(Overlay::Form(form)) => form::render(frame, form, &app.vehicles, theme),
+            Some(Overlay::Form(form)) => form::render(
+                frame,
+                form,
+                &app.vehicles,
+                theme,
+                app.inputs.values.suspension
+                    == crate::model::suspension::SuspensionModel::Nonlinear,
+            ),
             None => {}
         }
     }
@@ -305,6 +313,19 @@ pub fn scenario_title(scenario: &Scenario, preset: Option<&str>, width: usize) -
             ("rolling tyre (enveloping), unilateral", "rolling, unilat.")
         }
     };
+    // The non-linear suspension, where it runs, after the tyre.
+    let (tyre, short_tyre) =
+        if scenario.suspension == crate::model::suspension::SuspensionModel::Nonlinear {
+            (
+                std::borrow::Cow::Owned(format!("{tyre}, non-linear susp.")),
+                std::borrow::Cow::Owned(format!("{short_tyre}, NL susp.")),
+            )
+        } else {
+            (
+                std::borrow::Cow::Borrowed(tyre),
+                std::borrow::Cow::Borrowed(short_tyre),
+            )
+        };
     let bumps: Vec<String> = match preset {
         Some(name) => {
             let name = printable(name).into_owned();

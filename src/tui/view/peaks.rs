@@ -71,14 +71,32 @@ pub fn render(frame: &mut Frame, simulation: &Simulation, theme: &Theme, area: R
     // last ones folded into "+N more" when the pane is short), then the comfort band; the
     // maxima and the oscillation take the rows that are left.
     let mut verdict = Vec::new();
+    // The non-linear suspension's stops and dampers, after the warnings (see
+    // `view::suspension`).
+    let suspension: Vec<Line> = response.forces.as_ref().map_or_else(Vec::new, |forces| {
+        super::suspension::peak_lines(forces)
+            .into_iter()
+            .map(|(text, struck)| {
+                let style = if struck {
+                    theme.error
+                } else {
+                    ratatui::style::Style::default()
+                };
+                Line::styled(text, style)
+            })
+            .collect()
+    });
     if let Some(assessment) = simulation.selected_assessment() {
         // Rows kept for the comfort band and at least the acceleration peak.
-        let for_safety = usize::from(inner_height).saturating_sub(2).max(1);
+        let for_safety = usize::from(inner_height)
+            .saturating_sub(2 + suspension.len())
+            .max(1);
         verdict.extend(
             fold(warnings, for_safety)
                 .into_iter()
                 .map(|text| Line::styled(text, theme.error)),
         );
+        verdict.extend(suspension);
         // The band alone when "comfort: " would not leave it room on the line; wrapped.
         let band = assessment.comfort.band.to_string();
         let text = if band.chars().count() + 9 <= room {

@@ -59,7 +59,11 @@ pub fn render(
             ),
             theme.dim,
         ),
-        Line::default(),
+        // What worn dampers do (see `view::suspension`).
+        Line::styled(
+            super::suspension::worn_line(&analysis.worn_damper, signal),
+            theme.dim,
+        ),
     ];
     let rows = analysis.sorted_by(signal);
     let largest = rows

@@ -347,7 +347,12 @@ fn render_chart(
     signal: Signal,
     title: &str,
 ) {
-    let block = pane(theme, title, false);
+    // A struck stop's peak force in the title, where the legend may have no room.
+    let titled = simulation
+        .selected()
+        .and_then(|(scenario, response)| super::suspension::stop_marks(scenario, response, signal))
+        .map(|marks| marks.title(title, usize::from(area.width.saturating_sub(4))));
+    let block = pane(theme, titled.as_deref().unwrap_or(title), false);
     let Some((_, selected)) = simulation.selected() else {
         frame.render_widget(
             Paragraph::new(Line::styled("computing…", theme.dim)).block(block),
@@ -430,6 +435,11 @@ fn render_chart(
         };
         limit.hit().then_some(limit.travel_m)
     });
+    // With the non-linear suspension, where the stop pushed, along its travel.
+    let stop_marks = simulation
+        .selected()
+        .and_then(|(scenario, response)| super::suspension::stop_marks(scenario, response, signal));
+    let stop = stop.or(stop_marks.as_ref().map(|m| m.travel_m));
     if let Some(travel) = stop {
         y_hi = y_hi.max(travel);
     }
@@ -494,9 +504,19 @@ fn render_chart(
         datasets.push(line(theme.other_marker, theme.error, stop));
         legend.push(LegendEntry {
             symbol: marker_symbol(theme.other_marker),
-            name: "bump stop".into(),
+            name: stop_marks
+                .as_ref()
+                .map_or_else(|| "bump stop".into(), |m| m.name.clone()),
             style: theme.error,
         });
+    }
+    if let Some(marks) = &stop_marks {
+        datasets.extend(
+            marks
+                .stretches
+                .iter()
+                .map(|mark| line(theme.marker, theme.error, mark)),
+        );
     }
     for (i, stretches) in &marks {
         let (scenario, _) = &simulation.shown[*i];

@@ -1,0 +1,150 @@
+//! The terminal UI with the non-linear suspension: the switch, the struck stop on the
+//! compression charts and the stop and damper figures in the peaks pane, driven by key events
+//! with the real simulator run synchronously and snapshotted (`tests/snapshots/`).
+
+use std::time::Duration;
+
+use bumpsim::Simulator;
+use bumpsim::model::suspension::SuspensionModel;
+use bumpsim::tui::app::{App, Field, Options};
+use bumpsim::tui::view;
+use bumpsim::tui::worker::{self, Outcome};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
+
+struct Harness {
+    app: App,
+    simulator: Simulator,
+    terminal: Terminal<TestBackend>,
+}
+
+impl Harness {
+    fn new(width: u16, height: u16) -> Harness {
+        let mut harness = Harness {
+            app: App::new(Options::default()),
+            simulator: Simulator::new(),
+            terminal: Terminal::new(TestBackend::new(width, height)).unwrap(),
+        };
+        let request = harness.app.request();
+        harness.run(request);
+        harness
+    }
+
+    /// Computes a request at once, as the worker would, with a fixed duration so that the
+    /// status line is the same on every machine.
+    fn run(&mut self, request: Option<worker::Request>) {
+        if let Some(request) = request {
+            let outcome = worker::run_request(
+                &mut self.simulator,
+                worker::compute,
+                &request,
+                &mut |_, _| true,
+            )
+            .expect("nothing stops a synchronous run");
+            self.app.apply(Outcome {
+                elapsed: Duration::from_micros(250),
+                ..outcome
+            });
+        }
+    }
+
+    fn press(&mut self, code: KeyCode) {
+        let request = self.app.handle_key(KeyEvent {
+            code,
+            modifiers: KeyModifiers::NONE,
+            kind: KeyEventKind::Press,
+            state: KeyEventState::NONE,
+        });
+        self.run(request);
+    }
+
+    fn set(&mut self, field: Field, value: &str) {
+        while self.app.inputs.field != field {
+            self.press(KeyCode::Down);
+        }
+        self.press(KeyCode::Enter);
+        for _ in 0..10 {
+            self.press(KeyCode::Backspace);
+        }
+        for c in value.chars() {
+            self.press(KeyCode::Char(c));
+        }
+        self.press(KeyCode::Enter);
+    }
+
+    fn frame(&mut self) -> &TestBackend {
+        let app = &self.app;
+        self.terminal
+            .draw(|frame| view::render(frame, app))
+            .unwrap();
+        self.terminal.backend()
+    }
+
+    fn text(&mut self) -> String {
+        self.frame().to_string()
+    }
+}
+
+/// D over the paper's 10 × 90 cm module at 30 km/h (Table 3), the non-linear suspension on.
+fn d_on_the_module_with_stops(h: &mut Harness) {
+    h.press(KeyCode::Down); // D
+    h.press(KeyCode::Tab);
+    h.set(Field::Dimension(bumpsim::InputKey::LengthM), "90cm");
+    h.set(Field::Dimension(bumpsim::InputKey::HeightM), "10cm");
+    h.set(Field::Speed, "30");
+    h.press(KeyCode::Char('n'));
+}
+
+#[test]
+fn the_switch_runs_the_non_linear_suspension_and_shows_the_struck_stop() {
+    let mut h = Harness::new(100, 30);
+    d_on_the_module_with_stops(&mut h);
+    let (scenario, response) = h.app.simulation.selected().cloned().unwrap();
+    assert_eq!(scenario.suspension, SuspensionModel::Nonlinear);
+    assert_eq!(scenario.speed_kmh().round(), 30.0);
+    assert_eq!(response, bumpsim::simulate(&scenario).unwrap());
+    let forces = response
+        .forces
+        .as_ref()
+        .expect("the non-linear run's forces");
+    let peak = forces.front.bump_stop.peak_force.value;
+    assert!(peak > 1000.0, "the front stop is struck: {peak} N");
+    let text = h.text();
+    assert!(
+        text.contains("susp."),
+        "the inputs pane shows the switch: {text}"
+    );
+    assert!(
+        text.contains("F bump "),
+        "the peaks pane lists the stop: {text}"
+    );
+    let kn = if peak >= 10e3 {
+        format!("stop {:.1} kN", peak / 1e3)
+    } else {
+        format!("stop {:.2} kN", peak / 1e3)
+    };
+    assert!(
+        text.contains(&format!("{kn} · Front compr")),
+        "the chart's title gives {kn}: {text}"
+    );
+    insta::assert_snapshot!("nonlinear_d_10x90_30kmh_100x30", h.frame());
+    // And off again: the paper's linear model, no forces.
+    h.press(KeyCode::Char('n'));
+    let (scenario, response) = h.app.simulation.selected().cloned().unwrap();
+    assert_eq!(scenario.suspension, SuspensionModel::Linear);
+    assert!(response.forces.is_none());
+    assert!(!h.text().contains("susp."));
+}
+
+#[test]
+fn the_non_linear_suspension_at_80x24() {
+    let mut h = Harness::new(80, 24);
+    d_on_the_module_with_stops(&mut h);
+    let text = h.text();
+    assert!(
+        text.contains("F bump ") && text.contains(" kN · Front"),
+        "{text}"
+    );
+    insta::assert_snapshot!("nonlinear_d_10x90_30kmh_80x24", h.frame());
+}
