@@ -101,7 +101,7 @@ const CROSSING_TOLERANCE: f64 = 1e-11;
 /// Most iterations locating a crossing on the continuous extension.
 const LOCATE_ITERATIONS: usize = 60;
 /// The smallest bracket of a located crossing, as a share of the step.
-const LOCATE_BRACKET: f64 = 2.842_170_943_040_400_7e-14; // 2⁻⁴⁵
+const LOCATE_BRACKET: f64 = 1.0 / (1u64 << 45) as f64;
 /// Most steps (accepted or not) in one sample interval before the run is refused.
 const MAX_STEPS_PER_SAMPLE: usize = 10_000;
 /// Most steps (accepted or not) in a whole run: this many per sample on average, plus
