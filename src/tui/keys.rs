@@ -134,6 +134,9 @@ pub enum Action {
     TakeDesign,
     /// Save the bump of the inputs as a bump file in the export directory.
     SaveBump,
+    /// Export the view on screen: an SVG figure, a CSV of its data and the `bumpsim` command
+    /// line that reproduces it, in the export directory.
+    Export,
 }
 
 /// Where a binding applies.
@@ -354,6 +357,13 @@ pub const BINDINGS: &[Binding] = &[
         scope: Scope::Global,
         help: "save the bump as a bump file (.toml, for --bump FILE) in the export directory; never over an existing file",
         hint: None,
+    },
+    Binding {
+        keys: &[ch('o')],
+        action: Action::Export,
+        scope: Scope::Global,
+        help: "export the view: an SVG figure, a CSV of its data and the bumpsim command line that reproduces it, in the export directory",
+        hint: Some("export"),
     },
     Binding {
         keys: &[ch('c')],

@@ -47,6 +47,7 @@
 
 pub mod design;
 pub mod editor;
+pub mod export;
 pub mod form;
 pub mod help;
 pub mod inputs;
@@ -584,6 +585,7 @@ impl App {
             }
             Action::MarkCategories => return self.vehicles.mark_categories(),
             Action::SaveBump => return self.save_bump(),
+            Action::Export => return self.export_view(),
             Action::Back => self.focus = Focus::Vehicles,
             _ => {}
         }

@@ -180,7 +180,7 @@ fn span_text(min: f64, max: f64) -> String {
 }
 
 /// Each design of the search by its cell.
-fn designs_by_cell<'a>(
+pub(crate) fn designs_by_cell<'a>(
     map: &Map,
     outcome: &'a DesignOutcome,
 ) -> Vec<Vec<Option<&'a DesignResult>>> {

@@ -19,7 +19,7 @@
 //!  keys: ↑/k ↓/j select · Tab focus · ? help · q quit
 //! ```
 
-mod design;
+pub(crate) mod design;
 pub mod footer;
 mod form;
 mod help;

@@ -1,0 +1,171 @@
+//! The terminal UI's `o` key: the command line it writes, run through the command line,
+//! computes the same numbers as the CSV it writes beside it, in every view.
+
+mod common;
+
+use std::time::Duration;
+
+use bumpsim::Simulator;
+use bumpsim::tui::app::{App, Options};
+use bumpsim::tui::worker::{self, Outcome};
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
+
+struct Driven {
+    app: App,
+    simulator: Simulator,
+    dir: tempfile::TempDir,
+}
+
+impl Driven {
+    fn new() -> Driven {
+        let dir = tempfile::tempdir().unwrap();
+        let mut driven = Driven {
+            app: App::new(Options {
+                export_dir: Some(dir.path().to_path_buf()),
+                ..Options::default()
+            }),
+            simulator: Simulator::new(),
+            dir,
+        };
+        let request = driven.app.request();
+        driven.run(request);
+        driven
+    }
+
+    fn run(&mut self, request: Option<worker::Request>) {
+        if let Some(request) = request {
+            let outcome = worker::run_request(
+                &mut self.simulator,
+                worker::compute,
+                &request,
+                &mut |_, _| true,
+            )
+            .unwrap();
+            self.app.apply(Outcome {
+                elapsed: Duration::from_micros(250),
+                ..outcome
+            });
+        }
+    }
+
+    fn press(&mut self, c: char) {
+        let request = self.app.handle_key(KeyEvent {
+            code: KeyCode::Char(c),
+            modifiers: KeyModifiers::NONE,
+            kind: KeyEventKind::Press,
+            state: KeyEventState::NONE,
+        });
+        self.run(request);
+    }
+
+    /// Presses `o`; returns the stem of the files written.
+    fn export(&mut self) -> String {
+        let before: Vec<_> = self.names();
+        self.press('o');
+        let notice = self.app.notice.clone().unwrap();
+        assert!(!notice.is_error, "{}", notice.text);
+        let txt = self
+            .names()
+            .into_iter()
+            .find(|n| n.ends_with(".txt") && !before.contains(n))
+            .expect("a new command file");
+        txt.trim_end_matches(".txt").to_string()
+    }
+
+    fn names(&self) -> Vec<String> {
+        std::fs::read_dir(self.dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect()
+    }
+
+    fn read(&self, name: &str) -> String {
+        std::fs::read_to_string(self.dir.path().join(name)).unwrap()
+    }
+
+    /// The words of the command line of an export, `bumpsim` left out (the command lines
+    /// of these tests need no quoting).
+    fn words(&self, stem: &str) -> Vec<String> {
+        let line = self.read(&format!("{stem}.txt"));
+        let mut words: Vec<String> = line.split_whitespace().map(String::from).collect();
+        assert_eq!(words.remove(0), "bumpsim");
+        words
+    }
+
+    /// Runs the exported command line with `extra` arguments and returns its standard output.
+    fn run_command(&self, stem: &str, extra: &[&str]) -> String {
+        let mut words = self.words(stem);
+        words.extend(extra.iter().map(|s| s.to_string()));
+        let refs: Vec<&str> = words.iter().map(String::as_str).collect();
+        common::stdout_of(&refs)
+    }
+}
+
+/// The largest absolute value of each numeric column of a CSV after the first `skip`.
+fn column_peaks(csv: &str, skip: usize) -> Vec<f64> {
+    let mut peaks: Vec<f64> = Vec::new();
+    for line in csv.lines().skip(1) {
+        for (i, cell) in line.split(',').skip(skip).enumerate() {
+            let v: f64 = cell.parse().unwrap_or(0.0);
+            if peaks.len() <= i {
+                peaks.push(0.0);
+            }
+            peaks[i] = peaks[i].max(v.abs());
+        }
+    }
+    peaks
+}
+
+#[test]
+fn the_simulation_views_command_line_computes_its_csv() {
+    let mut d = Driven::new();
+    let stem = d.export();
+    let csv = d.read(&format!("{stem}.csv"));
+    let cli = d.run_command(&stem, &["--format", "csv"]);
+    assert_eq!(column_peaks(&cli, 1), column_peaks(&csv, 1));
+    assert_eq!(cli, csv);
+    // The peaks the TUI shows are those of the command line.
+    let peaks = d.app.simulation.selected().unwrap().1.peaks;
+    let json = common::json_of(
+        &d.words(&stem)
+            .iter()
+            .map(String::as_str)
+            .chain(["--format", "json"])
+            .collect::<Vec<_>>(),
+    );
+    let acceleration = json["peaks"]["vertical_acceleration_mps2"]["value"]
+        .as_f64()
+        .or_else(|| json["peaks"]["vertical_acceleration_mps2"].as_f64())
+        .unwrap_or_else(|| panic!("{:#}", json["peaks"]));
+    assert_eq!(acceleration, peaks.vertical_acceleration.value);
+}
+
+#[test]
+fn a_comparison_with_tyre_loads_computes_its_csv() {
+    let mut d = Driven::new();
+    d.press('c');
+    d.press('t');
+    let stem = d.export();
+    let csv = d.read(&format!("{stem}.csv"));
+    let out = d.dir.path().join("cli.csv");
+    d.run_command(&stem, &["--csv", &out.display().to_string()]);
+    let cli = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(column_peaks(&cli, 1), column_peaks(&csv, 1));
+    assert_eq!(cli, csv);
+}
+
+#[test]
+fn the_study_views_command_lines_compute_their_csv() {
+    let mut d = Driven::new();
+    // Sweep, sensitivity, validation, design map: each view's CSV is its command's.
+    for (key, skip) in [('2', 1), ('3', 1), ('4', 0), ('5', 0)] {
+        d.press(key);
+        let stem = d.export();
+        let csv = d.read(&format!("{stem}.csv"));
+        let cli = d.run_command(&stem, &["--format", "csv"]);
+        if skip > 0 {
+            assert_eq!(column_peaks(&cli, skip), column_peaks(&csv, skip), "{stem}");
+        }
+        assert_eq!(cli, csv, "{stem}");
+    }
+}
