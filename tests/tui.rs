@@ -2315,3 +2315,34 @@ fn g_goes_to_the_design_speed_of_the_bump_preset() {
     assert_eq!(h.app.inputs.values.speed_kmh, 40.0);
     assert!(h.text().contains("no design speed"), "{}", h.text());
 }
+
+#[test]
+fn o_says_in_the_status_line_what_it_exported_and_where_at_80x24() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = Harness::with_options(
+        80,
+        24,
+        Options {
+            export_dir: Some(dir.path().to_path_buf()),
+            ..Options::default()
+        },
+    );
+    h.press(KeyCode::Char('o'));
+    let text = h.text();
+    let status = text.lines().nth(22).unwrap();
+    let expected = format!(
+        " exported bumpsim-sim-C-50kmh.svg, .csv, .txt to {}",
+        dir.path().display()
+    );
+    assert!(status.contains(&expected), "{status}");
+    for ext in ["svg", "csv", "txt"] {
+        assert!(
+            dir.path()
+                .join(format!("bumpsim-sim-C-50kmh.{ext}"))
+                .is_file()
+        );
+    }
+    // The next key brings the timing back.
+    h.press(KeyCode::Char('j'));
+    assert!(h.text().lines().nth(22).unwrap().contains("done in"));
+}

@@ -73,7 +73,7 @@ pub struct Cli {
     /// config directory, e.g. ~/.config/bumpsim/config.toml].
     #[arg(long, value_name = "FILE")]
     pub config: Option<std::path::PathBuf>,
-    /// Terminal UI: where `b` saves the bump as a bump file [default: the configuration's
+    /// Terminal UI: where `b` saves the bump as a bump file and `o` exports the view [default: the configuration's
     /// export_dir, else the current directory].
     #[arg(long, value_name = "DIR")]
     pub export_dir: Option<std::path::PathBuf>,

@@ -359,18 +359,18 @@ pub const BINDINGS: &[Binding] = &[
         hint: None,
     },
     Binding {
-        keys: &[ch('o')],
-        action: Action::Export,
-        scope: Scope::Global,
-        help: "export the view: an SVG figure, a CSV of its data and the bumpsim command line that reproduces it, in the export directory",
-        hint: Some("export"),
-    },
-    Binding {
         keys: &[ch('c')],
         action: Action::MarkCategories,
         scope: Scope::Global,
         help: "compare: mark all categories A, C, D, E (again: unmark them)",
         hint: Some("compare all"),
+    },
+    Binding {
+        keys: &[ch('o')],
+        action: Action::Export,
+        scope: Scope::Global,
+        help: "export the view: an SVG figure, a CSV of its data and the bumpsim command line that reproduces it, in the export directory",
+        hint: Some("export"),
     },
     Binding {
         keys: &[ch('R')],

@@ -169,19 +169,23 @@ impl App {
         Effect::notice(match outcome {
             Ok(written) => Notice {
                 text: format!(
-                    "exported {} (.svg, .csv, .txt{}) to {}",
+                    "exported {}.svg, .csv, .txt{} to {}",
                     written
                         .svg
                         .file_stem()
                         .map_or_else(String::new, |s| s.to_string_lossy().into_owned()),
                     if written.vehicle.is_some() {
-                        ", vehicle .toml"
+                        ", -vehicle.toml"
                     } else {
                         ""
                     },
                     crate::format::printable(&dir.display().to_string())
                 ),
                 is_error: false,
+            },
+            Err(Error::Input { message, .. }) => Notice {
+                text: format!("not exported: {message}"),
+                is_error: true,
             },
             Err(error) => Notice {
                 text: format!("not exported: {error}"),
@@ -1022,7 +1026,7 @@ mod tests {
         let request = d.app.request();
         d.run(request);
         let (files, notice) = d.export();
-        assert!(notice.contains("vehicle .toml"), "{notice}");
+        assert!(notice.contains("-vehicle.toml"), "{notice}");
         let toml = files.iter().find(|f| f.ends_with("-vehicle.toml")).unwrap();
         let path = d.dir.path().join(toml);
         let vehicle =

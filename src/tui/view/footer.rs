@@ -24,9 +24,9 @@ pub struct StatusLine<'a> {
 
 /// Draws the status line.
 pub fn render_status(frame: &mut Frame, line: &StatusLine, theme: &Theme, area: Rect) {
-    let mut spans = status_spans(line, theme);
-    let left_width: usize = spans.iter().map(|s| s.content.chars().count()).sum();
     let width = usize::from(area.width);
+    let mut spans = status_spans(line, theme, width);
+    let left_width: usize = spans.iter().map(|s| s.content.chars().count()).sum();
     if let Some((letters, tabs_width)) = tabs_fit(left_width, width) {
         spans.push(Span::raw(" ".repeat(width - left_width - tabs_width)));
         for (i, tab) in Tab::ALL.iter().enumerate() {
@@ -44,11 +44,11 @@ pub fn render_status(frame: &mut Frame, line: &StatusLine, theme: &Theme, area: 
 
 /// The tab whose name is at `column` of the status line (0 at its left end), for a click.
 pub fn tab_at(line: &StatusLine, theme: &Theme, width: u16, column: u16) -> Option<Tab> {
-    let left_width: usize = status_spans(line, theme)
+    let width = usize::from(width);
+    let left_width: usize = status_spans(line, theme, width)
         .iter()
         .map(|s| s.content.chars().count())
         .sum();
-    let width = usize::from(width);
     let (letters, tabs_width) = tabs_fit(left_width, width)?;
     let mut start = width - tabs_width;
     for (i, tab) in Tab::ALL.iter().enumerate() {
@@ -81,8 +81,10 @@ fn tabs_fit(left_width: usize, width: usize) -> Option<(usize, usize)> {
     })
 }
 
-/// The status text: the worker's state, then the notice.
-fn status_spans<'a>(line: &StatusLine, theme: &Theme) -> Vec<Span<'a>> {
+/// The status text: the worker's state, then the notice; in `width` columns a notice that does
+/// not fit after a finished computation's timing takes the whole line (it says what was just
+/// done: the timing is back at the next key).
+fn status_spans<'a>(line: &StatusLine, theme: &Theme, width: usize) -> Vec<Span<'a>> {
     let sync = line.sync;
     let mut spans = match (&sync.status, sync.progress) {
         (Status::Computing, Some((done, total))) => {
@@ -125,11 +127,15 @@ fn status_spans<'a>(line: &StatusLine, theme: &Theme) -> Vec<Span<'a>> {
         } else {
             theme.dim
         };
-        spans.push(Span::raw(" · "));
-        spans.push(Span::styled(
-            crate::format::printable(&notice.text).into_owned(),
-            style,
-        ));
+        let text = crate::format::printable(&notice.text).into_owned();
+        let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
+        if matches!(sync.status, Status::Done { .. }) && used + 3 + text.chars().count() > width {
+            spans.clear();
+            spans.push(Span::raw(" "));
+        } else {
+            spans.push(Span::raw(" · "));
+        }
+        spans.push(Span::styled(text, style));
     }
     spans
 }
