@@ -1476,19 +1476,95 @@ fn the_wheel_scrolls_the_help_and_clicks_never_drop_typing() {
 }
 
 #[test]
-fn a_click_on_a_chart_reaches_the_chart_hook() {
-    let mut h = with_mouse(100, 30);
+fn a_click_on_a_chart_places_the_time_cursor_in_the_column_clicked() {
+    for (width, height) in [(80, 24), (100, 30), (120, 40)] {
+        let mut h = with_mouse(width, height);
+        h.frame();
+        let areas = h.areas();
+        let charts = areas.charts;
+        // The four charts tile the right of the screen under the scenario's name.
+        assert_eq!(charts[0].chart.x, areas.right.x);
+        assert_eq!(charts[3].chart.right(), areas.right.right());
+        assert_eq!(charts[3].chart.bottom(), areas.right.bottom());
+        // Each plot is where the chart draws: its vertical axis just left of it, its
+        // horizontal axis just under it, their corner at the bottom left.
+        let buffer = h.frame().buffer().clone();
+        let cell = |x: u16, y: u16| buffer[(x, y)].symbol().to_string();
+        for c in &charts {
+            let p = c.plot;
+            assert!(p.width > 10 && p.height > 2, "{p:?} at {width}×{height}");
+            assert_eq!(cell(p.x - 1, p.y), "│", "y axis of {c:?}");
+            assert_eq!(cell(p.x - 1, p.bottom()), "└", "corner of {c:?}");
+            assert_eq!(cell(p.right() - 1, p.bottom()), "─", "x axis of {c:?}");
+        }
+        assert!(h.app.simulation.cursor_s.is_none());
+        // A first click shows the cursor, and its readout under the charts (which makes them
+        // shorter); a click on the pitch chart, a third of the way along its plot.
+        let first = charts[0];
+        assert!(h.click(first.plot.x + 1, first.plot.y + 1));
+        assert!(h.app.simulation.cursor_s.is_some());
+        h.frame();
+        let charts = h.areas().charts;
+        let pitch = charts[1];
+        let column = pitch.plot.x + pitch.plot.width / 3;
+        assert!(h.click(column, pitch.plot.y + 1));
+        let t = h.app.simulation.cursor_s.expect("the cursor is placed");
+        assert!(t > 0.0 && t < h.app.simulation.t_end(), "{t}");
+        assert_eq!(h.app.vehicle().name, "C", "a chart is not a list");
+        assert_eq!(h.app.focus, Focus::Vehicles);
+        // The cursor is drawn in the column clicked, and on every other chart.
+        let buffer = h.frame().buffer().clone();
+        let cursor_rows = |x: u16, c: &view::simulation::ChartArea| {
+            (c.plot.y..c.plot.bottom())
+                .filter(|&y| buffer[(x, y)].symbol() == "│")
+                .count()
+        };
+        assert!(
+            cursor_rows(column, &pitch) * 2 >= usize::from(pitch.plot.height),
+            "cursor in {column} of {pitch:?}"
+        );
+        for c in &charts {
+            assert!(
+                (c.plot.x..c.plot.right())
+                    .any(|x| cursor_rows(x, c) * 2 >= usize::from(c.plot.height)),
+                "a cursor in {c:?}"
+            );
+        }
+        assert!(h.text().contains(&format!("t {t:.3} s")));
+        // The last column is the end of the axis; the axis labels place nothing.
+        let last = pitch.plot.right() - 1;
+        h.click(last, pitch.plot.y + 1);
+        assert_eq!(h.app.simulation.cursor_s, Some(h.app.simulation.t_end()));
+        let before = h.app.simulation.cursor_s;
+        assert!(!h.click(pitch.plot.x - 2, pitch.plot.y + 1));
+        assert_eq!(h.app.simulation.cursor_s, before);
+        // The keys move it from there.
+        h.press(KeyCode::Char('['));
+        assert!(h.app.simulation.cursor_s < before);
+    }
+}
+
+#[test]
+fn a_click_on_the_tyre_load_chart_and_in_a_comparison_places_the_cursor_too() {
+    let mut h = with_mouse(80, 24);
+    h.press(KeyCode::Char('c'));
+    h.press(KeyCode::Char('t'));
     let areas = h.areas();
-    let charts = areas.charts();
-    // The four charts tile the right of the screen.
-    assert_eq!(charts[0].x, areas.right.x);
-    assert_eq!(charts[3].right(), areas.right.right());
-    assert_eq!(charts[3].bottom(), areas.right.bottom());
-    let [_, pitch, ..] = charts;
-    h.click(pitch.x + pitch.width / 2, pitch.y + 3);
-    assert_eq!(h.app.vehicle().name, "C", "a chart is not a list");
-    assert_eq!(h.app.focus, Focus::Vehicles);
-    assert_eq!(h.app.tab, bumpsim::tui::app::Tab::Simulation);
+    // At 80×24 the comparison table takes the place of the lower charts.
+    assert!(areas.charts[2].chart.is_empty() && areas.charts[3].chart.is_empty());
+    let acc = areas.charts[0];
+    assert!(h.click(acc.plot.x, acc.plot.y));
+    assert_eq!(h.app.simulation.cursor_s, Some(0.0));
+    let mut h = with_mouse(120, 40);
+    h.press(KeyCode::Char('t'));
+    let areas = h.areas();
+    let rear = areas.charts[3];
+    let buffer = h.frame().buffer().clone();
+    assert_eq!(buffer[(rear.plot.x - 1, rear.plot.bottom())].symbol(), "└");
+    let column = rear.plot.x + rear.plot.width / 2;
+    assert!(h.click(column, rear.plot.y + 2));
+    let buffer = h.frame().buffer().clone();
+    assert!((rear.plot.y..rear.plot.bottom()).any(|y| buffer[(column, y)].symbol() == "│"));
 }
 
 /// A locale without UTF-8 draws in ASCII: the detection, then the frames.

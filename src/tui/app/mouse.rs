@@ -1,7 +1,7 @@
 //! The mouse, when it is asked for (`--mouse` or `mouse = true` in the configuration): a click
 //! selects a vehicle, an input or a tab, the wheel steps the selected input or scrolls the
-//! vehicle list, the help and the form; a click on a chart is handed to
-//! [`App::chart_clicked`]. The positions are matched against the same [`Areas`] the views draw
+//! vehicle list, the help and the form; a click on a chart of the simulation view places its
+//! time cursor at the time under the click ([`App::chart_clicked`]). The positions are matched against the same [`Areas`] the views draw
 //! into, so a click always lands on what is drawn there.
 
 use ratatui::crossterm::event::{MouseButton, MouseEvent, MouseEventKind};
@@ -101,20 +101,23 @@ impl App {
             return Some(self.handle_global(action));
         }
         if self.tab == Tab::Simulation
-            && let Some(chart) = areas.charts().iter().position(|c| c.contains(at))
+            && let Some(chart) = areas.chart_at(at)
         {
-            let area = areas.charts()[chart];
-            let fraction = f64::from(at.x - area.x) / f64::from(area.width.max(1));
-            return Some(self.chart_clicked(chart, fraction));
+            let time =
+                crate::tui::view::simulation::time_at(&self.simulation, &areas.charts[chart], at.x);
+            return time.map(|t| self.chart_clicked(chart, t));
         }
         None
     }
 
-    /// A click on chart `chart` of the simulation view (0 acceleration, 1 pitch, 2 front,
-    /// 3 rear) at `fraction` of its width from its left border. Gives the chart no focus of
-    /// its own yet: this is where a time cursor on the charts is placed once there is one.
-    pub fn chart_clicked(&mut self, chart: usize, fraction: f64) -> Effect {
-        let _ = (chart, fraction);
+    /// A click on chart `chart` of the simulation view (`_chart`: 0 acceleration, 1 pitch,
+    /// 2 front, 3 rear) at time `t_s` of its time axis: the time cursor goes there (shown if it was
+    /// hidden), and the readout gives every signal at that instant. The charts share their time
+    /// axis, so the chart clicked only says where the click was.
+    pub fn chart_clicked(&mut self, _chart: usize, t_s: f64) -> Effect {
+        if t_s.is_finite() {
+            self.simulation.cursor_s = Some(t_s.clamp(0.0, self.simulation.t_end()));
+        }
         Effect::NONE
     }
 }

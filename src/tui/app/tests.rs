@@ -495,3 +495,53 @@ fn the_design_view_of_a_measured_profile_says_why_there_is_no_map() {
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn a_chart_column_maps_to_a_time_and_a_click_there_places_the_cursor() {
+    use crate::tui::view::simulation::{ChartArea, time_at};
+    use ratatui::crossterm::event::{MouseButton, MouseEvent, MouseEventKind};
+    use ratatui::layout::Rect;
+    let mut app = App::new(Options {
+        mouse: true,
+        ..Options::default()
+    });
+    let mut simulator = Simulator::new();
+    let request = app.request().unwrap();
+    app.apply(run_request(&mut simulator, compute, &request, &mut |_, _| true).unwrap());
+    let chart = ChartArea {
+        chart: Rect::new(30, 1, 40, 12),
+        plot: Rect::new(36, 2, 33, 8),
+    };
+    let sim = &app.simulation;
+    let t_end = sim.t_end();
+    // The first column is the axis' start, the last its end (the cursor stays within the
+    // response's time); the times rise in equal steps between; outside the plot is nothing.
+    assert_eq!(time_at(sim, &chart, 36), Some(0.0));
+    assert_eq!(time_at(sim, &chart, 68), Some(t_end));
+    let times: Vec<f64> = (36..68).map(|c| time_at(sim, &chart, c).unwrap()).collect();
+    let step = times[1] - times[0];
+    assert!(step > 0.0);
+    for pair in times.windows(2).filter(|p| p[1] < t_end) {
+        assert!((pair[1] - pair[0] - step).abs() < 1e-12, "{pair:?}");
+    }
+    assert_eq!(time_at(sim, &chart, 35), None);
+    assert_eq!(time_at(sim, &chart, 69), None);
+    // A click on a chart of the screen puts the cursor at the time of its column.
+    let areas = crate::tui::view::Areas::new(Rect::new(0, 0, 100, 30), &app).unwrap();
+    let pitch = areas.charts[1];
+    let column = pitch.plot.x + 5;
+    let expected = time_at(&app.simulation, &pitch, column).unwrap();
+    let click = MouseEvent {
+        kind: MouseEventKind::Down(MouseButton::Left),
+        column,
+        row: pitch.plot.y + 1,
+        modifiers: KeyModifiers::NONE,
+    };
+    assert_eq!(app.handle_mouse(click, &areas), (true, None));
+    assert_eq!(app.simulation.cursor_s, Some(expected));
+    // Without the mouse asked for, a click does nothing.
+    app.mouse = false;
+    app.simulation.cursor_s = None;
+    assert_eq!(app.handle_mouse(click, &areas), (false, None));
+    assert_eq!(app.simulation.cursor_s, None);
+}

@@ -28,7 +28,7 @@ mod peaks;
 mod plot;
 mod quit;
 mod sensitivity;
-mod simulation;
+pub mod simulation;
 mod sweep;
 mod validation;
 mod vehicles;
@@ -65,6 +65,10 @@ pub struct Areas {
     pub status: Rect,
     /// The key hints.
     pub keys: Rect,
+    /// The charts of the simulation view and their plots (acceleration, pitch, front, rear),
+    /// while it is shown; an absent chart (before the first response, or the lower two when
+    /// a comparison table takes their place) is all zeros.
+    pub charts: [simulation::ChartArea; 4],
 }
 
 impl Areas {
@@ -94,6 +98,13 @@ impl Areas {
             Constraint::Min(0),
         ])
         .areas(left);
+        let mut charts = [simulation::ChartArea::default(); 4];
+        if app.tab == Tab::Simulation {
+            let drawn = simulation::chart_areas(&app.simulation, &app.vehicles, &app.theme, right);
+            for (slot, chart) in charts.iter_mut().zip(drawn) {
+                *slot = chart;
+            }
+        }
         Some(Areas {
             vehicles,
             inputs,
@@ -101,19 +112,16 @@ impl Areas {
             right,
             status,
             keys,
+            charts,
         })
     }
 
-    /// The four charts of the simulation view, in the order of its grid (acceleration, pitch,
-    /// front, rear).
-    pub fn charts(&self) -> [Rect; 4] {
-        let [top, bottom] =
-            Layout::vertical([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(self.right);
-        let [a, b] =
-            Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(top);
-        let [c, d] =
-            Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(bottom);
-        [a, b, c, d]
+    /// The chart of the simulation view at `at`, by its index (0 acceleration, 1 pitch,
+    /// 2 front, 3 rear), if any.
+    pub fn chart_at(&self, at: ratatui::layout::Position) -> Option<usize> {
+        self.charts
+            .iter()
+            .position(|c| !c.chart.is_empty() && c.chart.contains(at))
     }
 }
 
@@ -141,6 +149,7 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
         right,
         status,
         keys,
+        ..
     } = *areas;
     {
         let theme = &app.theme;

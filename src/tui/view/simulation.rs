@@ -58,40 +58,17 @@ pub fn render(
         .unwrap_or_default();
     let key = key_lines(simulation, vehicles, theme, width);
     let readout = readout_lines(simulation, theme, width);
-    // With several vehicles, their comparison under the charts; on a short screen it takes
-    // the place of the compression charts (the body's charts stay).
-    let comparing = simulation.shown.len() > 1;
-    let table_rows = if comparing {
-        super::peaks::comparison_height(simulation.shown.len())
-    } else {
-        0
-    };
-    let short = area.height < 28;
-    let [title_area, key_area, charts, table_area, readout_area] = Layout::vertical([
-        Constraint::Length(1),
-        Constraint::Length(key.len() as u16),
-        Constraint::Min(0),
-        Constraint::Length(table_rows),
-        Constraint::Length(readout.len() as u16),
-    ])
-    .areas(area);
-    if comparing {
-        super::peaks::render_comparison(frame, simulation, vehicles, theme, table_area);
+    let layout = layout(simulation, vehicles, theme, area);
+    if simulation.shown.len() > 1 {
+        super::peaks::render_comparison(frame, simulation, vehicles, theme, layout.table);
     }
     frame.render_widget(
         Paragraph::new(Line::styled(format!(" {title}"), theme.title)),
-        title_area,
+        layout.title,
     );
-    frame.render_widget(Paragraph::new(key), key_area);
-    frame.render_widget(Paragraph::new(readout), readout_area);
-    let rows = if comparing && short { 1 } else { 2 };
-    let halves = Layout::vertical(vec![Constraint::Ratio(1, rows); rows as usize]).split(charts);
-    let mut areas = Vec::new();
-    for half in halves.iter() {
-        let [left, right] =
-            Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(*half);
-        areas.extend([left, right]);
-    }
+    frame.render_widget(Paragraph::new(key), layout.key);
+    frame.render_widget(Paragraph::new(readout), layout.readout);
+    let areas = layout.charts;
     for ((signal, title, short, unit), area) in CHARTS.into_iter().zip(areas) {
         let full = format!("{title} ({unit})");
         // Border corners and the spaces around the title take four columns.
@@ -112,6 +89,170 @@ pub fn render(
             _ => render_chart(frame, simulation, vehicles, theme, area, signal, &title),
         }
     }
+}
+
+/// Where the parts of the simulation view go in `area`.
+struct ViewLayout {
+    title: Rect,
+    key: Rect,
+    table: Rect,
+    readout: Rect,
+    /// The charts in the order of [`CHARTS`]: four, or the top two when a comparison table
+    /// takes the place of the lower ones on a short screen.
+    charts: Vec<Rect>,
+}
+
+/// The layout of the view: the scenario's name, the key to the compared vehicles, the charts,
+/// the comparison table and the readout at the time cursor.
+fn layout(simulation: &Simulation, vehicles: &Vehicles, theme: &Theme, area: Rect) -> ViewLayout {
+    let width = usize::from(area.width);
+    let key_rows = key_lines(simulation, vehicles, theme, width).len() as u16;
+    let readout_rows = readout_lines(simulation, theme, width).len() as u16;
+    // With several vehicles, their comparison under the charts; on a short screen it takes
+    // the place of the compression charts (the body's charts stay).
+    let comparing = simulation.shown.len() > 1;
+    let table_rows = if comparing {
+        super::peaks::comparison_height(simulation.shown.len())
+    } else {
+        0
+    };
+    let short = area.height < 28;
+    let [title, key, charts, table, readout] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Length(key_rows),
+        Constraint::Min(0),
+        Constraint::Length(table_rows),
+        Constraint::Length(readout_rows),
+    ])
+    .areas(area);
+    let rows = if comparing && short { 1 } else { 2 };
+    let halves = Layout::vertical(vec![Constraint::Ratio(1, rows); rows as usize]).split(charts);
+    let mut areas = Vec::new();
+    for half in halves.iter() {
+        let [left, right] =
+            Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(*half);
+        areas.extend([left, right]);
+    }
+    ViewLayout {
+        title,
+        key,
+        table,
+        readout,
+        charts: areas,
+    }
+}
+
+/// One chart of the simulation view on screen: its whole area and the plot inside it, where
+/// its curves are drawn (the columns a time maps onto).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct ChartArea {
+    /// The chart with its border.
+    pub chart: Rect,
+    /// The plot: inside the border, right of the vertical axis and its labels, above the
+    /// horizontal axis and its labels.
+    pub plot: Rect,
+}
+
+/// The charts of the simulation view drawn in `area` (in the order acceleration, pitch, front,
+/// rear; the lower two absent when a comparison table takes their place) and their plots,
+/// by the layout the chart widget uses: the border, the widest label of the vertical axis (or
+/// the first of the horizontal axis, less the axis' own column, whichever is wider, at most a
+/// third of the width), the axis line; the labels' and the axis' rows at the bottom. Empty
+/// before the first response.
+pub fn chart_areas(
+    simulation: &Simulation,
+    vehicles: &Vehicles,
+    theme: &Theme,
+    area: Rect,
+) -> Vec<ChartArea> {
+    layout(simulation, vehicles, theme, area)
+        .charts
+        .into_iter()
+        .zip(CHARTS)
+        .filter_map(|(chart, (signal, ..))| {
+            let (x, y) = chart_axes(simulation, chart, signal)?;
+            Some(ChartArea {
+                chart,
+                plot: plot_rect(chart, &x, &y),
+            })
+        })
+        .collect()
+}
+
+/// The axes a chart of `signal` in `area` is drawn with (the tyre loads in place of the
+/// compressions when they are shown).
+fn chart_axes(simulation: &Simulation, area: Rect, signal: Signal) -> Option<(NiceAxis, NiceAxis)> {
+    let wheel = match signal {
+        Signal::FrontCompression => Some(Wheel::Front),
+        Signal::RearCompression => Some(Wheel::Rear),
+        _ => None,
+    };
+    match wheel {
+        Some(wheel) if simulation.show_loads => {
+            LoadChart::new(simulation, area, wheel).map(|c| (c.x, c.y))
+        }
+        _ => SignalChart::new(simulation, area, signal).map(|c| (c.x, c.y)),
+    }
+}
+
+/// Where a bordered chart in `area` with axes `x` and `y` draws its curves (ratatui's chart
+/// layout, for axes with labels and the horizontal axis' labels aligned left).
+pub fn plot_rect(area: Rect, x: &NiceAxis, y: &NiceAxis) -> Rect {
+    let inner = Rect::new(
+        area.x.saturating_add(1),
+        area.y.saturating_add(1),
+        area.width.saturating_sub(2),
+        area.height.saturating_sub(2),
+    );
+    if inner.width == 0 || inner.height == 0 {
+        return Rect::new(inner.x, inner.y, 0, 0);
+    }
+    let mut bottom = inner.bottom() - 1;
+    // The horizontal axis' labels, then the axis, each take the bottom row when there is one.
+    if bottom > inner.top() {
+        bottom -= 1;
+    }
+    let widest_y = y
+        .labels()
+        .iter()
+        .map(|l| l.chars().count())
+        .max()
+        .unwrap_or(0) as u16;
+    // The first label of the time axis starts under the vertical axis, its last character
+    // in the axis' column.
+    let first_x = x
+        .labels()
+        .first()
+        .map_or(0, |l| l.chars().count() as u16)
+        .saturating_sub(1);
+    let mut left = inner.left() + widest_y.max(first_x).min(inner.width / 3);
+    if bottom > inner.top() {
+        bottom -= 1;
+    }
+    if left + 1 < inner.right() {
+        left += 1;
+    }
+    Rect::new(
+        left,
+        inner.top(),
+        inner.right().saturating_sub(left),
+        bottom - inner.top() + 1,
+    )
+}
+
+/// The time at column `column` of a chart's plot: the time the chart draws in that column
+/// (its time cursor, a character a cell, is drawn at the nearest column to its time: column
+/// `c` of `w` stands for `c / (w − 1)` of the time axis), within the time axis; `None` outside
+/// the plot's columns or before the first response.
+pub fn time_at(simulation: &Simulation, chart: &ChartArea, column: u16) -> Option<f64> {
+    let plot = chart.plot;
+    if plot.width == 0 || !(plot.left()..plot.right()).contains(&column) {
+        return None;
+    }
+    let (x, _) = chart_axes(simulation, chart.chart, Signal::VerticalAcceleration)?;
+    let last = f64::from(plot.width.saturating_sub(1)).max(1.0);
+    let t = x.lo + f64::from(column - plot.x) / last * (x.hi - x.lo);
+    Some(t.clamp(0.0, simulation.t_end()))
 }
 
 /// Whether a vehicle's run is unsafe: a wheel off the road or a stop struck.
@@ -254,6 +395,41 @@ fn airborne_marks(
 
 /// A wheel's tyre load as a multiple of its static load, with zero (the wheel leaves the road
 /// below it) and one (at rest) marked.
+/// The tyre-load chart of one wheel: its curve and axes (see [`SignalChart`]).
+struct LoadChart {
+    curve: Vec<(f64, f64)>,
+    x: NiceAxis,
+    t_end: f64,
+    y: NiceAxis,
+}
+
+impl LoadChart {
+    /// The chart of `wheel`'s load in `area`; `None` before the first response.
+    fn new(simulation: &Simulation, area: Rect, wheel: Wheel) -> Option<LoadChart> {
+        let (_, response) = simulation.selected()?;
+        let assessment = simulation.selected_assessment()?;
+        let safety = assessment.safety.wheel(wheel);
+        let loads = match wheel {
+            Wheel::Front => &assessment.front_tyre_load_n,
+            Wheel::Rear => &assessment.rear_tyre_load_n,
+        };
+        let ratio: Vec<f64> = loads.iter().map(|l| l / safety.static_load_n).collect();
+        let x = NiceAxis::fitting(0.0, simulation.t_end(), graph_width(area));
+        let t_end = x.hi;
+        let n = response
+            .t_s
+            .partition_point(|&t| t <= t_end)
+            .min(ratio.len());
+        let columns = usize::from(area.width.saturating_sub(8)).max(1) * 2;
+        let curve = decimate(&response.t_s[..n], &ratio[..n], columns, t_end);
+        let (lo, hi) = curve
+            .iter()
+            .fold((0.0f64, 1.0f64), |(lo, hi), &(_, y)| (lo.min(y), hi.max(y)));
+        let y = NiceAxis::new(lo, hi, y_ticks(area));
+        Some(LoadChart { curve, x, t_end, y })
+    }
+}
+
 fn render_load_chart(
     frame: &mut Frame,
     simulation: &Simulation,
@@ -270,33 +446,13 @@ fn render_load_chart(
         }
     );
     let block = pane(theme, &title, false);
-    let (Some((_, response)), Some(assessment)) =
-        (simulation.selected(), simulation.selected_assessment())
-    else {
+    let Some(LoadChart { curve, x, t_end, y }) = LoadChart::new(simulation, area, wheel) else {
         frame.render_widget(
             Paragraph::new(Line::styled("computing…", theme.dim)).block(block),
             area,
         );
         return;
     };
-    let safety = assessment.safety.wheel(wheel);
-    let loads = match wheel {
-        Wheel::Front => &assessment.front_tyre_load_n,
-        Wheel::Rear => &assessment.rear_tyre_load_n,
-    };
-    let ratio: Vec<f64> = loads.iter().map(|l| l / safety.static_load_n).collect();
-    let x = NiceAxis::fitting(0.0, simulation.t_end(), graph_width(area));
-    let t_end = x.hi;
-    let n = response
-        .t_s
-        .partition_point(|&t| t <= t_end)
-        .min(ratio.len());
-    let columns = usize::from(area.width.saturating_sub(8)).max(1) * 2;
-    let curve = decimate(&response.t_s[..n], &ratio[..n], columns, t_end);
-    let (lo, hi) = curve
-        .iter()
-        .fold((0.0f64, 1.0f64), |(lo, hi), &(_, y)| (lo.min(y), hi.max(y)));
-    let y = NiceAxis::new(lo, hi, y_ticks(area));
     let zero = [(0.0, 0.0), (t_end, 0.0)];
     let one = [(0.0, 1.0), (t_end, 1.0)];
     let marks = airborne_marks(simulation.selected_assessment(), &[wheel], y.lo, t_end);
@@ -338,6 +494,121 @@ fn render_load_chart(
     render_legend(frame, theme, area, &legend, 3);
 }
 
+/// What a chart of one signal draws, and its axes: computed alike for drawing it and for
+/// finding where its curves are (a click on it).
+struct SignalChart<'a> {
+    selected: &'a Response,
+    comparing: bool,
+    columns: usize,
+    x: NiceAxis,
+    t_end: f64,
+    n: usize,
+    curves: Vec<Vec<(f64, f64)>>,
+    road_curves: Vec<Vec<(f64, f64)>>,
+    to_scale: bool,
+    stop: Option<f64>,
+    y: NiceAxis,
+}
+
+impl<'a> SignalChart<'a> {
+    /// The chart of `signal` in `area`; `None` before the first response.
+    fn new(simulation: &'a Simulation, area: Rect, signal: Signal) -> Option<SignalChart<'a>> {
+        let (_, selected) = simulation.selected()?;
+        let comparing = simulation.shown.len() > 1;
+        // Braille packs 2 × 4 dots in a cell; one column of points per dot column is all the
+        // detail the chart can show. The y-axis labels take a few columns; the exact width does
+        // not matter for the decimation.
+        let columns = usize::from(area.width.saturating_sub(8)).max(1) * 2;
+        let x = NiceAxis::fitting(0.0, simulation.t_end(), graph_width(area));
+        let t_end = x.hi;
+        let visible = |r: &Response| r.t_s.partition_point(|&t| t <= t_end);
+
+        // One curve per vehicle on screen; the selected one is last.
+        let curves: Vec<Vec<(f64, f64)>> = simulation
+            .shown
+            .iter()
+            .map(|(_, r)| {
+                let n = visible(r);
+                decimate(&r.t_s[..n], &r.signal(signal)[..n], columns, t_end)
+            })
+            .collect();
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for curve in &curves {
+            for &(_, y) in curve {
+                lo = lo.min(y);
+                hi = hi.max(y);
+            }
+        }
+        if lo > hi {
+            (lo, hi) = (0.0, 0.0);
+        }
+        let to_scale = matches!(signal, Signal::FrontCompression | Signal::RearCompression);
+        if !to_scale {
+            // The zero line is drawn on the acceleration and pitch charts: keep it in view.
+            (lo, hi) = (lo.min(0.0), hi.max(0.0));
+        }
+
+        // The road under the selected vehicle's wheel(s): to scale on the compression charts (also
+        // metres), scaled into the lower third of the range on the others.
+        let n = visible(selected);
+        let roads: Vec<&[f64]> = match signal {
+            Signal::FrontCompression => vec![&selected.road_front_m[..n]],
+            Signal::RearCompression => vec![&selected.road_rear_m[..n]],
+            _ => vec![&selected.road_front_m[..n], &selected.road_rear_m[..n]],
+        };
+        let bump_height = finite_range(&selected.road_front_m)
+            .1
+            .max(finite_range(&selected.road_rear_m).1);
+        let road_curves: Vec<Vec<(f64, f64)>> = roads
+            .iter()
+            .map(|road| {
+                let raw = decimate(&selected.t_s[..n], road, columns, t_end);
+                if to_scale || bump_height <= 0.0 {
+                    raw
+                } else {
+                    let span = (hi - lo).max(f64::EPSILON);
+                    raw.into_iter()
+                        .map(|(t, h)| (t, lo + h / bump_height * span / 3.0))
+                        .collect()
+                }
+            })
+            .collect();
+        let (mut y_lo, mut y_hi) = (lo, hi);
+        for curve in &road_curves {
+            for &(_, y) in curve {
+                y_lo = y_lo.min(y);
+                y_hi = y_hi.max(y);
+            }
+        }
+        // A struck bump stop is drawn, in red, at its travel (compression charts).
+        let stop = simulation.selected_assessment().and_then(|a| {
+            let limit = match signal {
+                Signal::FrontCompression => &a.safety.front.bump_stop,
+                Signal::RearCompression => &a.safety.rear.bump_stop,
+                _ => return None,
+            };
+            limit.hit().then_some(limit.travel_m)
+        });
+        if let Some(travel) = stop {
+            y_hi = y_hi.max(travel);
+        }
+        let y = NiceAxis::new(y_lo, y_hi, y_ticks(area));
+        Some(SignalChart {
+            selected,
+            comparing,
+            columns,
+            x,
+            t_end,
+            n,
+            curves,
+            road_curves,
+            to_scale,
+            stop,
+            y,
+        })
+    }
+}
+
 fn render_chart(
     frame: &mut Frame,
     simulation: &Simulation,
@@ -348,92 +619,26 @@ fn render_chart(
     title: &str,
 ) {
     let block = pane(theme, title, false);
-    let Some((_, selected)) = simulation.selected() else {
+    let Some(chart) = SignalChart::new(simulation, area, signal) else {
         frame.render_widget(
             Paragraph::new(Line::styled("computing…", theme.dim)).block(block),
             area,
         );
         return;
     };
-    let comparing = simulation.shown.len() > 1;
-    // Braille packs 2 × 4 dots in a cell; one column of points per dot column is all the
-    // detail the chart can show. The y-axis labels take a few columns; the exact width does
-    // not matter for the decimation.
-    let columns = usize::from(area.width.saturating_sub(8)).max(1) * 2;
-    let x = NiceAxis::fitting(0.0, simulation.t_end(), graph_width(area));
-    let t_end = x.hi;
-    let visible = |r: &Response| r.t_s.partition_point(|&t| t <= t_end);
-
-    // One curve per vehicle on screen; the selected one is last.
-    let curves: Vec<Vec<(f64, f64)>> = simulation
-        .shown
-        .iter()
-        .map(|(_, r)| {
-            let n = visible(r);
-            decimate(&r.t_s[..n], &r.signal(signal)[..n], columns, t_end)
-        })
-        .collect();
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for curve in &curves {
-        for &(_, y) in curve {
-            lo = lo.min(y);
-            hi = hi.max(y);
-        }
-    }
-    if lo > hi {
-        (lo, hi) = (0.0, 0.0);
-    }
-    let to_scale = matches!(signal, Signal::FrontCompression | Signal::RearCompression);
-    if !to_scale {
-        // The zero line is drawn on the acceleration and pitch charts: keep it in view.
-        (lo, hi) = (lo.min(0.0), hi.max(0.0));
-    }
-
-    // The road under the selected vehicle's wheel(s): to scale on the compression charts (also
-    // metres), scaled into the lower third of the range on the others.
-    let n = visible(selected);
-    let roads: Vec<&[f64]> = match signal {
-        Signal::FrontCompression => vec![&selected.road_front_m[..n]],
-        Signal::RearCompression => vec![&selected.road_rear_m[..n]],
-        _ => vec![&selected.road_front_m[..n], &selected.road_rear_m[..n]],
-    };
-    let bump_height = finite_range(&selected.road_front_m)
-        .1
-        .max(finite_range(&selected.road_rear_m).1);
-    let road_curves: Vec<Vec<(f64, f64)>> = roads
-        .iter()
-        .map(|road| {
-            let raw = decimate(&selected.t_s[..n], road, columns, t_end);
-            if to_scale || bump_height <= 0.0 {
-                raw
-            } else {
-                let span = (hi - lo).max(f64::EPSILON);
-                raw.into_iter()
-                    .map(|(t, h)| (t, lo + h / bump_height * span / 3.0))
-                    .collect()
-            }
-        })
-        .collect();
-    let (mut y_lo, mut y_hi) = (lo, hi);
-    for curve in &road_curves {
-        for &(_, y) in curve {
-            y_lo = y_lo.min(y);
-            y_hi = y_hi.max(y);
-        }
-    }
-    // A struck bump stop is drawn, in red, at its travel (compression charts).
-    let stop = simulation.selected_assessment().and_then(|a| {
-        let limit = match signal {
-            Signal::FrontCompression => &a.safety.front.bump_stop,
-            Signal::RearCompression => &a.safety.rear.bump_stop,
-            _ => return None,
-        };
-        limit.hit().then_some(limit.travel_m)
-    });
-    if let Some(travel) = stop {
-        y_hi = y_hi.max(travel);
-    }
-    let y = NiceAxis::new(y_lo, y_hi, y_ticks(area));
+    let SignalChart {
+        selected,
+        comparing,
+        columns,
+        x,
+        t_end,
+        n,
+        curves,
+        road_curves,
+        to_scale,
+        stop,
+        y,
+    } = chart;
     let stop_line = stop.map(|travel| [(0.0, travel), (t_end, travel)]);
     let zero_line = (!to_scale).then_some([(0.0, 0.0), (t_end, 0.0)]);
     let cursor = cursor_line(simulation, &y);
