@@ -38,9 +38,126 @@ pub struct Config {
     pub ascii: Option<bool>,
     /// Take mouse clicks and the wheel (the terminal's own text selection then needs Shift).
     pub mouse: Option<bool>,
-    /// Where the app exports files (a bump saved with `b`): a directory, relative to the
-    /// configuration file's directory; unset: the current directory.
+    /// Where the app exports files (a bump saved with `b`, a view exported with `o`): a
+    /// directory, relative to the configuration file's directory; unset: the current directory.
     pub export_dir: Option<PathBuf>,
+    /// The units speeds and lengths are shown and typed in: `metric` (the default) or
+    /// `imperial` (read as any value, so that a wrong type is refused naming the key).
+    pub units: Option<toml::Value>,
+}
+
+/// The units the app shows speeds and lengths in, and reads a plain number typed in. What is
+/// computed is the same either way: every value is kept in SI units, and a value typed with
+/// its unit (`6cm`, `30km/h`, `2in`) is read in that unit whatever the setting.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Units {
+    /// km/h; metres, and centimetres for heights and compressions.
+    #[default]
+    Metric,
+    /// mph; feet for lengths along the road, inches for heights and compressions.
+    Imperial,
+}
+
+/// The names `units` takes in the configuration file.
+pub const UNITS_NAMES: [&str; 2] = ["metric", "imperial"];
+
+impl Units {
+    /// The unit system of its name in the configuration file.
+    pub fn from_name(name: &str) -> Result<Units> {
+        match name.trim() {
+            "metric" => Ok(Units::Metric),
+            "imperial" => Ok(Units::Imperial),
+            other => Err(Error::input(
+                "units",
+                format!(
+                    "`{}` is not a unit system; use {}",
+                    crate::format::printable(other),
+                    UNITS_NAMES.join(" or ")
+                ),
+            )),
+        }
+    }
+
+    /// The unit a speed is shown in (`km/h`, `mph`).
+    pub fn speed_unit(self) -> &'static str {
+        match self {
+            Units::Metric => "km/h",
+            Units::Imperial => "mph",
+        }
+    }
+
+    /// The unit a length of a bump is shown in: a height (`height`) in cm or in, a length
+    /// along the road in m or ft.
+    pub fn length_unit(self, height: bool) -> &'static str {
+        match (self, height) {
+            (Units::Metric, _) => "m",
+            (Units::Imperial, true) => "in",
+            (Units::Imperial, false) => "ft",
+        }
+    }
+
+    /// A speed given in km/h, shown: `50 km/h`, `31.07 mph`.
+    pub fn speed(self, kmh: f64) -> String {
+        match self {
+            Units::Metric => format!("{} km/h", crate::format::trim_float(kmh)),
+            Units::Imperial => format!("{} mph", round_shown(kmh / 1.609344, 2)),
+        }
+    }
+
+    /// A bump length in metres, shown: `4 m`, `13.12 ft`; a height (`height`) `0.06 m`,
+    /// `2.36 in`.
+    pub fn length(self, m: f64, height: bool) -> String {
+        match (self, height) {
+            (Units::Metric, _) => format!("{} m", crate::format::trim_float(m)),
+            (Units::Imperial, true) => format!("{} in", round_shown(m / 0.0254, 2)),
+            (Units::Imperial, false) => format!("{} ft", round_shown(m / 0.3048, 2)),
+        }
+    }
+
+    /// A suspension compression in metres as the peaks show it: `0.0123 m`, `0.484 in`.
+    pub fn compression(self, m: f64) -> String {
+        match self {
+            Units::Metric => format!("{m:.4} m"),
+            Units::Imperial => format!("{:.3} in", m / 0.0254),
+        }
+    }
+
+    /// The text a speed is typed over: the bare number of km/h, or the speed in mph to four
+    /// decimals with its unit (`31.0686mph`). An edit applied as it opened changes nothing
+    /// (the app keeps the exact value), so the rounding never creeps into the value.
+    pub fn edit_speed(self, kmh: f64) -> String {
+        match self {
+            Units::Metric => crate::format::trim_float(kmh),
+            Units::Imperial => format!("{}mph", round_shown(kmh / 1.609344, 4)),
+        }
+    }
+
+    /// The text a bump length is typed over (see [`Units::edit_speed`]): the bare number of
+    /// metres, or feet or inches to four decimals with the unit.
+    pub fn edit_length(self, m: f64, height: bool) -> String {
+        match (self, height) {
+            (Units::Metric, _) => crate::format::trim_float(m),
+            (Units::Imperial, true) => format!("{}in", round_shown(m / 0.0254, 4)),
+            (Units::Imperial, false) => format!("{}ft", round_shown(m / 0.3048, 4)),
+        }
+    }
+
+    /// A plain number typed for a speed or length, with the shown unit added (`30` reads
+    /// `30mph` in imperial units); text with a unit of its own, or in metric units, as it is.
+    pub fn typed(self, text: &str, unit: &str) -> String {
+        let trimmed = text.trim();
+        if self == Units::Metric || trimmed.parse::<f64>().is_err() {
+            text.to_string()
+        } else {
+            format!("{trimmed}{unit}")
+        }
+    }
+}
+
+/// `value` to `decimals` decimals, without trailing zeros.
+fn round_shown(value: f64, decimals: i32) -> String {
+    let scale = 10f64.powi(decimals);
+    crate::format::trim_float((value * scale).round() / scale)
 }
 
 /// A speed as a number of km/h or a text with a unit.
@@ -79,6 +196,8 @@ pub struct Settings {
     pub mouse: bool,
     /// Where the app exports files, when the file says.
     pub export_dir: Option<PathBuf>,
+    /// The units speeds and lengths are shown in.
+    pub units: Units,
 }
 
 /// `config.toml` in the platform's config directory, or the file named by [`CONFIG_ENV`].
@@ -138,7 +257,26 @@ pub fn parse(text: &str, path: &Path, vehicles_dir: Option<&Path>) -> Result<Set
         Some(speed) => Some(speed_kmh(speed).map_err(|e| at_key("speed", e))?),
         None => None,
     };
+    let units = match &config.units {
+        Some(toml::Value::String(name)) => {
+            Units::from_name(name).map_err(|e| at_key("units", e))?
+        }
+        Some(other) => {
+            return Err(at_key(
+                "units",
+                Error::input(
+                    "units",
+                    format!(
+                        "{other} is not a unit system; use \"{}\"",
+                        UNITS_NAMES.join("\" or \"")
+                    ),
+                ),
+            ));
+        }
+        None => Units::Metric,
+    };
     Ok(Settings {
+        units,
         vehicle,
         bump,
         speed_kmh,
@@ -252,6 +390,50 @@ mod tests {
             Some(45.0),
             "a plain number is km/h"
         );
+    }
+
+    #[test]
+    fn units_are_metric_or_imperial_and_anything_else_is_named() {
+        assert_eq!(parse_text("").unwrap().units, Units::Metric);
+        assert_eq!(
+            parse_text("units = \"imperial\"").unwrap().units,
+            Units::Imperial
+        );
+        assert_eq!(
+            parse_text("units = \"metric\"").unwrap().units,
+            Units::Metric
+        );
+        let error = parse_text("mouse = true\nunits = \"furlongs\"\n")
+            .unwrap_err()
+            .to_string();
+        assert!(error.contains("config.toml:2: key `units`"), "{error}");
+        assert!(error.contains("metric or imperial"), "{error}");
+        let error = parse_text("units = 3").unwrap_err().to_string();
+        assert!(error.contains("config.toml:1: key `units`"), "{error}");
+        assert!(error.contains("\"metric\" or \"imperial\""), "{error}");
+    }
+
+    #[test]
+    fn imperial_units_show_and_read_speeds_and_lengths() {
+        let u = Units::Imperial;
+        assert_eq!(u.speed(50.0), "31.07 mph");
+        assert_eq!(u.length(4.0, false), "13.12 ft");
+        assert_eq!(u.length(0.06, true), "2.36 in");
+        assert_eq!(u.compression(0.0254), "1.000 in");
+        assert_eq!(Units::Metric.speed(50.0), "50 km/h");
+        assert_eq!(Units::Metric.length(0.06, true), "0.06 m");
+        // What an edit starts from is the value in the shown unit, with it.
+        assert_eq!(u.edit_speed(50.0), "31.0686mph");
+        let mps = crate::units::parse_speed_mps("speed", &u.edit_speed(50.0)).unwrap();
+        assert!((mps * 3.6 - 50.0).abs() < 1e-3);
+        assert_eq!(u.edit_length(0.06, true), "2.3622in");
+        assert_eq!(u.edit_length(4.0, false), "13.1234ft");
+        assert_eq!(Units::Metric.edit_speed(50.0), "50");
+        // A plain number is in the shown unit; a unit typed wins.
+        assert_eq!(u.typed("30", "mph"), "30mph");
+        assert_eq!(u.typed(" 30 ", "mph"), "30mph");
+        assert_eq!(u.typed("30km/h", "mph"), "30km/h");
+        assert_eq!(Units::Metric.typed("30", "km/h"), "30");
     }
 
     #[test]

@@ -2422,3 +2422,54 @@ fn o_says_in_the_status_line_what_it_exported_and_where_at_80x24() {
     h.press(KeyCode::Char('j'));
     assert!(h.text().lines().nth(22).unwrap().contains("done in"));
 }
+
+/// `units = "imperial"`: speeds in mph, bump lengths in ft and heights in in, in the inputs,
+/// the peaks and the scenario's name; the numbers computed are the metric ones.
+#[test]
+fn imperial_units_at_100x30() {
+    let options = Options {
+        settings: bumpsim::config::Settings {
+            units: bumpsim::config::Units::Imperial,
+            ..Default::default()
+        },
+        ..Options::default()
+    };
+    let mut h = Harness::with_options(100, 30, options);
+    let metric = Harness::new(100, 30);
+    assert_eq!(
+        h.app.simulation.selected().unwrap().1.peaks,
+        metric.app.simulation.selected().unwrap().1.peaks
+    );
+    let text = h.text();
+    assert!(text.contains("31.07 mph"), "{text}");
+    assert!(
+        text.contains("13.12 ft") && text.contains("2.36 in"),
+        "{text}"
+    );
+    insta::assert_snapshot!("imperial_100x30", text);
+    // A plain number typed is in the shown unit; one with its unit is read in that unit.
+    h.press(KeyCode::Tab);
+    h.press(KeyCode::Down);
+    h.press(KeyCode::Down);
+    assert_eq!(h.app.inputs.field, bumpsim::tui::app::Field::Speed);
+    h.press(KeyCode::Enter);
+    assert_eq!(h.app.inputs.editor.as_ref().unwrap().text, "31.0686mph");
+    // Applied as it opened, the speed stays exactly 50 km/h.
+    h.press(KeyCode::Enter);
+    assert_eq!(h.app.inputs.values.speed_kmh, 50.0);
+    h.type_text("20");
+    h.press(KeyCode::Enter);
+    assert!((h.app.inputs.values.speed_kmh - 32.18688).abs() < 1e-9);
+    h.press(KeyCode::Enter);
+    h.press_with(KeyCode::Char('u'), KeyModifiers::CONTROL);
+    h.type_text("30km/h");
+    h.press(KeyCode::Enter);
+    assert!((h.app.inputs.values.speed_kmh - 30.0).abs() < 1e-9);
+    // The height, in inches.
+    h.press(KeyCode::Up);
+    h.press(KeyCode::Enter);
+    assert_eq!(h.app.inputs.editor.as_ref().unwrap().text, "2.3622in");
+    h.type_text("3");
+    h.press(KeyCode::Enter);
+    assert!((h.app.inputs.values.bump.height_m() - 0.0762).abs() < 1e-12);
+}

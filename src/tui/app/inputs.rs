@@ -2,6 +2,7 @@
 //! contact), the selected row, and stepping or typing a value, each checked before it is taken.
 
 use crate::bumps::BumpPreset;
+use crate::config::Units;
 use crate::error::Error;
 use crate::model::contact::TyreContact;
 use crate::model::road::InputKey;
@@ -198,16 +199,15 @@ impl Inputs {
         Ok(scenario)
     }
 
-    /// The text an editor starts with: the bare number in the field's base unit, or the name
-    /// or path as shown.
-    fn edit_text(&self, field: Field) -> String {
-        use crate::format::trim_float;
+    /// The text an editor starts with: the number in the shown unit (metric: bare, in km/h
+    /// or metres; imperial: with its unit), or the name or path as shown.
+    fn edit_text(&self, field: Field, units: Units) -> String {
         match field {
             Field::Dimension(key) => match self.bump.input(key) {
-                Some(InputValue::Length(v)) => trim_float(v),
+                Some(InputValue::Length(v)) => units.edit_length(v, key == InputKey::HeightM),
                 _ => self.text(field),
             },
-            Field::Speed => trim_float(self.speed_kmh),
+            Field::Speed => units.edit_speed(self.speed_kmh),
             Field::Preset if self.preset.is_none() => String::new(),
             _ => self.text(field),
         }
@@ -229,6 +229,8 @@ pub struct InputsPane {
     pub presets: Vec<BumpPreset>,
     /// What a reset goes back to: the default scenario, or the configuration's.
     pub defaults: Inputs,
+    /// The units speeds and lengths are shown in, and a plain number typed is read in.
+    pub units: Units,
 }
 
 impl Default for InputsPane {
@@ -241,11 +243,25 @@ impl Default for InputsPane {
             error: None,
             presets: crate::bumps::builtin_bumps(),
             defaults: Inputs::default(),
+            units: Units::Metric,
         }
     }
 }
 
 impl InputsPane {
+    /// The value of a field as the pane shows it: speeds and bump lengths in the pane's
+    /// units, the rest as [`Inputs::text`] gives it.
+    pub fn shown(&self, field: Field) -> String {
+        match field {
+            Field::Speed => self.units.speed(self.values.speed_kmh),
+            Field::Dimension(key) => match self.values.bump.input(key) {
+                Some(InputValue::Length(v)) => self.units.length(v, key == InputKey::HeightM),
+                _ => self.values.text(field),
+            },
+            _ => self.values.text(field),
+        }
+    }
+
     /// The design speed of the preset the bump came from, if it has one.
     pub fn preset_design_speed(&self) -> Option<f64> {
         let name = self.values.preset.as_ref()?;
@@ -299,7 +315,7 @@ impl InputsPane {
             Action::DesignSpeed => self.go_to_design_speed(vehicle),
             Action::Edit if self.field.cycles() => self.step_field(1.0, vehicle),
             Action::Edit => {
-                self.editor = Some(Editor::new(self.values.edit_text(self.field)));
+                self.editor = Some(Editor::new(self.values.edit_text(self.field, self.units)));
                 Effect::NONE
             }
             _ => Effect::NONE,
@@ -315,6 +331,17 @@ impl InputsPane {
         match editor.key(key) {
             Typed::Text => Effect::NONE,
             Typed::Cancel => {
+                self.editor = None;
+                Effect::NONE
+            }
+            Typed::Apply
+                if !editor.changed()
+                    && !editor.original.is_empty()
+                    && matches!(self.field, Field::Speed | Field::Dimension(_))
+                    && self.field.takes_digits() =>
+            {
+                // A number applied as it opened: the value stays exactly as it is (the text
+                // shown may be rounded, in another unit).
                 self.editor = None;
                 Effect::NONE
             }
@@ -605,12 +632,18 @@ impl InputsPane {
                         )),
                     }
                 }
-                _ => units::parse_length_m(label, text)
-                    .and_then(|v| candidate.bump.set_input(key, InputValue::Length(v))),
+                _ => units::parse_length_m(
+                    label,
+                    &self
+                        .units
+                        .typed(text, self.units.length_unit(key == InputKey::HeightM)),
+                )
+                .and_then(|v| candidate.bump.set_input(key, InputValue::Length(v))),
             }
             .map(|()| candidate.preset = None),
             Field::Speed => {
-                units::parse_speed_mps(label, text).map(|v| candidate.speed_kmh = mps_to_kmh(v))
+                units::parse_speed_mps(label, &self.units.typed(text, self.units.speed_unit()))
+                    .map(|v| candidate.speed_kmh = mps_to_kmh(v))
             }
             Field::Points => units::parse_count(label, text, 1, ProfileMode::MAX_POINTS)
                 .map(|v| candidate.points = v),

@@ -286,6 +286,8 @@ pub struct App {
     pub mouse: bool,
     /// Where files are exported; `None` is the current directory.
     pub export_dir: Option<PathBuf>,
+    /// The units speeds and lengths are shown in (the configuration's `units`).
+    pub units: crate::config::Units,
 }
 
 impl App {
@@ -295,6 +297,7 @@ impl App {
         let (mut vehicles, notice) = Vehicles::load(options.vehicles_dir);
         let mut inputs = InputsPane::default();
         let settings = options.settings;
+        inputs.units = settings.units;
         if let Some(preset) = settings.bump {
             inputs.values.bump = preset.bump;
             inputs.values.preset = Some(preset.name);
@@ -335,6 +338,7 @@ impl App {
             state_dir: options.state_dir,
             mouse: options.mouse,
             export_dir: options.export_dir,
+            units: settings.units,
         };
         if let Some(dir) = app.state_dir.clone()
             && !options.fresh

@@ -110,7 +110,7 @@ impl App {
         None
     }
 
-    /// A click on chart `chart` of the simulation view (`_chart`: 0 acceleration, 1 pitch,
+    /// A click on a chart of the simulation view (`_chart`: 0 acceleration, 1 pitch,
     /// 2 front, 3 rear) at time `t_s` of its time axis: the time cursor goes there (shown if it was
     /// hidden), and the readout gives every signal at that instant. The charts share their time
     /// axis, so the chart clicked only says where the click was.

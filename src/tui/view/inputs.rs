@@ -43,7 +43,7 @@ pub fn render(frame: &mut Frame, inputs: &InputsPane, theme: &Theme, focused: bo
         .map(|field| {
             let selected = inputs.field == field;
             // A value that would not fit after the aligned labels takes this row's padding.
-            let full = inputs.values.text(field).chars().count();
+            let full = inputs.shown(field).chars().count();
             let label_width = if full + label_width > inner {
                 field.label().chars().count() + 1
             } else {
@@ -55,13 +55,11 @@ pub fn render(frame: &mut Frame, inputs: &InputsPane, theme: &Theme, focused: bo
                 Some(editor) => super::editor_spans(editor, theme),
                 None => {
                     // A preset's name and a profile's file name come from files.
-                    let mut text =
-                        crate::format::printable(&inputs.values.text(field)).into_owned();
+                    let mut text = crate::format::printable(&inputs.shown(field)).into_owned();
                     if field == Field::Preset
                         && let Some(speed) = inputs.preset_design_speed()
                     {
-                        let with_speed =
-                            format!("{text} ({} km/h)", crate::format::trim_float(speed));
+                        let with_speed = format!("{text} ({})", inputs.units.speed(speed));
                         if with_speed.chars().count() <= value_room {
                             text = with_speed;
                         }
@@ -98,7 +96,10 @@ pub fn render(frame: &mut Frame, inputs: &InputsPane, theme: &Theme, focused: bo
         .collect();
     match inputs.message() {
         Some(message) => lines.push(Line::styled(message, theme.error)),
-        None => lines.push(Line::styled(geometry(&inputs.values.bump), theme.dim)),
+        None => lines.push(Line::styled(
+            geometry(&inputs.values.bump, inputs.units),
+            theme.dim,
+        )),
     }
     // An error may be longer than the pane: wrap it over the remaining rows.
     let paragraph = Paragraph::new(lines)
@@ -109,14 +110,22 @@ pub fn render(frame: &mut Frame, inputs: &InputsPane, theme: &Theme, focused: bo
 
 /// One line on the bump's geometry: radius and angle of a circle, else the steepest slope and
 /// the length.
-fn geometry(bump: &Bump) -> String {
+fn geometry(bump: &Bump, units: crate::config::Units) -> String {
+    use crate::config::Units;
     match (bump, bump.geometry()) {
         (Bump::Circular { length_m, height_m }, _) => CircularSegment::new(*length_m, *height_m)
-            .map(|g| format!("R {:.3} m, α {:.2}°", g.radius_m, g.alpha_deg()))
+            .map(|g| match units {
+                Units::Metric => format!("R {:.3} m, α {:.2}°", g.radius_m, g.alpha_deg()),
+                Units::Imperial => format!(
+                    "R {}, α {:.2}°",
+                    units.length(g.radius_m, false),
+                    g.alpha_deg()
+                ),
+            })
             .unwrap_or_default(),
         (_, Ok(g)) => format!(
-            "{} m long, steepest {}",
-            crate::format::trim_float(bump.length_m()),
+            "{} long, steepest {}",
+            units.length(bump.length_m(), false),
             g.max_slope_text()
         ),
         (_, Err(_)) => String::new(),

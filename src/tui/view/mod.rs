@@ -168,7 +168,7 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
             focused(Focus::Inputs),
             inputs_area,
         );
-        peaks::render(frame, &app.simulation, theme, peaks_area);
+        peaks::render(frame, &app.simulation, theme, app.units, peaks_area);
         match app.tab {
             Tab::Simulation => {
                 // The preset's name, while the bump on screen is still the preset's.
@@ -177,7 +177,14 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
                         .selected()
                         .is_some_and(|(s, _)| s.bump == app.inputs.values.bump)
                 });
-                simulation::render(frame, &app.simulation, &app.vehicles, preset, theme, right)
+                simulation::render(
+                    frame,
+                    &app.simulation,
+                    &app.vehicles,
+                    preset,
+                    (theme, app.units),
+                    right,
+                )
             }
             Tab::Sweep => sweep::render(
                 frame,
@@ -272,12 +279,21 @@ fn vehicle_style(theme: &Theme, vehicles: &Vehicles, scenario: &Scenario) -> Sty
 /// The whole scenario in at most `width` columns: the vehicle, the bump (its preset's name
 /// and its shape and dimensions), the speed, the tyre and its contact model; the dimensions,
 /// then the long wordings give way first on a narrow screen.
-pub fn scenario_title(scenario: &Scenario, preset: Option<&str>, width: usize) -> String {
+pub fn scenario_title(
+    scenario: &Scenario,
+    preset: Option<&str>,
+    units: crate::config::Units,
+    width: usize,
+) -> String {
+    use crate::config::Units;
     use crate::format::{printable, trim_float};
     use crate::model::contact::TyreContact;
     use crate::model::road::Bump;
-    let cm = |m: f64| format!("{} cm", trim_float((m * 1e3).round() / 10.0));
-    let m = |m: f64| format!("{} m", trim_float(m));
+    let cm = |m: f64| match units {
+        Units::Metric => format!("{} cm", trim_float((m * 1e3).round() / 10.0)),
+        Units::Imperial => units.length(m, true),
+    };
+    let m = |m: f64| units.length(m, false);
     let bump = &scenario.bump;
     let shape = match bump {
         Bump::FlatTop {
@@ -286,11 +302,12 @@ pub fn scenario_title(scenario: &Scenario, preset: Option<&str>, width: usize) -
             plateau_length_m,
             ..
         } => format!(
-            "flat-top {} × {}+{}+{} m",
+            "flat-top {} × {}+{}+{} {}",
             cm(*height_m),
-            trim_float(*ramp_length_m),
-            trim_float(*plateau_length_m),
-            trim_float(*ramp_length_m)
+            trim_float(units_value(units, *ramp_length_m)),
+            trim_float(units_value(units, *plateau_length_m)),
+            trim_float(units_value(units, *ramp_length_m)),
+            units.length_unit(false)
         ),
         Bump::Profile(table) => format!("profile {}", printable(&table.source)),
         _ => format!(
@@ -305,7 +322,7 @@ pub fn scenario_title(scenario: &Scenario, preset: Option<&str>, width: usize) -
         _ => format!("{} {}", bump.shape().name(), cm(bump.height_m())),
     };
     let vehicle = printable(&scenario.vehicle.name).into_owned();
-    let speed = format!("{} km/h", trim_float(scenario.speed_kmh()));
+    let speed = units.speed(scenario.speed_kmh());
     let (tyre, short_tyre) = match (scenario.enveloping, scenario.tyre_contact) {
         (false, TyreContact::Linear) => ("point contact, linear tyre", "point, linear"),
         (false, TyreContact::Unilateral) => ("point contact, unilateral tyre", "point, unilat."),
@@ -340,6 +357,14 @@ pub fn scenario_title(scenario: &Scenario, preset: Option<&str>, width: usize) -
             cut.push('…');
             cut
         })
+}
+
+/// A length along the road in the units shown (m, or ft to the hundredth).
+fn units_value(units: crate::config::Units, m: f64) -> f64 {
+    match units {
+        crate::config::Units::Metric => m,
+        crate::config::Units::Imperial => (m / 0.3048 * 100.0).round() / 100.0,
+    }
 }
 
 /// The marker of a compared vehicle's curves, by the same place in the list as its colour;

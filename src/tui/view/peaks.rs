@@ -19,7 +19,13 @@ use crate::tui::view::vehicle_style;
 use crate::tui::view::{pane, short_names};
 
 /// Draws the peaks of the responses on screen.
-pub fn render(frame: &mut Frame, simulation: &Simulation, theme: &Theme, area: Rect) {
+pub fn render(
+    frame: &mut Frame,
+    simulation: &Simulation,
+    theme: &Theme,
+    units: crate::config::Units,
+    area: Rect,
+) {
     let Some((scenario, response)) = simulation.selected() else {
         let block = pane(theme, "Peaks", false);
         frame.render_widget(
@@ -36,10 +42,10 @@ pub fn render(frame: &mut Frame, simulation: &Simulation, theme: &Theme, area: R
         safety_lines(a, usize::from(area.width.saturating_sub(2)))
     });
     let title = format!(
-        "{} {} at {} km/h",
+        "{} {} at {}",
         badge(warnings.len()),
         crate::format::printable(&scenario.vehicle.name),
-        trim_float(scenario.speed_kmh())
+        units.speed(scenario.speed_kmh())
     );
     let block = pane(theme, &title, false);
     let inner_height = block.inner(area).height;
@@ -58,12 +64,12 @@ pub fn render(frame: &mut Frame, simulation: &Simulation, theme: &Theme, area: R
         row("pitch", format!("{:.3}°", p.pitch.value), p.pitch.time_s),
         row(
             "front",
-            format!("{:.4} m", p.front_compression.value),
+            units.compression(p.front_compression.value),
             p.front_compression.time_s,
         ),
         row(
             "rear",
-            format!("{:.4} m", p.rear_compression.value),
+            units.compression(p.rear_compression.value),
             p.rear_compression.time_s,
         ),
     ];

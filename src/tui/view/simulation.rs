@@ -48,13 +48,15 @@ pub fn render(
     simulation: &Simulation,
     vehicles: &Vehicles,
     preset: Option<&str>,
-    theme: &Theme,
+    (theme, units): (&Theme, crate::config::Units),
     area: Rect,
 ) {
     let width = usize::from(area.width);
     let title = simulation
         .selected()
-        .map(|(scenario, _)| super::scenario_title(scenario, preset, width.saturating_sub(1)))
+        .map(|(scenario, _)| {
+            super::scenario_title(scenario, preset, units, width.saturating_sub(1))
+        })
         .unwrap_or_default();
     let key = key_lines(simulation, vehicles, theme, width);
     let readout = readout_lines(simulation, theme, width);
