@@ -169,3 +169,38 @@ fn the_study_views_command_lines_compute_their_csv() {
         assert_eq!(cli, csv, "{stem}");
     }
 }
+
+#[test]
+fn a_preset_with_the_unilateral_tyre_and_a_typed_range_export_commands_that_compute_the_same() {
+    use bumpsim::TyreContact;
+    use bumpsim::model::studies::sweep::SweepRange;
+    let mut d = Driven::new();
+    let preset = bumpsim::bumps::resolve_bump("es-crossing-30").unwrap();
+    d.app.inputs.values.bump = preset.bump.clone();
+    d.app.inputs.values.preset = Some(preset.name.clone());
+    d.app.inputs.values.tyre_contact = TyreContact::Unilateral;
+    d.app.inputs.values.speed_kmh = 30.0;
+    let request = d.app.request();
+    d.run(request);
+    let stem = d.export();
+    let line = d.read(&format!("{stem}.txt"));
+    assert!(line.contains("--bump es-crossing-30"), "{line}");
+    assert!(line.contains("--tyre-contact unilateral"), "{line}");
+    let csv = d.read(&format!("{stem}.csv"));
+    assert_eq!(d.run_command(&stem, &["--format", "csv"]), csv);
+    // The sweep over a typed range of speeds.
+    d.press('2');
+    d.app.sweep.ranges[0] = Some(SweepRange {
+        start: 20.0,
+        stop: 60.0,
+        step: 5.0,
+    });
+    let request = d.app.request();
+    d.run(request);
+    let stem = d.export();
+    let line = d.read(&format!("{stem}.txt"));
+    assert!(line.contains("--speed 20:60:5"), "{line}");
+    let csv = d.read(&format!("{stem}.csv"));
+    assert_eq!(csv.lines().count(), 1 + 9);
+    assert_eq!(d.run_command(&stem, &["--format", "csv"]), csv);
+}

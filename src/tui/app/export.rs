@@ -382,6 +382,14 @@ impl App {
         args.push(join_vehicles(names)?);
         // The swept dimension is given as a range, so the bump is given by its shape.
         let range = self.sweep.range(&self.inputs.values);
+        // The range as the command line reads it must give the values on screen.
+        let shown: Vec<f64> = cases[0].iter().map(|c| c.value).collect();
+        if range.values(variable.name()).ok().as_deref() != Some(&shown[..]) {
+            return Err(Error::input(
+                "export",
+                "the sweep on screen is not yet the one of its range; press o again when it is computed",
+            ));
+        }
         let range_text = format!(
             "{}:{}:{}",
             number(range.start),
