@@ -143,11 +143,20 @@ fn number(value: f64) -> String {
     format!("{value}")
 }
 
-/// The speed in km/h as it reads back to the same speed in m/s, else in m/s (which always
-/// does).
-fn speed_text(speed_mps: f64) -> String {
+/// The speed as the command line reads it back to the same speed in m/s: in the unit the app
+/// shows (km/h, or mph with `units = "imperial"`, so that 30 mph typed is written `30mph`), else
+/// in km/h, else in m/s (which always reads back exactly).
+fn speed_text(speed_mps: f64, units: crate::config::Units) -> String {
     let kmh = crate::model::scenario::mps_to_kmh(speed_mps);
-    for candidate in [crate::format::trim_float(kmh), number(kmh)] {
+    let mut candidates = Vec::new();
+    if units == crate::config::Units::Imperial {
+        let mph = speed_mps / 0.44704;
+        candidates.push(format!("{}mph", crate::format::trim_float(mph)));
+        candidates.push(format!("{}mph", number(mph)));
+    }
+    candidates.push(crate::format::trim_float(kmh));
+    candidates.push(number(kmh));
+    for candidate in candidates {
         if crate::units::parse_speed_mps("speed", &candidate).ok() == Some(speed_mps) {
             return candidate;
         }
@@ -312,7 +321,7 @@ impl App {
         }
         args.extend(self.bump_args(selected, true));
         args.push("--speed".into());
-        args.push(speed_text(selected.speed_mps));
+        args.push(speed_text(selected.speed_mps, self.units));
         let (mut figure, csv) = if single {
             let (s, r, a) = runs[0];
             let outcome = crate::model::studies::run::RunOutcome {
@@ -412,7 +421,7 @@ impl App {
         args.push(if variable == SweepVariable::Speed {
             range_text
         } else {
-            speed_text(first.speed_mps)
+            speed_text(first.speed_mps, self.units)
         });
         let vehicles: Vec<(String, Vec<SweepPoint>)> = bases
             .iter()
@@ -470,7 +479,7 @@ impl App {
         ];
         args.extend(self.bump_args(scenario, true));
         args.push("--speed".into());
-        args.push(speed_text(scenario.speed_mps));
+        args.push(speed_text(scenario.speed_mps, self.units));
         args.push("--step".into());
         args.push(format!("{}%", number(step * 100.0)));
         args.push("--sort-by".into());
@@ -589,7 +598,7 @@ impl App {
         args.push(metric.name().into());
         args.extend(self.bump_args(scenario, true));
         args.push("--speed".into());
-        args.push(speed_text(scenario.speed_mps));
+        args.push(speed_text(scenario.speed_mps, self.units));
         let feasible: Vec<Vec<bool>> = crate::tui::view::design::designs_by_cell(map, outcome)
             .iter()
             .map(|row| row.iter().map(|d| d.is_some_and(|d| d.feasible)).collect())
@@ -850,14 +859,27 @@ mod tests {
     fn speeds_are_written_so_that_they_read_back_the_same() {
         for kmh in [50.0, 30.0, 48.28032, 13.0, 99.9, 0.1, 300.0] {
             let mps = kmh_to_mps(kmh);
-            let text = speed_text(mps);
+            let text = speed_text(mps, crate::config::Units::Metric);
             assert_eq!(
                 crate::units::parse_speed_mps("speed", &text).unwrap(),
                 mps,
                 "{kmh} km/h written {text}"
             );
         }
-        assert_eq!(speed_text(kmh_to_mps(50.0)), "50");
+        assert_eq!(
+            speed_text(kmh_to_mps(50.0), crate::config::Units::Metric),
+            "50"
+        );
+        // In imperial units, a speed typed in mph is written in mph.
+        let typed = crate::units::parse_speed_mps("speed", "30mph").unwrap();
+        let scenario_mps = kmh_to_mps(crate::model::scenario::mps_to_kmh(typed));
+        let text = speed_text(scenario_mps, crate::config::Units::Imperial);
+        assert_eq!(
+            crate::units::parse_speed_mps("speed", &text).unwrap(),
+            scenario_mps,
+            "{text}"
+        );
+        assert_eq!(text, "30mph");
     }
 
     use crate::model::simulate::Simulator;
