@@ -136,6 +136,9 @@ pub enum Action {
     SaveBump,
     /// Switch the non-linear suspension (stops, asymmetric damper) on or off.
     ToggleSuspension,
+    /// Export the view on screen: an SVG figure, a CSV of its data and the `bumpsim` command
+    /// line that reproduces it, in the export directory.
+    Export,
 }
 
 /// Where a binding applies.
@@ -370,6 +373,13 @@ pub const BINDINGS: &[Binding] = &[
         scope: Scope::Global,
         help: "compare: mark all categories A, C, D, E (again: unmark them)",
         hint: Some("compare all"),
+    },
+    Binding {
+        keys: &[ch('o')],
+        action: Action::Export,
+        scope: Scope::Global,
+        help: "export the view: an SVG figure, a CSV of its data and the bumpsim command line that reproduces it, in the export directory",
+        hint: Some("export"),
     },
     Binding {
         keys: &[ch('R')],

@@ -47,6 +47,7 @@
 
 pub mod design;
 pub mod editor;
+pub mod export;
 pub mod form;
 pub mod help;
 pub mod inputs;
@@ -286,6 +287,8 @@ pub struct App {
     pub mouse: bool,
     /// Where files are exported; `None` is the current directory.
     pub export_dir: Option<PathBuf>,
+    /// The units speeds and lengths are shown in (the configuration's `units`).
+    pub units: crate::config::Units,
 }
 
 impl App {
@@ -295,6 +298,7 @@ impl App {
         let (mut vehicles, notice) = Vehicles::load(options.vehicles_dir);
         let mut inputs = InputsPane::default();
         let settings = options.settings;
+        inputs.units = settings.units;
         if let Some(preset) = settings.bump {
             inputs.values.bump = preset.bump;
             inputs.values.preset = Some(preset.name);
@@ -335,6 +339,7 @@ impl App {
             state_dir: options.state_dir,
             mouse: options.mouse,
             export_dir: options.export_dir,
+            units: settings.units,
         };
         if let Some(dir) = app.state_dir.clone()
             && !options.fresh
@@ -588,6 +593,7 @@ impl App {
             Action::ToggleSuspension => {
                 return suspension::toggle(&mut self.inputs, self.vehicles.selected());
             }
+            Action::Export => return self.export_view(),
             Action::Back => self.focus = Focus::Vehicles,
             _ => {}
         }

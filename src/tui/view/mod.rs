@@ -19,7 +19,7 @@
 //!  keys: ↑/k ↓/j select · Tab focus · ? help · q quit
 //! ```
 
-mod design;
+pub(crate) mod design;
 pub mod footer;
 mod form;
 mod help;
@@ -28,7 +28,7 @@ mod peaks;
 mod plot;
 mod quit;
 mod sensitivity;
-mod simulation;
+pub mod simulation;
 mod suspension;
 mod sweep;
 mod validation;
@@ -66,6 +66,10 @@ pub struct Areas {
     pub status: Rect,
     /// The key hints.
     pub keys: Rect,
+    /// The charts of the simulation view and their plots (acceleration, pitch, front, rear),
+    /// while it is shown; an absent chart (before the first response, or the lower two when
+    /// a comparison table takes their place) is all zeros.
+    pub charts: [simulation::ChartArea; 4],
 }
 
 impl Areas {
@@ -95,6 +99,13 @@ impl Areas {
             Constraint::Min(0),
         ])
         .areas(left);
+        let mut charts = [simulation::ChartArea::default(); 4];
+        if app.tab == Tab::Simulation {
+            let drawn = simulation::chart_areas(&app.simulation, &app.vehicles, &app.theme, right);
+            for (slot, chart) in charts.iter_mut().zip(drawn) {
+                *slot = chart;
+            }
+        }
         Some(Areas {
             vehicles,
             inputs,
@@ -102,19 +113,16 @@ impl Areas {
             right,
             status,
             keys,
+            charts,
         })
     }
 
-    /// The four charts of the simulation view, in the order of its grid (acceleration, pitch,
-    /// front, rear).
-    pub fn charts(&self) -> [Rect; 4] {
-        let [top, bottom] =
-            Layout::vertical([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(self.right);
-        let [a, b] =
-            Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(top);
-        let [c, d] =
-            Layout::horizontal([Constraint::Ratio(1, 2), Constraint::Ratio(1, 2)]).areas(bottom);
-        [a, b, c, d]
+    /// The chart of the simulation view at `at`, by its index (0 acceleration, 1 pitch,
+    /// 2 front, 3 rear), if any.
+    pub fn chart_at(&self, at: ratatui::layout::Position) -> Option<usize> {
+        self.charts
+            .iter()
+            .position(|c| !c.chart.is_empty() && c.chart.contains(at))
     }
 }
 
@@ -142,6 +150,7 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
         right,
         status,
         keys,
+        ..
     } = *areas;
     {
         let theme = &app.theme;
@@ -160,7 +169,7 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
             focused(Focus::Inputs),
             inputs_area,
         );
-        peaks::render(frame, &app.simulation, theme, peaks_area);
+        peaks::render(frame, &app.simulation, theme, app.units, peaks_area);
         match app.tab {
             Tab::Simulation => {
                 // The preset's name, while the bump on screen is still the preset's.
@@ -169,7 +178,14 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
                         .selected()
                         .is_some_and(|(s, _)| s.bump == app.inputs.values.bump)
                 });
-                simulation::render(frame, &app.simulation, &app.vehicles, preset, theme, right)
+                simulation::render(
+                    frame,
+                    &app.simulation,
+                    &app.vehicles,
+                    preset,
+                    (theme, app.units),
+                    right,
+                )
             }
             Tab::Sweep => sweep::render(
                 frame,
@@ -271,12 +287,21 @@ fn vehicle_style(theme: &Theme, vehicles: &Vehicles, scenario: &Scenario) -> Sty
 /// The whole scenario in at most `width` columns: the vehicle, the bump (its preset's name
 /// and its shape and dimensions), the speed, the tyre and its contact model; the dimensions,
 /// then the long wordings give way first on a narrow screen.
-pub fn scenario_title(scenario: &Scenario, preset: Option<&str>, width: usize) -> String {
+pub fn scenario_title(
+    scenario: &Scenario,
+    preset: Option<&str>,
+    units: crate::config::Units,
+    width: usize,
+) -> String {
+    use crate::config::Units;
     use crate::format::{printable, trim_float};
     use crate::model::contact::TyreContact;
     use crate::model::road::Bump;
-    let cm = |m: f64| format!("{} cm", trim_float((m * 1e3).round() / 10.0));
-    let m = |m: f64| format!("{} m", trim_float(m));
+    let cm = |m: f64| match units {
+        Units::Metric => format!("{} cm", trim_float((m * 1e3).round() / 10.0)),
+        Units::Imperial => units.length(m, true),
+    };
+    let m = |m: f64| units.length(m, false);
     let bump = &scenario.bump;
     let shape = match bump {
         Bump::FlatTop {
@@ -285,11 +310,12 @@ pub fn scenario_title(scenario: &Scenario, preset: Option<&str>, width: usize) -
             plateau_length_m,
             ..
         } => format!(
-            "flat-top {} × {}+{}+{} m",
+            "flat-top {} × {}+{}+{} {}",
             cm(*height_m),
-            trim_float(*ramp_length_m),
-            trim_float(*plateau_length_m),
-            trim_float(*ramp_length_m)
+            trim_float(units_value(units, *ramp_length_m)),
+            trim_float(units_value(units, *plateau_length_m)),
+            trim_float(units_value(units, *ramp_length_m)),
+            units.length_unit(false)
         ),
         Bump::Profile(table) => format!("profile {}", printable(&table.source)),
         _ => format!(
@@ -304,7 +330,7 @@ pub fn scenario_title(scenario: &Scenario, preset: Option<&str>, width: usize) -
         _ => format!("{} {}", bump.shape().name(), cm(bump.height_m())),
     };
     let vehicle = printable(&scenario.vehicle.name).into_owned();
-    let speed = format!("{} km/h", trim_float(scenario.speed_kmh()));
+    let speed = units.speed(scenario.speed_kmh());
     let (tyre, short_tyre) = match (scenario.enveloping, scenario.tyre_contact) {
         (false, TyreContact::Linear) => ("point contact, linear tyre", "point, linear"),
         (false, TyreContact::Unilateral) => ("point contact, unilateral tyre", "point, unilat."),
@@ -352,6 +378,14 @@ pub fn scenario_title(scenario: &Scenario, preset: Option<&str>, width: usize) -
             cut.push('…');
             cut
         })
+}
+
+/// A length along the road in the units shown (m, or ft to the hundredth).
+fn units_value(units: crate::config::Units, m: f64) -> f64 {
+    match units {
+        crate::config::Units::Metric => m,
+        crate::config::Units::Imperial => (m / 0.3048 * 100.0).round() / 100.0,
+    }
 }
 
 /// The marker of a compared vehicle's curves, by the same place in the list as its colour;
