@@ -1,7 +1,8 @@
 //! Simulation speed: one default scenario with its discretization cached, its assessment
 //! (tyre loads, safety, comfort), the unilateral tyre, a sweep of the four categories over
 //! 100 speeds, and two other bumps (a flat-top with short ramps, and a module seen through an
-//! enveloping tyre), and the non-linear suspension against the linear model on a case that
+//! enveloping tyre, with the same run without it), a short bump at speed with its assessment,
+//! and the non-linear suspension against the linear model on a case that
 //! strikes the stops.
 //!
 //! `cargo bench --bench simulate`
@@ -124,6 +125,35 @@ fn other_bumps(c: &mut Criterion) {
     simulator.simulate(&enveloped).unwrap();
     c.bench_function("simulate/enveloped_10x90_D_30kmh_cached", |b| {
         b.iter(|| simulator.simulate(black_box(&enveloped)).unwrap())
+    });
+    // The same case without enveloping: the baseline the enveloped run is compared with.
+    let plain = Scenario {
+        enveloping: false,
+        ..enveloped.clone()
+    };
+    c.bench_function("simulate/plain_10x90_D_30kmh_cached", |b| {
+        b.iter(|| simulator.simulate(black_box(&plain)).unwrap())
+    });
+    // A short bump at speed: the step is halved three times (0.125 ms, 25 000 samples).
+    let short = Scenario::new(
+        presets::vehicle("C").unwrap(),
+        Bump::Circular {
+            length_m: 0.9,
+            height_m: 0.1,
+        },
+        ProfileMode::Exact,
+        100.0,
+    );
+    let mut response = Response::default();
+    let mut assessment = Assessment::default();
+    simulator.simulate_into(&short, &mut response).unwrap();
+    c.bench_function("simulate_and_assess/short_90cm_10cm_C_100kmh", |b| {
+        b.iter(|| {
+            simulator
+                .simulate_into(black_box(&short), &mut response)
+                .unwrap();
+            simulator.assess_into(&short.vehicle, &response, &mut assessment)
+        })
     });
 }
 

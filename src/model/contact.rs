@@ -20,8 +20,10 @@ use nalgebra::{SMatrix, SVector};
 use serde::Serialize;
 
 use crate::error::Result;
-use crate::model::discretization::FohStep;
-use crate::model::halfcar::{DOF, HalfCar, STATES, State, StateMatrix, TRACKED, TrackedMatrix};
+use crate::model::discretization::{Discretization, FohStep, RunWork, flat_after};
+use crate::model::halfcar::{
+    DOF, HalfCar, Matrix4, STATES, State, StateMatrix, TRACKED, TrackedMatrix,
+};
 use crate::model::vehicle::{StaticLoads, Vehicle};
 
 /// How the tyre meets the road.
@@ -145,6 +147,27 @@ pub struct Unilateral {
     output: TrackedMatrix,
     static_load_n: [f64; 2],
     tyre_stiffness_n_per_m: [f64; 2],
+    /// The linear model (both wheels on the road) for the free motion once no wheel can leave
+    /// the road again.
+    linear: Discretization,
+    /// Mass and stiffness of the linear model, for its energy.
+    mass: Matrix4,
+    stiffness: Matrix4,
+    /// `(K⁻¹)_cc` for each wheel's coordinate c: with the energy E, |z_c| ≤ √(2E·(K⁻¹)_cc).
+    compliance_m_per_n: [f64; 2],
+}
+
+/// Samples between two checks, in the free motion, of whether a wheel can still leave the road.
+const HANDOVER_CHECK_SAMPLES: usize = 32;
+
+/// The work of a unilateral run: its steps sample by sample (each with its switch check) and
+/// the free motion handed to the linear model.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct UnilateralWork {
+    /// Steps taken sample by sample in a contact state.
+    pub contact_steps: usize,
+    /// The linear model's free motion after the hand-over.
+    pub free: RunWork,
 }
 
 /// The road under both wheels at one instant (m).
@@ -167,6 +190,9 @@ impl Unilateral {
         let (a_linear, _) = base.state_space();
         // The body's rows do not involve the tyres, so one output matrix serves every state.
         let output = base.tracked_matrix(&a_linear);
+        let linear = Discretization::new(&base, time_step_s)?;
+        let compliance = base.stiffness.try_inverse().unwrap_or_else(Matrix4::zeros);
+        let compliance_m_per_n = Wheel::BOTH.map(|w| compliance[(w.coordinate(), w.coordinate())]);
         let mut modes = Vec::with_capacity(MODES);
         for mode in 0..MODES {
             let mut halfcar = base.clone();
@@ -197,6 +223,31 @@ impl Unilateral {
             output,
             static_load_n,
             tyre_stiffness_n_per_m,
+            mass: base.mass,
+            stiffness: base.stiffness,
+            compliance_m_per_n,
+            linear,
+        })
+    }
+
+    /// Whether, from the state `x` with both wheels on a flat road, no wheel can leave it
+    /// again: the free motion of the linear model then never loses energy's bound, since the
+    /// dampers only take energy out, and a wheel's displacement is bounded by the energy,
+    /// `|z_c| ≤ √(2E·(K⁻¹)_cc)` (Cauchy–Schwarz in the norm of K). Each wheel stays loaded while
+    /// `z_c < F₀/k_t`; the bound is asked to keep within 90 % of that.
+    fn stays_on_the_road(&self, x: &State) -> bool {
+        let q = x.fixed_rows::<DOF>(0);
+        let v = x.fixed_rows::<DOF>(DOF);
+        let twice_energy =
+            (v.transpose() * self.mass * v)[0] + (q.transpose() * self.stiffness * q)[0];
+        if !twice_energy.is_finite() {
+            return false;
+        }
+        Wheel::BOTH.into_iter().all(|wheel| {
+            let i = wheel.index();
+            let deflection = self.static_load_n[i] / self.tyre_stiffness_n_per_m[i];
+            let compliance = self.compliance_m_per_n[i];
+            compliance > 0.0 && twice_energy * compliance < (0.9 * deflection).powi(2)
         })
     }
 
@@ -207,6 +258,10 @@ impl Unilateral {
 
     /// Runs from rest over the sampled road (equal lengths, sample times `t_s`) and fills the
     /// tracked series (as `Discretization::run_into`) and the contact switches, in time order.
+    ///
+    /// Sample by sample in the contact states while a wheel can still leave the road; once the
+    /// road is flat, both wheels are on it and the energy left cannot lift one (checked every
+    /// 32 samples), the linear model's free motion in blocks. Returns the work done.
     pub fn run_into(
         &self,
         t_s: &[f64],
@@ -214,7 +269,7 @@ impl Unilateral {
         road_rear: &[f64],
         outputs: &mut [Vec<f64>; TRACKED],
         events: &mut Vec<ContactEvent>,
-    ) {
+    ) -> UnilateralWork {
         assert!(
             road_front.len() == road_rear.len() && t_s.len() == road_front.len(),
             "one road sample per wheel and time"
@@ -235,9 +290,21 @@ impl Unilateral {
         for series in outputs.iter_mut() {
             series.resize(start, 0.0);
         }
+        let flat_from = flat_after(road_front).max(flat_after(road_rear));
         let mut x = State::zeros();
         let mut mode = 0;
+        let mut work = UnilateralWork::default();
         for k in start..n {
+            // Once the road is flat, both wheels are on it and the motion can no longer lift
+            // one, the rest is the linear model's free motion, in blocks.
+            if k >= flat_from
+                && mode == 0
+                && (k - flat_from) % HANDOVER_CHECK_SAMPLES == 0
+                && self.stays_on_the_road(&x)
+            {
+                work.free = self.linear.free_into(&x, n - k, outputs);
+                return work;
+            }
             let y = self.output * x;
             for (series, value) in outputs.iter_mut().zip(y.iter()) {
                 series.push(*value);
@@ -248,7 +315,9 @@ impl Unilateral {
             let u0 = [road_front[k], road_rear[k]];
             let u1 = [road_front[k + 1], road_rear[k + 1]];
             (x, mode) = self.step(x, mode, u0, u1, t_s[k], events);
+            work.contact_steps += 1;
         }
+        work
     }
 
     /// The linear tyre load of a wheel, `F₀ + k₂·(z_r − z_u)` (N): the actual load while it is
@@ -515,6 +584,122 @@ mod tests {
             Hermite::new(1.0, 0.1, 2.0, 0.1).interior_min_below(0.0),
             None
         );
+    }
+
+    /// The run as it was before the hand-over to the linear model: every sample stepped in its
+    /// contact state.
+    fn reference_run(
+        u: &Unilateral,
+        t_s: &[f64],
+        road_front: &[f64],
+        road_rear: &[f64],
+    ) -> ([Vec<f64>; TRACKED], Vec<ContactEvent>) {
+        let n = road_front.len();
+        let mut outputs: [Vec<f64>; TRACKED] = Default::default();
+        let mut events = Vec::new();
+        let first_input = road_front
+            .iter()
+            .zip(road_rear)
+            .position(|(&f, &r)| f != 0.0 || r != 0.0)
+            .unwrap_or(n);
+        let start = first_input.saturating_sub(1);
+        for series in outputs.iter_mut() {
+            series.resize(start, 0.0);
+        }
+        let (mut x, mut mode) = (State::zeros(), 0);
+        for k in start..n {
+            let y = u.output * x;
+            for (series, value) in outputs.iter_mut().zip(y.iter()) {
+                series.push(*value);
+            }
+            if k + 1 == n {
+                break;
+            }
+            let (u0, u1) = (
+                [road_front[k], road_rear[k]],
+                [road_front[k + 1], road_rear[k + 1]],
+            );
+            (x, mode) = u.step(x, mode, u0, u1, t_s[k], &mut events);
+        }
+        (outputs, events)
+    }
+
+    #[test]
+    fn the_hand_over_to_the_linear_model_keeps_the_run_and_does_most_of_it() {
+        use crate::model::road::bump::{Bump, ProfileMode};
+        use crate::model::scenario::Scenario;
+        let cases = [
+            ("C", Bump::PAPER_EXAMPLE, 50.0, false),
+            ("C", Bump::PAPER_EXAMPLE, 97.0, false),
+            (
+                "D",
+                Bump::Circular {
+                    length_m: 0.9,
+                    height_m: 0.1,
+                },
+                50.0,
+                true,
+            ),
+            (
+                "A",
+                Bump::Circular {
+                    length_m: 0.9,
+                    height_m: 0.1,
+                },
+                30.0,
+                true,
+            ),
+            (
+                "E",
+                Bump::Circular {
+                    length_m: 0.3,
+                    height_m: 0.1,
+                },
+                20.0,
+                true,
+            ),
+        ];
+        for (vehicle, bump, kmh, lifts) in cases {
+            let mut scenario = Scenario::new(
+                crate::presets::vehicle(vehicle).unwrap(),
+                bump,
+                ProfileMode::Exact,
+                kmh,
+            );
+            scenario.tyre_contact = TyreContact::Unilateral;
+            let r = crate::simulate(&scenario).unwrap();
+            let u = Unilateral::new(&scenario.vehicle, r.time_step_s).unwrap();
+            let (expected, expected_events) =
+                reference_run(&u, &r.t_s, &r.road_front_m, &r.road_rear_m);
+            let mut got: [Vec<f64>; TRACKED] = Default::default();
+            let mut events = Vec::new();
+            let work = u.run_into(
+                &r.t_s,
+                &r.road_front_m,
+                &r.road_rear_m,
+                &mut got,
+                &mut events,
+            );
+            assert_eq!(events, expected_events, "{vehicle} {kmh}");
+            assert_eq!(!events.is_empty(), lifts, "{vehicle} {kmh}");
+            for (e, g) in expected.iter().zip(&got) {
+                assert_eq!(e.len(), g.len());
+                let scale = e.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                for (a, b) in e.iter().zip(g) {
+                    assert!(
+                        (a - b).abs() <= 1e-12 * scale,
+                        "{vehicle} {kmh}: {a} against {b}"
+                    );
+                }
+            }
+            // Most of the 3 s after the bump goes to the linear model's blocks.
+            let free = work.free.free_blocks * crate::model::discretization::FREE_BLOCK;
+            assert!(
+                free > r.len() / 2,
+                "{vehicle} {kmh}: {work:?} of {} samples",
+                r.len()
+            );
+        }
     }
 
     #[test]

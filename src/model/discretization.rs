@@ -15,6 +15,8 @@ use crate::model::halfcar::{
 /// Samples per block of the free response (see [`Discretization::run`]).
 pub const FREE_BLOCK: usize = 32;
 const LIFTED_ROWS: usize = TRACKED * FREE_BLOCK;
+/// Samples of a free block summed together in the lifted product (one AVX-512 register).
+const LANE: usize = 8;
 
 /// The discrete-time half-car for one time step:
 /// `x[k+1] = Φ x[k] + Γ₀ u[k] + Γ₁ u[k+1]`, `y[k] = C x[k]`.
@@ -32,12 +34,19 @@ pub struct Discretization {
     pub output: TrackedMatrix,
     /// Outputs of a block of [`FREE_BLOCK`] samples of free motion, `C Φʲ` for j = 0..B,
     /// signal-major: row `signal·B + j`.
-    free_outputs: SMatrix<f64, LIFTED_ROWS, STATES>,
+    free_outputs: Lifted,
     /// Φ^B, the transition over one block.
     free_phi: StateMatrix,
 }
 
 const AUGMENTED: usize = STATES + 2 * INPUTS;
+
+/// The lifted output matrix `[C; CΦ; …; CΦ^{B−1}]`, column-major, aligned to a cache line so
+/// that each block of [`FREE_BLOCK`] rows is read in whole lines (an unaligned 64-byte load
+/// straddles two).
+#[derive(Debug, Clone, PartialEq)]
+#[repr(align(64))]
+struct Lifted([f64; LIFTED_ROWS * STATES]);
 
 impl Discretization {
     /// Exact first-order-hold discretization of the half-car.
@@ -70,6 +79,12 @@ impl Discretization {
             power = phi * power;
         }
         check_exponential(free_outputs.as_slice())?;
+        let free_outputs = Lifted(
+            free_outputs
+                .as_slice()
+                .try_into()
+                .expect("the lifted matrix has rows × states entries"),
+        );
         Ok(Discretization {
             time_step_s,
             phi,
@@ -103,8 +118,50 @@ impl Discretization {
         road_front: &[f64],
         road_rear: &[f64],
         outputs: &mut [Vec<f64>; TRACKED],
-    ) {
-        with_wide_vectors(|| self.run_into_inline(x0, road_front, road_rear, outputs));
+    ) -> RunWork {
+        // A plain function carrying the feature, with everything below it inlined: a closure
+        // handed to `with_wide_vectors` is compiled on its own, without the feature, unless
+        // it is inlined into the wide function, which the compiler does not do for a body
+        // this large.
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                // SAFETY: the CPU supports AVX-512F, as checked on the line above.
+                return unsafe { self.run_into_avx512(x0, road_front, road_rear, outputs) };
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU supports AVX2, as checked on the line above.
+                return unsafe { self.run_into_avx2(x0, road_front, road_rear, outputs) };
+            }
+        }
+        self.run_into_inline(x0, road_front, road_rear, outputs)
+    }
+
+    /// [`Discretization::run_into`] compiled for AVX-512: eight lanes hold a whole state, and
+    /// the 32 registers hold a block of the free response without spilling.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    fn run_into_avx512(
+        &self,
+        x0: State,
+        road_front: &[f64],
+        road_rear: &[f64],
+        outputs: &mut [Vec<f64>; TRACKED],
+    ) -> RunWork {
+        self.run_into_inline(x0, road_front, road_rear, outputs)
+    }
+
+    /// [`Discretization::run_into`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn run_into_avx2(
+        &self,
+        x0: State,
+        road_front: &[f64],
+        road_rear: &[f64],
+        outputs: &mut [Vec<f64>; TRACKED],
+    ) -> RunWork {
+        self.run_into_inline(x0, road_front, road_rear, outputs)
     }
 
     #[inline(always)]
@@ -114,7 +171,7 @@ impl Discretization {
         road_front: &[f64],
         road_rear: &[f64],
         outputs: &mut [Vec<f64>; TRACKED],
-    ) {
+    ) -> RunWork {
         assert_eq!(
             road_front.len(),
             road_rear.len(),
@@ -146,46 +203,143 @@ impl Discretization {
         }
         let mut x: [f64; STATES] = x0.into();
         let mut k = start;
+        let output = self.output.as_slice();
         while k < flat_from {
-            self.push_outputs(&x, outputs);
-            let u0 = [road_front[k], road_rear[k]];
-            let u1 = if k + 1 < n {
-                [road_front[k + 1], road_rear[k + 1]]
-            } else {
-                [0.0; INPUTS]
-            };
-            let mut next = [0.0; STATES];
-            accumulate(&mut next, phi, &x);
-            accumulate(&mut next, gamma0, &u0);
-            accumulate(&mut next, gamma1, &u1);
-            x = next;
-            k += 1;
-        }
-        let (lifted, free_phi) = (self.free_outputs.as_slice(), self.free_phi.as_slice());
-        while k + FREE_BLOCK <= n {
+            // A block of forced steps, the states kept (state-major) so that their outputs are
+            // one product afterwards, off the serial chain and across the block's samples.
+            let len = (flat_from - k).min(FREE_BLOCK);
+            let mut states = [[0.0; FREE_BLOCK]; STATES];
+            for j in 0..len {
+                for (column, &value) in states.iter_mut().zip(&x) {
+                    column[j] = value;
+                }
+                let i = k + j;
+                let u0 = [road_front[i], road_rear[i]];
+                let u1 = if i + 1 < n {
+                    [road_front[i + 1], road_rear[i + 1]]
+                } else {
+                    [0.0; INPUTS]
+                };
+                // The road's part first (it does not depend on x), then Φ·x summed as a tree,
+                // so that the chain from one state to the next is one product and three
+                // additions rather than eight additions.
+                let mut drive = [0.0; STATES];
+                accumulate(&mut drive, gamma0, &u0);
+                accumulate(&mut drive, gamma1, &u1);
+                x = transition(phi, &x, &drive);
+            }
+            // y = C·x for each sample, summed over the states in the order of `push_outputs`.
             for (signal, series) in outputs.iter_mut().enumerate() {
-                // Small enough to live in vector registers while the columns are summed.
                 let mut block = [0.0; FREE_BLOCK];
-                for (c, &xc) in x.iter().enumerate() {
-                    let start = c * LIFTED_ROWS + signal * FREE_BLOCK;
-                    for (y, &m) in block.iter_mut().zip(&lifted[start..start + FREE_BLOCK]) {
-                        *y += m * xc;
+                for (c, column) in states.iter().enumerate() {
+                    let m = output[c * TRACKED + signal];
+                    for (y, &v) in block.iter_mut().zip(column) {
+                        *y += m * v;
                     }
+                }
+                series.extend_from_slice(&block[..len]);
+            }
+            k += len;
+        }
+        let mut work = RunWork {
+            forced_steps: k - start,
+            ..RunWork::default()
+        };
+        self.free_inline(x, n - k, outputs, &mut work);
+        work
+    }
+
+    /// The free motion (the road flat from here on) from the state `x`: `count` samples of
+    /// each series appended, in blocks of [`FREE_BLOCK`] and single steps for the rest.
+    #[inline(always)]
+    fn free_inline(
+        &self,
+        mut x: [f64; STATES],
+        count: usize,
+        outputs: &mut [Vec<f64>; TRACKED],
+        work: &mut RunWork,
+    ) {
+        let (lifted, free_phi) = (&self.free_outputs.0[..], self.free_phi.as_slice());
+        let mut left = count;
+        while left >= FREE_BLOCK {
+            for (signal, series) in outputs.iter_mut().enumerate() {
+                // Eight samples at a time, each an accumulator in one register (two with
+                // AVX2) while the columns are summed in order.
+                let mut block = [0.0; FREE_BLOCK];
+                for (lane, y) in block.chunks_exact_mut(LANE).enumerate() {
+                    let mut acc = [0.0; LANE];
+                    for (c, &xc) in x.iter().enumerate() {
+                        let start = c * LIFTED_ROWS + signal * FREE_BLOCK + lane * LANE;
+                        for (a, &m) in acc.iter_mut().zip(&lifted[start..start + LANE]) {
+                            *a += m * xc;
+                        }
+                    }
+                    y.copy_from_slice(&acc);
                 }
                 series.extend_from_slice(&block);
             }
             let mut next = [0.0; STATES];
             accumulate(&mut next, free_phi, &x);
             x = next;
-            k += FREE_BLOCK;
+            left -= FREE_BLOCK;
+            work.free_blocks += 1;
         }
-        while k < n {
+        let phi = self.phi.as_slice();
+        for _ in 0..left {
             self.push_outputs(&x, outputs);
             let mut next = [0.0; STATES];
             accumulate(&mut next, phi, &x);
             x = next;
-            k += 1;
+            work.free_steps += 1;
         }
+    }
+
+    /// Appends `count` samples of the free motion (the road flat and both tyres on it) from the
+    /// state `x` to each series: the unilateral tyre hands its run over to this once no wheel
+    /// can leave the road again.
+    pub(crate) fn free_into(
+        &self,
+        x: &State,
+        count: usize,
+        outputs: &mut [Vec<f64>; TRACKED],
+    ) -> RunWork {
+        let mut work = RunWork::default();
+        let x: [f64; STATES] = (*x).into();
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx512f")]
+            fn avx512(
+                d: &Discretization,
+                x: [f64; STATES],
+                count: usize,
+                outputs: &mut [Vec<f64>; TRACKED],
+                work: &mut RunWork,
+            ) {
+                d.free_inline(x, count, outputs, work)
+            }
+            #[target_feature(enable = "avx2")]
+            fn avx2(
+                d: &Discretization,
+                x: [f64; STATES],
+                count: usize,
+                outputs: &mut [Vec<f64>; TRACKED],
+                work: &mut RunWork,
+            ) {
+                d.free_inline(x, count, outputs, work)
+            }
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                // SAFETY: the CPU supports AVX-512F, as checked on the line above.
+                unsafe { avx512(self, x, count, outputs, &mut work) };
+                return work;
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU supports AVX2, as checked on the line above.
+                unsafe { avx2(self, x, count, outputs, &mut work) };
+                return work;
+            }
+        }
+        self.free_inline(x, count, outputs, &mut work);
+        work
     }
 
     #[inline(always)]
@@ -371,6 +525,42 @@ pub(crate) fn accumulate<const R: usize>(acc: &mut [f64; R], matrix: &[f64], x: 
     }
 }
 
+/// The work of one run, counted rather than timed so that a test can hold it in place: steps
+/// of the forced motion (one matrix–vector product each), blocks of the free motion (one
+/// lifted product for [`FREE_BLOCK`] samples) and single free steps (fewer than a block).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct RunWork {
+    /// Forced steps, sample by sample.
+    pub forced_steps: usize,
+    /// Blocks of free motion.
+    pub free_blocks: usize,
+    /// Free steps after the last block.
+    pub free_steps: usize,
+}
+
+/// `Φ·x + drive` for the half-car's 8 × 8 column-major Φ, the products of Φ·x summed
+/// pairwise (((c₀ + c₁) + (c₂ + c₃)) + ((c₄ + c₅) + (c₆ + c₇))) so that the additions form a
+/// tree three deep rather than a chain eight long: the step from one state to the next is the
+/// serial part of the forced motion.
+#[inline(always)]
+fn transition(phi: &[f64], x: &[f64; STATES], drive: &[f64; STATES]) -> [f64; STATES] {
+    const { assert!(STATES == 8, "the tree below is written for eight states") };
+    let column = |c: usize| &phi[c * STATES..(c + 1) * STATES];
+    let mut pairs = [[0.0; STATES]; STATES / 2];
+    for (p, pair) in pairs.iter_mut().enumerate() {
+        let (a, b) = (column(2 * p), column(2 * p + 1));
+        let (xa, xb) = (x[2 * p], x[2 * p + 1]);
+        for r in 0..STATES {
+            pair[r] = a[r] * xa + b[r] * xb;
+        }
+    }
+    let mut next = [0.0; STATES];
+    for r in 0..STATES {
+        next[r] = ((pairs[0][r] + pairs[1][r]) + (pairs[2][r] + pairs[3][r])) + drive[r];
+    }
+    next
+}
+
 /// Index of the first non-zero sample, or the length when there is none.
 pub(crate) fn first_nonzero(values: &[f64]) -> usize {
     values
@@ -400,6 +590,180 @@ mod tests {
     use super::*;
     use crate::model::road::circular::CircularSegment;
 
+    /// The run as it was before the forced part was reordered: the reference the faster run
+    /// is checked against (within 1e-12 of the largest |value| of each series).
+    fn reference_run(
+        d: &Discretization,
+        x0: State,
+        road_front: &[f64],
+        road_rear: &[f64],
+        outputs: &mut [Vec<f64>; TRACKED],
+    ) {
+        assert_eq!(
+            road_front.len(),
+            road_rear.len(),
+            "one road sample per wheel and time"
+        );
+        let n = road_front.len();
+        for series in outputs.iter_mut() {
+            series.clear();
+            series.reserve(n);
+        }
+        let first_input = first_nonzero(road_front).min(first_nonzero(road_rear));
+        let flat_from = flat_after(road_front).max(flat_after(road_rear));
+        // Matrix–vector products are written as plain loops over column-major slices
+        // (`accumulate`) so that they inline into the AVX2 build.
+        let (phi, gamma0, gamma1) = (d.phi.as_slice(), d.gamma0.as_slice(), d.gamma1.as_slice());
+
+        // At rest until the step that ends on the first input sample (Γ₁ feeds u[k+1]).
+        let start = if x0.iter().all(|&v| v == 0.0) {
+            first_input.saturating_sub(1)
+        } else {
+            0
+        };
+        for series in outputs.iter_mut() {
+            series.resize(start, 0.0);
+        }
+        let mut x: [f64; STATES] = x0.into();
+        let mut k = start;
+        while k < flat_from {
+            reference_push(d, &x, outputs);
+            let u0 = [road_front[k], road_rear[k]];
+            let u1 = if k + 1 < n {
+                [road_front[k + 1], road_rear[k + 1]]
+            } else {
+                [0.0; INPUTS]
+            };
+            let mut next = [0.0; STATES];
+            accumulate(&mut next, phi, &x);
+            accumulate(&mut next, gamma0, &u0);
+            accumulate(&mut next, gamma1, &u1);
+            x = next;
+            k += 1;
+        }
+        let (lifted, free_phi) = (&d.free_outputs.0[..], d.free_phi.as_slice());
+        while k + FREE_BLOCK <= n {
+            for (signal, series) in outputs.iter_mut().enumerate() {
+                // Small enough to live in vector registers while the columns are summed.
+                let mut block = [0.0; FREE_BLOCK];
+                for (c, &xc) in x.iter().enumerate() {
+                    let start = c * LIFTED_ROWS + signal * FREE_BLOCK;
+                    for (y, &m) in block.iter_mut().zip(&lifted[start..start + FREE_BLOCK]) {
+                        *y += m * xc;
+                    }
+                }
+                series.extend_from_slice(&block);
+            }
+            let mut next = [0.0; STATES];
+            accumulate(&mut next, free_phi, &x);
+            x = next;
+            k += FREE_BLOCK;
+        }
+        while k < n {
+            reference_push(d, &x, outputs);
+            let mut next = [0.0; STATES];
+            accumulate(&mut next, phi, &x);
+            x = next;
+            k += 1;
+        }
+    }
+
+    fn reference_push(d: &Discretization, x: &[f64; STATES], outputs: &mut [Vec<f64>; TRACKED]) {
+        let mut y = [0.0; TRACKED];
+        accumulate(&mut y, d.output.as_slice(), x);
+        for (series, value) in outputs.iter_mut().zip(y) {
+            series.push(value);
+        }
+    }
+
+    /// The tracked series of a run against the reference, within `1e-12` of each series'
+    /// largest |value| (the forced steps sum in another order, so the last bits differ).
+    fn assert_matches_reference(d: &Discretization, front: &[f64], rear: &[f64]) {
+        let mut expected = Default::default();
+        reference_run(d, State::zeros(), front, rear, &mut expected);
+        let mut got = Default::default();
+        d.run_into(State::zeros(), front, rear, &mut got);
+        for (signal, (e, g)) in expected.iter().zip(&got).enumerate() {
+            assert_eq!(e.len(), g.len());
+            let scale = e.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!(scale > 0.0);
+            for (k, (a, b)) in e.iter().zip(g).enumerate() {
+                assert!(
+                    (a - b).abs() <= 1e-12 * scale,
+                    "series {signal}, sample {k}: {a} against {b}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_run_matches_the_reference_step_by_step_run() {
+        use crate::model::road::bump::{Bump, ProfileMode};
+        use crate::model::scenario::Scenario;
+        let bumps = [
+            Bump::PAPER_EXAMPLE,
+            Bump::Circular {
+                length_m: 0.9,
+                height_m: 0.1,
+            },
+        ];
+        for vehicle in ["A", "C", "D", "E"] {
+            for bump in &bumps {
+                for kmh in [10.0, 50.0, 97.3] {
+                    let scenario = Scenario::new(
+                        crate::presets::vehicle(vehicle).unwrap(),
+                        bump.clone(),
+                        ProfileMode::Exact,
+                        kmh,
+                    );
+                    let r = crate::simulate(&scenario).unwrap();
+                    let d = Discretization::new(&HalfCar::new(&scenario.vehicle), r.time_step_s)
+                        .unwrap();
+                    assert_matches_reference(&d, &r.road_front_m, &r.road_rear_m);
+                }
+            }
+        }
+    }
+
+    /// The regression check of the run's cost, in work rather than time: the default
+    /// scenario steps only where the road under a wheel is not flat, and produces everything
+    /// after the bump in blocks.
+    #[test]
+    fn the_default_scenario_steps_only_over_the_bump() {
+        use crate::model::road::bump::{Bump, ProfileMode};
+        use crate::model::scenario::Scenario;
+        let scenario = Scenario::new(
+            crate::presets::vehicle("C").unwrap(),
+            Bump::PAPER_EXAMPLE,
+            ProfileMode::Exact,
+            50.0,
+        );
+        let r = crate::simulate(&scenario).unwrap();
+        let d = Discretization::new(&HalfCar::new(&scenario.vehicle), r.time_step_s).unwrap();
+        let mut outputs = Default::default();
+        let work = d.run_into(
+            State::zeros(),
+            &r.road_front_m,
+            &r.road_rear_m,
+            &mut outputs,
+        );
+        let on_bump = r
+            .road_front_m
+            .iter()
+            .zip(&r.road_rear_m)
+            .position(|(f, r)| *f != 0.0 || *r != 0.0)
+            .unwrap();
+        let off_bump = flat_after(&r.road_front_m).max(flat_after(&r.road_rear_m));
+        assert_eq!(work.forced_steps, off_bump - (on_bump - 1));
+        assert_eq!(work.free_steps, (r.len() - off_bump) % FREE_BLOCK);
+        assert_eq!(
+            work.forced_steps + work.free_blocks * FREE_BLOCK + work.free_steps + on_bump - 1,
+            r.len()
+        );
+        // 3539 samples: about 480 over the bump, the 3 s after it in some 95 blocks.
+        assert!(work.forced_steps < 500 && work.free_blocks > 90, "{work:?}");
+    }
+
     #[test]
     fn the_wide_vector_build_rounds_exactly_like_the_portable_one() {
         let vehicle = crate::presets::vehicle("D").unwrap();
@@ -411,10 +775,25 @@ mod tests {
         let rear: Vec<f64> = (0..3001)
             .map(|k| g.height_at(k as f64 * 1e-3 * 8.0 - 3.7))
             .collect();
-        let mut dispatched = Default::default();
-        d.run_into(State::zeros(), &front, &rear, &mut dispatched);
         let mut portable = Default::default();
         d.run_into_inline(State::zeros(), &front, &rear, &mut portable);
+        let mut dispatched = Default::default();
+        d.run_into(State::zeros(), &front, &rear, &mut dispatched);
         assert_eq!(dispatched, portable);
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") {
+                let mut wide = Default::default();
+                // SAFETY: the CPU supports AVX2, as checked on the line above.
+                unsafe { d.run_into_avx2(State::zeros(), &front, &rear, &mut wide) };
+                assert_eq!(wide, portable, "AVX2");
+            }
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                let mut wide = Default::default();
+                // SAFETY: the CPU supports AVX-512F, as checked on the line above.
+                unsafe { d.run_into_avx512(State::zeros(), &front, &rear, &mut wide) };
+                assert_eq!(wide, portable, "AVX-512");
+            }
+        }
     }
 }

@@ -104,9 +104,7 @@ impl Response {
             ("rear compression", &self.rear_compression_m),
             ("bounce", &self.bounce_m),
         ] {
-            // An OR over the whole series rather than a search that stops early: it
-            // vectorizes, and a finite run (the only common case) reads every sample anyway.
-            if series.iter().fold(false, |bad, v| bad | !v.is_finite()) {
+            if !all_finite(series) {
                 return crate::finite::ensure_finite_series(
                     &format!("the simulated {name}"),
                     series,
@@ -125,6 +123,23 @@ impl Response {
             Signal::RearCompression => &self.rear_compression_m,
         }
     }
+}
+
+/// Whether every value is finite. `v · 0` is 0 for a finite `v` and NaN otherwise, and a NaN
+/// stays in a sum: eight independent sums over the whole series rather than a search that stops
+/// early, since they vectorize and a finite run (the only common case) reads every sample anyway.
+fn all_finite(values: &[f64]) -> bool {
+    const LANES: usize = 8;
+    let mut lanes = [0.0; LANES];
+    let chunks = values.chunks_exact(LANES);
+    let tail = chunks.remainder();
+    for chunk in chunks {
+        for (lane, &v) in lanes.iter_mut().zip(chunk) {
+            *lane += v * 0.0;
+        }
+    }
+    let tail_sum: f64 = tail.iter().map(|&v| v * 0.0).sum();
+    (lanes.iter().sum::<f64>() + tail_sum) == 0.0
 }
 
 /// What [`Response::apply_lowpass`] did, with what it replaced.
@@ -198,5 +213,25 @@ impl Response {
             .map_or(&self.vertical_acceleration_mps2, |applied| {
                 &applied.unfiltered_vertical_acceleration_mps2
             })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn all_finite_finds_any_value_that_is_not() {
+        let mut values: Vec<f64> = (0..37).map(|k| (k as f64 - 18.0) * 1e300).collect();
+        assert!(all_finite(&values));
+        assert!(all_finite(&[]));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for at in [0, 5, 36] {
+                let kept = values[at];
+                values[at] = bad;
+                assert!(!all_finite(&values), "{bad} at {at}");
+                values[at] = kept;
+            }
+        }
     }
 }

@@ -194,20 +194,27 @@ impl Simulator {
             r.bounce_m,
         ] = outputs;
 
-        if let Err(error) = run.and_then(|()| r.check_finite_series()) {
-            *r = Response::default();
-            return Err(error);
-        }
+        // The peaks and the check that every series is finite, in one pass; the series'
+        // own check runs only to name the one that is not.
+        let scanned = run.and_then(|()| match scan(r) {
+            Some(peaks) => Ok(peaks),
+            None => r.check_finite_series().and_then(|()| {
+                Err(crate::error::Error::numerical(
+                    "the simulated motion is not finite",
+                ))
+            }),
+        });
+        let peaks = match scanned {
+            Ok(peaks) => peaks,
+            Err(error) => {
+                *r = Response::default();
+                return Err(error);
+            }
+        };
         r.time_step_s = dt;
         corners_into(profile.as_ref(), v, wheelbase, &mut r.road_corners);
         r.events = timing.events;
         r.lowpass = None;
-        let peaks = Peaks {
-            vertical_acceleration: metrics::max_abs(&r.t_s, &r.vertical_acceleration_mps2),
-            pitch: metrics::max_abs(&r.t_s, &r.pitch_deg),
-            front_compression: metrics::max(&r.t_s, &r.front_compression_m),
-            rear_compression: metrics::max(&r.t_s, &r.rear_compression_m),
-        };
         r.oscillation = metrics::oscillation_with_peak(
             &r.t_s,
             &r.vertical_acceleration_mps2,
@@ -218,6 +225,84 @@ impl Simulator {
 
         Ok(())
     }
+}
+
+/// The peaks of the paper's four signals, `None` when a tracked series is not finite: one
+/// pass over each series for its largest key and its finiteness (`v · 0` is NaN for a value
+/// that is not finite, and a NaN stays in a sum), in independent lanes that vectorize, compiled
+/// for AVX2 where the CPU has it. The peaks are [`metrics::max_abs`] and [`metrics::max`]: the
+/// largest key, at its first occurrence.
+fn scan(r: &Response) -> Option<Peaks> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx2")]
+        fn wide(r: &Response) -> Option<Peaks> {
+            scan_inline(r)
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, as checked on the line above.
+            return unsafe { wide(r) };
+        }
+    }
+    scan_inline(r)
+}
+
+#[inline(always)]
+fn scan_inline(r: &Response) -> Option<Peaks> {
+    let peak = |values: &[f64], absolute: bool| -> Option<metrics::Peak> {
+        const LANES: usize = 8;
+        let key = |v: f64| if absolute { v.abs() } else { v };
+        let mut best = [f64::NEG_INFINITY; LANES];
+        let mut nan = [0.0; LANES];
+        let chunks = values.chunks_exact(LANES);
+        let tail = chunks.remainder();
+        for chunk in chunks {
+            for ((b, n), &v) in best.iter_mut().zip(nan.iter_mut()).zip(chunk) {
+                let k = key(v);
+                *b = if k > *b { k } else { *b };
+                *n += v * 0.0;
+            }
+        }
+        let mut top = f64::NEG_INFINITY;
+        let mut sum = 0.0;
+        for (&b, &n) in best.iter().zip(&nan) {
+            top = if b > top { b } else { top };
+            sum += n;
+        }
+        for &v in tail {
+            let k = key(v);
+            top = if k > top { k } else { top };
+            sum += v * 0.0;
+        }
+        if sum != 0.0 {
+            return None;
+        }
+        Some(match values.iter().position(|&v| key(v) == top) {
+            Some(index) => metrics::Peak {
+                value: top,
+                time_s: r.t_s[index],
+            },
+            None => metrics::Peak::default(),
+        })
+    };
+    let finite = {
+        let mut lanes = [0.0; 8];
+        let chunks = r.bounce_m.chunks_exact(8);
+        let tail: f64 = chunks.remainder().iter().map(|&v| v * 0.0).sum();
+        for chunk in chunks {
+            for (lane, &v) in lanes.iter_mut().zip(chunk) {
+                *lane += v * 0.0;
+            }
+        }
+        lanes.iter().sum::<f64>() + tail == 0.0
+    };
+    let peaks = Peaks {
+        vertical_acceleration: peak(&r.vertical_acceleration_mps2, true)?,
+        pitch: peak(&r.pitch_deg, true)?,
+        front_compression: peak(&r.front_compression_m, false)?,
+        rear_compression: peak(&r.rear_compression_m, false)?,
+    };
+    finite.then_some(peaks)
 }
 
 /// The road height under a wheel that is `behind_m` short of the bump at t = 0. Only the
@@ -260,4 +345,39 @@ thread_local! {
 /// Simulates one scenario, reusing this thread's cache of discretizations.
 pub fn simulate(scenario: &Scenario) -> Result<Response> {
     SIMULATOR.with(|simulator| simulator.borrow_mut().simulate(scenario))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::road::bump::{Bump, ProfileMode};
+
+    #[test]
+    fn the_scan_finds_the_peaks_the_metrics_find_and_refuses_what_is_not_finite() {
+        for (vehicle, kmh) in [("A", 10.0), ("C", 50.0), ("D", 97.0)] {
+            let scenario = Scenario::new(
+                crate::presets::vehicle(vehicle).unwrap(),
+                Bump::PAPER_EXAMPLE,
+                ProfileMode::Exact,
+                kmh,
+            );
+            let mut r = simulate(&scenario).unwrap();
+            let expected = Peaks {
+                vertical_acceleration: metrics::max_abs(&r.t_s, &r.vertical_acceleration_mps2),
+                pitch: metrics::max_abs(&r.t_s, &r.pitch_deg),
+                front_compression: metrics::max(&r.t_s, &r.front_compression_m),
+                rear_compression: metrics::max(&r.t_s, &r.rear_compression_m),
+            };
+            assert_eq!(r.peaks, expected);
+            assert_eq!(scan(&r), Some(expected));
+            assert_eq!(scan_inline(&r), Some(expected));
+            let last = r.len() - 1;
+            r.bounce_m[last] = f64::INFINITY;
+            assert_eq!(scan(&r), None);
+            r.bounce_m[last] = 0.0;
+            r.pitch_deg[7] = f64::NAN;
+            assert_eq!(scan(&r), None);
+            assert!(r.check_finite_series().is_err());
+        }
+    }
 }

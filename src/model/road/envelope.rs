@@ -12,6 +12,8 @@
 //!
 //! A scenario turns it on with `enveloping` ([`crate::model::scenario::Scenario::road_profile`]).
 
+use std::sync::OnceLock;
+
 use crate::error::{Error, Result, require_positive};
 use crate::model::road::surface::RoadProfile;
 
@@ -19,8 +21,8 @@ use crate::model::road::surface::RoadProfile;
 /// stay below it.
 pub const MAX_TYRE_RADIUS_M: f64 = 1.0;
 
-/// Samples of the search window between the candidate corners; the maximum is then refined
-/// around every sampled local maximum.
+/// Samples of the search window in the reference filter (tests only).
+#[cfg(test)]
 const WINDOW_SAMPLES: usize = 64;
 
 /// A raw profile seen through a rigid tyre of radius r. As a [`RoadProfile`] its distance
@@ -34,6 +36,9 @@ pub struct EnvelopedProfile {
     window_m: f64,
     /// The raw profile's corners, evaluated exactly.
     corners_m: Vec<f64>,
+    /// The upper envelope of the tyre circles over a grid of the raw profile, built on the
+    /// first evaluation (a scenario builds its profile for checks that never evaluate it).
+    envelope: OnceLock<Envelope>,
 }
 
 impl EnvelopedProfile {
@@ -67,6 +72,7 @@ impl EnvelopedProfile {
             radius_m,
             window_m,
             corners_m,
+            envelope: OnceLock::new(),
         })
     }
 
@@ -88,7 +94,42 @@ impl EnvelopedProfile {
 
     /// The effective height with the wheel centre above raw position `x` (x = 0 where the raw
     /// profile starts): the centre's height above its height on a flat road.
+    ///
+    /// The maximum over the contact points is found in O(log n): the circles of radius r
+    /// standing on a grid of the raw profile (its corners and ends included) have an upper
+    /// envelope, built once in O(n) (any two such circles cross at most once, so a stack
+    /// suffices). The grid point owning the envelope at `x` is the grid's best contact, and
+    /// the exact one lies on the grid interval either side of it, where the profile is smooth:
+    /// each is searched by Brent's method. The neighbouring pieces of the envelope are searched
+    /// too when their grid contact comes within the grid's resolution of the best, so that a
+    /// contact jumping from one part of the profile to another is not misread.
     pub fn height_at(&self, x: f64) -> f64 {
+        let r = self.radius_m;
+        let raw = self.raw.as_ref();
+        let centre = |xi: f64| {
+            let u = xi - x;
+            raw.height_m(xi) + (r * r - u * u).max(0.0).sqrt()
+        };
+        // The contact straight below the centre: the wheel never sinks below the road.
+        let below = centre(x);
+        // Off the raw profile the road is flat, and a flat contact never beats `below`.
+        let lo = (x - self.window_m).max(0.0);
+        let hi = (x + self.window_m).min(raw.extent_m());
+        // Also when x is NaN: no window, nothing to search.
+        if lo.partial_cmp(&hi) != Some(std::cmp::Ordering::Less) {
+            return below - r;
+        }
+        let envelope = self
+            .envelope
+            .get_or_init(|| Envelope::new(raw, r, &self.corners_m));
+        envelope.best(x, lo, hi, &centre).max(below) - r
+    }
+
+    /// The filter as it was first written (64 samples of the window and its corners, each
+    /// sampled local maximum refined by golden-section search): the reference the envelope is
+    /// checked against.
+    #[cfg(test)]
+    fn height_at_sampled(&self, x: f64) -> f64 {
         let r = self.radius_m;
         let raw = self.raw.as_ref();
         let centre = |xi: f64| {
@@ -139,8 +180,235 @@ impl EnvelopedProfile {
     }
 }
 
+/// How far from a grid contact the contact height is probed for the side on which it rises
+/// (m): far enough for the difference to stand above rounding, close enough that a best
+/// contact within it is the grid contact to 1e-13 m.
+const PROBE_M: f64 = 1e-7;
+
+/// Grid intervals over the raw profile's extent for the envelope (its corners are added).
+const ENVELOPE_GRID: usize = 1024;
+
+/// The upper envelope of the circles of radius r centred on a grid of the raw profile: piece
+/// `p` is owned by grid point `owners[p]` from `starts[p]` until the next piece starts.
+#[derive(Debug)]
+struct Envelope {
+    xi: Vec<f64>,
+    h: Vec<f64>,
+    owners: Vec<usize>,
+    starts: Vec<f64>,
+    radius_m: f64,
+    /// How far the best grid contact can fall short of the best contact on a neighbouring
+    /// piece: the widest grid interval times a bound on the contact height's slope.
+    resolution_m: f64,
+}
+
+impl Envelope {
+    fn new(raw: &dyn RoadProfile, r: f64, corners_m: &[f64]) -> Self {
+        let extent = raw.extent_m();
+        let mut xi: Vec<f64> = (0..=ENVELOPE_GRID)
+            .map(|i| extent * i as f64 / ENVELOPE_GRID as f64)
+            .collect();
+        xi.extend(
+            corners_m
+                .iter()
+                .copied()
+                .filter(|c| *c > 0.0 && *c < extent),
+        );
+        xi.sort_by(f64::total_cmp);
+        xi.dedup();
+        let h: Vec<f64> = xi.iter().map(|&x| raw.height_m(x)).collect();
+        let widest = xi.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+        // The contact height h(ξ) + √(r² − u²) changes along ξ by at most the profile's slope
+        // plus the circle's, which a window narrower than r bounds; at the full radius it is
+        // unbounded and the neighbours are always searched.
+        let slope = raw.max_slope();
+        let resolution_m = if slope < 1.0 {
+            let u = 2.0 * r * slope / (1.0 + slope * slope);
+            let circle = u / (r * r - u * u).max(0.0).sqrt();
+            (slope + circle) * widest * 2.0
+        } else {
+            f64::INFINITY
+        };
+        let mut owners: Vec<usize> = Vec::with_capacity(xi.len());
+        let mut starts: Vec<f64> = Vec::with_capacity(xi.len());
+        for j in 0..xi.len() {
+            loop {
+                let Some(&i) = owners.last() else {
+                    owners.push(j);
+                    starts.push(f64::NEG_INFINITY);
+                    break;
+                };
+                let from = crossing(xi[i], h[i], xi[j], h[j], r);
+                if from <= *starts.last().expect("one start per owner") {
+                    owners.pop();
+                    starts.pop();
+                    continue;
+                }
+                owners.push(j);
+                starts.push(from);
+                break;
+            }
+        }
+        Envelope {
+            xi,
+            h,
+            owners,
+            starts,
+            radius_m: r,
+            resolution_m,
+        }
+    }
+
+    /// The grid contact of grid point `i` for the centre above `x`.
+    fn grid_contact(&self, i: usize, x: f64) -> f64 {
+        let (r, u) = (self.radius_m, self.xi[i] - x);
+        self.h[i] + (r * r - u * u).max(0.0).sqrt()
+    }
+
+    /// The best contact for the centre above `x` among contacts in `[lo, hi]` (the window),
+    /// `centre` the exact contact height at a point. A neighbouring piece owned by a grid point
+    /// next to the owner's is the same contact, already searched.
+    fn best(&self, x: f64, lo: f64, hi: f64, centre: &impl Fn(f64) -> f64) -> f64 {
+        let piece = self.starts.partition_point(|&s| s <= x).saturating_sub(1);
+        let owner = self.owners[piece];
+        let mut best = f64::NEG_INFINITY;
+        let search = |i: usize, best: &mut f64| {
+            let (xi, n) = (&self.xi, self.xi.len());
+            let sides = [(i.saturating_sub(1), i), (i, (i + 1).min(n - 1))];
+            if xi[i] >= lo && xi[i] <= hi {
+                // The grid contact, and on which side of it the contact rises: the profile
+                // is smooth on each side, so the best contact is on a side where it rises.
+                let here = self.grid_contact(i, x);
+                *best = best.max(here);
+                for (side, (a, b)) in sides.into_iter().enumerate() {
+                    let (a, b) = (xi[a].max(lo), xi[b].min(hi));
+                    let probe = if side == 0 { b - PROBE_M } else { a + PROBE_M };
+                    if a < b && probe > a && probe < b && centre(probe) > here {
+                        *best = best.max(brent_max(centre, a, b));
+                    }
+                }
+            } else {
+                for (a, b) in sides {
+                    let (a, b) = (xi[a].max(lo), xi[b].min(hi));
+                    if a < b {
+                        *best = best.max(brent_max(centre, a, b));
+                    }
+                }
+            }
+        };
+        search(owner, &mut best);
+        let level = self.grid_contact(owner, x) - self.resolution_m;
+        for p in [piece.wrapping_sub(1), piece + 1] {
+            if let Some(&i) = self.owners.get(p)
+                && i.abs_diff(owner) > 2
+                && self.grid_contact(i, x) >= level
+            {
+                search(i, &mut best);
+            }
+        }
+        best
+    }
+}
+
+/// Where the circle of radius r centred at `(xj, hj)` starts to lie above the one centred at
+/// `(xi, hi)`, `xi < xj`: the upper arcs of two equal circles cross at most once on their
+/// common span `[xj − r, xi + r]`, the later one above to the right of the crossing.
+fn crossing(xi: f64, hi: f64, xj: f64, hj: f64, r: f64) -> f64 {
+    let arc = |x0: f64, h0: f64, x: f64| {
+        let u = x - x0;
+        h0 + (r * r - u * u).max(0.0).sqrt()
+    };
+    let (lo, hi_x) = (xj - r, xi + r);
+    if lo >= hi_x || arc(xj, hj, lo) >= arc(xi, hi, lo) {
+        return lo;
+    }
+    if arc(xj, hj, hi_x) <= arc(xi, hi, hi_x) {
+        return hi_x;
+    }
+    // The upper meeting point of the two circles, on the perpendicular bisector of their
+    // centres, clamped into the span against rounding.
+    let (dx, dh) = (xj - xi, hj - hi);
+    let d = dx.hypot(dh);
+    let t = (r * r - 0.25 * d * d).max(0.0).sqrt();
+    (0.5 * (xi + xj) - t * dh / d).clamp(lo, hi_x)
+}
+
+/// The largest value of `f` on `[a, b]` by Brent's method (golden sections and parabolic
+/// steps), to 1e-9 m (the height then within about 1e-17 m of its maximum): `f` is smooth there, so a handful of evaluations suffice where
+/// golden sections alone take about forty.
+fn brent_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    const GOLDEN: f64 = 0.381_966_011_250_105_1;
+    const TOLERANCE: f64 = 1e-9;
+    let mut x = a + GOLDEN * (b - a);
+    let (mut w, mut v) = (x, x);
+    let mut fx = -f(x);
+    let (mut fw, mut fv) = (fx, fx);
+    let (mut d, mut e): (f64, f64) = (0.0, 0.0);
+    for _ in 0..100 {
+        let middle = 0.5 * (a + b);
+        let tol1 = TOLERANCE + 1e-15 * x.abs();
+        let tol2 = 2.0 * tol1;
+        if (x - middle).abs() <= tol2 - 0.5 * (b - a) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > tol1 {
+            let r = (x - w) * (fx - fv);
+            let mut q = (x - v) * (fx - fw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            } else {
+                q = -q;
+            }
+            let previous = e;
+            if p.abs() < (0.5 * q * previous).abs() && p > q * (a - x) && p < q * (b - x) {
+                e = d;
+                d = p / q;
+                let u = x + d;
+                if u - a < tol2 || b - u < tol2 {
+                    d = tol1.copysign(middle - x);
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x >= middle { a - x } else { b - x };
+            d = GOLDEN * e;
+        }
+        let u = if d.abs() >= tol1 {
+            x + d
+        } else {
+            x + tol1.copysign(d)
+        };
+        let fu = -f(u);
+        if fu <= fx {
+            if u >= x {
+                a = x;
+            } else {
+                b = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
+    }
+    -fx
+}
+
 /// The largest value of `f` found by golden-section search on `[a, b]` (exact for a unimodal
 /// `f` up to the bracket's final width of 1e-10 m).
+#[cfg(test)]
 fn golden_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     const INV_PHI: f64 = 0.618_033_988_749_894_8;
     let mut c = b - (b - a) * INV_PHI;
@@ -196,5 +464,104 @@ impl RoadProfile for EnvelopedProfile {
     /// A maximum of slope-S functions has slope at most S.
     fn max_slope(&self) -> f64 {
         self.raw.max_slope()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    use super::*;
+    use crate::model::road::{CircularSegment, CosineHump, FlatTop, Parabola, RampShape};
+
+    fn profiles() -> Vec<Box<dyn RoadProfile>> {
+        let table = crate::model::road::ProfileTable::new(
+            "spiky",
+            vec![
+                (0.0, 0.0),
+                (0.05, 0.03),
+                (0.1, 0.0),
+                (0.3, 0.02),
+                (0.32, 0.06),
+                (0.4, 0.06),
+                (0.45, -0.01),
+                (0.6, 0.0),
+            ],
+        )
+        .unwrap();
+        vec![
+            Box::new(CircularSegment::new(0.3, 0.1).unwrap()),
+            Box::new(CircularSegment::new(0.9, 0.1).unwrap()),
+            Box::new(CircularSegment::new(4.0, 0.06).unwrap()),
+            Box::new(FlatTop::new(0.1, 1.0, 4.0, RampShape::Straight).unwrap()),
+            Box::new(FlatTop::new(0.1, 0.15, 0.2, RampShape::Straight).unwrap()),
+            Box::new(FlatTop::new(0.0762, 1.85, 3.0, RampShape::Circular).unwrap()),
+            Box::new(CosineHump::new(0.5, 0.08).unwrap()),
+            Box::new(Parabola::new(3.6576, 0.0762).unwrap()),
+            Box::new(CircularSegment::new(0.9, 0.1).unwrap().paper_polyline(3)),
+            crate::model::road::Bump::profile_table(table)
+                .profile(crate::model::road::ProfileMode::Exact)
+                .unwrap(),
+        ]
+    }
+
+    #[test]
+    fn the_envelope_gives_the_sampled_filters_heights() {
+        for r in [0.3, 0.05, 0.6] {
+            for raw in profiles() {
+                let name = format!("{raw:?}");
+                let extent = raw.extent_m();
+                let enveloped = EnvelopedProfile::new(raw, r).unwrap();
+                for i in 0..=1500 {
+                    let x = -r + (extent + 2.0 * r) * i as f64 / 1500.0;
+                    let (fast, reference) =
+                        (enveloped.height_at(x), enveloped.height_at_sampled(x));
+                    assert!(
+                        (fast - reference).abs() <= 1e-12,
+                        "{name}, r = {r}, x = {x}: {fast} against {reference}"
+                    );
+                }
+            }
+        }
+    }
+
+    /// A profile that counts its evaluations.
+    #[derive(Debug)]
+    struct Counted(CircularSegment, std::sync::Arc<AtomicUsize>);
+
+    impl RoadProfile for Counted {
+        fn extent_m(&self) -> f64 {
+            self.0.extent_m()
+        }
+        fn height_m(&self, s: f64) -> f64 {
+            self.1.fetch_add(1, Ordering::Relaxed);
+            self.0.height_m(s)
+        }
+        fn max_slope(&self) -> f64 {
+            self.0.max_slope()
+        }
+        fn corners_m(&self) -> Vec<f64> {
+            self.0.corners_m()
+        }
+    }
+
+    /// The work of the filter, counted in evaluations of the raw profile: the grid once, then
+    /// about a dozen per height (at most twenty here). The sampled filter took about 150 per
+    /// height.
+    #[test]
+    fn a_run_over_an_enveloped_bump_evaluates_the_raw_profile_a_few_times_per_sample() {
+        let count = std::sync::Arc::new(AtomicUsize::new(0));
+        let raw = Counted(CircularSegment::new(0.9, 0.1).unwrap(), count.clone());
+        let enveloped = EnvelopedProfile::new(Box::new(raw), 0.3).unwrap();
+        let samples = 720;
+        let extent = enveloped.extent_m();
+        for i in 0..samples {
+            enveloped.height_m(extent * i as f64 / samples as f64);
+        }
+        let evaluations = count.load(Ordering::Relaxed);
+        assert!(
+            evaluations <= ENVELOPE_GRID + 3 + 20 * samples,
+            "{evaluations} evaluations for {samples} heights"
+        );
     }
 }
