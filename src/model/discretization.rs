@@ -15,8 +15,6 @@ use crate::model::halfcar::{
 /// Samples per block of the free response (see [`Discretization::run`]).
 pub const FREE_BLOCK: usize = 32;
 const LIFTED_ROWS: usize = TRACKED * FREE_BLOCK;
-/// Samples of a free block summed together in the lifted product (one AVX-512 register).
-const LANE: usize = 8;
 
 /// The discrete-time half-car for one time step:
 /// `x[k+1] = Φ x[k] + Γ₀ u[k] + Γ₁ u[k+1]`, `y[k] = C x[k]`.
@@ -111,7 +109,8 @@ impl Discretization {
         outputs
     }
 
-    /// [`Discretization::run`] into existing buffers, which are cleared first.
+    /// [`Discretization::run`] into existing buffers, which are cleared first; returns the work
+    /// done (see [`RunWork`]).
     pub fn run_into(
         &self,
         x0: State,
@@ -125,29 +124,11 @@ impl Discretization {
         // this large.
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx512f") {
-                // SAFETY: the CPU supports AVX-512F, as checked on the line above.
-                return unsafe { self.run_into_avx512(x0, road_front, road_rear, outputs) };
-            }
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the CPU supports AVX2, as checked on the line above.
                 return unsafe { self.run_into_avx2(x0, road_front, road_rear, outputs) };
             }
         }
-        self.run_into_inline(x0, road_front, road_rear, outputs)
-    }
-
-    /// [`Discretization::run_into`] compiled for AVX-512: eight lanes hold a whole state, and
-    /// the 32 registers hold a block of the free response without spilling.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f")]
-    fn run_into_avx512(
-        &self,
-        x0: State,
-        road_front: &[f64],
-        road_rear: &[f64],
-        outputs: &mut [Vec<f64>; TRACKED],
-    ) -> RunWork {
         self.run_into_inline(x0, road_front, road_rear, outputs)
     }
 
@@ -203,43 +184,20 @@ impl Discretization {
         }
         let mut x: [f64; STATES] = x0.into();
         let mut k = start;
-        let output = self.output.as_slice();
         while k < flat_from {
-            // A block of forced steps, the states kept (state-major) so that their outputs are
-            // one product afterwards, off the serial chain and across the block's samples.
-            let len = (flat_from - k).min(FREE_BLOCK);
-            let mut states = [[0.0; FREE_BLOCK]; STATES];
-            for j in 0..len {
-                for (column, &value) in states.iter_mut().zip(&x) {
-                    column[j] = value;
-                }
-                let i = k + j;
-                let u0 = [road_front[i], road_rear[i]];
-                let u1 = if i + 1 < n {
-                    [road_front[i + 1], road_rear[i + 1]]
-                } else {
-                    [0.0; INPUTS]
-                };
-                // The road's part first (it does not depend on x), then Φ·x summed as a tree,
-                // so that the chain from one state to the next is one product and three
-                // additions rather than eight additions.
-                let mut drive = [0.0; STATES];
-                accumulate(&mut drive, gamma0, &u0);
-                accumulate(&mut drive, gamma1, &u1);
-                x = transition(phi, &x, &drive);
-            }
-            // y = C·x for each sample, summed over the states in the order of `push_outputs`.
-            for (signal, series) in outputs.iter_mut().enumerate() {
-                let mut block = [0.0; FREE_BLOCK];
-                for (c, column) in states.iter().enumerate() {
-                    let m = output[c * TRACKED + signal];
-                    for (y, &v) in block.iter_mut().zip(column) {
-                        *y += m * v;
-                    }
-                }
-                series.extend_from_slice(&block[..len]);
-            }
-            k += len;
+            self.push_outputs(&x, outputs);
+            let u0 = [road_front[k], road_rear[k]];
+            let u1 = if k + 1 < n {
+                [road_front[k + 1], road_rear[k + 1]]
+            } else {
+                [0.0; INPUTS]
+            };
+            let mut next = [0.0; STATES];
+            accumulate(&mut next, phi, &x);
+            accumulate(&mut next, gamma0, &u0);
+            accumulate(&mut next, gamma1, &u1);
+            x = next;
+            k += 1;
         }
         let mut work = RunWork {
             forced_steps: k - start,
@@ -263,18 +221,13 @@ impl Discretization {
         let mut left = count;
         while left >= FREE_BLOCK {
             for (signal, series) in outputs.iter_mut().enumerate() {
-                // Eight samples at a time, each an accumulator in one register (two with
-                // AVX2) while the columns are summed in order.
+                // Small enough to live in vector registers while the columns are summed.
                 let mut block = [0.0; FREE_BLOCK];
-                for (lane, y) in block.chunks_exact_mut(LANE).enumerate() {
-                    let mut acc = [0.0; LANE];
-                    for (c, &xc) in x.iter().enumerate() {
-                        let start = c * LIFTED_ROWS + signal * FREE_BLOCK + lane * LANE;
-                        for (a, &m) in acc.iter_mut().zip(&lifted[start..start + LANE]) {
-                            *a += m * xc;
-                        }
+                for (c, &xc) in x.iter().enumerate() {
+                    let start = c * LIFTED_ROWS + signal * FREE_BLOCK;
+                    for (y, &m) in block.iter_mut().zip(&lifted[start..start + FREE_BLOCK]) {
+                        *y += m * xc;
                     }
-                    y.copy_from_slice(&acc);
                 }
                 series.extend_from_slice(&block);
             }
@@ -307,16 +260,6 @@ impl Discretization {
         let x: [f64; STATES] = (*x).into();
         #[cfg(target_arch = "x86_64")]
         {
-            #[target_feature(enable = "avx512f")]
-            fn avx512(
-                d: &Discretization,
-                x: [f64; STATES],
-                count: usize,
-                outputs: &mut [Vec<f64>; TRACKED],
-                work: &mut RunWork,
-            ) {
-                d.free_inline(x, count, outputs, work)
-            }
             #[target_feature(enable = "avx2")]
             fn avx2(
                 d: &Discretization,
@@ -326,11 +269,6 @@ impl Discretization {
                 work: &mut RunWork,
             ) {
                 d.free_inline(x, count, outputs, work)
-            }
-            if std::arch::is_x86_feature_detected!("avx512f") {
-                // SAFETY: the CPU supports AVX-512F, as checked on the line above.
-                unsafe { avx512(self, x, count, outputs, &mut work) };
-                return work;
             }
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the CPU supports AVX2, as checked on the line above.
@@ -538,29 +476,6 @@ pub struct RunWork {
     pub free_steps: usize,
 }
 
-/// `Φ·x + drive` for the half-car's 8 × 8 column-major Φ, the products of Φ·x summed
-/// pairwise (((c₀ + c₁) + (c₂ + c₃)) + ((c₄ + c₅) + (c₆ + c₇))) so that the additions form a
-/// tree three deep rather than a chain eight long: the step from one state to the next is the
-/// serial part of the forced motion.
-#[inline(always)]
-fn transition(phi: &[f64], x: &[f64; STATES], drive: &[f64; STATES]) -> [f64; STATES] {
-    const { assert!(STATES == 8, "the tree below is written for eight states") };
-    let column = |c: usize| &phi[c * STATES..(c + 1) * STATES];
-    let mut pairs = [[0.0; STATES]; STATES / 2];
-    for (p, pair) in pairs.iter_mut().enumerate() {
-        let (a, b) = (column(2 * p), column(2 * p + 1));
-        let (xa, xb) = (x[2 * p], x[2 * p + 1]);
-        for r in 0..STATES {
-            pair[r] = a[r] * xa + b[r] * xb;
-        }
-    }
-    let mut next = [0.0; STATES];
-    for r in 0..STATES {
-        next[r] = ((pairs[0][r] + pairs[1][r]) + (pairs[2][r] + pairs[3][r])) + drive[r];
-    }
-    next
-}
-
 /// Index of the first non-zero sample, or the length when there is none.
 pub(crate) fn first_nonzero(values: &[f64]) -> usize {
     values
@@ -590,8 +505,9 @@ mod tests {
     use super::*;
     use crate::model::road::circular::CircularSegment;
 
-    /// The run as it was before the forced part was reordered: the reference the faster run
-    /// is checked against (within 1e-12 of the largest |value| of each series).
+    /// The run as it was before the work was counted and the wide build fixed: the reference
+    /// the run is checked against (within 1e-12 of the largest |value| of each series; the
+    /// sums run in the same order, so it is exact today).
     fn reference_run(
         d: &Discretization,
         x0: State,
@@ -677,7 +593,7 @@ mod tests {
     }
 
     /// The tracked series of a run against the reference, within `1e-12` of each series'
-    /// largest |value| (the forced steps sum in another order, so the last bits differ).
+    /// largest |value|.
     fn assert_matches_reference(d: &Discretization, front: &[f64], rear: &[f64]) {
         let mut expected = Default::default();
         reference_run(d, State::zeros(), front, rear, &mut expected);
@@ -787,12 +703,6 @@ mod tests {
                 // SAFETY: the CPU supports AVX2, as checked on the line above.
                 unsafe { d.run_into_avx2(State::zeros(), &front, &rear, &mut wide) };
                 assert_eq!(wide, portable, "AVX2");
-            }
-            if std::arch::is_x86_feature_detected!("avx512f") {
-                let mut wide = Default::default();
-                // SAFETY: the CPU supports AVX-512F, as checked on the line above.
-                unsafe { d.run_into_avx512(State::zeros(), &front, &rear, &mut wide) };
-                assert_eq!(wide, portable, "AVX-512");
             }
         }
     }

@@ -249,42 +249,6 @@ fn scan(r: &Response) -> Option<Peaks> {
 
 #[inline(always)]
 fn scan_inline(r: &Response) -> Option<Peaks> {
-    let peak = |values: &[f64], absolute: bool| -> Option<metrics::Peak> {
-        const LANES: usize = 8;
-        let key = |v: f64| if absolute { v.abs() } else { v };
-        let mut best = [f64::NEG_INFINITY; LANES];
-        let mut nan = [0.0; LANES];
-        let chunks = values.chunks_exact(LANES);
-        let tail = chunks.remainder();
-        for chunk in chunks {
-            for ((b, n), &v) in best.iter_mut().zip(nan.iter_mut()).zip(chunk) {
-                let k = key(v);
-                *b = if k > *b { k } else { *b };
-                *n += v * 0.0;
-            }
-        }
-        let mut top = f64::NEG_INFINITY;
-        let mut sum = 0.0;
-        for (&b, &n) in best.iter().zip(&nan) {
-            top = if b > top { b } else { top };
-            sum += n;
-        }
-        for &v in tail {
-            let k = key(v);
-            top = if k > top { k } else { top };
-            sum += v * 0.0;
-        }
-        if sum != 0.0 {
-            return None;
-        }
-        Some(match values.iter().position(|&v| key(v) == top) {
-            Some(index) => metrics::Peak {
-                value: top,
-                time_s: r.t_s[index],
-            },
-            None => metrics::Peak::default(),
-        })
-    };
     let finite = {
         let mut lanes = [0.0; 8];
         let chunks = r.bounce_m.chunks_exact(8);
@@ -297,12 +261,53 @@ fn scan_inline(r: &Response) -> Option<Peaks> {
         lanes.iter().sum::<f64>() + tail == 0.0
     };
     let peaks = Peaks {
-        vertical_acceleration: peak(&r.vertical_acceleration_mps2, true)?,
-        pitch: peak(&r.pitch_deg, true)?,
-        front_compression: peak(&r.front_compression_m, false)?,
-        rear_compression: peak(&r.rear_compression_m, false)?,
+        vertical_acceleration: peak(&r.t_s, &r.vertical_acceleration_mps2, true)?,
+        pitch: peak(&r.t_s, &r.pitch_deg, true)?,
+        front_compression: peak(&r.t_s, &r.front_compression_m, false)?,
+        rear_compression: peak(&r.t_s, &r.rear_compression_m, false)?,
     };
     finite.then_some(peaks)
+}
+
+/// The largest |value| (`absolute`) or value of a series at its first occurrence, `None` when
+/// a value is not finite. A function rather than a closure, so that it is inlined into the
+/// wide build.
+#[inline(always)]
+fn peak(t_s: &[f64], values: &[f64], absolute: bool) -> Option<metrics::Peak> {
+    const LANES: usize = 8;
+    let key = |v: f64| if absolute { v.abs() } else { v };
+    let mut best = [f64::NEG_INFINITY; LANES];
+    let mut nan = [0.0; LANES];
+    let chunks = values.chunks_exact(LANES);
+    let tail = chunks.remainder();
+    for chunk in chunks {
+        for ((b, n), &v) in best.iter_mut().zip(nan.iter_mut()).zip(chunk) {
+            let k = key(v);
+            *b = if k > *b { k } else { *b };
+            *n += v * 0.0;
+        }
+    }
+    let mut top = f64::NEG_INFINITY;
+    let mut sum = 0.0;
+    for (&b, &n) in best.iter().zip(&nan) {
+        top = if b > top { b } else { top };
+        sum += n;
+    }
+    for &v in tail {
+        let k = key(v);
+        top = if k > top { k } else { top };
+        sum += v * 0.0;
+    }
+    if sum != 0.0 {
+        return None;
+    }
+    Some(match values.iter().position(|&v| key(v) == top) {
+        Some(index) => metrics::Peak {
+            value: top,
+            time_s: t_s[index],
+        },
+        None => metrics::Peak::default(),
+    })
 }
 
 /// The road height under a wheel that is `behind_m` short of the bump at t = 0. Only the
