@@ -434,7 +434,9 @@ pub(crate) fn check_exponential(matrix: &[f64]) -> Result<()> {
 ///
 /// The simulation is dense small matrix–vector products and scans over long series, so vector
 /// width is most of its speed. `work` must be `#[inline(always)]` all the way down for the
-/// wide build to reach it. Both builds round identically: Rust never contracts `a·b + c` into
+/// wide build to reach it, the closure itself included (`#[inline(always)] || …`): a large
+/// closure is otherwise compiled on its own, without the feature, and called from the wide
+/// function (the half-car run was, until it got functions of its own). Both builds round identically: Rust never contracts `a·b + c` into
 /// a fused multiply–add on its own, and AVX2 alone changes only how many lanes run at once.
 #[inline(always)]
 pub(crate) fn with_wide_vectors<T>(work: impl FnOnce() -> T) -> T {
