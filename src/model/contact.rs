@@ -299,7 +299,7 @@ impl Unilateral {
             // one, the rest is the linear model's free motion, in blocks.
             if k >= flat_from
                 && mode == 0
-                && (k - flat_from) % HANDOVER_CHECK_SAMPLES == 0
+                && (k - flat_from).is_multiple_of(HANDOVER_CHECK_SAMPLES)
                 && self.stays_on_the_road(&x)
             {
                 work.free = self.linear.free_into(&x, n - k, outputs);
