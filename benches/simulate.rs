@@ -63,9 +63,15 @@ fn default_scenario(c: &mut Criterion) {
         },
         ..unilateral.clone()
     };
+    // The same short bump with the linear tyre: the baseline of the lift-off case.
+    let flying_linear = Scenario {
+        tyre_contact: TyreContact::Linear,
+        ..flying.clone()
+    };
     for (name, s) in [
         ("simulate/unilateral_C_4m_6cm_50kmh", &unilateral),
         ("simulate/unilateral_C_90cm_10cm_50kmh_lift_off", &flying),
+        ("simulate/linear_C_90cm_10cm_50kmh", &flying_linear),
     ] {
         c.bench_function(name, |b| {
             b.iter(|| {
