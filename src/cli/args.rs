@@ -454,7 +454,7 @@ pub enum SideArg {
     Right,
 }
 
-/// `--model` and the full vehicle's options (`bumpsim run`).
+/// `--model` and the full vehicle's options (`run`, `compare`, `sweep`, `sensitivity`, `check`).
 #[derive(Debug, Clone, Args)]
 pub struct LayoutArgs {
     /// Vehicle model: the paper's half-car, or the full vehicle (bounce, pitch, roll, four wheels).
@@ -939,6 +939,9 @@ pub struct SweepArgs {
     pub vehicles: Vec<String>,
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The vehicle model and, for the full vehicle, the bump's width and the crossing.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
     /// Output: a readable table, a JSON object with one row per point, or CSV.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
@@ -954,6 +957,9 @@ pub struct SensitivityArgs {
     pub vehicle: String,
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The vehicle model and, for the full vehicle, the bump's width and the crossing.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
     /// Relative change of each input, as a percentage (10%) or a fraction (0.1); above 0, at most 90 %.
     #[arg(
         long,
@@ -1077,6 +1083,9 @@ pub struct CheckArgs {
     /// The bump and model options, as for `run`.
     #[command(flatten)]
     pub road: BumpArgs,
+    /// The vehicle model and, for the full vehicle, the bump's width and the crossing.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
     /// The speed the bump is designed for, above 0 and at most 300 km/h; km/h unless a unit is given [default: the --bump preset's design speed, when it has one].
     #[arg(long, value_name = "SPEED", allow_hyphen_values = true)]
     pub design_speed: Option<String>,

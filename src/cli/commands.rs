@@ -87,13 +87,17 @@ fn full_scenario(
     layout: &crate::cli::args::LayoutArgs,
     vehicle: crate::model::vehicle::Vehicle,
 ) -> Result<crate::model::fullcar::FullScenario> {
-    if scenario_args.road.model.lowpass.is_some() {
-        return Err(crate::error::Error::input(
-            "lowpass",
-            "--lowpass is not available with --model full yet; drop it",
-        ));
-    }
     let (scenario, preset_lateral) = scenario_args.full_scenario(vehicle)?;
+    full_of(scenario, preset_lateral, layout)
+}
+
+/// The full-vehicle scenario over `scenario`'s bump, laid across the road as the layout options
+/// say (else as the `--bump` preset, `preset_lateral`, does).
+fn full_of(
+    scenario: Scenario,
+    preset_lateral: crate::model::road::Lateral,
+    layout: &crate::cli::args::LayoutArgs,
+) -> Result<crate::model::fullcar::FullScenario> {
     if scenario.vehicle.preferred_suspension() == SuspensionModel::Nonlinear {
         return Err(crate::error::Error::input(
             "suspension",
@@ -109,10 +113,21 @@ fn full_scenario(
     Ok(full)
 }
 
+/// The estimated work of a full-vehicle run (in the half-car's units, see `batch`).
+fn full_work_units(
+    full: &crate::model::fullcar::FullScenario,
+    lowpass_hz: Option<f64>,
+) -> Result<f64> {
+    Ok(batch::assessed_work_units(&full.scenario, lowpass_hz)?
+        * crate::model::studies::full::FULL_WORK_FACTOR)
+}
+
 /// `bumpsim compare --model full`: every vehicle over one bump, on four wheels each.
 fn compare_full(args: &CompareArgs, context: &Context) -> Result<Output> {
-    use crate::model::fullcar::{FullSimulator, assess_full};
+    use crate::model::fullcar::FullSimulator;
+    use crate::model::studies::full::FullRun;
     let specs = vehicle_specs(&args.vehicles)?;
+    let lowpass_hz = args.scenario.road.lowpass_hz()?;
     let scenarios = specs
         .iter()
         .map(|spec| full_scenario(&args.scenario, &args.layout, context.vehicle(spec)?))
@@ -129,16 +144,14 @@ fn compare_full(args: &CompareArgs, context: &Context) -> Result<Output> {
         scenarios
             .into_par_iter()
             .map_init(FullSimulator::new, |simulator, full| {
-                let response = simulator.simulate(&full)?;
-                let assessment = assess_full(&full.scenario.vehicle, &response);
-                assessment.check_finite()?;
-                Ok((full, response, assessment))
+                let o = FullRun { full, lowpass_hz }.run(simulator)?;
+                Ok((o.full, o.response, o.assessment))
             })
             .collect::<Vec<Result<_>>>()
     };
     let runs = runs.into_iter().collect::<Result<Vec<_>>>()?;
     Ok(Output::Text(match args.format {
-        Format::Table => report::full::compare_table(&runs),
+        Format::Table => report::full::compare_table(&runs) + &report::lowpass_note(lowpass_hz),
         Format::Json => report::json::to_text(
             &runs
                 .iter()
@@ -153,17 +166,23 @@ fn compare_full(args: &CompareArgs, context: &Context) -> Result<Output> {
 
 /// `bumpsim run --model full`: the full vehicle over the bump, with its width and offset.
 fn run_full(args: &RunArgs, context: &Context) -> Result<Output> {
-    use crate::model::fullcar::{FullSimulator, assess_full};
+    use crate::model::fullcar::FullSimulator;
+    use crate::model::studies::full::FullRun;
     let full = full_scenario(
         &args.scenario,
         &args.layout,
         context.vehicle(&args.vehicle)?,
     )?;
-    let response = FullSimulator::new().simulate(&full)?;
-    let assessment = assess_full(&full.scenario.vehicle, &response);
-    assessment.check_finite()?;
+    let lowpass_hz = args.scenario.road.lowpass_hz()?;
+    let crate::model::studies::full::FullRunOutcome {
+        full,
+        response,
+        assessment,
+    } = FullRun { full, lowpass_hz }.run(&mut FullSimulator::new())?;
     Ok(Output::Text(match args.format {
-        Format::Table => report::full::table(&full, &response, &assessment),
+        Format::Table => {
+            report::full::table(&full, &response, &assessment) + &report::lowpass_note(lowpass_hz)
+        }
         Format::Json => report::json::to_text(&report::full::FullRunReport::new(
             &full,
             &response,
@@ -258,24 +277,12 @@ pub(super) fn compare(args: &CompareArgs, context: &Context) -> Result<Output> {
 }
 
 pub(super) fn sweep(args: &SweepArgs, context: &Context) -> Result<Output> {
-    let specs: Vec<String> = match (&args.vehicle, args.vehicles.is_empty()) {
-        (Some(one), _) => vec![one.clone()],
-        (None, false) => args
-            .vehicles
-            .iter()
-            .map(|v| v.trim().to_string())
-            .filter(|v| !v.is_empty())
-            .collect(),
-        (None, true) => vec!["D".to_string()],
-    };
-    if specs.is_empty() {
-        return Err(Error::input(
-            "vehicles",
-            "the list is empty; name at least one category or file",
-        ));
+    if args.layout.is_full() {
+        return sweep_full(args, context);
     }
-    // The sizes are checked before any vehicle or point is built.
-    batch::check_vehicle_count("--vehicles", specs.len())?;
+    args.layout
+        .lateral(crate::model::road::Lateral::FullWidth)?;
+    let specs = sweep_specs(args)?;
     let (base_args, variable, values) = split_range(&args.scenario)?;
     batch::check_sweep_size(specs.len(), variable, values.len())?;
     let bases = specs
@@ -319,6 +326,211 @@ pub(super) fn sweep(args: &SweepArgs, context: &Context) -> Result<Output> {
     Ok(Output::Stream(Box::new(move |out| {
         write_sweep(&plan, format, out)
     })))
+}
+
+/// The vehicles of a sweep: `--vehicle`, else `--vehicles`, else D; refused when empty or more
+/// than the limit.
+fn sweep_specs(args: &SweepArgs) -> Result<Vec<String>> {
+    let specs: Vec<String> = match (&args.vehicle, args.vehicles.is_empty()) {
+        (Some(one), _) => vec![one.clone()],
+        (None, false) => args
+            .vehicles
+            .iter()
+            .map(|v| v.trim().to_string())
+            .filter(|v| !v.is_empty())
+            .collect(),
+        (None, true) => vec!["D".to_string()],
+    };
+    if specs.is_empty() {
+        return Err(Error::input(
+            "vehicles",
+            "the list is empty; name at least one category or file",
+        ));
+    }
+    // The sizes are checked before any vehicle or point is built.
+    batch::check_vehicle_count("--vehicles", specs.len())?;
+    Ok(specs)
+}
+
+/// `bumpsim sweep --model full`: every point on four wheels, with each wheel's verdict.
+fn sweep_full(args: &SweepArgs, context: &Context) -> Result<Output> {
+    use crate::model::fullcar::FullSimulator;
+    use crate::model::studies::full as study;
+    use rayon::prelude::*;
+    let specs = sweep_specs(args)?;
+    let (base_args, variable, values) = split_range(&args.scenario)?;
+    batch::check_sweep_size(specs.len(), variable, values.len())?;
+    let lowpass_hz = args.scenario.road.lowpass_hz()?;
+    let bases = specs
+        .iter()
+        .map(|spec| full_scenario(&base_args, &args.layout, context.vehicle(spec)?))
+        .collect::<Result<Vec<_>>>()?;
+    // Every point is checked, and its work counted, before anything is simulated.
+    let mut cases = Vec::with_capacity(bases.len() * values.len());
+    let mut units = 0.0;
+    for (vehicle, base) in bases.iter().enumerate() {
+        for &value in &values {
+            let case = study::sweep_case(base, variable, value)?;
+            if let Some(cutoff_hz) = lowpass_hz {
+                crate::model::filter::Lowpass::new(cutoff_hz, case.scenario.time_step_s()?)?;
+            }
+            units += full_work_units(&case, lowpass_hz)?;
+            cases.push((vehicle, value, case));
+        }
+    }
+    batch::check_work(
+        "sweep",
+        units,
+        &format!(
+            "use fewer vehicles (--vehicles) or fewer points (a coarser --{} step)",
+            variable.name()
+        ),
+    )?;
+    note_profile(&args.scenario);
+    let progress = Progress::new("sweep", cases.len());
+    let rows = cases
+        .into_par_iter()
+        .with_min_len(4)
+        .map_init(FullSimulator::new, |simulator, (vehicle, value, case)| {
+            let point = study::sweep_point(simulator, case, value, lowpass_hz)?;
+            progress.inc(1);
+            Ok((vehicle, point))
+        })
+        .collect::<Vec<Result<_>>>()
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?;
+    drop(progress);
+    args.export.write(|| {
+        let mut vehicles = Vec::new();
+        let mut crossings = Vec::new();
+        for (i, base) in bases.iter().enumerate() {
+            let name = base.scenario.vehicle.name.clone();
+            let points: Vec<&study::FullSweepPoint> = rows
+                .iter()
+                .filter(|(v, _)| *v == i)
+                .map(|(_, p)| p)
+                .collect();
+            for corner in crate::model::fullcar::Corner::ALL {
+                for (what, fails) in [
+                    (
+                        "leaves the road",
+                        study::WheelVerdict::lift_off as fn(&study::WheelVerdict) -> bool,
+                    ),
+                    ("strikes a stop", study::WheelVerdict::stop_struck),
+                ] {
+                    if let Some(p) = points.iter().find(|p| fails(p.full.wheel(corner))) {
+                        crossings.push(figures::Crossing {
+                            vehicle: name.clone(),
+                            what: format!("{} wheel {what}", corner.name()),
+                            value: p.value,
+                        });
+                    }
+                }
+            }
+            let points = points
+                .iter()
+                .map(|p| crate::model::studies::sweep::SweepPoint {
+                    value: p.value,
+                    peaks: p.peaks,
+                    verdict: p.verdict,
+                })
+                .collect();
+            vehicles.push((name, points));
+        }
+        let base = &bases[0];
+        let title = format!(
+            "peaks against {} over {}, {}",
+            variable.name(),
+            report::describe_bump(&base.scenario.bump, base.scenario.profile),
+            report::full::describe_layout(base)
+        );
+        figures::sweep_figure(&title, variable, &vehicles, &crossings)
+    })?;
+    Ok(Output::Text(match args.format {
+        Format::Table => {
+            report::full::sweep_table(variable, &bases, &rows) + &report::lowpass_note(lowpass_hz)
+        }
+        Format::Json => report::json::to_text(&report::full::FullSweepReport::new(
+            variable, &bases, &rows, lowpass_hz,
+        )),
+        Format::Csv => report::full::sweep_csv(variable, &bases, &rows),
+    }))
+}
+
+/// `bumpsim sensitivity --model full`: the half-car's inputs, with roll, the smallest wheel
+/// load and the worst seat among the outputs.
+fn sensitivity_full(args: &SensitivityArgs, context: &Context) -> Result<Output> {
+    use crate::model::fullcar::FullSimulator;
+    use crate::model::studies::full as study;
+    let step = parse_step(&args.step)?;
+    let full = full_scenario(
+        &args.scenario,
+        &args.layout,
+        context.vehicle(&args.vehicle)?,
+    )?;
+    let lowpass_hz = args.scenario.road.lowpass_hz()?;
+    let count = study::sensitivity_count();
+    batch::check_work(
+        "sensitivity",
+        full_work_units(&full, lowpass_hz)? * count as f64,
+        "simulate fewer time steps (a higher --speed or a shorter bump) or drop --enveloping",
+    )?;
+    let progress = Progress::new("sensitivity", count);
+    let analysis = study::sensitivity_full(
+        &mut FullSimulator::new(),
+        &full,
+        step,
+        lowpass_hz,
+        &mut || progress.inc(1),
+    )?;
+    drop(progress);
+    crate::finite::ensure_finite("the sensitivity analysis", &analysis)?;
+    let signal = args.sort_by.signal();
+    let output = signal as usize;
+    note_profile(&args.scenario);
+    args.export.write(|| {
+        // The figure shows the half-car's four peaks, as for the half-car.
+        let half = crate::model::studies::sensitivity::Sensitivity {
+            step: analysis.step,
+            base_peaks: [0, 1, 2, 3].map(|i| analysis.base[i]),
+            rows: analysis
+                .rows
+                .iter()
+                .map(|row| crate::model::studies::sensitivity::SensitivityRow {
+                    key: row.key.clone(),
+                    label: row.label.clone(),
+                    unit: row.unit.clone(),
+                    base_value: row.base_value,
+                    minus_pct: row.minus_pct.map(|c| [c[0], c[1], c[2], c[3]]),
+                    plus_pct: row.plus_pct.map(|c| [c[0], c[1], c[2], c[3]]),
+                })
+                .collect(),
+            worn_damper: crate::model::studies::sensitivity::WornDamper {
+                damping_factor: crate::model::studies::sensitivity::WORN_DAMPING_FACTOR,
+                change_pct: [0, 1, 2, 3].map(|i| analysis.worn_damper_pct[i]),
+                bump_stop_force_n: None,
+            },
+        };
+        let s = &full.scenario;
+        let title = format!(
+            "sensitivity of {} over {} at {} km/h, {}",
+            s.vehicle.name,
+            report::describe_bump(&s.bump, s.profile),
+            report::trim_float(s.speed_kmh()),
+            report::full::describe_layout(&full)
+        );
+        figures::sensitivity_figure(&title, &half, signal)
+    })?;
+    Ok(Output::Text(match args.format {
+        Format::Table => {
+            report::full::sensitivity_table(&full, &analysis, output)
+                + &report::lowpass_note(lowpass_hz)
+        }
+        Format::Json => report::json::to_text(&report::full::FullSensitivityReport::new(
+            &full, &analysis, output, lowpass_hz,
+        )),
+        Format::Csv => report::full::sensitivity_csv(&analysis, output),
+    }))
 }
 
 /// The sweep's figure: every point run and assessed (on every core), for its peaks and for the
@@ -422,6 +634,11 @@ fn write_sweep(
 
 pub(super) fn sensitivity(args: &SensitivityArgs, context: &Context) -> Result<Output> {
     use crate::model::studies::sensitivity;
+    if args.layout.is_full() {
+        return sensitivity_full(args, context);
+    }
+    args.layout
+        .lateral(crate::model::road::Lateral::FullWidth)?;
     let step = parse_step(&args.step)?;
     let scenario = args.scenario.scenario(context.vehicle(&args.vehicle)?)?;
     let lowpass_hz = args.scenario.road.lowpass_hz()?;
@@ -609,6 +826,23 @@ pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
     // `run`.
     let specs = vehicle_specs(&args.vehicles)?;
     let design_mps = crate::model::scenario::kmh_to_mps(design_speed_kmh);
+    if args.layout.is_full() {
+        let lateral = preset.map_or(crate::model::road::Lateral::FullWidth, |p| p.lateral);
+        let bases = specs
+            .iter()
+            .map(|spec| {
+                let scenario = args.road.scenario_over(
+                    context.vehicle(spec)?,
+                    given.bump.clone(),
+                    design_mps,
+                )?;
+                full_of(scenario, lateral, &args.layout)
+            })
+            .collect::<Result<Vec<_>>>()?;
+        return check_full(args, &criteria, &design_speed_from, &bases);
+    }
+    args.layout
+        .lateral(crate::model::road::Lateral::FullWidth)?;
     let scenarios = specs
         .iter()
         .map(|spec| {
@@ -678,6 +912,80 @@ pub(super) fn check(args: &CheckArgs, context: &Context) -> Result<Output> {
             &criteria,
             &design_speed_from,
             preset_name,
+            &checks,
+        )),
+    };
+    Ok(Output::Verdict(text, passed))
+}
+
+/// `bumpsim check --model full`: each vehicle on four wheels, the half-car's criteria read per
+/// axle, with each wheel's verdict.
+fn check_full(
+    args: &CheckArgs,
+    criteria: &DesignCriteria,
+    design_speed_from: &DesignSpeedFrom,
+    bases: &[crate::model::fullcar::FullScenario],
+) -> Result<Output> {
+    use crate::model::fullcar::FullSimulator;
+    use crate::model::studies::full as study;
+    let speeds = criteria.speeds_kmh();
+    let mut units = 0.0;
+    for base in bases {
+        let mut at = base.clone();
+        let mut grid_units = 0.0;
+        for &kmh in &speeds {
+            at.scenario.speed_mps = crate::model::scenario::kmh_to_mps(kmh);
+            if let Some(cutoff_hz) = criteria.lowpass_hz {
+                crate::model::filter::Lowpass::new(cutoff_hz, at.scenario.time_step_s()?)?;
+            }
+            grid_units += full_work_units(&at, criteria.lowpass_hz)?;
+        }
+        let bisections = design_check::crossing_bisections_at_most(criteria);
+        units += grid_units * (1.0 + bisections as f64 / speeds.len() as f64);
+    }
+    batch::check_work(
+        "check",
+        units,
+        "check fewer vehicles (--vehicles) or fewer speeds (a coarser --speed-step)",
+    )?;
+    let progress = Progress::new("check", bases.len() * speeds.len());
+    let checks = {
+        use rayon::prelude::*;
+        bases
+            .par_iter()
+            .map_init(FullSimulator::new, |simulator, base| {
+                study::check_full(simulator, base, criteria, &|| progress.inc(1))
+            })
+            .collect::<Vec<_>>()
+    }
+    .into_iter()
+    .collect::<Result<Vec<_>>>()?;
+    drop(progress);
+    crate::finite::ensure_finite("the design check", &checks)?;
+    let passed = checks.iter().all(|c| c.passes());
+    let half: Vec<_> = checks.iter().map(|c| c.check.clone()).collect();
+    let base = &bases[0];
+    let preset_name = args.road.bump.as_deref();
+    args.export.write(|| {
+        let title = format!(
+            "design check of {}, {}, design speed {} km/h, legal speed {} km/h",
+            report::describe_bump(&base.scenario.bump, base.scenario.profile),
+            report::full::describe_layout(base),
+            report::trim_float(criteria.design_speed_kmh),
+            report::trim_float(criteria.legal_speed_kmh)
+        );
+        figures::check_figure(&title, criteria, criteria.discomfort_limit_mps2, &half)
+    })?;
+    let text = match args.format {
+        CheckFormat::Table => {
+            report::full::check_table(base, criteria, design_speed_from, preset_name, &checks)
+        }
+        CheckFormat::Json => report::json::to_text(&report::full::FullCheckReport::new(
+            base,
+            criteria,
+            design_speed_from,
+            preset_name,
+            &half,
             &checks,
         )),
     };

@@ -12,7 +12,15 @@ use crate::model::metrics::Oscillation;
 use crate::model::road::Lateral;
 use crate::model::safety::WheelSafety;
 use crate::model::scenario::WheelEvents;
+use crate::model::studies::check::{DesignCriteria, VehicleCheck};
+use crate::model::studies::full::{
+    FULL_OUTPUTS, FullSensitivity, FullSweepPoint, FullVehicleCheck, FullVerdict, OccupantVerdict,
+};
+use crate::model::studies::sensitivity::WORN_DAMPING_FACTOR;
+use crate::model::studies::sweep::{SweepPoint, SweepVariable};
+use crate::report::check::DesignSpeedFrom;
 use crate::report::types::{BumpReport, RoadReport, SignalValues, VehicleReport};
+use crate::report::types::{CheckReport, SweepReport, SweepRowReport, VehicleCheckReport};
 
 /// The roll of the body: its largest angle and rate, with their times.
 #[derive(Debug, Clone, Serialize)]
@@ -84,6 +92,8 @@ pub struct FullRunReport<'a> {
     pub occupants: Vec<OccupantReport<'a>>,
     /// The name of the point with the largest MTVV; `null` without points.
     pub worst_occupant: Option<&'a str>,
+    /// With `--lowpass`, as the half-car's `lowpass`; `null` without.
+    pub lowpass: Option<crate::report::types::LowpassReport>,
 }
 
 impl<'a> FullRunReport<'a> {
@@ -162,6 +172,7 @@ impl<'a> FullRunReport<'a> {
             worst_occupant: assessment
                 .worst_occupant()
                 .map(|ride| ride.occupant.name.as_str()),
+            lowpass: crate::report::types::LowpassReport::new(r),
         }
     }
 }
@@ -410,6 +421,706 @@ pub fn compare_csv(runs: &[(FullScenario, FullResponse, FullAssessment)]) -> Str
             assessment.safety.any_airborne(),
             assessment.safety.any_stop_hit()
         );
+    }
+    out
+}
+
+/// How the full vehicle meets the bump, for a study's heading: `cushion 1.4 m wide (side ramps
+/// 1:4), offset 0 m`.
+pub fn describe_layout(full: &FullScenario) -> String {
+    let across = match full.lateral {
+        Lateral::FullWidth => "full-width bump".to_string(),
+        Lateral::Cushion {
+            plateau_width_m,
+            side_ramp_ratio,
+        } => format!(
+            "cushion {} m wide (side ramps 1:{})",
+            crate::format::trim_float(plateau_width_m),
+            crate::format::trim_float(side_ramp_ratio)
+        ),
+        Lateral::OneSided { side } => format!("one-sided bump ({} side)", side.name()),
+    };
+    format!(
+        "full vehicle over a {across}, offset {} m",
+        crate::format::trim_float(full.offset_m)
+    )
+}
+
+/// `0.82/0.82/0.79/0.79`: one value per wheel.
+fn per_wheel(values: [f64; 4], digits: usize) -> String {
+    values
+        .iter()
+        .map(|v| format!("{v:.digits$}"))
+        .collect::<Vec<_>>()
+        .join("/")
+}
+
+/// The wheels named, or `none`.
+fn wheel_list(corners: &[Corner]) -> String {
+    if corners.is_empty() {
+        "none".to_string()
+    } else {
+        corners
+            .iter()
+            .map(|c| c.name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+}
+
+/// The worst occupant of a verdict in words.
+fn occupant_text(o: &Option<OccupantVerdict>) -> String {
+    match o {
+        Some(o) => format!(
+            "{}: peak {:.3} m/s², MTVV {:.3} m/s² ({})",
+            o.name, o.peak_acceleration_mps2, o.mtvv_mps2, o.band
+        ),
+        None => "no occupant points".to_string(),
+    }
+}
+
+/// One wheel's verdict in JSON.
+#[derive(Debug, Clone, Serialize)]
+pub struct WheelVerdictReport {
+    /// `front-left`, …
+    pub wheel: &'static str,
+    pub min_load_ratio: f64,
+    pub airborne_s: f64,
+    pub stop_excess_m: f64,
+}
+
+fn wheel_reports(v: &FullVerdict) -> Vec<WheelVerdictReport> {
+    Corner::ALL
+        .iter()
+        .map(|&c| {
+            let w = v.wheel(c);
+            WheelVerdictReport {
+                wheel: c.name(),
+                min_load_ratio: w.min_load_ratio,
+                airborne_s: w.airborne_s,
+                stop_excess_m: w.stop_excess_m,
+            }
+        })
+        .collect()
+}
+
+/// The full vehicle's verdict of one run in JSON: roll, each wheel, the worst occupant.
+#[derive(Debug, Clone, Serialize)]
+pub struct FullVerdictReport<'a> {
+    pub roll_deg: f64,
+    pub roll_rate_deg_per_s: f64,
+    pub wheels: Vec<WheelVerdictReport>,
+    pub worst_occupant: Option<&'a OccupantVerdict>,
+}
+
+impl<'a> FullVerdictReport<'a> {
+    pub fn new(v: &'a FullVerdict) -> FullVerdictReport<'a> {
+        FullVerdictReport {
+            roll_deg: v.roll_deg,
+            roll_rate_deg_per_s: v.roll_rate_deg_per_s,
+            wheels: wheel_reports(v),
+            worst_occupant: v.worst_occupant.as_ref(),
+        }
+    }
+}
+
+/// One speed of a full-vehicle check in JSON.
+#[derive(Debug, Clone, Serialize)]
+pub struct FullSpeedReport<'a> {
+    pub speed_kmh: f64,
+    #[serde(flatten)]
+    pub verdict: FullVerdictReport<'a>,
+}
+
+/// One wheel's crossing speeds in a full-vehicle check.
+#[derive(Debug, Clone, Serialize)]
+pub struct WheelCheckReport {
+    pub wheel: &'static str,
+    /// The lowest speed checked, up to the safety limit, with the wheel off the road; `null`
+    /// when it stays on.
+    pub lift_off_from_kmh: Option<f64>,
+    /// The same for its suspension beyond a stop.
+    pub stop_strike_from_kmh: Option<f64>,
+}
+
+/// One vehicle of `bumpsim check --model full --format json`: the half-car's keys (each axle's
+/// wheels read together), then the wheels' own.
+#[derive(Debug, Clone, Serialize)]
+pub struct FullVehicleCheckReport<'a> {
+    #[serde(flatten)]
+    pub check: VehicleCheckReport<'a>,
+    pub wheels: Vec<WheelCheckReport>,
+    pub full_at_design_speed: Option<FullVerdictReport<'a>>,
+    pub full_at_legal_speed: Option<FullVerdictReport<'a>>,
+    /// Every speed checked, as `speeds`.
+    pub full_speeds: Vec<FullSpeedReport<'a>>,
+}
+
+/// What `bumpsim check --model full --format json` prints: the half-car check's keys, `model`,
+/// `lateral` and `offset_m`, and per vehicle the wheels' verdicts.
+#[derive(Debug, Clone, Serialize)]
+pub struct FullCheckReport<'a> {
+    pub model: &'static str,
+    pub lateral: &'a Lateral,
+    pub offset_m: f64,
+    pub bump: BumpReport<'a>,
+    pub design_speed_kmh: f64,
+    pub legal_speed_kmh: f64,
+    pub speed_step_kmh: f64,
+    pub discomfort_limit_mps2: f64,
+    pub tyre_contact: &'static str,
+    pub pass: bool,
+    pub vehicles: Vec<FullVehicleCheckReport<'a>>,
+    pub design_speed_from: &'static str,
+    pub preset: Option<&'a str>,
+    pub enveloping: bool,
+    pub lowpass_hz: Option<f64>,
+}
+
+impl<'a> FullCheckReport<'a> {
+    pub fn new(
+        base: &'a FullScenario,
+        criteria: &DesignCriteria,
+        design_speed_from: &DesignSpeedFrom,
+        preset: Option<&'a str>,
+        half: &'a [VehicleCheck],
+        checks: &'a [FullVehicleCheck],
+    ) -> FullCheckReport<'a> {
+        let CheckReport {
+            bump,
+            design_speed_kmh,
+            legal_speed_kmh,
+            speed_step_kmh,
+            discomfort_limit_mps2,
+            tyre_contact,
+            pass,
+            vehicles,
+            design_speed_from,
+            preset,
+            enveloping,
+            lowpass_hz,
+        } = CheckReport::new(&base.scenario, criteria, design_speed_from, preset, half);
+        FullCheckReport {
+            model: "full",
+            lateral: &base.lateral,
+            offset_m: base.offset_m,
+            bump,
+            design_speed_kmh,
+            legal_speed_kmh,
+            speed_step_kmh,
+            discomfort_limit_mps2,
+            tyre_contact,
+            pass,
+            vehicles: vehicles
+                .into_iter()
+                .zip(checks)
+                .map(|(check, full)| FullVehicleCheckReport {
+                    check,
+                    wheels: Corner::ALL
+                        .iter()
+                        .map(|&c| WheelCheckReport {
+                            wheel: c.name(),
+                            lift_off_from_kmh: full.lift_off_from_kmh[c.index()],
+                            stop_strike_from_kmh: full.stop_strike_from_kmh[c.index()],
+                        })
+                        .collect(),
+                    full_at_design_speed: full
+                        .at(criteria.design_speed_kmh)
+                        .map(FullVerdictReport::new),
+                    full_at_legal_speed: full
+                        .at(criteria.legal_speed_kmh)
+                        .map(FullVerdictReport::new),
+                    full_speeds: full
+                        .check
+                        .speeds
+                        .iter()
+                        .zip(&full.speeds)
+                        .map(|(s, v)| FullSpeedReport {
+                            speed_kmh: s.speed_kmh,
+                            verdict: FullVerdictReport::new(v),
+                        })
+                        .collect(),
+                })
+                .collect(),
+            design_speed_from,
+            preset,
+            enveloping,
+            lowpass_hz,
+        }
+    }
+}
+
+/// The readable report of `bumpsim check --model full`: the half-car's report (each axle's
+/// wheels read together), then each vehicle's wheels at the design and legal speeds.
+pub fn check_table(
+    base: &FullScenario,
+    criteria: &DesignCriteria,
+    design_speed_from: &DesignSpeedFrom,
+    preset: Option<&str>,
+    checks: &[FullVehicleCheck],
+) -> String {
+    let half: Vec<VehicleCheck> = checks.iter().map(|c| c.check.clone()).collect();
+    let mut out = format!("model   {}\n", describe_layout(base));
+    out.push_str(&crate::report::check::table(
+        &base.scenario,
+        criteria,
+        design_speed_from,
+        preset,
+        &half,
+    ));
+    out.push_str("\nper wheel (FL/FR/RL/RR: front-left, front-right, rear-left, rear-right)\n");
+    for check in checks {
+        let _ = writeln!(out, "\nvehicle {}", check.check.vehicle);
+        for (label, kmh) in [
+            ("design", criteria.design_speed_kmh),
+            ("legal", criteria.legal_speed_kmh),
+        ] {
+            let Some(v) = check.at(kmh) else { continue };
+            let loads = v.wheels.map(|w| w.min_load_ratio);
+            let _ = writeln!(
+                out,
+                "  at {} km/h ({label})  min load / static {}; off the road: {}; beyond a stop: {}; roll {:.3} deg",
+                crate::format::trim_float(kmh),
+                per_wheel(loads, 2),
+                wheel_list(&v.lifted_wheels()),
+                wheel_list(&v.struck_wheels()),
+                v.roll_deg,
+            );
+            let _ = writeln!(
+                out,
+                "      worst occupant  {}",
+                occupant_text(&v.worst_occupant)
+            );
+        }
+        let from = |speeds: [Option<f64>; 4]| {
+            Corner::ALL
+                .iter()
+                .map(|c| match speeds[c.index()] {
+                    Some(kmh) => format!(
+                        "{} {} km/h",
+                        c.short().to_uppercase(),
+                        crate::format::trim_float(kmh)
+                    ),
+                    None => format!("{} never", c.short().to_uppercase()),
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let _ = writeln!(
+            out,
+            "  leaves the road from     {}",
+            from(check.lift_off_from_kmh)
+        );
+        let _ = writeln!(
+            out,
+            "  strikes a stop from      {}",
+            from(check.stop_strike_from_kmh)
+        );
+    }
+    out
+}
+
+/// The readable table of `bumpsim sweep --model full`: one row per point.
+pub fn sweep_table(
+    variable: SweepVariable,
+    bases: &[FullScenario],
+    rows: &[(usize, FullSweepPoint)],
+) -> String {
+    let mut out = String::new();
+    let Some(first) = bases.first() else {
+        return out;
+    };
+    let _ = writeln!(
+        out,
+        "sweep of {} ({}), {}",
+        variable.name(),
+        variable.unit(),
+        describe_layout(first)
+    );
+    let _ = writeln!(
+        out,
+        "bump  {}",
+        crate::report::describe_road(&first.scenario)
+    );
+    let width = bases
+        .iter()
+        .map(|b| b.scenario.vehicle.name.len())
+        .max()
+        .unwrap_or(7)
+        .max(7);
+    let _ = writeln!(
+        out,
+        "\n{:<width$} {:>10} {:>10} {:>8} {:>8}  {:>23}  {:>13}  {:>13}  worst seat",
+        "vehicle",
+        format!("{} {}", variable.name(), variable.unit()),
+        "accel m/s²",
+        "pitch °",
+        "roll °",
+        "min load FL/FR/RL/RR",
+        "off the road",
+        "beyond a stop"
+    );
+    for (vehicle, p) in rows {
+        let v = &p.full;
+        let short = |corners: Vec<Corner>| {
+            if corners.is_empty() {
+                "–".to_string()
+            } else {
+                corners
+                    .iter()
+                    .map(|c| c.short().to_uppercase())
+                    .collect::<Vec<_>>()
+                    .join(",")
+            }
+        };
+        let seat = v.worst_occupant.as_ref().map_or("–".to_string(), |o| {
+            format!("{} {:.3} m/s²", o.name, o.mtvv_mps2)
+        });
+        let _ = writeln!(
+            out,
+            "{:<width$} {:>10} {:>10.3} {:>8.3} {:>8.3}  {:>23}  {:>13}  {:>13}  {seat}",
+            bases[*vehicle].scenario.vehicle.name,
+            crate::format::trim_float(p.value),
+            p.peaks.vertical_acceleration.value,
+            p.peaks.pitch.value,
+            v.roll_deg,
+            per_wheel(v.wheels.map(|w| w.min_load_ratio), 2),
+            short(v.lifted_wheels()),
+            short(v.struck_wheels()),
+        );
+    }
+    out.push_str(
+        "\nworst seat: the occupant point with the largest MTVV (– for a vehicle without seats)\n",
+    );
+    out
+}
+
+/// One point of `bumpsim sweep --model full --format json`: the half-car's row keys (each
+/// axle's wheels read together), then roll, the wheels and the worst occupant.
+#[derive(Debug, Clone, Serialize)]
+pub struct FullSweepRowReport<'a> {
+    #[serde(flatten)]
+    pub row: SweepRowReport<'a>,
+    #[serde(flatten)]
+    pub full: FullVerdictReport<'a>,
+}
+
+/// What `bumpsim sweep --model full --format json` prints.
+#[derive(Debug, Clone, Serialize)]
+pub struct FullSweepReport<'a> {
+    pub model: &'static str,
+    pub lateral: &'a Lateral,
+    pub offset_m: f64,
+    #[serde(flatten)]
+    pub sweep: SweepReport<'a, Vec<FullSweepRowReport<'a>>>,
+}
+
+impl<'a> FullSweepReport<'a> {
+    pub fn new(
+        variable: SweepVariable,
+        bases: &'a [FullScenario],
+        rows: &'a [(usize, FullSweepPoint)],
+        lowpass_hz: Option<f64>,
+    ) -> FullSweepReport<'a> {
+        let first = &bases[0];
+        let s = &first.scenario;
+        FullSweepReport {
+            model: "full",
+            lateral: &first.lateral,
+            offset_m: first.offset_m,
+            sweep: SweepReport {
+                variable: variable.name(),
+                unit: variable.unit(),
+                bump: (variable == SweepVariable::Speed)
+                    .then(|| BumpReport::new(&s.bump, s.profile)),
+                speed_kmh: (variable != SweepVariable::Speed).then(|| s.speed_kmh()),
+                vehicles: bases
+                    .iter()
+                    .map(|b| b.scenario.vehicle.name.as_str())
+                    .collect(),
+                rows: rows
+                    .iter()
+                    .map(|(vehicle, p)| FullSweepRowReport {
+                        row: SweepRowReport::new(
+                            variable,
+                            &bases[*vehicle].scenario.vehicle.name,
+                            &SweepPoint {
+                                value: p.value,
+                                peaks: p.peaks,
+                                verdict: p.verdict,
+                            },
+                        ),
+                        full: FullVerdictReport::new(&p.full),
+                    })
+                    .collect(),
+                lowpass_hz,
+            },
+        }
+    }
+}
+
+/// Columns of `bumpsim sweep --model full --format csv`: the half-car sweep's, then roll, each
+/// wheel's verdict and the worst occupant.
+pub fn sweep_csv_header(variable: SweepVariable) -> String {
+    let mut header = format!("vehicle,{}", crate::report::sweep::value_key(variable));
+    for signal in crate::model::halfcar::Signal::ALL {
+        header.push(',');
+        header.push_str(signal.peak_key());
+    }
+    for key in crate::report::sweep::VERDICT_KEYS {
+        header.push(',');
+        header.push_str(key);
+    }
+    header.push_str(",roll_deg,roll_rate_deg_per_s");
+    for kind in ["min_load_ratio", "airborne_s", "stop_excess_m"] {
+        for corner in Corner::ALL {
+            let _ = write!(header, ",{}_{}", kind, corner.short());
+        }
+    }
+    header.push_str(",worst_occupant,worst_occupant_mtvv_mps2");
+    header
+}
+
+/// `bumpsim sweep --model full --format csv`: one row per point.
+pub fn sweep_csv(
+    variable: SweepVariable,
+    bases: &[FullScenario],
+    rows: &[(usize, FullSweepPoint)],
+) -> String {
+    let mut out = sweep_csv_header(variable);
+    out.push('\n');
+    for (vehicle, p) in rows {
+        let d = &p.verdict;
+        let k = &p.peaks;
+        let _ = write!(
+            out,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            crate::report::csv::csv_text(&bases[*vehicle].scenario.vehicle.name),
+            p.value,
+            k.vertical_acceleration.value,
+            k.pitch.value,
+            k.front_compression.value,
+            k.rear_compression.value,
+            d.min_load_ratio[0],
+            d.min_load_ratio[1],
+            d.airborne_s[0],
+            d.airborne_s[1],
+            d.stop_excess_m[0],
+            d.stop_excess_m[1],
+            d.mtvv_mps2,
+            crate::report::csv::csv_text(&d.band.to_string()),
+        );
+        let v = &p.full;
+        let _ = write!(out, ",{},{}", v.roll_deg, v.roll_rate_deg_per_s);
+        for w in &v.wheels {
+            let _ = write!(out, ",{}", w.min_load_ratio);
+        }
+        for w in &v.wheels {
+            let _ = write!(out, ",{}", w.airborne_s);
+        }
+        for w in &v.wheels {
+            let _ = write!(out, ",{}", w.stop_excess_m);
+        }
+        match &v.worst_occupant {
+            Some(o) => {
+                let _ = writeln!(
+                    out,
+                    ",{},{}",
+                    crate::report::csv::csv_text(&o.name),
+                    o.mtvv_mps2
+                );
+            }
+            None => out.push_str(",,\n"),
+        }
+    }
+    out
+}
+
+/// The seven outputs of a full-vehicle sensitivity under their keys.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct FullOutputsReport {
+    pub vertical_acceleration_mps2: f64,
+    pub pitch_deg: f64,
+    pub front_compression_m: f64,
+    pub rear_compression_m: f64,
+    pub roll_deg: f64,
+    pub min_load_ratio: f64,
+    pub worst_occupant_mtvv_mps2: f64,
+}
+
+impl FullOutputsReport {
+    pub fn of(v: [f64; 7]) -> FullOutputsReport {
+        FullOutputsReport {
+            vertical_acceleration_mps2: v[0],
+            pitch_deg: v[1],
+            front_compression_m: v[2],
+            rear_compression_m: v[3],
+            roll_deg: v[4],
+            min_load_ratio: v[5],
+            worst_occupant_mtvv_mps2: v[6],
+        }
+    }
+}
+
+/// One input of a full-vehicle sensitivity in JSON.
+#[derive(Debug, Clone, Serialize)]
+pub struct FullSensitivityRowReport<'a> {
+    pub input: &'a str,
+    pub label: &'a str,
+    pub unit: &'a str,
+    pub base_value: f64,
+    pub minus_change_pct: Option<FullOutputsReport>,
+    pub plus_change_pct: Option<FullOutputsReport>,
+}
+
+/// What `bumpsim sensitivity --model full --format json` prints.
+#[derive(Debug, Clone, Serialize)]
+pub struct FullSensitivityReport<'a> {
+    pub model: &'static str,
+    pub vehicle: &'a str,
+    pub bump: BumpReport<'a>,
+    pub lateral: &'a Lateral,
+    pub offset_m: f64,
+    pub speed_kmh: f64,
+    pub step_pct: f64,
+    pub sorted_by: &'static str,
+    pub base: FullOutputsReport,
+    pub rows: Vec<FullSensitivityRowReport<'a>>,
+    pub lowpass_hz: Option<f64>,
+    pub worn_damper_change_pct: FullOutputsReport,
+}
+
+impl<'a> FullSensitivityReport<'a> {
+    pub fn new(
+        full: &'a FullScenario,
+        analysis: &'a FullSensitivity,
+        output: usize,
+        lowpass_hz: Option<f64>,
+    ) -> FullSensitivityReport<'a> {
+        let s = &full.scenario;
+        FullSensitivityReport {
+            model: "full",
+            vehicle: &s.vehicle.name,
+            bump: BumpReport::new(&s.bump, s.profile),
+            lateral: &full.lateral,
+            offset_m: full.offset_m,
+            speed_kmh: s.speed_kmh(),
+            step_pct: analysis.step * 100.0,
+            sorted_by: FULL_OUTPUTS[output],
+            base: FullOutputsReport::of(analysis.base),
+            rows: analysis
+                .sorted_by(output)
+                .into_iter()
+                .map(|row| FullSensitivityRowReport {
+                    input: &row.key,
+                    label: &row.label,
+                    unit: &row.unit,
+                    base_value: row.base_value,
+                    minus_change_pct: row.minus_pct.map(FullOutputsReport::of),
+                    plus_change_pct: row.plus_pct.map(FullOutputsReport::of),
+                })
+                .collect(),
+            lowpass_hz,
+            worn_damper_change_pct: FullOutputsReport::of(analysis.worn_damper_pct),
+        }
+    }
+}
+
+/// The readable table of `bumpsim sensitivity --model full`: acceleration, pitch, roll, the
+/// smallest wheel load and the worst seat's MTVV (the compressions are in the JSON and CSV).
+pub fn sensitivity_table(full: &FullScenario, analysis: &FullSensitivity, output: usize) -> String {
+    let s = &full.scenario;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "sensitivity of vehicle {} — {}, {}, {} km/h",
+        s.vehicle.name,
+        crate::report::describe_road(s),
+        describe_layout(full),
+        crate::format::trim_float(s.speed_kmh())
+    );
+    let _ = writeln!(
+        out,
+        "each input moved by −{p} % and +{p} %; change of each output in % of its base value; sorted by {}\n",
+        FULL_OUTPUTS[output],
+        p = crate::format::trim_float(analysis.step * 100.0)
+    );
+    const SHOWN: [usize; 5] = [0, 1, 4, 5, 6];
+    let _ = writeln!(
+        out,
+        "{:<36} {:>9} {:>16} {:>16} {:>16} {:>16} {:>16}",
+        "input", "base", "accel −/+", "pitch −/+", "roll −/+", "min load −/+", "worst seat −/+"
+    );
+    let base = analysis.base;
+    let _ = writeln!(
+        out,
+        "{:<36} {:>9} {:>12.4} m/s² {:>12.4} deg {:>12.4} deg {:>16.4} {:>12.4} m/s²",
+        "base values", "", base[0], base[1], base[4], base[5], base[6]
+    );
+    let cell = |changes: Option<[f64; 7]>, i: usize| {
+        changes.map_or("–".to_string(), |c| format!("{:+.2}", c[i]))
+    };
+    for row in analysis.sorted_by(output) {
+        let mut line = format!(
+            "{:<36} {:>9}",
+            format!("{} ({})", row.label, row.unit),
+            crate::format::trim_float(row.base_value)
+        );
+        for i in SHOWN {
+            let _ = write!(
+                line,
+                " {:>16}",
+                format!("{} {}", cell(row.minus_pct, i), cell(row.plus_pct, i))
+            );
+        }
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    let mut line = format!(
+        "{:<36} {:>9}",
+        format!("worn dampers (damping × {})", WORN_DAMPING_FACTOR),
+        ""
+    );
+    for i in SHOWN {
+        let _ = write!(
+            line,
+            " {:>16}",
+            format!("{:+.2}", analysis.worn_damper_pct[i])
+        );
+    }
+    out.push_str(line.trim_end());
+    out.push('\n');
+    out
+}
+
+/// `bumpsim sensitivity --model full --format csv`: one row per input, the change of each
+/// output lowered and raised.
+pub fn sensitivity_csv(analysis: &FullSensitivity, output: usize) -> String {
+    let mut out = String::from("input,base_value");
+    for side in ["minus", "plus"] {
+        for key in FULL_OUTPUTS {
+            let _ = write!(out, ",{side}_{key}_change_pct");
+        }
+    }
+    out.push('\n');
+    for row in analysis.sorted_by(output) {
+        let _ = write!(
+            out,
+            "{},{}",
+            crate::report::csv::csv_text(&row.key),
+            row.base_value
+        );
+        for changes in [row.minus_pct, row.plus_pct] {
+            for i in 0..FULL_OUTPUTS.len() {
+                match changes {
+                    Some(c) => {
+                        let _ = write!(out, ",{}", c[i]);
+                    }
+                    None => out.push(','),
+                }
+            }
+        }
+        out.push('\n');
     }
     out
 }

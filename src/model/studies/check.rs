@@ -345,6 +345,23 @@ pub fn check_scenario_with_progress(
         }
         None => None,
     };
+    Ok(verdicts(
+        base.vehicle.name.clone(),
+        speeds,
+        crossings,
+        criteria,
+    ))
+}
+
+/// The check's verdicts from the speeds checked (every speed of [`DesignCriteria::speeds_kmh`],
+/// in rising order) and the crossing speeds: shared by the half-car's check and the full
+/// vehicle's, whose speeds are read per axle.
+pub fn verdicts(
+    vehicle: String,
+    speeds: Vec<SpeedResult>,
+    crossings: Option<CrossingSpeeds>,
+    criteria: &DesignCriteria,
+) -> VehicleCheck {
     let at = |kmh: f64| {
         *speeds
             .iter()
@@ -357,8 +374,8 @@ pub fn check_scenario_with_progress(
     let first =
         |test: &dyn Fn(&SpeedResult) -> bool| speeds.iter().find(|s| test(s)).map(|s| s.speed_kmh);
     let safety_limit = criteria.safety_limit_kmh() + 1e-9;
-    Ok(VehicleCheck {
-        vehicle: base.vehicle.name.clone(),
+    VehicleCheck {
+        vehicle,
         at_design_speed,
         at_legal_speed,
         comfortable_at_design_speed: at_design_speed.peak_acceleration_mps2 <= limit,
@@ -375,7 +392,7 @@ pub fn check_scenario_with_progress(
         stop_strike_from_kmh: first(&|s| s.speed_kmh <= safety_limit && s.worst_stop.is_some()),
         speeds,
         crossings,
-    })
+    }
 }
 
 #[cfg(test)]

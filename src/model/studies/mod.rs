@@ -8,6 +8,7 @@
 pub mod check;
 pub mod crossing;
 pub mod design;
+pub mod full;
 pub mod map;
 pub mod run;
 pub mod sensitivity;
