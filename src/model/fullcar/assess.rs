@@ -163,7 +163,8 @@ impl FullAssessment {
 impl FullAssessment {
     /// Checks that every number is finite; the error names the first that is not.
     pub fn check_finite(&self) -> crate::error::Result<()> {
-        use crate::finite::{ensure_finite, ensure_finite_series};
+        use crate::finite::ensure_finite;
+        use crate::model::fullcar::simulate::ensure_finite_series;
         for corner in Corner::ALL {
             ensure_finite_series(
                 &format!("the {} tyre load", corner.name()),
@@ -214,6 +215,33 @@ fn flights(events: &[CornerEvent], corner: Corner, end_s: f64) -> Vec<Interval> 
     flights
 }
 
+/// One wheel's tyre load `max(F₀ + k_t·(z_r − (c + z + a_θ·θ + a_φ·φ)), floor)` at every
+/// sample, in one pass over equal-length slices (no bounds checks in the loop, so that it
+/// vectorises).
+#[inline]
+fn wheel_loads(
+    (f0, kt, floor): (f64, f64, f64),
+    (pitch_arm, roll_arm): (f64, f64),
+    road: &[f64],
+    compression: &[f64],
+    bounce: &[f64],
+    pitch: &[f64],
+    roll: &[f64],
+) -> Vec<f64> {
+    let n = road.len();
+    let (compression, bounce, pitch, roll) =
+        (&compression[..n], &bounce[..n], &pitch[..n], &roll[..n]);
+    road.iter()
+        .zip(compression)
+        .zip(bounce)
+        .zip(pitch.iter().zip(roll))
+        .map(|(((&z_r, &c), &z), (&theta, &phi))| {
+            let wheel = c + z + pitch_arm * theta + roll_arm * phi;
+            (f0 + kt * (z_r - wheel)).max(floor)
+        })
+        .collect()
+}
+
 /// Assesses a full-vehicle response of `vehicle`.
 pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
     let r = &full.response;
@@ -235,15 +263,15 @@ pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
         let p = positions[i];
         let (pitch_arm, roll_arm) = (-p.x_m.to_radians(), p.y_m.to_radians());
         let (road, compression) = (&full.road_m[i], &full.compression_m[i]);
-        let loads: Vec<f64> = (0..t.len())
-            .map(|k| {
-                let wheel = compression[k]
-                    + r.bounce_m[k]
-                    + pitch_arm * r.pitch_deg[k]
-                    + roll_arm * roll[k];
-                (f0 + kt * (road[k] - wheel)).max(floor)
-            })
-            .collect();
+        let loads = wheel_loads(
+            (f0, kt, floor),
+            (pitch_arm, roll_arm),
+            road,
+            compression,
+            &r.bounce_m,
+            &r.pitch_deg,
+            roll,
+        );
         let load_scan = extremes(&loads);
         let compression_scan = extremes(compression);
         let (min_load, max_load) = (peak_at(t, load_scan.min), peak_at(t, load_scan.max));
@@ -277,12 +305,13 @@ pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
         .occupants
         .iter()
         .map(|occupant| {
-            let acceleration: Vec<f64> = (0..t.len())
-                .map(|k| {
-                    r.vertical_acceleration_mps2[k]
-                        - occupant.x_m * full.pitch_acceleration_rad_per_s2[k]
-                        + occupant.y_m * full.roll_acceleration_rad_per_s2[k]
-                })
+            let (x, y) = (occupant.x_m, occupant.y_m);
+            let acceleration: Vec<f64> = r
+                .vertical_acceleration_mps2
+                .iter()
+                .zip(&full.pitch_acceleration_rad_per_s2)
+                .zip(&full.roll_acceleration_rad_per_s2)
+                .map(|((&z, &theta), &phi)| z - x * theta + y * phi)
                 .collect();
             let mut weighted = Vec::new();
             let sums = weighting.weigh_inline(&acceleration, &mut weighted);
@@ -304,5 +333,34 @@ pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
             tyre_contact: r.tyre_contact,
             wheels,
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_load_pass_is_the_loads_formula_sample_by_sample() {
+        let n = 37;
+        let series =
+            |a: f64, b: f64| -> Vec<f64> { (0..n).map(|k| a * (k as f64 * b).sin()).collect() };
+        let (road, c, z, theta, phi) = (
+            series(0.05, 0.3),
+            series(0.02, 0.7),
+            series(0.01, 0.2),
+            series(1.5, 0.4),
+            series(0.8, 0.9),
+        );
+        let (f0, kt, arms) = (3000.0, 1e5, (-0.021, 0.013));
+        for floor in [f64::NEG_INFINITY, 0.0] {
+            let loads = wheel_loads((f0, kt, floor), arms, &road, &c, &z, &theta, &phi);
+            for k in 0..n {
+                let wheel = c[k] + z[k] + arms.0 * theta[k] + arms.1 * phi[k];
+                let expected = (f0 + kt * (road[k] - wheel)).max(floor);
+                assert_eq!(loads[k].to_bits(), expected.to_bits(), "sample {k}");
+            }
+            assert_eq!(loads.len(), n);
+        }
     }
 }

@@ -23,6 +23,9 @@ pub struct FullDiscretization {
     pub step: FohStep<INPUTS, STATES>,
     /// Output matrix C, rows in [`Tracked`](crate::model::fullcar::model::Tracked) order.
     pub output: nalgebra::SMatrix<f64, TRACKED, STATES>,
+    /// The first `TRACKED − 2` rows of C (column-major), for runs without the occupant
+    /// points' accelerations.
+    output_first: Vec<f64>,
     /// `C Φʲ` for j = 0..B, column-major with `TRACKED·B` rows, row `series·B + j`.
     free_outputs: Vec<f64>,
     /// Φ^B.
@@ -48,9 +51,14 @@ impl FullDiscretization {
             power = step.phi * power;
         }
         check_exponential(&free_outputs)?;
+        let output_first = (0..STATES)
+            .flat_map(|c| (0..TRACKED - 2).map(move |r| (r, c)))
+            .map(|(r, c)| output[(r, c)])
+            .collect();
         Ok(FullDiscretization {
             time_step_s,
             step,
+            output_first,
             output,
             free_outputs,
             free_phi: power,
@@ -62,7 +70,22 @@ impl FullDiscretization {
     ///
     /// [`Corner`]: crate::model::fullcar::model::Corner
     pub fn run_into(&self, x0: State, roads: [&[f64]; INPUTS], outputs: &mut [Vec<f64>; TRACKED]) {
-        with_wide_vectors(|| self.run_into_inline(x0, roads, outputs));
+        self.run_first_into(x0, roads, TRACKED, outputs);
+    }
+
+    /// [`FullDiscretization::run_into`] producing only the first `series` tracked series (at
+    /// most [`TRACKED`]); the others are left empty. Each series produced is the same, to the
+    /// bit, as `run_into`'s: a vehicle without occupant points skips the pitch and roll
+    /// accelerations, the last two.
+    pub fn run_first_into(
+        &self,
+        x0: State,
+        roads: [&[f64]; INPUTS],
+        series: usize,
+        outputs: &mut [Vec<f64>; TRACKED],
+    ) {
+        let series = series.min(TRACKED);
+        with_wide_vectors(|| self.run_into_inline(x0, roads, series, outputs));
     }
 
     #[inline(always)]
@@ -70,6 +93,7 @@ impl FullDiscretization {
         &self,
         x0: State,
         roads: [&[f64]; INPUTS],
+        active: usize,
         outputs: &mut [Vec<f64>; TRACKED],
     ) {
         let n = roads[0].len();
@@ -93,17 +117,26 @@ impl FullDiscretization {
         } else {
             0
         };
-        for series in outputs.iter_mut() {
+        for series in &mut outputs[..active] {
             series.resize(start, 0.0);
         }
         let mut x: [f64; STATES] = x0.into();
         let mut k = start;
-        let output = self.output.as_slice();
+        let (output, output_first) = (self.output.as_slice(), self.output_first.as_slice());
         let push = |x: &[f64; STATES], outputs: &mut [Vec<f64>; TRACKED]| {
-            let mut y = [0.0; TRACKED];
-            accumulate(&mut y, output, x);
-            for (series, value) in outputs.iter_mut().zip(y) {
-                series.push(value);
+            if active == TRACKED {
+                let mut y = [0.0; TRACKED];
+                accumulate(&mut y, output, x);
+                for (series, value) in outputs.iter_mut().zip(y) {
+                    series.push(value);
+                }
+            } else {
+                // Without the last two rows (the accelerations of the occupant points).
+                let mut y = [0.0; TRACKED - 2];
+                accumulate(&mut y, output_first, x);
+                for (series, value) in outputs[..active].iter_mut().zip(y) {
+                    series.push(value);
+                }
             }
         };
         while k < flat_from.min(n) {
@@ -123,7 +156,7 @@ impl FullDiscretization {
         }
         let (lifted, free_phi) = (self.free_outputs.as_slice(), self.free_phi.as_slice());
         while k + FREE_BLOCK <= n {
-            for (series_index, series) in outputs.iter_mut().enumerate() {
+            for (series_index, series) in outputs[..active].iter_mut().enumerate() {
                 let mut block = [0.0; FREE_BLOCK];
                 for (c, &xc) in x.iter().enumerate() {
                     let start = c * LIFTED_ROWS + series_index * FREE_BLOCK;
@@ -144,6 +177,57 @@ impl FullDiscretization {
             accumulate(&mut next, phi, &x);
             x = next;
             k += 1;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::fullcar::model::Corner;
+
+    /// A bump under each wheel, different left and right, long enough for every phase (forced,
+    /// lifted blocks, the tail).
+    fn roads(n: usize) -> [Vec<f64>; INPUTS] {
+        Corner::ALL.map(|c| {
+            (0..n)
+                .map(|k| {
+                    let start = 40 + 15 * c.index();
+                    if (start..start + 120).contains(&k) {
+                        0.05 * ((k - start) as f64 / 120.0 * std::f64::consts::PI).sin()
+                            * (1.0 + 0.1 * c.index() as f64)
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        })
+    }
+
+    #[test]
+    fn the_first_series_alone_are_those_of_the_whole_run_to_the_bit() {
+        let vehicle = crate::presets::vehicle("C").unwrap();
+        let d = FullDiscretization::new(&FullCar::new(&vehicle), 1e-3).unwrap();
+        let roads = roads(1000 + 7);
+        let roads = [&roads[0][..], &roads[1][..], &roads[2][..], &roads[3][..]];
+        let mut all: [Vec<f64>; TRACKED] = Default::default();
+        d.run_into(State::zeros(), roads, &mut all);
+        let mut first: [Vec<f64>; TRACKED] = Default::default();
+        d.run_first_into(State::zeros(), roads, TRACKED - 2, &mut first);
+        let mut whole: [Vec<f64>; TRACKED] = Default::default();
+        d.run_first_into(State::zeros(), roads, TRACKED, &mut whole);
+        assert_eq!(whole, all);
+        for (i, (a, f)) in all.iter().zip(&first).enumerate() {
+            if i < TRACKED - 2 {
+                assert_eq!(a.len(), 1007);
+                assert!(
+                    a.iter().zip(f).all(|(x, y)| x.to_bits() == y.to_bits()),
+                    "series {i}"
+                );
+            } else {
+                assert!(f.is_empty(), "series {i} is skipped");
+                assert!(a.iter().any(|&v| v != 0.0));
+            }
         }
     }
 }

@@ -154,9 +154,10 @@ pub struct FullResponse {
     /// Roll rate (deg/s).
     pub roll_rate_deg_per_s: Vec<f64>,
     /// Pitch acceleration θ̈ (rad/s²): with the roll acceleration and the vertical
-    /// acceleration it gives an occupant point's `z̈ − x·θ̈ + y·φ̈`.
+    /// acceleration it gives an occupant point's `z̈ − x·θ̈ + y·φ̈`. Empty, with the linear tyre,
+    /// for a vehicle without occupant points (nothing reads it).
     pub pitch_acceleration_rad_per_s2: Vec<f64>,
-    /// Roll acceleration φ̈ (rad/s²).
+    /// Roll acceleration φ̈ (rad/s²); empty as the pitch acceleration is.
     pub roll_acceleration_rad_per_s2: Vec<f64>,
     /// Each wheel's suspension compression, positive when compressed (m), [`Corner`] order.
     pub compression_m: [Vec<f64>; 4],
@@ -173,7 +174,7 @@ pub struct FullResponse {
 impl FullResponse {
     /// Checks that every series and peak is finite; the error names the first that is not.
     pub fn check_finite(&self) -> Result<()> {
-        use crate::finite::{ensure_finite, ensure_finite_series};
+        use crate::finite::ensure_finite;
         self.response.check_finite()?;
         ensure_finite_series("the simulated roll", &self.roll_deg)?;
         ensure_finite_series("the simulated roll rate", &self.roll_rate_deg_per_s)?;
@@ -192,6 +193,17 @@ impl FullResponse {
             )?;
         }
         ensure_finite("the full-vehicle peaks", &self.peaks)
+    }
+}
+
+/// [`crate::finite::ensure_finite_series`], its error and all, with the common case (every
+/// sample finite) found by an OR over the whole series, which vectorises, rather than a search
+/// that stops early.
+pub(crate) fn ensure_finite_series(what: &str, series: &[f64]) -> Result<()> {
+    if series.iter().fold(false, |bad, v| bad | !v.is_finite()) {
+        crate::finite::ensure_finite_series(what, series)
+    } else {
+        Ok(())
     }
 }
 
@@ -289,8 +301,19 @@ impl FullSimulator {
         ];
         match s.tyre_contact {
             TyreContact::Linear => {
-                self.discretization(&s.vehicle, dt)?
-                    .run_into(State::zeros(), roads, &mut outputs)
+                // The pitch and roll accelerations (the last two series) serve the occupant
+                // points only.
+                let series = if s.vehicle.occupants.is_empty() {
+                    TRACKED - 2
+                } else {
+                    TRACKED
+                };
+                self.discretization(&s.vehicle, dt)?.run_first_into(
+                    State::zeros(),
+                    roads,
+                    series,
+                    &mut outputs,
+                )
             }
             TyreContact::Unilateral => self.unilateral(&s.vehicle, dt)?.run_into(
                 &t_s,
@@ -312,6 +335,7 @@ impl FullSimulator {
             pitch_acceleration,
             roll_acceleration,
         ] = outputs;
+        debug_assert_eq!(Tracked::PitchAcceleration as usize, TRACKED - 2);
         debug_assert_eq!(Tracked::RollAcceleration as usize, TRACKED - 1);
         let mean = |a: &[f64], b: &[f64]| -> Vec<f64> {
             a.iter().zip(b).map(|(x, y)| 0.5 * (x + y)).collect()
@@ -343,7 +367,8 @@ impl FullSimulator {
             ..FullResponse::default()
         };
         let r = &mut response;
-        r.check_finite_series()?;
+        // The series are checked once, with the peaks, by `check_finite` below: a peak of a
+        // series that is not finite is never returned.
         let t = &r.t_s;
         let peaks = Peaks {
             vertical_acceleration: metrics::max_abs(t, &r.vertical_acceleration_mps2),
