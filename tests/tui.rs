@@ -163,7 +163,7 @@ fn help_overlay_scrolls_at_80x24() {
     h.press(KeyCode::Char('?'));
     let first = h.text();
     assert!(first.contains("Anywhere") && first.contains("scroll"));
-    for _ in 0..120 {
+    for _ in 0..200 {
         h.press(KeyCode::Down);
     }
     let last = h.text();

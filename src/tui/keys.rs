@@ -134,6 +134,16 @@ pub enum Action {
     TakeDesign,
     /// Save the bump of the inputs as a bump file in the export directory.
     SaveBump,
+    /// Switch the vehicle model: the paper's half-car or the full vehicle (roll, four wheels).
+    ToggleModel,
+    /// Full vehicle: show the next wheel's compression or load on the charts.
+    NextWheel,
+    /// Full vehicle: move the crossing 0.1 m to the left of the bump's centre line.
+    OffsetLeft,
+    /// Full vehicle: move the crossing 0.1 m to the right.
+    OffsetRight,
+    /// Full vehicle: a city bus, a fire engine and a car over the TRL PR32 bus cushion.
+    FleetOverCushion,
 }
 
 /// Where a binding applies.
@@ -353,6 +363,20 @@ pub const BINDINGS: &[Binding] = &[
         action: Action::SaveBump,
         scope: Scope::Global,
         help: "save the bump as a bump file (.toml, for --bump FILE) in the export directory; never over an existing file",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch('M')],
+        action: Action::ToggleModel,
+        scope: Scope::Global,
+        help: "vehicle model: the paper's half-car or the full vehicle (roll, four wheels, cushions)",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch('B')],
+        action: Action::FleetOverCushion,
+        scope: Scope::Global,
+        help: "full vehicle: a city bus, a fire engine and car C over the TRL PR32 bus cushion",
         hint: None,
     },
     Binding {
@@ -585,6 +609,27 @@ pub const BINDINGS: &[Binding] = &[
         scope: Scope::Simulation,
         help: "tyre loads (× static) instead of the suspension compressions, and back",
         hint: Some("tyre loads"),
+    },
+    Binding {
+        keys: &[ch('w')],
+        action: Action::NextWheel,
+        scope: Scope::Simulation,
+        help: "full vehicle: the next wheel on the compression and load charts",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch('(')],
+        action: Action::OffsetLeft,
+        scope: Scope::Simulation,
+        help: "full vehicle: cross 0.1 m further left of the bump's centre line",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch(')')],
+        action: Action::OffsetRight,
+        scope: Scope::Simulation,
+        help: "full vehicle: cross 0.1 m further right",
+        hint: None,
     },
     Binding {
         keys: &[ch(']')],

@@ -35,6 +35,9 @@ pub const THREAD_NAME: &str = "bumpsim-simulator";
 /// An analysis beyond the plain simulation, for the sweep and sensitivity views.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Analysis {
+    /// The shown vehicles on the full vehicle model (`M`): one full-vehicle scenario each, run
+    /// as `bumpsim run --model full` runs it.
+    Full(Vec<crate::model::fullcar::FullScenario>),
     /// Peaks over a range of one input, one list of cases per vehicle.
     Sweep {
         /// The swept input.
@@ -76,6 +79,8 @@ pub enum Analysis {
 /// What an analysis produced.
 #[derive(Debug, Clone, PartialEq)]
 pub enum AnalysisResult {
+    /// One full-vehicle run per scenario, in order.
+    Full(Vec<crate::model::studies::full::FullRunOutcome>),
     /// One list of points per vehicle, as requested, and where each vehicle's sweep first
     /// leaves the road and first strikes a stop.
     Sweep(Vec<Vec<SweepPoint>>, Vec<FirstCrossings>),
@@ -240,6 +245,9 @@ pub fn compute(
             Some((map, outcome)) => Some(AnalysisResult::Design(map, outcome)),
             None => return Ok(None),
         },
+        Some(Analysis::Full(scenarios)) => Some(AnalysisResult::Full(
+            full_runs(scenarios).map_err(|e| e.to_string())?,
+        )),
         Some(Analysis::Sensitivity { scenario, step }) => {
             let analysis =
                 sensitivity::analyse(simulator, scenario, *step).map_err(|e| e.to_string())?;
@@ -253,6 +261,31 @@ pub fn compute(
         responses,
         analysis,
     }))
+}
+
+/// Each full-vehicle scenario run as `bumpsim run --model full` runs it (without a low-pass),
+/// with this thread's cache of discretizations.
+fn full_runs(
+    scenarios: &[crate::model::fullcar::FullScenario],
+) -> crate::error::Result<Vec<crate::model::studies::full::FullRunOutcome>> {
+    use crate::model::fullcar::FullSimulator;
+    use crate::model::studies::full::FullRun;
+    thread_local! {
+        static FULL: std::cell::RefCell<FullSimulator> = std::cell::RefCell::new(FullSimulator::new());
+    }
+    FULL.with(|simulator| {
+        let mut simulator = simulator.borrow_mut();
+        scenarios
+            .iter()
+            .map(|full| {
+                FullRun {
+                    full: full.clone(),
+                    lowpass_hz: None,
+                }
+                .run(&mut simulator)
+            })
+            .collect()
+    })
 }
 
 /// The map (a row at a time, so that a newer request stops it between rows) and then the

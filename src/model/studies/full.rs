@@ -26,9 +26,9 @@ use crate::model::studies::sweep::{SweepVariable, Verdict};
 use crate::model::vehicle::{AxleSide, PARAMETERS};
 
 /// A full-vehicle run costs about this many half-car runs of the same scenario, for the work
-/// limits of the commands (`benches/fullcar.rs` measures it: 3.4× before and about 2.5× after
-/// the pitch and roll accelerations were dropped for vehicles without seats; the four wheels'
-/// loads and the occupant points are read on top).
+/// limits of the commands (`benches/fullcar.rs` measures 2.6–2.9× for the default scenario,
+/// simulated and assessed; seats, a cushion's short time step and the unilateral tyre cost
+/// more, so the limit counts with a margin).
 pub const FULL_WORK_FACTOR: f64 = 4.0;
 
 /// A full-vehicle scenario to run, with the low-pass cutoff (Hz) its peaks are read through.

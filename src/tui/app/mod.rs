@@ -48,6 +48,7 @@
 pub mod design;
 pub mod editor;
 pub mod form;
+pub mod fullcar;
 pub mod help;
 pub mod inputs;
 mod mouse;
@@ -285,6 +286,8 @@ pub struct App {
     pub mouse: bool,
     /// Where files are exported; `None` is the current directory.
     pub export_dir: Option<PathBuf>,
+    /// The vehicle model (half-car or full vehicle) and the full vehicle's choices.
+    pub fullcar: fullcar::FullCarState,
 }
 
 impl App {
@@ -334,6 +337,7 @@ impl App {
             state_dir: options.state_dir,
             mouse: options.mouse,
             export_dir: options.export_dir,
+            fullcar: fullcar::FullCarState::default(),
         };
         if let Some(dir) = app.state_dir.clone()
             && !options.fresh
@@ -508,6 +512,14 @@ impl App {
             Scope::Global => self.handle_global(action),
             Scope::Vehicles => self.vehicles.handle(action),
             Scope::Inputs => self.inputs.handle(action, self.vehicles.selected()),
+            Scope::Simulation
+                if matches!(
+                    action,
+                    Action::NextWheel | Action::OffsetLeft | Action::OffsetRight
+                ) =>
+            {
+                self.fullcar.handle(action)
+            }
             Scope::Simulation => self.simulation.handle(action),
             Scope::Sweep | Scope::Sensitivity if action == Action::NextPeak => {
                 self.studies.next_peak()
@@ -584,10 +596,54 @@ impl App {
             }
             Action::MarkCategories => return self.vehicles.mark_categories(),
             Action::SaveBump => return self.save_bump(),
+            Action::ToggleModel => {
+                self.fullcar.full = !self.fullcar.full;
+                if self.fullcar.full {
+                    self.vehicles.add_fleet();
+                }
+                return Effect::RECOMPUTE;
+            }
+            Action::FleetOverCushion => return self.fleet_over_cushion(),
             Action::Back => self.focus = Focus::Vehicles,
             _ => {}
         }
         Effect::NONE
+    }
+
+    /// `B`: the full vehicle, the TRL PR32 bus cushion crossed centred at 25 km/h, and a city
+    /// bus, a fire engine and car C on screen (C selected), in the simulation view.
+    fn fleet_over_cushion(&mut self) -> Effect {
+        let Ok(preset) = crate::bumps::bump_preset(fullcar::FLEET_CUSHION) else {
+            return Effect::NONE;
+        };
+        self.inputs.values.bump = preset.bump;
+        self.inputs.values.preset = Some(preset.name);
+        self.inputs.error = None;
+        self.inputs.values.speed_kmh = fullcar::FLEET_SPEED_KMH;
+        self.fullcar.full = true;
+        self.fullcar.offset_m = 0.0;
+        self.vehicles.add_fleet();
+        let [compared @ .., selected] = fullcar::FLEET_COMPARED;
+        let find = |vehicles: &Vehicles, name: &str| {
+            vehicles
+                .entries
+                .iter()
+                .position(|e| e.origin == vehicles::Origin::Builtin && e.vehicle.name == name)
+        };
+        self.vehicles.marked.iter_mut().for_each(|m| *m = false);
+        for name in compared {
+            if let Some(i) = find(&self.vehicles, name) {
+                self.vehicles.marked[i] = true;
+            }
+        }
+        if let Some(i) = find(&self.vehicles, selected) {
+            self.vehicles.selected = i;
+        }
+        self.tab = Tab::Simulation;
+        if self.focus == Focus::Map {
+            self.focus = Focus::Vehicles;
+        }
+        Effect::RECOMPUTE
     }
 
     /// Takes the design under the design map's cursor into the bump inputs and shows it in
@@ -754,7 +810,7 @@ impl App {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let analysis = match self.tab {
-            Tab::Simulation => None,
+            Tab::Simulation => self.fullcar.analysis(&scenarios, &self.inputs.values),
             Tab::Sweep => Some(self.sweep.analysis(&self.inputs.values, &scenarios)?),
             Tab::Sensitivity => self.sensitivity.analysis(&scenarios),
             Tab::Validation => Some(

@@ -148,10 +148,46 @@ impl Vehicles {
         }
     }
 
+    /// Lists the fleet presets (bus, emergency vehicles, van, pick-up) after the categories,
+    /// once: the full vehicle adds them (`M`, `B`). Selection and marks stay on their vehicles.
+    pub fn add_fleet(&mut self) {
+        let fleet = presets::fleet_vehicles();
+        if self
+            .entries
+            .iter()
+            .any(|e| e.origin == Origin::Builtin && fleet.iter().any(|f| f.name == e.vehicle.name))
+        {
+            return;
+        }
+        let at = self
+            .entries
+            .iter()
+            .take_while(|e| e.origin == Origin::Builtin)
+            .count();
+        let n = fleet.len();
+        for (k, vehicle) in fleet.into_iter().enumerate() {
+            self.entries.insert(
+                at + k,
+                VehicleEntry {
+                    vehicle,
+                    origin: Origin::Builtin,
+                },
+            );
+            self.marked.insert(at + k, false);
+        }
+        if self.selected >= at {
+            self.selected += n;
+        }
+    }
+
     /// Marks every built-in category, or unmarks them when all are marked.
     pub fn mark_categories(&mut self) -> Effect {
+        let names = presets::builtin_names();
         let categories: Vec<usize> = (0..self.entries.len())
-            .filter(|&i| self.entries[i].origin == Origin::Builtin)
+            .filter(|&i| {
+                self.entries[i].origin == Origin::Builtin
+                    && names.contains(&self.entries[i].vehicle.name.as_str())
+            })
             .collect();
         let all = categories.iter().all(|&i| self.marked[i]);
         for i in categories {

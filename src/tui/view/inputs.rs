@@ -21,8 +21,16 @@ pub fn height(inputs: &InputsPane, width: u16, short: bool) -> u16 {
     inputs.values.fields().len() as u16 + 2 + message_rows as u16
 }
 
-/// Draws the fields.
-pub fn render(frame: &mut Frame, inputs: &InputsPane, theme: &Theme, focused: bool, area: Rect) {
+/// Draws the fields; with the full vehicle, `model` (its layout across the road) takes the
+/// place of the geometry line.
+pub fn render(
+    frame: &mut Frame,
+    inputs: &InputsPane,
+    model: Option<String>,
+    theme: &Theme,
+    focused: bool,
+    area: Rect,
+) {
     // Labels of the flat-top's inputs are the longest ("plateau length").
     let label_width = inputs
         .values
@@ -98,7 +106,10 @@ pub fn render(frame: &mut Frame, inputs: &InputsPane, theme: &Theme, focused: bo
         .collect();
     match inputs.message() {
         Some(message) => lines.push(Line::styled(message, theme.error)),
-        None => lines.push(Line::styled(geometry(&inputs.values.bump), theme.dim)),
+        None => lines.push(Line::styled(
+            model.unwrap_or_else(|| geometry(&inputs.values.bump)),
+            theme.dim,
+        )),
     }
     // An error may be longer than the pane: wrap it over the remaining rows.
     let paragraph = Paragraph::new(lines)

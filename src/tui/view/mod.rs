@@ -22,6 +22,7 @@
 mod design;
 pub mod footer;
 mod form;
+mod fullcar;
 mod help;
 mod inputs;
 mod peaks;
@@ -155,12 +156,21 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
         inputs::render(
             frame,
             &app.inputs,
+            app.fullcar
+                .full
+                .then(|| app.fullcar.layout_line(&app.inputs.values)),
             theme,
             focused(Focus::Inputs),
             inputs_area,
         );
-        peaks::render(frame, &app.simulation, theme, peaks_area);
+        let full = app.fullcar.full && app.tab == Tab::Simulation;
+        if full {
+            fullcar::render_peaks(frame, app, peaks_area);
+        } else {
+            peaks::render(frame, &app.simulation, theme, peaks_area);
+        }
         match app.tab {
+            Tab::Simulation if full => fullcar::render(frame, app, right),
             Tab::Simulation => {
                 // The preset's name, while the bump on screen is still the preset's.
                 let preset = app.inputs.values.preset.as_deref().filter(|_| {

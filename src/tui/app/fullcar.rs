@@ -1,0 +1,177 @@
+//! The full vehicle in the terminal UI: the model switch (`M`), the crossing's lateral offset,
+//! the wheel the compression and load charts show, and the one-keystroke comparison of a bus,
+//! a fire engine and a car over the TRL PR32 bus cushion (`B`).
+//!
+//! With the full vehicle the simulation view asks the worker for
+//! [`Analysis::Full`]: each shown vehicle's [`FullScenario`] (the bump across the road from its
+//! preset: a cushion, a one-sided bump, else the full width), run by the same
+//! `studies::full::FullRun` as `bumpsim run --model full`.
+
+use crate::model::fullcar::{Corner, FullScenario, check_offset};
+use crate::model::road::Lateral;
+use crate::model::scenario::Scenario;
+use crate::tui::app::inputs::Inputs;
+use crate::tui::app::{Effect, Notice};
+use crate::tui::keys::Action;
+use crate::tui::worker::Analysis;
+
+/// The offset keys' step (m).
+pub const OFFSET_STEP_M: f64 = 0.1;
+
+/// The preset `B` puts under the fleet.
+pub const FLEET_CUSHION: &str = "pr32-bus-cushion";
+
+/// The speed `B` sets (km/h): a bus's crossing speed over a cushion (PR32 measured buses at
+/// about 15–25 km/h).
+pub const FLEET_SPEED_KMH: f64 = 25.0;
+
+/// The vehicles `B` compares, the last one selected.
+pub const FLEET_COMPARED: [&str; 3] = ["city-bus", "fire-engine", "C"];
+
+/// The vehicle model on screen and the full vehicle's own choices.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FullCarState {
+    /// The full vehicle instead of the paper's half-car.
+    pub full: bool,
+    /// The wheel the compression and load charts show.
+    pub wheel: Corner,
+    /// The vehicle's centre line minus the bump's, left positive (m).
+    pub offset_m: f64,
+}
+
+impl Default for FullCarState {
+    /// The half-car; front-left wheel; centred.
+    fn default() -> Self {
+        FullCarState {
+            full: false,
+            wheel: Corner::FrontLeft,
+            offset_m: 0.0,
+        }
+    }
+}
+
+impl FullCarState {
+    /// How the bump of the inputs extends across the road: its preset's layout while the bump
+    /// is still the preset's, else the full width.
+    pub fn lateral(inputs: &Inputs) -> Lateral {
+        inputs
+            .preset
+            .as_deref()
+            .and_then(|name| crate::bumps::bump_preset(name).ok())
+            .filter(|preset| preset.bump == inputs.bump)
+            .map_or(Lateral::FullWidth, |preset| preset.lateral)
+    }
+
+    /// The full-vehicle scenarios of the shown vehicles, when the full vehicle is on.
+    pub fn analysis(&self, scenarios: &[Scenario], inputs: &Inputs) -> Option<Analysis> {
+        if !self.full {
+            return None;
+        }
+        let lateral = Self::lateral(inputs);
+        Some(Analysis::Full(
+            scenarios
+                .iter()
+                .map(|scenario| FullScenario {
+                    scenario: scenario.clone(),
+                    lateral,
+                    offset_m: self.offset_m,
+                })
+                .collect(),
+        ))
+    }
+
+    /// The line the inputs pane shows with the full vehicle: `full · cushion 1.4 m · off 0 m`
+    /// (the bump across the road and the offset).
+    pub fn layout_line(&self, inputs: &Inputs) -> String {
+        if !self.full {
+            return "half-car".to_string();
+        }
+        let across = match Self::lateral(inputs) {
+            Lateral::FullWidth => "full width".to_string(),
+            Lateral::Cushion {
+                plateau_width_m, ..
+            } => format!("cushion {} m", crate::format::trim_float(plateau_width_m)),
+            Lateral::OneSided { side } => format!("{} side only", side.name()),
+        };
+        format!(
+            "full · {across} · off {} m",
+            crate::format::trim_float(self.offset_m)
+        )
+    }
+
+    /// The full vehicle's keys of the simulation view.
+    pub fn handle(&mut self, action: Action) -> Effect {
+        if !self.full {
+            return Effect::notice(Notice {
+                text: "the full vehicle's keys need the full vehicle: press M".into(),
+                is_error: true,
+            });
+        }
+        match action {
+            Action::NextWheel => {
+                let i = (self.wheel.index() + 1) % Corner::ALL.len();
+                self.wheel = Corner::ALL[i];
+                Effect::NONE
+            }
+            Action::OffsetLeft | Action::OffsetRight => {
+                let step = if action == Action::OffsetLeft {
+                    OFFSET_STEP_M
+                } else {
+                    -OFFSET_STEP_M
+                };
+                let moved = ((self.offset_m + step) * 1e6).round() / 1e6;
+                match check_offset(moved) {
+                    Ok(()) => {
+                        self.offset_m = moved;
+                        Effect::RECOMPUTE
+                    }
+                    Err(e) => Effect::notice(Notice {
+                        text: e.to_string(),
+                        is_error: true,
+                    }),
+                }
+            }
+            _ => Effect::NONE,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_cushion_presets_layout_holds_while_its_bump_is_unchanged() {
+        let mut inputs = Inputs::default();
+        assert_eq!(FullCarState::lateral(&inputs), Lateral::FullWidth);
+        let preset = crate::bumps::bump_preset(FLEET_CUSHION).unwrap();
+        inputs.bump = preset.bump.clone();
+        inputs.preset = Some(preset.name.clone());
+        assert!(matches!(
+            FullCarState::lateral(&inputs),
+            Lateral::Cushion { .. }
+        ));
+        inputs.bump = crate::model::road::Bump::PAPER_EXAMPLE;
+        assert_eq!(FullCarState::lateral(&inputs), Lateral::FullWidth);
+    }
+
+    #[test]
+    fn the_offset_steps_and_stops_at_its_limit() {
+        let mut state = FullCarState {
+            full: true,
+            ..FullCarState::default()
+        };
+        assert!(state.handle(Action::OffsetLeft).recompute);
+        assert_eq!(state.offset_m, 0.1);
+        state.offset_m = 10.0;
+        let refused = state.handle(Action::OffsetLeft);
+        assert!(
+            refused
+                .notice
+                .is_some_and(|n| n.is_error && n.text.contains("offset"))
+        );
+        assert_eq!(state.offset_m, 10.0);
+        assert!(!state.handle(Action::NextWheel).recompute);
+        assert_eq!(state.wheel, Corner::FrontRight);
+    }
+}

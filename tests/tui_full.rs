@@ -1,0 +1,155 @@
+//! The terminal UI with the full vehicle: `B` puts a city bus, a fire engine and car C over the
+//! TRL PR32 bus cushion, crossed centred; which wheels meet the cushion follows from the track
+//! widths and is shown, and every number is the library's (`bumpsim run --model full`).
+
+use std::time::Duration;
+
+use bumpsim::Simulator;
+use bumpsim::tui::app::{App, Options};
+use bumpsim::tui::view;
+use bumpsim::tui::worker::{self, Outcome};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
+
+struct Harness {
+    app: App,
+    simulator: Simulator,
+    terminal: Terminal<TestBackend>,
+}
+
+impl Harness {
+    fn new(width: u16, height: u16) -> Harness {
+        let mut h = Harness {
+            app: App::new(Options::default()),
+            simulator: Simulator::new(),
+            terminal: Terminal::new(TestBackend::new(width, height)).unwrap(),
+        };
+        let request = h.app.request();
+        h.run(request);
+        h
+    }
+
+    fn run(&mut self, request: Option<worker::Request>) {
+        if let Some(request) = request {
+            let outcome = worker::run_request(
+                &mut self.simulator,
+                worker::compute,
+                &request,
+                &mut |_, _| true,
+            )
+            .expect("nothing stops a synchronous run");
+            self.app.apply(Outcome {
+                elapsed: Duration::from_micros(250),
+                ..outcome
+            });
+        }
+    }
+
+    fn press(&mut self, c: char) {
+        let request = self.app.handle_key(KeyEvent {
+            code: KeyCode::Char(c),
+            modifiers: KeyModifiers::NONE,
+            kind: KeyEventKind::Press,
+            state: KeyEventState::NONE,
+        });
+        self.run(request);
+    }
+
+    fn text(&mut self) -> String {
+        let app = &self.app;
+        self.terminal
+            .draw(|frame| view::render(frame, app))
+            .unwrap();
+        self.terminal.backend().to_string()
+    }
+
+    /// `B`, then the fire engine unmarked: the bus and the car over the cushion.
+    fn bus_and_car(width: u16, height: u16) -> Harness {
+        let mut h = Harness::new(width, height);
+        h.press('B');
+        let fire = h
+            .app
+            .vehicles
+            .entries
+            .iter()
+            .position(|e| e.vehicle.name == "fire-engine")
+            .expect("the fleet is in the vehicle list");
+        h.app.vehicles.marked[fire] = false;
+        let request = h.app.request();
+        h.run(request);
+        h
+    }
+}
+
+/// The line of the key that names a vehicle.
+fn key_line<'a>(text: &'a str, name: &str) -> &'a str {
+    text.lines()
+        .find(|l| l.contains(&format!(" {name} ")) && l.contains("FL "))
+        .unwrap_or_else(|| panic!("no key line for {name} in\n{text}"))
+}
+
+#[test]
+fn a_bus_and_a_car_over_the_pr32_cushion_at_80x24_and_100x30() {
+    for (w, h, name) in [
+        (80, 24, "pr32_bus_and_car_80x24"),
+        (100, 30, "pr32_bus_and_car_100x30"),
+    ] {
+        let mut harness = Harness::bus_and_car(w, h);
+        let text = harness.text();
+        // The bus's 2.1 m front track straddles the 1.4 m plateau and its side ramps; its rear
+        // twin wheels (1.8 m) ride the side ramps; the car's wheels all ride the cushion.
+        let bus = key_line(&text, "city-bus");
+        assert!(bus.contains("FL –") && bus.contains("FR –"), "{bus}");
+        assert!(!bus.contains("RL –") && !bus.contains("RR –"), "{bus}");
+        let car = key_line(&text, "C");
+        assert!(!car.contains('–'), "{car}");
+        assert!(text.contains("cushion 1.4"), "{text}");
+        insta::assert_snapshot!(name, text);
+    }
+}
+
+#[test]
+fn the_screen_shows_the_librarys_numbers() {
+    use bumpsim::{FullScenario, Scenario, bumps, presets};
+    let mut h = Harness::bus_and_car(100, 30);
+    let text = h.text();
+    let preset = bumps::bump_preset("pr32-bus-cushion").unwrap();
+    let mut full = FullScenario::new(Scenario::new(
+        presets::vehicle("C").unwrap(),
+        preset.bump.clone(),
+        bumpsim::ProfileMode::Exact,
+        25.0,
+    ));
+    full.lateral = preset.lateral;
+    let response = bumpsim::FullSimulator::new().simulate(&full).unwrap();
+    let shown = format!(
+        "accel {:.2} m/s²",
+        response.response.peaks.vertical_acceleration.value
+    );
+    assert!(text.contains(&shown), "{shown} not in\n{text}");
+    let top = response.road_m[0].iter().fold(0.0f64, |m, &v| m.max(v));
+    assert!(
+        key_line(&text, "C").contains(&format!("FL {:.0} mm", top * 1e3)),
+        "{text}"
+    );
+}
+
+#[test]
+fn m_switches_the_model_and_the_wheel_and_offset_keys_follow() {
+    let mut h = Harness::new(100, 30);
+    assert!(h.text().contains("R 33.363 m") || !h.app.fullcar.full);
+    h.press('M');
+    assert!(h.app.fullcar.full);
+    let text = h.text();
+    assert!(text.contains("full · full width · off 0 m"), "{text}");
+    assert!(text.contains("FL compression (mm)"), "{text}");
+    h.press('w');
+    assert!(h.text().contains("FR compression (mm)"));
+    h.press('(');
+    assert!(h.text().contains("off 0.1 m"));
+    assert_eq!(h.app.fullcar.offset_m, 0.1);
+    h.press('M');
+    assert!(!h.app.fullcar.full);
+    assert!(!h.text().contains("FR compression"));
+}
