@@ -163,7 +163,7 @@ fn help_overlay_scrolls_at_80x24() {
     h.press(KeyCode::Char('?'));
     let first = h.text();
     assert!(first.contains("Anywhere") && first.contains("scroll"));
-    for _ in 0..120 {
+    for _ in 0..200 {
         h.press(KeyCode::Down);
     }
     let last = h.text();
@@ -1930,7 +1930,7 @@ fn help_lines_wrap_at_80_and_100_columns() {
         let mut h = Harness::new(w, hgt);
         h.press(KeyCode::Char('?'));
         let mut text = h.text();
-        for _ in 0..120 {
+        for _ in 0..200 {
             h.press(KeyCode::Down);
             text.push_str(&h.text());
         }

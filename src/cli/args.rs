@@ -456,7 +456,7 @@ pub enum SideArg {
     Right,
 }
 
-/// `--model` and the full vehicle's options (`bumpsim run`).
+/// `--model` and the full vehicle's options (`run`, `compare`, `sweep`, `sensitivity`, `check`).
 #[derive(Debug, Clone, Args)]
 pub struct LayoutArgs {
     /// Vehicle model: the paper's half-car, or the full vehicle (bounce, pitch, roll, four wheels).
@@ -941,6 +941,9 @@ pub struct SweepArgs {
     pub vehicles: Vec<String>,
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The vehicle model and, for the full vehicle, the bump's width and the crossing.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
     /// Output: a readable table, a JSON object with one row per point, or CSV.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
@@ -956,6 +959,9 @@ pub struct SensitivityArgs {
     pub vehicle: String,
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    /// The vehicle model and, for the full vehicle, the bump's width and the crossing.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
     /// Relative change of each input, as a percentage (10%) or a fraction (0.1); above 0, at most 90 %.
     #[arg(
         long,
@@ -1079,6 +1085,9 @@ pub struct CheckArgs {
     /// The bump and model options, as for `run`.
     #[command(flatten)]
     pub road: BumpArgs,
+    /// The vehicle model and, for the full vehicle, the bump's width and the crossing.
+    #[command(flatten)]
+    pub layout: LayoutArgs,
     /// What safe, comfortable and effective mean: the options `design` takes too.
     #[command(flatten)]
     pub criteria: CriteriaArgs,

@@ -49,6 +49,7 @@ pub mod design;
 pub mod editor;
 pub mod export;
 pub mod form;
+pub mod fullcar;
 pub mod help;
 pub mod inputs;
 mod mouse;
@@ -289,6 +290,8 @@ pub struct App {
     pub export_dir: Option<PathBuf>,
     /// The units speeds and lengths are shown in (the configuration's `units`).
     pub units: crate::config::Units,
+    /// The vehicle model (half-car or full vehicle) and the full vehicle's choices.
+    pub fullcar: fullcar::FullCarState,
 }
 
 impl App {
@@ -340,6 +343,7 @@ impl App {
             mouse: options.mouse,
             export_dir: options.export_dir,
             units: settings.units,
+            fullcar: fullcar::FullCarState::default(),
         };
         if let Some(dir) = app.state_dir.clone()
             && !options.fresh
@@ -514,6 +518,14 @@ impl App {
             Scope::Global => self.handle_global(action),
             Scope::Vehicles => self.vehicles.handle(action),
             Scope::Inputs => self.inputs.handle(action, self.vehicles.selected()),
+            Scope::Simulation
+                if matches!(
+                    action,
+                    Action::NextWheel | Action::OffsetLeft | Action::OffsetRight
+                ) =>
+            {
+                self.fullcar.handle(action)
+            }
             Scope::Simulation => self.simulation.handle(action),
             Scope::Sweep | Scope::Sensitivity if action == Action::NextPeak => {
                 self.studies.next_peak()
@@ -594,10 +606,54 @@ impl App {
                 return suspension::toggle(&mut self.inputs, self.vehicles.selected());
             }
             Action::Export => return self.export_view(),
+            Action::ToggleModel => {
+                self.fullcar.full = !self.fullcar.full;
+                if self.fullcar.full {
+                    self.vehicles.add_fleet();
+                }
+                return Effect::RECOMPUTE;
+            }
+            Action::FleetOverCushion => return self.fleet_over_cushion(),
             Action::Back => self.focus = Focus::Vehicles,
             _ => {}
         }
         Effect::NONE
+    }
+
+    /// `B`: the full vehicle, the TRL PR32 bus cushion crossed centred at 25 km/h, and a city
+    /// bus, a fire engine and car C on screen (C selected), in the simulation view.
+    fn fleet_over_cushion(&mut self) -> Effect {
+        let Ok(preset) = crate::bumps::bump_preset(fullcar::FLEET_CUSHION) else {
+            return Effect::NONE;
+        };
+        self.inputs.values.bump = preset.bump;
+        self.inputs.values.preset = Some(preset.name);
+        self.inputs.error = None;
+        self.inputs.values.speed_kmh = fullcar::FLEET_SPEED_KMH;
+        self.fullcar.full = true;
+        self.fullcar.offset_m = 0.0;
+        self.vehicles.add_fleet();
+        let [compared @ .., selected] = fullcar::FLEET_COMPARED;
+        let find = |vehicles: &Vehicles, name: &str| {
+            vehicles
+                .entries
+                .iter()
+                .position(|e| e.origin == vehicles::Origin::Builtin && e.vehicle.name == name)
+        };
+        self.vehicles.marked.iter_mut().for_each(|m| *m = false);
+        for name in compared {
+            if let Some(i) = find(&self.vehicles, name) {
+                self.vehicles.marked[i] = true;
+            }
+        }
+        if let Some(i) = find(&self.vehicles, selected) {
+            self.vehicles.selected = i;
+        }
+        self.tab = Tab::Simulation;
+        if self.focus == Focus::Map {
+            self.focus = Focus::Vehicles;
+        }
+        Effect::RECOMPUTE
     }
 
     /// Takes the design under the design map's cursor into the bump inputs and shows it in
@@ -764,7 +820,7 @@ impl App {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let analysis = match self.tab {
-            Tab::Simulation => None,
+            Tab::Simulation => self.fullcar.analysis(&scenarios, &self.inputs.values),
             Tab::Sweep => Some(self.sweep.analysis(&self.inputs.values, &scenarios)?),
             Tab::Sensitivity => self.sensitivity.analysis(&scenarios),
             Tab::Validation => Some(
