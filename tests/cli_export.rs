@@ -389,3 +389,98 @@ fn a_vehicle_file_takes_lengths_with_units() {
         "{message}"
     );
 }
+
+/// `--plot` and `compare --csv FILE` with `--model full`: the full vehicle's figure (roll and
+/// each wheel's compression, which wheels touch the cushion in the caption) and the same CSV as
+/// `--format csv` prints; neither is silently dropped.
+#[test]
+fn the_full_vehicle_writes_its_figure_and_its_time_series() {
+    let (_dir, path, _) = plotted(&[
+        "compare",
+        "--model",
+        "full",
+        "--bump",
+        "pr32-bus-cushion",
+        "--vehicles",
+        "city-bus,C",
+        "--speed",
+        "25",
+    ]);
+    let texts = svg_texts(&path);
+    for wanted in [
+        "Roll angle",
+        "front-left suspension compression",
+        "rear-right suspension compression",
+        "road (mm)",
+        "time (s)",
+    ] {
+        assert!(texts.iter().any(|t| t == wanted), "{wanted} in {texts:?}");
+    }
+    let caption = |name: &str| {
+        texts
+            .iter()
+            .find(|t| t.starts_with(&format!("{name}:")))
+            .unwrap_or_else(|| panic!("{name}'s verdict in {texts:?}"))
+            .clone()
+    };
+    assert!(
+        caption("city-bus").contains("comfort"),
+        "{}",
+        caption("city-bus")
+    );
+    assert!(caption("C").contains("comfort"), "{}", caption("C"));
+
+    let (_run_dir, run_path, _) = plotted(&[
+        "run",
+        "--model",
+        "full",
+        "--bump",
+        "pr32-bus-cushion",
+        "--vehicle",
+        "city-bus",
+        "--speed",
+        "25",
+    ]);
+    assert!(svg_texts(&run_path).iter().any(|t| t == "Roll angle"));
+
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("series.csv");
+    let args = [
+        "compare",
+        "--model",
+        "full",
+        "--bump",
+        "pr32-bus-cushion",
+        "--vehicles",
+        "city-bus,C",
+        "--speed",
+        "25",
+    ];
+    let mut with_file: Vec<&str> = args.to_vec();
+    with_file.extend(["--csv", csv.to_str().unwrap()]);
+    stdout_of(&with_file);
+    // The bus's columns are the bus's own run, sample by sample.
+    let both = std::fs::read_to_string(&csv).unwrap();
+    let header: Vec<&str> = both.lines().next().unwrap().split(',').collect();
+    assert!(header.contains(&"city-bus.roll_deg") && header.contains(&"C.tyre_load_n_rr"));
+    let alone = stdout_of(&[
+        "run",
+        "--model",
+        "full",
+        "--bump",
+        "pr32-bus-cushion",
+        "--vehicle",
+        "city-bus",
+        "--speed",
+        "25",
+        "--format",
+        "csv",
+    ]);
+    let per_vehicle = header.len() / 2;
+    for (mine, own) in both.lines().zip(alone.lines()).skip(1) {
+        let cells: Vec<&str> = mine.split(',').collect();
+        let expected: Vec<&str> = own.split(',').collect();
+        assert_eq!(cells[0], expected[0]);
+        assert_eq!(&cells[1..=per_vehicle], &expected[1..], "{mine}");
+    }
+}

@@ -204,3 +204,47 @@ fn a_preset_with_the_unilateral_tyre_and_a_typed_range_export_commands_that_comp
     assert_eq!(csv.lines().count(), 1 + 9);
     assert_eq!(d.run_command(&stem, &["--format", "csv"]), csv);
 }
+
+/// With the full vehicle (`B`: a bus, a fire engine and car C over the PR32 cushion), `o`
+/// exports the full vehicle on screen, not the half-car behind it: `compare --model full` over
+/// the cushion preset, whose CSV is the one written; an offset crossing carries `--offset`.
+#[test]
+fn the_full_vehicle_on_screen_exports_as_the_full_vehicle() {
+    let mut d = Driven::new();
+    d.press('B');
+    let stem = d.export();
+    let line = d.read(&format!("{stem}.txt"));
+    for fragment in [
+        "compare --model full",
+        "--bump pr32-bus-cushion",
+        "city-bus",
+        "fire-engine",
+    ] {
+        assert!(line.contains(fragment), "{fragment} in {line}");
+    }
+    let csv = d.read(&format!("{stem}.csv"));
+    assert!(csv.starts_with("t_s,"), "{}", &csv[..80.min(csv.len())]);
+    assert!(csv.lines().next().unwrap().contains("city-bus.roll_deg"));
+    let out = d.dir.path().join("cli.csv");
+    d.run_command(&stem, &["--csv", &out.display().to_string()]);
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), csv);
+    let svg = d.read(&format!("{stem}.svg"));
+    let document = roxmltree::Document::parse(&svg).expect("well-formed SVG");
+    assert!(
+        document
+            .descendants()
+            .any(|n| n.has_tag_name("text") && n.text().map(str::trim) == Some("Roll angle"))
+    );
+    // Off-centre: the crossing's offset is on the command line and computes the same numbers.
+    d.press(')');
+    d.press(')');
+    let stem = d.export();
+    let line = d.read(&format!("{stem}.txt"));
+    assert!(line.contains("--offset -0.2"), "{line}");
+    let out = d.dir.path().join("cli-offset.csv");
+    d.run_command(&stem, &["--csv", &out.display().to_string()]);
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap(),
+        d.read(&format!("{stem}.csv"))
+    );
+}

@@ -149,6 +149,12 @@ fn compare_full(args: &CompareArgs, context: &Context) -> Result<Output> {
             .collect::<Vec<Result<_>>>()
     };
     let runs = runs.into_iter().collect::<Result<Vec<_>>>()?;
+    args.export.write(|| {
+        figures::full_figure(&runs.iter().map(|(f, r, a)| (f, r, a)).collect::<Vec<_>>())
+    })?;
+    if let Some(path) = &args.csv {
+        save_replacing(path, &report::full::compare_series(&runs)?)?;
+    }
     Ok(Output::Text(match args.format {
         Format::Table => report::full::compare_table(&runs) + &report::lowpass_note(lowpass_hz),
         Format::Json => report::json::to_text(
@@ -178,6 +184,8 @@ fn run_full(args: &RunArgs, context: &Context) -> Result<Output> {
         response,
         assessment,
     } = FullRun { full, lowpass_hz }.run(&mut FullSimulator::new())?;
+    args.export
+        .write(|| figures::full_figure(&[(&full, &response, &assessment)]))?;
     Ok(Output::Text(match args.format {
         Format::Table => {
             report::full::table(&full, &response, &assessment) + &report::lowpass_note(lowpass_hz)

@@ -1,6 +1,7 @@
 //! The figure of each command, built from the results its table prints.
 
 use crate::model::assess::Assessment;
+use crate::model::fullcar::{Corner, FullAssessment, FullResponse, FullScenario};
 use crate::model::halfcar::Signal;
 use crate::model::response::Response;
 use crate::model::safety::Safety;
@@ -608,4 +609,118 @@ fn from_kmh(v: Option<f64>) -> String {
     v.map_or("never".to_string(), |v| {
         format!("from {} km/h", trim_float(v))
     })
+}
+
+/// `bumpsim run --model full` and `compare --model full`: each vehicle's vertical acceleration,
+/// pitch and roll, then each wheel's compression with the road under that wheel of the first
+/// vehicle; the caption says which wheels of each vehicle leave the road or strike a stop, and
+/// its comfort band.
+pub fn full_figure(runs: &[(&FullScenario, &FullResponse, &FullAssessment)]) -> Figure {
+    let Some(&(first, r0, _)) = runs.first() else {
+        return Figure::default();
+    };
+    let curve = |t: &[f64], values: &[f64], scale: f64| -> Vec<(f64, f64)> {
+        t.iter()
+            .zip(values)
+            .map(|(&t, &v)| (t, v * scale))
+            .collect()
+    };
+    let peak_of = |values: &[f64]| values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let body = |title: &str,
+                y_label: &str,
+                scale: f64,
+                unit: &str,
+                pick: &dyn Fn(&FullResponse) -> &[f64]| {
+        Panel {
+            title: title.to_string(),
+            y_label: y_label.to_string(),
+            series: runs
+                .iter()
+                .map(|&(f, r, _)| {
+                    let values = pick(r);
+                    Series::line(
+                        format!(
+                            "{} (peak {} {unit})",
+                            f.scenario.vehicle.name,
+                            trim_float(round_to(peak_of(values) * scale, 4))
+                        ),
+                        curve(&r.response.t_s, values, scale),
+                    )
+                })
+                .collect(),
+            secondary: Vec::new(),
+            secondary_label: String::new(),
+            marks: Vec::new(),
+            levels: Vec::new(),
+        }
+    };
+    let mut panels = vec![
+        body(
+            "Vertical acceleration at the centre of gravity",
+            "m/s²",
+            1.0,
+            "m/s²",
+            &|r| &r.response.vertical_acceleration_mps2,
+        ),
+        body("Pitch angle", "deg", 1.0, "deg", &|r| &r.response.pitch_deg),
+        body("Roll angle", "deg", 1.0, "deg", &|r| &r.roll_deg),
+    ];
+    let name = &first.scenario.vehicle.name;
+    for corner in Corner::ALL {
+        let i = corner.index();
+        let mut panel = body(
+            &format!("{} suspension compression", corner.name()),
+            "mm",
+            1e3,
+            "mm",
+            &|r| &r.compression_m[i],
+        );
+        panel.secondary = vec![Series::line(
+            format!("road under {name}'s {} wheel", corner.name()),
+            curve(&r0.response.t_s, &r0.road_m[i], 1e3),
+        )];
+        panel.secondary_label = "road (mm)".to_string();
+        panels.push(panel);
+    }
+    let s = &first.scenario;
+    Figure {
+        title: format!(
+            "{} ({}) at {} km/h, full vehicle",
+            describe_bump(&s.bump, s.profile),
+            crate::report::full::describe_layout(first),
+            trim_float(s.speed_kmh())
+        ),
+        x_label: "time (s)".to_string(),
+        panels,
+        caption: runs
+            .iter()
+            .map(|&(f, _, a)| {
+                let wheels = |test: &dyn Fn(&crate::model::safety::WheelSafety) -> bool| {
+                    Corner::ALL
+                        .iter()
+                        .filter(|c| test(a.safety.wheel(**c)))
+                        .map(|c| c.short().to_uppercase())
+                        .collect::<Vec<_>>()
+                };
+                let lifted = wheels(&|w| w.airborne_s > 0.0);
+                let struck = wheels(&|w| w.bump_stop.hit() || w.rebound_stop.hit());
+                let mut what = Vec::new();
+                if !lifted.is_empty() {
+                    what.push(format!("{} off the road", lifted.join(", ")));
+                }
+                if !struck.is_empty() {
+                    what.push(format!("stop struck at {}", struck.join(", ")));
+                }
+                if what.is_empty() {
+                    what.push("every wheel on the road and within its travel".to_string());
+                }
+                format!(
+                    "{}: {}; comfort {}",
+                    f.scenario.vehicle.name,
+                    what.join("; "),
+                    a.comfort.band
+                )
+            })
+            .collect(),
+    }
 }

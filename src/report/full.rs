@@ -286,30 +286,106 @@ pub fn series(response: &FullResponse, assessment: &FullAssessment) -> String {
     out.push_str(&series_header());
     out.push('\n');
     for k in 0..r.len() {
-        let _ = write!(
-            out,
-            "{},{},{},{},{},{},{},{},{}",
-            r.t_s[k],
-            r.vertical_acceleration_mps2[k],
-            r.pitch_deg[k],
-            r.front_compression_m[k],
-            r.rear_compression_m[k],
-            r.road_front_m[k],
-            r.road_rear_m[k],
-            response.roll_deg[k],
-            response.roll_rate_deg_per_s[k],
-        );
-        for series in response
-            .compression_m
-            .iter()
-            .chain(&response.road_m)
-            .chain(&assessment.tyre_load_n)
-        {
-            let _ = write!(out, ",{}", series[k]);
-        }
+        let _ = write!(out, "{}", r.t_s[k]);
+        series_cells(&mut out, response, assessment, k);
         out.push('\n');
     }
     out
+}
+
+/// One sample of a full-vehicle run: the cells after `t_s` of [`series_header`], each after a
+/// comma.
+fn series_cells(out: &mut String, response: &FullResponse, assessment: &FullAssessment, k: usize) {
+    let r = &response.response;
+    let _ = write!(
+        out,
+        ",{},{},{},{},{},{},{},{}",
+        r.vertical_acceleration_mps2[k],
+        r.pitch_deg[k],
+        r.front_compression_m[k],
+        r.rear_compression_m[k],
+        r.road_front_m[k],
+        r.road_rear_m[k],
+        response.roll_deg[k],
+        response.roll_rate_deg_per_s[k],
+    );
+    for series in response
+        .compression_m
+        .iter()
+        .chain(&response.road_m)
+        .chain(&assessment.tyre_load_n)
+    {
+        let _ = write!(out, ",{}", series[k]);
+    }
+}
+
+/// The time series of several full-vehicle runs side by side (`compare --model full --csv
+/// FILE`): `t_s`, then for each vehicle, in order, the columns of [`series_header`] after
+/// `t_s`, named `VEHICLE.column` (`C`, `C#2` for two of one name). The runs must share their
+/// time step; a shorter run leaves its cells empty after its last sample.
+pub fn compare_series(
+    runs: &[(FullScenario, FullResponse, FullAssessment)],
+) -> crate::error::Result<String> {
+    let Some((f0, first, _)) = runs.first() else {
+        return Ok(String::new());
+    };
+    let step = first.response.time_step_s;
+    if let Some((f, r, _)) = runs.iter().find(|(_, r, _)| r.response.time_step_s != step) {
+        return Err(crate::error::Error::input(
+            "csv",
+            format!(
+                "{} runs at a time step of {} ms and {} at {} ms, so their samples do not line up; give one with --time-step",
+                f0.scenario.vehicle.name,
+                crate::error::num(step * 1e3),
+                f.scenario.vehicle.name,
+                crate::error::num(r.response.time_step_s * 1e3)
+            ),
+        ));
+    }
+    let mut names: Vec<String> = Vec::new();
+    for (f, _, _) in runs {
+        let base = f.scenario.vehicle.name.clone();
+        let (mut name, mut n) = (base.clone(), 1);
+        while names.contains(&name) {
+            n += 1;
+            name = format!("{base}#{n}");
+        }
+        names.push(name);
+    }
+    let header = series_header();
+    let columns: Vec<&str> = header.split(',').skip(1).collect();
+    let longest = runs
+        .iter()
+        .map(|(_, r, _)| r.response.len())
+        .max()
+        .unwrap_or(0);
+    let t_s = &runs
+        .iter()
+        .find(|(_, r, _)| r.response.len() == longest)
+        .map_or(first, |(_, r, _)| r)
+        .response
+        .t_s;
+    let mut out = String::with_capacity(longest * runs.len() * 256);
+    out.push_str("t_s");
+    for name in &names {
+        for column in &columns {
+            out.push(',');
+            out.push_str(&crate::report::csv::csv_text(&format!("{name}.{column}")));
+        }
+    }
+    out.push('\n');
+    for (k, t) in t_s.iter().enumerate().take(longest) {
+        let _ = write!(out, "{t}");
+        for (_, r, a) in runs {
+            if k >= r.response.len() {
+                out.push_str(&",".repeat(columns.len()));
+            } else {
+                series_cells(&mut out, r, a, k);
+            }
+        }
+        out.push('\n');
+    }
+    Ok(out)
 }
 
 /// What a wheel met, for a compare row: its highest road in mm, `–` when it missed the bump.

@@ -212,6 +212,7 @@ impl App {
             ));
         }
         match self.tab {
+            Tab::Simulation if self.fullcar.full => self.full_simulation_export(),
             Tab::Simulation => self.simulation_export(),
             Tab::Sweep => self.sweep_export(),
             Tab::Sensitivity => self.sensitivity_export(),
@@ -260,30 +261,7 @@ impl App {
             }
             (None, bump) => bump_shape_args(bump, &mut text),
         }
-        if let ProfileMode::Paper { points_per_half } = scenario.profile {
-            text("--profile".into());
-            text("paper".into());
-            text("--points".into());
-            text(points_per_half.to_string());
-        }
-        if let Some(step) = scenario.time_step_s {
-            text("--time-step".into());
-            text(number(step));
-        }
-        if scenario.enveloping {
-            text("--enveloping".into());
-        }
-        if scenario.tyre_contact == TyreContact::Unilateral {
-            text("--tyre-contact".into());
-            text("unilateral".into());
-        }
-        if scenario.suspension != scenario.vehicle.preferred_suspension() {
-            text("--suspension".into());
-            text(match scenario.suspension {
-                SuspensionModel::Linear => "linear".into(),
-                SuspensionModel::Nonlinear => "nonlinear".into(),
-            });
-        }
+        args.extend(model_args(scenario));
         args
     }
 
@@ -357,6 +335,86 @@ impl App {
             name_part(&names.join("+")),
             name_part(&crate::format::trim_float(selected.speed_kmh())),
             if sim.show_loads { "-loads" } else { "" }
+        );
+        Ok(Export {
+            stem,
+            svg: crate::plot::render_svg(&figure)?,
+            csv,
+            args,
+            vehicle_file,
+        })
+    }
+
+    /// The simulation view with the full vehicle: `bumpsim run --model full` for one vehicle,
+    /// `compare --model full` for several, with the bump's layout (a preset's cushion by the
+    /// preset's name) and the crossing's offset; the full vehicle's figure and CSV.
+    fn full_simulation_export(&self) -> Result<Export, Error> {
+        let Some((Analysis::Full(_), AnalysisResult::Full(runs))) = &self.studies.shown else {
+            return Err(nothing_yet());
+        };
+        let Some(selected) = runs.last() else {
+            return Err(nothing_yet());
+        };
+        let scenario = &selected.full.scenario;
+        let mut vehicle_file = None;
+        let single = runs.len() == 1;
+        let mut args: Vec<Arg> = vec![if single { "run" } else { "compare" }.into()];
+        args.extend(["--model".into(), "full".into()]);
+        let mut names = Vec::new();
+        for run in runs {
+            names.push(self.vehicle_arg(&run.full.scenario.vehicle, &mut vehicle_file));
+        }
+        if single {
+            args.push("--vehicle".into());
+            args.extend(names);
+        } else {
+            args.push("--vehicles".into());
+            args.push(join_vehicles(names)?);
+        }
+        // The layout across the road is the preset's while the bump is the preset's (see
+        // `FullCarState::lateral`): the preset by name carries it; any other bump is full-width.
+        let preset = self
+            .inputs
+            .values
+            .preset
+            .as_deref()
+            .and_then(|name| crate::bumps::resolve_bump(name).ok())
+            .filter(|p| p.bump == scenario.bump);
+        let mut bump = Vec::new();
+        match preset {
+            Some(p) => bump.extend(["--bump".to_string(), p.name.clone()]),
+            None => bump_shape_args(&scenario.bump, &mut |a| bump.push(a)),
+        }
+        bump.extend(model_args(scenario));
+        args.extend(bump);
+        if selected.full.offset_m != 0.0 {
+            args.push("--offset".into());
+            args.push(number(selected.full.offset_m));
+        }
+        args.push("--speed".into());
+        args.push(speed_text(scenario.speed_mps, self.units));
+        let refs: Vec<_> = runs
+            .iter()
+            .map(|o| (&o.full, &o.response, &o.assessment))
+            .collect();
+        let figure = figures::full_figure(&refs);
+        let csv = if single {
+            crate::report::full::series(&selected.response, &selected.assessment)
+        } else {
+            let owned: Vec<_> = runs
+                .iter()
+                .map(|o| (o.full.clone(), o.response.clone(), o.assessment.clone()))
+                .collect();
+            crate::report::full::compare_series(&owned)?
+        };
+        let vehicle_names: Vec<String> = runs
+            .iter()
+            .map(|o| o.full.scenario.vehicle.name.clone())
+            .collect();
+        let stem = format!(
+            "bumpsim-full-{}-{}kmh",
+            name_part(&vehicle_names.join("+")),
+            name_part(&crate::format::trim_float(scenario.speed_kmh()))
         );
         Ok(Export {
             stem,
@@ -695,6 +753,38 @@ fn crossings(vehicle: &str, points: &[SweepPoint]) -> Vec<Crossing> {
 }
 
 /// The shape and each dimension of a bump, as the command line takes them.
+/// The model options of a scenario that are not the defaults: the profile mode, the time step,
+/// enveloping, the tyre model and the suspension.
+fn model_args(scenario: &Scenario) -> Vec<Arg> {
+    let mut args = Vec::new();
+    let mut text = |s: String| args.push(s);
+    if let ProfileMode::Paper { points_per_half } = scenario.profile {
+        text("--profile".into());
+        text("paper".into());
+        text("--points".into());
+        text(points_per_half.to_string());
+    }
+    if let Some(step) = scenario.time_step_s {
+        text("--time-step".into());
+        text(number(step));
+    }
+    if scenario.enveloping {
+        text("--enveloping".into());
+    }
+    if scenario.tyre_contact == TyreContact::Unilateral {
+        text("--tyre-contact".into());
+        text("unilateral".into());
+    }
+    if scenario.suspension != scenario.vehicle.preferred_suspension() {
+        text("--suspension".into());
+        text(match scenario.suspension {
+            SuspensionModel::Linear => "linear".into(),
+            SuspensionModel::Nonlinear => "nonlinear".into(),
+        });
+    }
+    args
+}
+
 fn bump_shape_args(bump: &Bump, text: &mut impl FnMut(String)) {
     let shape = bump.shape();
     if !matches!(bump, Bump::Profile(_)) {
