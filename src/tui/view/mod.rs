@@ -71,6 +71,9 @@ pub struct Areas {
     /// while it is shown; an absent chart (before the first response, or the lower two when
     /// a comparison table takes their place) is all zeros.
     pub charts: [simulation::ChartArea; 4],
+    /// With the full vehicle switched on, over a view that runs the half-car (sweep,
+    /// sensitivity, validation, design): the line that says so; empty otherwise.
+    pub half_car_note: Rect,
 }
 
 impl Areas {
@@ -100,6 +103,14 @@ impl Areas {
             Constraint::Min(0),
         ])
         .areas(left);
+        // The study views run the half-car: with the full vehicle on, their first line says so.
+        let (half_car_note, right) = if app.fullcar.full && app.tab != Tab::Simulation {
+            let [note, rest] =
+                Layout::vertical([Constraint::Length(1), Constraint::Min(0)]).areas(right);
+            (note, rest)
+        } else {
+            (Rect::default(), right)
+        };
         let mut charts = [simulation::ChartArea::default(); 4];
         if app.tab == Tab::Simulation {
             let drawn = simulation::chart_areas(&app.simulation, &app.vehicles, &app.theme, right);
@@ -115,6 +126,7 @@ impl Areas {
             status,
             keys,
             charts,
+            half_car_note,
         })
     }
 
@@ -151,6 +163,7 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
         right,
         status,
         keys,
+        half_car_note,
         ..
     } = *areas;
     {
@@ -222,6 +235,15 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
                 focused(Focus::Map),
                 right,
             ),
+        }
+        if !half_car_note.is_empty() {
+            frame.render_widget(
+                Paragraph::new(Line::styled(
+                    half_car_note_text(usize::from(half_car_note.width)),
+                    theme.error,
+                )),
+                half_car_note,
+            );
         }
         let line = status_line(app);
         footer::render_status(frame, &line, theme, status);
@@ -388,6 +410,21 @@ pub fn scenario_title(
             cut.push('…');
             cut
         })
+}
+
+/// The note over a study view that runs the half-car while the full vehicle is on, the longest
+/// wording that fits `width` columns.
+fn half_car_note_text(width: usize) -> &'static str {
+    const WORDINGS: [&str; 4] = [
+        "half-car in this view, the bump across the full width (the full vehicle's: bumpsim sweep|sensitivity|check --model full)",
+        "half-car here, the bump across the full width; full vehicle: bumpsim … --model full",
+        "half-car here (full vehicle: bumpsim … --model full)",
+        "half-car here",
+    ];
+    WORDINGS
+        .into_iter()
+        .find(|w| w.chars().count() <= width)
+        .unwrap_or("")
 }
 
 /// A length along the road in the units shown (m, or ft to the hundredth).
