@@ -362,3 +362,79 @@ fn tables_that_reproduce_the_linear_elements_give_the_linear_model() {
         assert!(d <= 1e-9, "{d:e}");
     }
 }
+
+/// The flat road after the bump is stepped in blocks of samples; a region change inside a
+/// block (here the front rebound stop, touched only after both wheels have left the bump, with
+/// the damper's reversals around it) must still be located, and the run must agree with the
+/// fine-step RK4 as everywhere else.
+#[test]
+fn a_stop_touched_on_the_flat_road_after_the_bump_is_located() {
+    let mut s = scenario("D", 0.9, 0.1, 30.0);
+    s.vehicle.suspension = Some(nonlinear_section());
+    s.suspension = SuspensionModel::Nonlinear;
+    let free = simulate(&s).unwrap();
+    let flat_from = free
+        .road_front_m
+        .iter()
+        .zip(&free.road_rear_m)
+        .rposition(|(&f, &r)| f != 0.0 || r != 0.0)
+        .unwrap()
+        + 1;
+    let t_flat = free.t_s[flat_from];
+    // The largest extension before and after the road is flat, with the stop as it is.
+    let extension = |r: &bumpsim::Response, range: std::ops::Range<usize>| {
+        r.front_compression_m[range]
+            .iter()
+            .map(|c| -c)
+            .fold(f64::MIN, f64::max)
+    };
+    let n = free.t_s.len();
+    // The clearance just below the largest extension on the flat road: touched there. A
+    // clearance that low is touched on the bump too, which changes the motion after it, so the
+    // clearance is lowered until the run touches on the flat road.
+    let mut r = free;
+    let mut travel = f64::INFINITY;
+    for _ in 0..8 {
+        let touched_late = r
+            .forces
+            .as_ref()
+            .unwrap()
+            .front
+            .rebound_stop
+            .contacts
+            .iter()
+            .any(|c| c.start_s > t_flat);
+        if touched_late {
+            break;
+        }
+        let tail = extension(&r, flat_from..n);
+        assert!(tail > 0.005, "the body rebounds after the bump ({tail} m)");
+        travel = tail - 0.002;
+        s.vehicle.front.rebound_travel_m = travel;
+        r = simulate(&s).unwrap();
+    }
+    let forces = r.forces.as_ref().unwrap();
+    let contacts = &forces.front.rebound_stop.contacts;
+    assert!(
+        contacts.iter().any(|c| c.start_s > t_flat),
+        "the front rebound stop (clearance {travel} m) is touched after {t_flat} s: {contacts:?}"
+    );
+    assert!(forces.front.rebound_stop.peak_force.value > 0.0);
+    let reference = reference_run(&s, &r, 64);
+    for (mine, theirs, what) in [
+        (&r.front_compression_m, &reference[0], "front compression"),
+        (&r.rear_compression_m, &reference[1], "rear compression"),
+        (&r.bounce_m, &reference[2], "bounce"),
+    ] {
+        let peak = theirs.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        let d = max_difference(mine, theirs) / peak;
+        eprintln!("tail stop {what}: {d:e}, contacts {contacts:?}");
+        assert!(d <= 1e-6, "{what}: {d:e} of the peak");
+    }
+    // The stop holds the rebound back: less than a millimetre past the clearance.
+    let over = extension(&r, flat_from..n) - travel;
+    assert!(
+        over < 1e-3,
+        "the stop holds the rebound back ({over} m past)"
+    );
+}

@@ -56,14 +56,14 @@
 //! is the linear model's exact step in every interval, equal to it to about 10⁻¹³ (a test asks
 //! for 10⁻⁹).
 
-use std::cell::RefCell;
+use std::cell::{OnceCell, RefCell};
 use std::collections::HashMap;
 use std::rc::Rc;
 
 use nalgebra::SMatrix;
 
 use crate::model::contact::{ContactChange, ContactEvent, TyreContact, Wheel};
-use crate::model::discretization::{FohStep, accumulate};
+use crate::model::discretization::{FREE_BLOCK, FohStep, accumulate};
 use crate::model::forces::{AxleForces, Span, SuspensionForces};
 use crate::model::halfcar::{StateMatrix, TRACKED};
 use crate::model::metrics::Peak;
@@ -603,10 +603,19 @@ impl Nonlinear {
             .rposition(|(&f, &r)| f != 0.0 || r != 0.0)
             .map_or(0, |i| i + 1);
         let mut exact = ExactSteps::default();
-        for k in start..n {
+        let mut k = start;
+        while k < n {
             self.push_sample(&run, outputs, record, t_s[k]);
             if k + 1 == n {
                 break;
+            }
+            if k >= flat_from {
+                let advanced =
+                    self.free_block(&mut run, &mut exact, dt, &t_s[k..], outputs, record);
+                if advanced > 0 {
+                    k += advanced;
+                    continue;
+                }
             }
             let (u0, u1) = if k >= flat_from {
                 ([0.0; 2], [0.0; 2])
@@ -617,9 +626,11 @@ impl Nonlinear {
                 )
             };
             if self.exact_interval(&mut run, &mut exact, dt, t_s[k], t_s[k + 1], u0, u1) {
+                k += 1;
                 continue;
             }
             self.interval(&mut run, t_s[k], t_s[k + 1], u0, u1, events, record)?;
+            k += 1;
         }
         let end = t_s.last().copied().unwrap_or(0.0);
         for &(axle, which, span) in &run.touched {
@@ -678,15 +689,16 @@ impl Nonlinear {
         record: &mut SuspensionForces,
         t: f64,
     ) {
-        self.push_state(&run.x, &run.k1, &run.forces, outputs, record, t);
+        self.push_state(&run.x, run.k1[4], &run.forces, outputs, record, t);
     }
 
-    /// Appends one sample: the tracked signals of state `x` (with its derivative `d`) and the
-    /// forces.
+    /// Appends one sample: the tracked signals of state `x` (with the body's acceleration) and
+    /// the forces.
+    #[inline]
     fn push_state(
         &self,
-        x: &Vector,
-        d: &Vector,
+        x: &[f64],
+        body_acceleration: f64,
         forces: &[AxleState; 2],
         outputs: &mut [Vec<f64>; TRACKED],
         record: &mut SuspensionForces,
@@ -694,7 +706,7 @@ impl Nonlinear {
     ) {
         let lf = -self.axles[0].arm_m;
         let lr = self.axles[1].arm_m;
-        outputs[0].push(d[4]);
+        outputs[0].push(body_acceleration);
         outputs[1].push(x[1].to_degrees());
         outputs[2].push(x[2] - x[0] + lf * x[1]);
         outputs[3].push(x[3] - x[0] - lr * x[1]);
@@ -1106,7 +1118,114 @@ type RegionStep = FohStep<REGION_INPUTS>;
 
 /// A region's step as the cache holds it: `None` when the region's exponential cannot be
 /// taken (the run then integrates that region with the Dormand–Prince pair).
-type CachedStep = Option<Rc<RegionStep>>;
+type CachedStep = Option<Rc<CachedRegion>>;
+
+/// A region's exact step, and (taken the first time the flat road after the bump meets the
+/// region) its lifted free motion: the states and accelerations of [`FREE_BLOCK`] samples,
+/// `[C; C·Φ̃; …] · [x; 1]`, column-major over the [`FREE_COLUMNS`] columns, sample by sample
+/// ([`FREE_SIGNALS`] rows each). `None` inside when a power of the step is not finite.
+struct CachedRegion {
+    foh: RegionStep,
+    free: OnceCell<Option<Box<[f64]>>>,
+}
+
+/// Signals of one free sample: the mechanical states and the accelerations `ẋ[4..8]`.
+const FREE_SIGNALS: usize = N + 4;
+/// Rows of the lifted free motion.
+const FREE_ROWS: usize = FREE_SIGNALS * FREE_BLOCK;
+/// Columns of the lifted free motion: the states and the constant 1 of the intercepts.
+const FREE_COLUMNS: usize = N + 1;
+
+impl CachedRegion {
+    /// The lifted free motion of the region (road flat at 0): sample `j` (1 to
+    /// [`FREE_BLOCK`]) after `x` is `C·Φ̃ʲ·[x; 1]` with `Φ̃ = [[Φ, Γ₀·e₃ + Γ₁·e₃], [0, 1]]`
+    /// and `C` the states and the rows 4–7 of `[A, B·e₃]`.
+    fn lifted(
+        foh: &RegionStep,
+        a: &StateMatrix,
+        b: &SMatrix<f64, N, REGION_INPUTS>,
+    ) -> Option<Box<[f64]>> {
+        let mut phi = SMatrix::<f64, FREE_COLUMNS, FREE_COLUMNS>::zeros();
+        phi.fixed_view_mut::<N, N>(0, 0).copy_from(&foh.phi);
+        for r in 0..N {
+            phi[(r, N)] = foh.gamma0[(r, 2)] + foh.gamma1[(r, 2)];
+        }
+        phi[(N, N)] = 1.0;
+        let mut c = SMatrix::<f64, FREE_SIGNALS, FREE_COLUMNS>::zeros();
+        for r in 0..N {
+            c[(r, r)] = 1.0;
+        }
+        for r in 0..4 {
+            for col in 0..N {
+                c[(N + r, col)] = a[(4 + r, col)];
+            }
+            c[(N + r, N)] = b[(4 + r, 2)];
+        }
+        let mut lifted = vec![0.0; FREE_COLUMNS * FREE_ROWS].into_boxed_slice();
+        let mut power = phi;
+        for j in 0..FREE_BLOCK {
+            let rows = c * power;
+            for col in 0..FREE_COLUMNS {
+                for r in 0..FREE_SIGNALS {
+                    lifted[col * FREE_ROWS + j * FREE_SIGNALS + r] = rows[(r, col)];
+                }
+            }
+            power = phi * power;
+        }
+        lifted.iter().all(|v| v.is_finite()).then_some(lifted)
+    }
+}
+
+/// Samples of the lifted free motion taken at once: a block that ends early (a region change)
+/// has paid for at most this many samples past it.
+const FREE_CHUNK: usize = 8;
+const FREE_CHUNK_ROWS: usize = FREE_SIGNALS * FREE_CHUNK;
+
+/// `y = M·x` for the samples `chunk·FREE_CHUNK …` of the lifted free motion `M`
+/// ([`FREE_ROWS`] × [`FREE_COLUMNS`], column-major).
+#[inline(always)]
+fn lifted_product(
+    lifted: &[f64],
+    chunk: usize,
+    x: &[f64; FREE_COLUMNS],
+    y: &mut [f64; FREE_CHUNK_ROWS],
+) {
+    *y = [0.0; FREE_CHUNK_ROWS];
+    let first = chunk * FREE_CHUNK_ROWS;
+    for (column, &xc) in lifted.chunks_exact(FREE_ROWS).zip(x) {
+        for (a, &m) in y.iter_mut().zip(&column[first..first + FREE_CHUNK_ROWS]) {
+            *a += m * xc;
+        }
+    }
+}
+
+/// [`lifted_product`], in the AVX2 build where the CPU has it (the same rounding: no fused
+/// multiply–add either way).
+fn lifted_product_wide(
+    lifted: &[f64],
+    chunk: usize,
+    x: &[f64; FREE_COLUMNS],
+    y: &mut [f64; FREE_CHUNK_ROWS],
+) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx2")]
+        fn avx2(
+            lifted: &[f64],
+            chunk: usize,
+            x: &[f64; FREE_COLUMNS],
+            y: &mut [f64; FREE_CHUNK_ROWS],
+        ) {
+            lifted_product(lifted, chunk, x, y)
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, as checked on the line above.
+            unsafe { avx2(lifted, chunk, x, y) };
+            return;
+        }
+    }
+    lifted_product(lifted, chunk, x, y)
+}
 
 /// Entries in this thread's cache of region steps before it is emptied.
 const REGION_CACHE_CAPACITY: usize = 512;
@@ -1128,7 +1247,7 @@ pub fn clear_region_cache() {
 
 /// Everything an exact step of one region needs, for one run.
 struct RegionData {
-    step: Rc<RegionStep>,
+    step: Rc<CachedRegion>,
     /// The region's system `ẋ = A·x + B·[z_rf, z_rr, 1]`.
     a: StateMatrix,
     b: SMatrix<f64, N, REGION_INPUTS>,
@@ -1171,6 +1290,7 @@ const GAUSS_HERMITE: [(f64, f64, f64, f64, f64); 3] = {
 
 /// True when the cubic Hermite interpolant from `a0` (slope `m0`, per unit step) to `a1`
 /// (slope `m1`) stays within `[lo − tol, hi + tol]` on the step.
+#[inline]
 fn hermite_within(a0: f64, a1: f64, m0: f64, m1: f64, (lo, hi): (f64, f64), tol: f64) -> bool {
     let (lo, hi) = (lo - tol, hi + tol);
     let inside = |v: f64| v >= lo && v <= hi;
@@ -1313,7 +1433,12 @@ impl Nonlinear {
             }
             let step = RegionStep::checked::<REGION_AUGMENTED>(&a, &b, h)
                 .ok()
-                .map(Rc::new);
+                .map(|foh| {
+                    Rc::new(CachedRegion {
+                        foh,
+                        free: OnceCell::new(),
+                    })
+                });
             cache.insert(key, step.clone());
             step
         });
@@ -1378,7 +1503,7 @@ impl Nonlinear {
         let (v0, v1) = ([u0[0], u0[1], 1.0], [u1[0], u1[1], 1.0]);
         let mut x1 = run.x;
         {
-            let step = &region.step;
+            let step = &region.step.foh;
             let mut next = [0.0; N];
             accumulate(&mut next, step.phi.as_slice(), &run.x[..N]);
             accumulate(&mut next, step.gamma0.as_slice(), &v0);
@@ -1475,6 +1600,173 @@ impl Nonlinear {
         run.steps += 1;
         run.switches += changes;
         true
+    }
+}
+
+impl Nonlinear {
+    /// Steps the free motion on the flat road after the bump (the road at 0 under both
+    /// wheels) from the sample `times[0]`, where the run stands, up to [`FREE_BLOCK`] samples
+    /// at once while the run stays in its linear region: the states and accelerations of the
+    /// whole block are one lifted product ([`CachedRegion::lifted`]), and each interval is
+    /// checked as [`Nonlinear::exact_interval`] checks it (every element's argument inside its
+    /// segment at the sample, and on the cubic Hermite interpolant between two samples inside
+    /// its group up to the crossing tolerance). The block ends before the first interval that
+    /// fails (a damper's reversal, a stop's clearance, a tyre leaving the road, a table's
+    /// breakpoint): the run stands at the last good sample and that interval is left to the
+    /// single exact step or the Dormand–Prince pair, so no region change is stepped over.
+    /// Pushes the samples between and returns how many intervals it advanced (0 when the
+    /// region is not linear or the first interval already fails).
+    fn free_block(
+        &self,
+        run: &mut Run,
+        seen: &mut ExactSteps,
+        dt: f64,
+        times: &[f64],
+        outputs: &mut [Vec<f64>; TRACKED],
+        record: &mut SuspensionForces,
+    ) -> usize {
+        let count = (times.len() - 1).min(FREE_BLOCK);
+        if count == 0 {
+            return 0;
+        }
+        let Some(region) = self.region_data(seen, &run.locked, dt) else {
+            return 0;
+        };
+        let Some(lifted) = region
+            .step
+            .free
+            .get_or_init(|| CachedRegion::lifted(&region.step.foh, &region.a, &region.b))
+            .as_deref()
+        else {
+            return 0;
+        };
+        let mut x0 = [1.0; FREE_COLUMNS];
+        x0[..N].copy_from_slice(&run.x[..N]);
+        let mut y = [0.0; FREE_CHUNK_ROWS];
+        let h = dt;
+        let arms = [self.axles[0].arm_m, self.axles[1].arm_m];
+        let travels = [
+            [self.axles[0].bump_travel_m, self.axles[0].rebound_travel_m],
+            [self.axles[1].bump_travel_m, self.axles[1].rebound_travel_m],
+        ];
+        // Every element's argument and its rate at a sample, from its states `x` and
+        // accelerations `d` (of `ż_s, θ̇, ż_uf, ż_ur`).
+        let arguments = |x: &[f64], d: &[f64]| {
+            let mut args = [0.0; ELEMENTS];
+            let mut rates = [0.0; ELEMENTS];
+            for i in 0..2 {
+                let arm = arms[i];
+                let s = x[2 + i] - x[0] - arm * x[1];
+                let v = x[6 + i] - x[4] - arm * x[5];
+                let dv = d[2 + i] - d[0] - arm * d[1];
+                let base = i * PER_AXLE;
+                args[base + Kind::Spring as usize] = s;
+                args[base + Kind::Damper as usize] = v;
+                args[base + Kind::Bump as usize] = s - travels[i][0];
+                args[base + Kind::Rebound as usize] = -s - travels[i][1];
+                args[base + Kind::Tyre as usize] = -x[2 + i];
+                rates[base + Kind::Spring as usize] = v;
+                rates[base + Kind::Damper as usize] = dv;
+                rates[base + Kind::Bump as usize] = v;
+                rates[base + Kind::Rebound as usize] = -v;
+                rates[base + Kind::Tyre as usize] = -x[6 + i];
+            }
+            (args, rates)
+        };
+        let (mut args0, mut rates0) = arguments(&run.x[..N], &run.k1[4..N]);
+        let mut energy = [0.0; 2];
+        let mut advanced = 0;
+        // The last good sample: its states and accelerations, and its forces.
+        let mut last = [0.0; FREE_SIGNALS];
+        let mut last_forces = [AxleState::default(); 2];
+        for j in 0..count {
+            if ((times[j + 1] - times[j]) - dt).abs() > 1e-9 * dt {
+                break;
+            }
+            let within = j % FREE_CHUNK;
+            if within == 0 {
+                lifted_product_wide(lifted, j / FREE_CHUNK, &x0, &mut y);
+            }
+            let sample = &y[within * FREE_SIGNALS..(within + 1) * FREE_SIGNALS];
+            let (x1, d1) = sample.split_at(N);
+            let (args1, rates1) = arguments(x1, d1);
+            let inside = (0..ELEMENTS).all(|e| {
+                let (lo, hi) = region.segments[e];
+                let arg = args1[e];
+                if arg < lo || arg >= hi {
+                    return false;
+                }
+                let bounds = region.groups[e];
+                !(bounds.0.is_finite() || bounds.1.is_finite())
+                    || hermite_within(
+                        args0[e],
+                        arg,
+                        h * rates0[e],
+                        h * rates1[e],
+                        bounds,
+                        CROSSING_TOLERANCE,
+                    )
+            });
+            if !inside {
+                break;
+            }
+            if j > 0 {
+                self.push_state(&last, last[N], &last_forces, outputs, record, times[j]);
+            }
+            let mut forces = [AxleState::default(); 2];
+            for (i, f) in forces.iter_mut().enumerate() {
+                let base = i * PER_AXLE;
+                let line = |k: Kind| {
+                    let (slope, c) = region.lines[base + k as usize];
+                    slope * args1[base + k as usize] + c
+                };
+                let damper = line(Kind::Damper);
+                let v = args1[base + Kind::Damper as usize];
+                *f = AxleState {
+                    push: line(Kind::Spring) + damper,
+                    tyre: line(Kind::Tyre),
+                    bump: 0.0,
+                    rebound: 0.0,
+                    damper,
+                    velocity: v,
+                    bump_deflection: args1[base + Kind::Bump as usize],
+                    rebound_deflection: args1[base + Kind::Rebound as usize],
+                };
+                // The damper's energy on the interval, as in the single exact step.
+                let e = base + Kind::Damper as usize;
+                let (kd, cd) = region.lines[e];
+                let (s0, s1) = (args0[e], args1[e]);
+                let (m0, m1) = (h * rates0[e], h * rates1[e]);
+                let mut sum = 0.0;
+                for (w, h00, h10, h01, h11) in GAUSS_HERMITE {
+                    let v = h00 * s0 + h10 * m0 + h01 * s1 + h11 * m1;
+                    sum += w * (kd * v + cd) * v;
+                }
+                energy[i] += h * sum;
+            }
+            last.copy_from_slice(sample);
+            last_forces = forces;
+            (args0, rates0) = (args1, rates1);
+            advanced = j + 1;
+        }
+        if advanced == 0 {
+            return 0;
+        }
+        run.x[..N].copy_from_slice(&last[..N]);
+        for (i, e) in energy.iter().enumerate() {
+            run.x[N + i * Q_AXLE + 4] += e;
+        }
+        let mut d = [0.0; DIM];
+        d[..4].copy_from_slice(&last[4..N]);
+        d[4..N].copy_from_slice(&last[N..]);
+        for (i, f) in last_forces.iter().enumerate() {
+            d[N + i * Q_AXLE + 4] = f.damper * f.velocity;
+        }
+        run.k1 = d;
+        run.forces = last_forces;
+        run.t = times[advanced];
+        run.steps += advanced;
+        advanced
     }
 }
 
