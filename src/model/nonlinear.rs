@@ -51,6 +51,12 @@
 //! kept in a per-thread cache ([`clear_region_cache`]), so a sweep, a study or the interface
 //! pays for it once.
 //!
+//! On the flat road after the bump the exact steps are taken in blocks: the states and
+//! accelerations of up to 32 samples are one lifted product per region (as the linear model's
+//! free motion), each interval of the block is checked as the single exact step checks it,
+//! and the block ends before the first interval that fails, which then goes to the single
+//! exact step or the Dormand–Prince pair: a region change is never stepped over.
+//!
 //! The tolerance is tight enough that a run with stops agrees with an independent fine-step
 //! RK4 to 10⁻⁶ of the peak (a test; about 4·10⁻⁹ in it), and with every element linear the run
 //! is the linear model's exact step in every interval, equal to it to about 10⁻¹³ (a test asks
