@@ -3,15 +3,17 @@
 //! line, so it can cross a speed cushion, a one-sided bump, or a bump off-centre.
 //!
 //! `model` (the matrices), `discretization` (the exact first-order-hold step, shared with the
-//! half-car), `contact` (unilateral tyres and their contact events), `simulate` (scenario →
-//! response) and `assess` (loads, lift-off, stops, comfort), each importing only the ones
-//! before it.
+//! half-car), `split` (the same step for the vehicle's symmetric and antisymmetric motion,
+//! which the simulator runs), `contact` (unilateral tyres and their contact events), `simulate`
+//! (scenario → response) and `assess` (loads, lift-off, stops, comfort), each importing only
+//! the ones before it.
 
 pub mod assess;
 pub mod contact;
 pub mod discretization;
 pub mod model;
 pub mod simulate;
+pub mod split;
 
 pub use assess::{CornerWarning, FullAssessment, FullSafety, OccupantRide, assess_full};
 pub use model::{Corner, FullCar, WheelPosition, static_wheel_loads, wheel_positions};

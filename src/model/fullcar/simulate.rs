@@ -16,10 +16,10 @@ use crate::error::{Error, Result, num};
 use crate::model::contact::TyreContact;
 pub use crate::model::fullcar::contact::CornerEvent;
 use crate::model::fullcar::contact::FullUnilateral;
-use crate::model::fullcar::discretization::FullDiscretization;
 use crate::model::fullcar::model::{
     Corner, FullCar, INPUTS, State, TRACKED, Tracked, wheel_positions,
 };
+use crate::model::fullcar::split::SplitDiscretization;
 use crate::model::metrics::{self, Peak, Peaks};
 use crate::model::response::Response;
 use crate::model::road::envelope::EnvelopedProfile;
@@ -210,7 +210,7 @@ pub(crate) fn ensure_finite_series(what: &str, series: &[f64]) -> Result<()> {
 /// Runs full-vehicle scenarios and keeps the discretization of each (vehicle, time step).
 #[derive(Debug, Default)]
 pub struct FullSimulator {
-    cache: HashMap<CacheKey, Arc<FullDiscretization>>,
+    cache: HashMap<CacheKey, Arc<SplitDiscretization>>,
     unilateral: HashMap<CacheKey, Arc<FullUnilateral>>,
 }
 
@@ -236,7 +236,7 @@ impl FullSimulator {
         &mut self,
         vehicle: &Vehicle,
         time_step_s: f64,
-    ) -> Result<Arc<FullDiscretization>> {
+    ) -> Result<Arc<SplitDiscretization>> {
         let k = key(vehicle, time_step_s);
         if let Some(found) = self.cache.get(&k) {
             return Ok(found.clone());
@@ -244,7 +244,7 @@ impl FullSimulator {
         if self.cache.len() >= Self::CACHE_LIMIT {
             self.cache.clear();
         }
-        let made = Arc::new(FullDiscretization::new(
+        let made = Arc::new(SplitDiscretization::new(
             &FullCar::new(vehicle),
             time_step_s,
         )?);
@@ -422,4 +422,107 @@ thread_local! {
 /// Simulates one full-vehicle scenario, reusing this thread's cache of discretizations.
 pub fn simulate_full(full: &FullScenario) -> Result<FullResponse> {
     SIMULATOR.with(|simulator| simulator.borrow_mut().simulate(full))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::fullcar::discretization::FullDiscretization;
+    use crate::model::road::bump::{Bump, ProfileMode};
+    use crate::model::road::lateral::Side;
+
+    /// Every tracked series of a run, in [`Tracked`] order.
+    fn tracked(r: &FullResponse) -> [&[f64]; TRACKED] {
+        let [fl, fr, rl, rr] = &r.compression_m;
+        [
+            &r.response.vertical_acceleration_mps2,
+            &r.response.pitch_deg,
+            &r.roll_deg,
+            &r.roll_rate_deg_per_s,
+            fl,
+            fr,
+            rl,
+            rr,
+            &r.response.bounce_m,
+            &r.pitch_acceleration_rad_per_s2,
+            &r.roll_acceleration_rad_per_s2,
+        ]
+    }
+
+    /// The simulator (the vehicle's symmetric and antisymmetric systems run apart) against the
+    /// whole 14-state system run over the same wheel inputs: every series within 1e-12 of its
+    /// peak, the roll of a vehicle on the same road left and right within 1e-12 of the pitch's.
+    #[test]
+    fn the_split_simulation_is_the_whole_vehicles_to_1e_12_of_each_peak() {
+        let pr32 = crate::bumps::bump_preset("pr32-bus-cushion").unwrap();
+        let scenario = |name: &str, bump: Bump, kmh: f64| {
+            Scenario::new(
+                crate::presets::vehicle(name).unwrap(),
+                bump,
+                ProfileMode::Exact,
+                kmh,
+            )
+        };
+        let mut cases = Vec::new();
+        cases.push(FullScenario::new(scenario("C", Bump::PAPER_EXAMPLE, 50.0)));
+        for (name, offset) in [("city-bus", 0.0), ("city-bus", 0.4), ("C", -0.3)] {
+            let mut s = FullScenario::new(scenario(name, pr32.bump.clone(), 25.0));
+            s.lateral = pr32.lateral;
+            s.offset_m = offset;
+            cases.push(s);
+        }
+        let mut one_sided = FullScenario::new(scenario("city-bus", Bump::PAPER_EXAMPLE, 30.0));
+        one_sided.lateral = Lateral::OneSided { side: Side::Left };
+        cases.push(one_sided);
+        let mut barred = FullScenario::new(scenario("D", Bump::PAPER_EXAMPLE, 40.0));
+        barred.scenario.vehicle.front.anti_roll_stiffness_nm_per_rad = 30_000.0;
+        barred.scenario.enveloping = true;
+        barred.lateral = Lateral::OneSided { side: Side::Right };
+        cases.push(barred);
+        let mut simulator = FullSimulator::new();
+        for case in &cases {
+            let r = simulator.simulate(case).unwrap();
+            let v = &case.scenario.vehicle;
+            let series = if v.occupants.is_empty() {
+                TRACKED - 2
+            } else {
+                TRACKED
+            };
+            let whole = FullDiscretization::new(&FullCar::new(v), r.response.time_step_s).unwrap();
+            let mut reference: [Vec<f64>; TRACKED] = Default::default();
+            let [fl, fr, rl, rr] = &r.road_m;
+            whole.run_first_into(State::zeros(), [fl, fr, rl, rr], series, &mut reference);
+            let peak = |s: &[f64]| s.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let mirrored = fl == fr && rl == rr;
+            for (i, (want, got)) in reference.iter().zip(tracked(&r)).enumerate() {
+                assert_eq!(want.len(), got.len(), "{} series {i}", v.name);
+                let mut scale = peak(want);
+                if mirrored && [2, 3, 10].contains(&i) {
+                    // No roll at all: the reference's is rounding, the split's exactly zero.
+                    assert!(got.iter().all(|&x| x == 0.0));
+                    scale = peak(&reference[1]);
+                }
+                if i >= series {
+                    assert!(got.is_empty());
+                    continue;
+                }
+                assert!(scale > 0.0, "{} series {i}", v.name);
+                let worst = want
+                    .iter()
+                    .zip(got)
+                    .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+                assert!(
+                    worst <= 1e-12 * scale,
+                    "{} {:?} series {i}: {worst:e} of {scale:e}",
+                    v.name,
+                    case.lateral
+                );
+            }
+        }
+        assert!(
+            cases
+                .iter()
+                .any(|c| !c.scenario.vehicle.occupants.is_empty())
+        );
+    }
 }
