@@ -1,14 +1,14 @@
 //! The full vehicle beside the half-car: the default scenario (C, 4 m × 6 cm, 50 km/h) on four
-//! wheels and on two, each simulated and assessed (allocating, discretization cached), and a
-//! bus and a car over the TRL PR32 cushion.
+//! wheels and on two, each simulated and assessed (allocating, discretization cached), the same
+//! bump under the left wheels only, and a bus and a car over the TRL PR32 cushion.
 //!
 //! `cargo bench --bench fullcar`
 
 use std::hint::black_box;
 
 use bumpsim::{
-    Bump, FullScenario, FullSimulator, Lateral, ProfileMode, Scenario, Simulator, assess_full,
-    bumps, presets,
+    Bump, FullScenario, FullSimulator, Lateral, ProfileMode, Scenario, Side, Simulator,
+    assess_full, bumps, presets,
 };
 use criterion::{Criterion, criterion_group, criterion_main};
 
@@ -38,6 +38,16 @@ fn half_and_full(c: &mut Criterion) {
     });
     c.bench_function("full/default_C_simulate", |b| {
         b.iter(|| full.simulate(black_box(&full_scenario)).unwrap())
+    });
+    // The road different under the left and right wheels: the roll is excited.
+    let mut one_sided = full_scenario.clone();
+    one_sided.lateral = Lateral::OneSided { side: Side::Left };
+    full.simulate(&one_sided).unwrap();
+    c.bench_function("full/one_sided_C_simulate_and_assess", |b| {
+        b.iter(|| {
+            let r = full.simulate(black_box(&one_sided)).unwrap();
+            assess_full(&scenario.vehicle, &r)
+        })
     });
     let pr32 = bumps::bump_preset("pr32-bus-cushion").unwrap();
     for name in ["city-bus", "C"] {

@@ -451,7 +451,8 @@ mod tests {
 
     /// The simulator (the vehicle's symmetric and antisymmetric systems run apart) against the
     /// whole 14-state system run over the same wheel inputs: every series within 1e-12 of its
-    /// peak, the roll of a vehicle on the same road left and right within 1e-12 of the pitch's.
+    /// peak; on the same road left and right the split's roll is zero and the reference's
+    /// within 1e-12 of the pitch's peak.
     #[test]
     fn the_split_simulation_is_the_whole_vehicles_to_1e_12_of_each_peak() {
         let pr32 = crate::bumps::bump_preset("pr32-bus-cushion").unwrap();
@@ -479,6 +480,14 @@ mod tests {
         barred.scenario.enveloping = true;
         barred.lateral = Lateral::OneSided { side: Side::Right };
         cases.push(barred);
+        let mut slow = FullScenario::new(scenario("C", Bump::PAPER_EXAMPLE, 15.0));
+        slow.lateral = Lateral::OneSided { side: Side::Left };
+        cases.push(slow);
+        cases.push(FullScenario::new(scenario(
+            "city-bus",
+            Bump::PAPER_EXAMPLE,
+            60.0,
+        )));
         let mut simulator = FullSimulator::new();
         for case in &cases {
             let r = simulator.simulate(case).unwrap();
@@ -498,9 +507,20 @@ mod tests {
                 assert_eq!(want.len(), got.len(), "{} series {i}", v.name);
                 let mut scale = peak(want);
                 if mirrored && [2, 3, 10].contains(&i) {
-                    // No roll at all: the reference's is rounding, the split's exactly zero.
+                    // No roll at all: the split's is exactly zero, the reference's is rounding,
+                    // held against the pitch's (angle, rate, acceleration) peak.
                     assert!(got.iter().all(|&x| x == 0.0));
-                    scale = peak(&reference[1]);
+                    let pitch = &reference[Tracked::Pitch as usize];
+                    scale = match i {
+                        2 => peak(pitch),
+                        3 => {
+                            let dt = r.response.time_step_s;
+                            pitch
+                                .windows(2)
+                                .fold(0.0f64, |m, w| m.max((w[1] - w[0]).abs() / dt))
+                        }
+                        _ => peak(&reference[Tracked::PitchAcceleration as usize]),
+                    };
                 }
                 if i >= series {
                     assert!(got.is_empty());
