@@ -2,6 +2,10 @@
 //! ([`FohStep`], the matrix exponential of the augmented matrix, with the same guard on its
 //! exponent) for 14 states and 4 road inputs, and its run over the sampled road in the
 //! half-car's three phases (at rest, forced, free motion in lifted blocks).
+//!
+//! The simulator runs the same step split into the vehicle's symmetric and antisymmetric
+//! motion ([`SplitDiscretization`](crate::model::fullcar::split::SplitDiscretization)); this
+//! whole 14-state system is the reference that split is tested against.
 
 use crate::error::Result;
 use crate::model::discretization::{

@@ -503,6 +503,10 @@ mod tests {
             whole.run_first_into(State::zeros(), [fl, fr, rl, rr], series, &mut reference);
             let peak = |s: &[f64]| s.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             let mirrored = fl == fr && rl == rr;
+            // A full-width bump and a cushion crossed centred give the same road left and
+            // right: the roll's system is not run.
+            let centred = case.offset_m == 0.0 && !matches!(case.lateral, Lateral::OneSided { .. });
+            assert_eq!(mirrored, centred, "{} {:?}", v.name, case.lateral);
             for (i, (want, got)) in reference.iter().zip(tracked(&r)).enumerate() {
                 assert_eq!(want.len(), got.len(), "{} series {i}", v.name);
                 let mut scale = peak(want);
