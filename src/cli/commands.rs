@@ -153,7 +153,8 @@ fn compare_full(args: &CompareArgs, context: &Context) -> Result<Output> {
         figures::full_figure(&runs.iter().map(|(f, r, a)| (f, r, a)).collect::<Vec<_>>())
     })?;
     if let Some(path) = &args.csv {
-        save_replacing(path, &report::full::compare_series(&runs)?)?;
+        let refs: Vec<_> = runs.iter().map(|(f, r, a)| (f, r, a)).collect();
+        save_replacing(path, &report::full::compare_series(&refs)?)?;
     }
     Ok(Output::Text(match args.format {
         Format::Table => report::full::compare_table(&runs) + &report::lowpass_note(lowpass_hz),

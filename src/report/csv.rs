@@ -66,6 +66,39 @@ pub const COMPARE_SERIES_COLUMNS: [&str; 11] = [
     "road_rear_m",
 ];
 
+/// Refuses series that do not line up: every run of a side-by-side CSV must share the first
+/// one's time step. `runs` holds each vehicle's name and time step (s).
+pub fn check_same_step(runs: &[(&str, f64)]) -> crate::error::Result<()> {
+    let Some(&(first_name, first_step)) = runs.first() else {
+        return Ok(());
+    };
+    match runs.iter().find(|(_, step)| *step != first_step) {
+        None => Ok(()),
+        Some(&(name, step)) => Err(crate::error::Error::input(
+            "csv",
+            format!(
+                "{first_name} runs at a time step of {} ms and {name} at {} ms, so their samples do not line up; give one with --time-step",
+                crate::error::num(first_step * 1e3),
+                crate::error::num(step * 1e3)
+            ),
+        )),
+    }
+}
+
+/// The names of the vehicles of a side-by-side CSV, two of one name told apart as `C`, `C#2`.
+pub fn unique_names<'a>(names: impl IntoIterator<Item = &'a str>) -> Vec<String> {
+    let mut unique: Vec<String> = Vec::new();
+    for base in names {
+        let (mut name, mut n) = (base.to_string(), 1);
+        while unique.contains(&name) {
+            n += 1;
+            name = format!("{base}#{n}");
+        }
+        unique.push(name);
+    }
+    unique
+}
+
 /// The time series of several vehicles over one bump, side by side: `t_s`, then for each
 /// vehicle, in order, the columns of [`COMPARE_SERIES_COLUMNS`]. The runs must share their
 /// time step (they do unless enveloping with different tyre radii changes the road); a
@@ -77,32 +110,12 @@ pub fn compare_series(
     let Some((_, first, _)) = runs.first() else {
         return Ok(String::new());
     };
-    if let Some((s, r, _)) = runs
+    let steps: Vec<(&str, f64)> = runs
         .iter()
-        .find(|(_, r, _)| r.time_step_s != first.time_step_s)
-    {
-        return Err(crate::error::Error::input(
-            "csv",
-            format!(
-                "{} runs at a time step of {} ms and {} at {} ms, so their samples do not line up; give one with --time-step",
-                runs[0].0.vehicle.name,
-                crate::error::num(first.time_step_s * 1e3),
-                s.vehicle.name,
-                crate::error::num(r.time_step_s * 1e3)
-            ),
-        ));
-    }
-    let mut names: Vec<String> = Vec::new();
-    for (s, _, _) in runs {
-        let base = s.vehicle.name.clone();
-        let mut name = base.clone();
-        let mut n = 1;
-        while names.contains(&name) {
-            n += 1;
-            name = format!("{base}#{n}");
-        }
-        names.push(name);
-    }
+        .map(|(s, r, _)| (s.vehicle.name.as_str(), r.time_step_s))
+        .collect();
+    check_same_step(&steps)?;
+    let names = unique_names(steps.iter().map(|(name, _)| *name));
     let longest = runs.iter().map(|(_, r, _)| r.len()).max().unwrap_or(0);
     let t_s = &runs
         .iter()

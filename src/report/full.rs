@@ -324,34 +324,17 @@ fn series_cells(out: &mut String, response: &FullResponse, assessment: &FullAsse
 /// `t_s`, named `VEHICLE.column` (`C`, `C#2` for two of one name). The runs must share their
 /// time step; a shorter run leaves its cells empty after its last sample.
 pub fn compare_series(
-    runs: &[(FullScenario, FullResponse, FullAssessment)],
+    runs: &[(&FullScenario, &FullResponse, &FullAssessment)],
 ) -> crate::error::Result<String> {
-    let Some((f0, first, _)) = runs.first() else {
+    let Some((_, first, _)) = runs.first() else {
         return Ok(String::new());
     };
-    let step = first.response.time_step_s;
-    if let Some((f, r, _)) = runs.iter().find(|(_, r, _)| r.response.time_step_s != step) {
-        return Err(crate::error::Error::input(
-            "csv",
-            format!(
-                "{} runs at a time step of {} ms and {} at {} ms, so their samples do not line up; give one with --time-step",
-                f0.scenario.vehicle.name,
-                crate::error::num(step * 1e3),
-                f.scenario.vehicle.name,
-                crate::error::num(r.response.time_step_s * 1e3)
-            ),
-        ));
-    }
-    let mut names: Vec<String> = Vec::new();
-    for (f, _, _) in runs {
-        let base = f.scenario.vehicle.name.clone();
-        let (mut name, mut n) = (base.clone(), 1);
-        while names.contains(&name) {
-            n += 1;
-            name = format!("{base}#{n}");
-        }
-        names.push(name);
-    }
+    let steps: Vec<(&str, f64)> = runs
+        .iter()
+        .map(|(f, r, _)| (f.scenario.vehicle.name.as_str(), r.response.time_step_s))
+        .collect();
+    crate::report::csv::check_same_step(&steps)?;
+    let names = crate::report::csv::unique_names(steps.iter().map(|(name, _)| *name));
     let header = series_header();
     let columns: Vec<&str> = header.split(',').skip(1).collect();
     let longest = runs
@@ -362,7 +345,7 @@ pub fn compare_series(
     let t_s = &runs
         .iter()
         .find(|(_, r, _)| r.response.len() == longest)
-        .map_or(first, |(_, r, _)| r)
+        .map_or(*first, |(_, r, _)| *r)
         .response
         .t_s;
     let mut out = String::with_capacity(longest * runs.len() * 256);

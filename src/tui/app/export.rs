@@ -401,11 +401,7 @@ impl App {
         let csv = if single {
             crate::report::full::series(&selected.response, &selected.assessment)
         } else {
-            let owned: Vec<_> = runs
-                .iter()
-                .map(|o| (o.full.clone(), o.response.clone(), o.assessment.clone()))
-                .collect();
-            crate::report::full::compare_series(&owned)?
+            crate::report::full::compare_series(&refs)?
         };
         let vehicle_names: Vec<String> = runs
             .iter()
