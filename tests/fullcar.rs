@@ -763,3 +763,586 @@ mod cli {
         assert!(full["roll"]["max_abs_deg"].as_f64().unwrap() < 1e-12);
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// The non-linear suspension on every wheel.
+
+use bumpsim::model::suspension::{AxleSuspension, Damper, Stop, Suspension, SuspensionModel};
+
+/// Every series the full vehicle tracks, with its name.
+fn full_series(r: &bumpsim::FullResponse) -> Vec<(&'static str, &[f64])> {
+    let mut out: Vec<(&'static str, &[f64])> = vec![
+        ("acceleration", &r.response.vertical_acceleration_mps2),
+        ("pitch", &r.response.pitch_deg),
+        ("bounce", &r.response.bounce_m),
+        ("roll", &r.roll_deg),
+        ("roll rate", &r.roll_rate_deg_per_s),
+    ];
+    for (name, c) in ["c FL", "c FR", "c RL", "c RR"]
+        .iter()
+        .zip(&r.compression_m)
+    {
+        out.push((name, c));
+    }
+    out
+}
+
+/// With every element linear (no `[suspension]` section: the axle's rates, the damper's one
+/// coefficient both ways) and no stop reached, the non-linear full vehicle is the linear one.
+#[test]
+fn the_nonlinear_full_vehicle_with_linear_elements_and_no_stop_is_the_linear_one() {
+    let (cushion, lateral) = pr32_cushion();
+    let mut cases = Vec::new();
+    cases.push(FullScenario::new(scenario("C", Bump::PAPER_EXAMPLE, 50.0)));
+    let mut off_centre = FullScenario::new(scenario("C", cushion.clone(), 25.0));
+    off_centre
+        .scenario
+        .vehicle
+        .front
+        .anti_roll_stiffness_nm_per_rad = 12_000.0;
+    off_centre
+        .scenario
+        .vehicle
+        .rear
+        .anti_roll_stiffness_nm_per_rad = 4_000.0;
+    off_centre.lateral = lateral;
+    off_centre.offset_m = 0.35;
+    cases.push(off_centre);
+    let mut one_sided = FullScenario::new(scenario("delivery-van", Bump::PAPER_EXAMPLE, 30.0));
+    one_sided.lateral = Lateral::OneSided { side: Side::Left };
+    cases.push(one_sided);
+    let mut bus = FullScenario::new(scenario("city-bus", cushion, 20.0));
+    bus.lateral = lateral;
+    cases.push(bus);
+    for mut linear in cases {
+        // No `[suspension]` section: every element is the axle's linear one (the presets'
+        // sections have asymmetric dampers), with the default stops past the travels.
+        linear.scenario.vehicle.suspension = None;
+        let mut nonlinear = linear.clone();
+        nonlinear
+            .scenario
+            .vehicle
+            .prefer_suspension(SuspensionModel::Nonlinear);
+        nonlinear.scenario.suspension = SuspensionModel::Nonlinear;
+        let a = simulate_full(&linear).unwrap();
+        let b = simulate_full(&nonlinear).unwrap();
+        let what = format!("{} {:?}", linear.scenario.vehicle.name, linear.lateral);
+        let forces = b
+            .forces
+            .as_ref()
+            .expect("the non-linear run records forces");
+        for w in &forces.wheels {
+            assert_eq!(w.bump_stop.peak_force.value, 0.0, "{what}: no stop reached");
+            assert_eq!(w.rebound_stop.peak_force.value, 0.0, "{what}");
+        }
+        let mut worst = 0.0_f64;
+        let pitch = &a.response.pitch_deg;
+        let dt = a.response.time_step_s;
+        let pitch_rate = pitch
+            .windows(2)
+            .fold(0.0_f64, |m, w| m.max((w[1] - w[0]).abs() / dt));
+        for ((label, x), (_, y)) in full_series(&b).into_iter().zip(full_series(&a)) {
+            if y.iter().all(|&v| v == 0.0) {
+                // Left and right alike: the linear run does not compute the roll at all (it is
+                // exactly 0); the non-linear one's is rounding, held against the pitch's.
+                let bound = if label == "roll" {
+                    scale(pitch)
+                } else {
+                    pitch_rate
+                };
+                assert!(scale(x) < 1e-12 * bound, "{what}: {label} {:e}", scale(x));
+                continue;
+            }
+            let d = rel_diff(x, y);
+            worst = worst.max(d);
+            assert!(d < 1e-9, "{what}: {label} differs by {d:e} of its peak");
+        }
+        if !a.pitch_acceleration_rad_per_s2.is_empty() {
+            let pitch_peak = scale(&a.pitch_acceleration_rad_per_s2);
+            for (x, y) in [
+                (
+                    &b.pitch_acceleration_rad_per_s2,
+                    &a.pitch_acceleration_rad_per_s2,
+                ),
+                (
+                    &b.roll_acceleration_rad_per_s2,
+                    &a.roll_acceleration_rad_per_s2,
+                ),
+            ] {
+                if y.iter().all(|&v| v == 0.0) {
+                    assert!(scale(x) < 1e-12 * pitch_peak, "{what}: roll acceleration");
+                } else {
+                    assert!(rel_diff(x, y) < 1e-9, "{what}: pitch/roll acceleration");
+                }
+            }
+        }
+        let (la, lb) = (
+            assess_full(&linear.scenario.vehicle, &a),
+            assess_full(&nonlinear.scenario.vehicle, &b),
+        );
+        for corner in Corner::ALL {
+            let i = corner.index();
+            let d = rel_diff(&lb.tyre_load_n[i], &la.tyre_load_n[i]);
+            assert!(d < 1e-9, "{what}: {} tyre load {d:e}", corner.name());
+        }
+        eprintln!(
+            "{what}: largest difference {worst:e} of a peak, {} steps",
+            forces.steps
+        );
+    }
+}
+
+/// Asymmetric damper with a knee, a progressive damped bump stop and a linear rebound stop,
+/// whole-axle values (the half-car's test section of `tests/suspension.rs`).
+fn stops_section() -> Suspension {
+    let axle = AxleSuspension {
+        damper: Some(Damper {
+            compression_ns_per_m: Some(1200.0),
+            rebound_ns_per_m: Some(3600.0),
+            knee_mps: Some(0.15),
+            compression_high_ns_per_m: Some(500.0),
+            rebound_high_ns_per_m: Some(1500.0),
+            table: None,
+        }),
+        bump_stop: Some(Stop {
+            stiffness_n_per_m: Some(300_000.0),
+            exponent: 2.5,
+            table: None,
+            damping_s_per_m: 0.8,
+        }),
+        rebound_stop: Some(Stop {
+            stiffness_n_per_m: Some(500_000.0),
+            exponent: 1.0,
+            table: None,
+            damping_s_per_m: 0.0,
+        }),
+        ..AxleSuspension::default()
+    };
+    Suspension {
+        model: SuspensionModel::Nonlinear,
+        source: String::new(),
+        front: axle.clone(),
+        rear: axle,
+    }
+}
+
+fn with_stops(mut s: Scenario) -> Scenario {
+    s.vehicle.suspension = Some(stops_section());
+    s.suspension = SuspensionModel::Nonlinear;
+    s
+}
+
+#[test]
+fn equal_wheels_with_the_nonlinear_suspension_reproduce_the_nonlinear_half_car() {
+    let module = Bump::Circular {
+        length_m: 0.9,
+        height_m: 0.1,
+    };
+    for (kmh, contact) in [(30.0, TyreContact::Linear), (50.0, TyreContact::Unilateral)] {
+        let mut s = with_stops(scenario("D", module.clone(), kmh));
+        s.tyre_contact = contact;
+        // A bar changes nothing while left and right move alike.
+        s.vehicle.front.anti_roll_stiffness_nm_per_rad = 15_000.0;
+        let half = simulate(&s).unwrap();
+        let full = simulate_full(&FullScenario::new(s.clone())).unwrap();
+        let what = format!("{kmh} km/h {contact:?}");
+        let hf = half.forces.as_ref().unwrap();
+        let ff = full.forces.as_ref().unwrap();
+        assert!(
+            hf.front.bump_stop.peak_force.value > 1000.0,
+            "{what}: struck"
+        );
+        let r = &full.response;
+        let mut checks: Vec<(&str, Vec<f64>, &[f64])> = vec![
+            ("bounce", r.bounce_m.clone(), &half.bounce_m),
+            ("pitch", r.pitch_deg.clone(), &half.pitch_deg),
+            (
+                "acceleration",
+                r.vertical_acceleration_mps2.clone(),
+                &half.vertical_acceleration_mps2,
+            ),
+        ];
+        for (i, axle) in [
+            (0, &half.front_compression_m),
+            (1, &half.front_compression_m),
+        ] {
+            checks.push(("front compression", full.compression_m[i].clone(), axle));
+        }
+        for (i, axle) in [(2, &half.rear_compression_m), (3, &half.rear_compression_m)] {
+            checks.push(("rear compression", full.compression_m[i].clone(), axle));
+        }
+        for (corner, axle) in [
+            (Corner::FrontLeft, &hf.front),
+            (Corner::FrontRight, &hf.front),
+            (Corner::RearLeft, &hf.rear),
+            (Corner::RearRight, &hf.rear),
+        ] {
+            let w = ff.wheel(corner);
+            let doubled = |v: &[f64]| v.iter().map(|f| 2.0 * f).collect::<Vec<f64>>();
+            checks.push(("stop force", doubled(&w.stop_force_n), &axle.stop_force_n));
+            checks.push((
+                "damper force",
+                doubled(&w.damper_force_n),
+                &axle.damper_force_n,
+            ));
+            checks.push(("tyre load", doubled(&w.tyre_load_n), &axle.tyre_load_n));
+            // The records: each wheel carries half the axle's force and energy, the same
+            // contact time.
+            for (a, b) in [
+                (&w.bump_stop, &axle.bump_stop),
+                (&w.rebound_stop, &axle.rebound_stop),
+            ] {
+                // A record's peak is the largest force at the samples and at the integrator's
+                // steps between them, which differ between the two models (their error norms
+                // run over different states): it agrees to the force's change over a step;
+                // the sampled forces themselves are held to 1e-6 below.
+                let scale = b.peak_force.value.max(1.0);
+                assert!(
+                    (2.0 * a.peak_force.value - b.peak_force.value).abs() <= 2e-3 * scale,
+                    "{what}: {} peak stop force {} vs {}",
+                    corner.name(),
+                    a.peak_force.value,
+                    b.peak_force.value
+                );
+                assert!((a.contact_s - b.contact_s).abs() <= 1e-6, "{what}: contact");
+                assert_eq!(a.contacts.len(), b.contacts.len(), "{what}: contacts");
+                let e = b.energy_absorbed_j.abs().max(1e-3);
+                assert!(
+                    (2.0 * a.energy_absorbed_j - b.energy_absorbed_j).abs() <= 1e-6 * e,
+                    "{what}: stop energy"
+                );
+                assert!(
+                    (2.0 * a.strike_force_n - b.strike_force_n).abs() <= 1e-12 * b.strike_force_n
+                );
+            }
+            assert!(
+                (2.0 * w.damper.peak_force_n() - axle.damper.peak_force_n()).abs()
+                    <= 1e-6 * axle.damper.peak_force_n()
+            );
+        }
+        let mut worst = 0.0_f64;
+        for (label, a, b) in &checks {
+            let d = rel_diff(a, b);
+            worst = worst.max(d);
+            assert!(d < 1e-6, "{what}: {label} differs by {d:e} of its peak");
+        }
+        eprintln!(
+            "{what}: largest difference {worst:e} of a peak; steps full {} half {}",
+            ff.steps, hf.steps
+        );
+        assert!(scale(&full.roll_deg) < 1e-9, "{what}: roll");
+        // The verdict: the same stops struck, by force, on both wheels of an axle.
+        let ha = assess(&s.vehicle, &half);
+        let fa = assess_full(&s.vehicle, &full);
+        assert_eq!(fa.safety.any_stop_hit(), ha.safety.any_stop_hit(), "{what}");
+        for corner in Corner::ALL {
+            let axle = match corner.axle() {
+                bumpsim::model::vehicle::AxleSide::Front => &ha.safety.front,
+                bumpsim::model::vehicle::AxleSide::Rear => &ha.safety.rear,
+            };
+            let w = fa.safety.wheel(corner);
+            assert_eq!(w.bump_stop.hit(), axle.bump_stop.hit(), "{what}");
+            assert_eq!(w.rebound_stop.hit(), axle.rebound_stop.hit(), "{what}");
+        }
+    }
+}
+
+/// The non-linear full vehicle written out independently from the forces (each wheel half of
+/// [`stops_section`]'s axle forces, the bars linear), for a fine-step RK4.
+fn nonlinear_accelerations(
+    v: &Vehicle,
+    unilateral: bool,
+    q: &[f64; 7],
+    dq: &[f64; 7],
+    road: &[f64; 4],
+) -> [f64; 7] {
+    let lf = v.cg_to_front_axle_m();
+    let lr = v.cg_to_rear_axle_m();
+    let axles = [&v.front, &v.front, &v.rear, &v.rear];
+    let xs = [lf, lf, -lr, -lr];
+    let ys = [
+        v.front.track_width_m / 2.0,
+        -v.front.track_width_m / 2.0,
+        v.rear.track_width_m / 2.0,
+        -v.rear.track_width_m / 2.0,
+    ];
+    let loads = bumpsim::StaticLoads::of(v);
+    let f0 = [
+        loads.front_n / 2.0,
+        loads.front_n / 2.0,
+        loads.rear_n / 2.0,
+        loads.rear_n / 2.0,
+    ];
+    let damper = |u: f64| {
+        let (low, high, knee) = if u >= 0.0 {
+            (600.0, 250.0, 0.15)
+        } else {
+            (1800.0, 750.0, 0.15)
+        };
+        let a = u.abs();
+        u.signum()
+            * if a <= knee {
+                low * a
+            } else {
+                low * knee + high * (a - knee)
+            }
+    };
+    let stop = |delta: f64, rate: f64, k: f64, n: f64, alpha: f64| {
+        if delta <= 0.0 {
+            0.0
+        } else {
+            (k * 0.01 * (delta / 0.01).powf(n) * (1.0 + alpha * rate)).max(0.0)
+        }
+    };
+    let mut body = [0.0; 3];
+    let mut wheel = [0.0; 4];
+    let mut compression = [0.0; 4];
+    for i in 0..4 {
+        let a = axles[i];
+        let point = q[0] - xs[i] * q[1] + ys[i] * q[2];
+        let point_rate = dq[0] - xs[i] * dq[1] + ys[i] * dq[2];
+        let s = q[3 + i] - point;
+        let sv = dq[3 + i] - point_rate;
+        compression[i] = s;
+        let push = a.suspension_stiffness_n_per_m / 2.0 * s
+            + damper(sv)
+            + stop(s - a.bump_travel_m, sv, 150_000.0, 2.5, 0.8)
+            - stop(-s - a.rebound_travel_m, -sv, 250_000.0, 1.0, 0.0);
+        let mut tyre = a.tyre_stiffness_n_per_m / 2.0 * (road[i] - q[3 + i]);
+        if unilateral && f0[i] + tyre < 0.0 {
+            tyre = -f0[i];
+        }
+        body[0] += push;
+        body[1] -= xs[i] * push;
+        body[2] += ys[i] * push;
+        wheel[i] = tyre - push;
+    }
+    for (l, r, axle) in [(0, 1, &v.front), (2, 3, &v.rear)] {
+        let t = axle.track_width_m;
+        let moment = axle.anti_roll_stiffness_nm_per_rad * (compression[l] - compression[r]) / t;
+        body[2] += moment;
+        wheel[l] -= moment / t;
+        wheel[r] += moment / t;
+    }
+    [
+        body[0] / v.sprung_mass_kg,
+        body[1] / v.pitch_inertia_kgm2,
+        body[2] / v.roll_inertia_kgm2,
+        wheel[0] / (v.front.unsprung_mass_kg / 2.0),
+        wheel[1] / (v.front.unsprung_mass_kg / 2.0),
+        wheel[2] / (v.rear.unsprung_mass_kg / 2.0),
+        wheel[3] / (v.rear.unsprung_mass_kg / 2.0),
+    ]
+}
+
+/// Classical RK4 with `substeps` steps per sample over the sampled road (read linearly between
+/// samples): the four compressions, the roll (deg) and the bounce at the sample times.
+fn nonlinear_reference(
+    full: &FullScenario,
+    r: &bumpsim::FullResponse,
+    substeps: usize,
+) -> [Vec<f64>; 6] {
+    let v = &full.scenario.vehicle;
+    let unilateral = full.scenario.tyre_contact == TyreContact::Unilateral;
+    let lf = v.cg_to_front_axle_m();
+    let lr = v.cg_to_rear_axle_m();
+    let xs = [lf, lf, -lr, -lr];
+    let ys = [
+        v.front.track_width_m / 2.0,
+        -v.front.track_width_m / 2.0,
+        v.rear.track_width_m / 2.0,
+        -v.rear.track_width_m / 2.0,
+    ];
+    let t = &r.response.t_s;
+    let n = t.len();
+    let (mut q, mut dq) = ([0.0_f64; 7], [0.0_f64; 7]);
+    let mut out: [Vec<f64>; 6] = Default::default();
+    for k in 0..n {
+        for i in 0..4 {
+            out[i].push(q[3 + i] - (q[0] - xs[i] * q[1] + ys[i] * q[2]));
+        }
+        out[4].push(q[2].to_degrees());
+        out[5].push(q[0]);
+        if k + 1 == n {
+            break;
+        }
+        let dt = t[k + 1] - t[k];
+        let h = dt / substeps as f64;
+        let road = |tau: f64| -> [f64; 4] {
+            let w = tau / dt;
+            std::array::from_fn(|i| r.road_m[i][k] * (1.0 - w) + r.road_m[i][k + 1] * w)
+        };
+        let add = |a: &[f64; 7], b: &[f64; 7], s: f64| -> [f64; 7] {
+            std::array::from_fn(|i| a[i] + s * b[i])
+        };
+        for j in 0..substeps {
+            let tau = j as f64 * h;
+            let f = |q: &[f64; 7], dq: &[f64; 7], tt: f64| {
+                (
+                    *dq,
+                    nonlinear_accelerations(v, unilateral, q, dq, &road(tt)),
+                )
+            };
+            let (k1q, k1v) = f(&q, &dq, tau);
+            let (k2q, k2v) = f(
+                &add(&q, &k1q, h / 2.0),
+                &add(&dq, &k1v, h / 2.0),
+                tau + h / 2.0,
+            );
+            let (k3q, k3v) = f(
+                &add(&q, &k2q, h / 2.0),
+                &add(&dq, &k2v, h / 2.0),
+                tau + h / 2.0,
+            );
+            let (k4q, k4v) = f(&add(&q, &k3q, h), &add(&dq, &k3v, h), tau + h);
+            for i in 0..7 {
+                q[i] += h / 6.0 * (k1q[i] + 2.0 * k2q[i] + 2.0 * k3q[i] + k4q[i]);
+                dq[i] += h / 6.0 * (k1v[i] + 2.0 * k2v[i] + 2.0 * k3v[i] + k4v[i]);
+            }
+        }
+    }
+    out
+}
+
+/// The paper's 10 × 90 cm module under the left wheels only: the left stops are struck, the
+/// body rolls, and every wheel's compression, the roll and the bounce agree with an
+/// independent fine-step RK4 to 1e-6 of their peaks.
+#[test]
+fn one_sided_stop_strikes_agree_with_an_independent_fine_step_rk4() {
+    let module = Bump::Circular {
+        length_m: 0.9,
+        height_m: 0.1,
+    };
+    for (kmh, contact) in [(30.0, TyreContact::Linear), (50.0, TyreContact::Unilateral)] {
+        let mut full = FullScenario::new(with_stops(scenario("D", module.clone(), kmh)));
+        full.scenario.tyre_contact = contact;
+        full.scenario.vehicle.front.anti_roll_stiffness_nm_per_rad = 20_000.0;
+        full.scenario.vehicle.rear.anti_roll_stiffness_nm_per_rad = 8_000.0;
+        full.lateral = Lateral::OneSided { side: Side::Left };
+        let r = simulate_full(&full).unwrap();
+        let forces = r.forces.as_ref().unwrap();
+        let what = format!("{kmh} km/h {contact:?}");
+        assert!(
+            forces.wheel(Corner::FrontLeft).bump_stop.peak_force.value > 1000.0,
+            "{what}: the front-left stop is struck"
+        );
+        assert!(scale(&r.roll_deg) > 0.5, "{what}: the body rolls");
+        let reference = nonlinear_reference(&full, &r, 64);
+        let mine: [&[f64]; 6] = [
+            &r.compression_m[0],
+            &r.compression_m[1],
+            &r.compression_m[2],
+            &r.compression_m[3],
+            &r.roll_deg,
+            &r.response.bounce_m,
+        ];
+        for (label, (a, b)) in ["c FL", "c FR", "c RL", "c RR", "roll", "bounce"]
+            .iter()
+            .zip(mine.iter().zip(&reference))
+        {
+            let d = rel_diff(a, b);
+            eprintln!("{what} {label}: {d:e} of the peak, {} steps", forces.steps);
+            assert!(
+                d < 1e-6,
+                "{what}: {label} differs from RK4 by {d:e} of its peak"
+            );
+        }
+    }
+}
+
+/// Each wheel reports its stops' force, contact time and energy, and the verdict counts a
+/// strike by force, wheel by wheel: the one-sided module strikes the left stops only, and a
+/// stop touched below its strike force is no strike although the travel is passed.
+#[test]
+fn each_wheel_reports_its_stops_and_the_verdict_counts_strikes_by_force() {
+    use bumpsim::model::studies::full::FullVerdict;
+    let module = Bump::Circular {
+        length_m: 0.9,
+        height_m: 0.1,
+    };
+    let mut full = FullScenario::new(with_stops(scenario("D", module, 30.0)));
+    full.lateral = Lateral::OneSided { side: Side::Left };
+    let r = simulate_full(&full).unwrap();
+    let a = assess_full(&full.scenario.vehicle, &r);
+    a.check_finite().unwrap();
+    let forces = r.forces.as_ref().unwrap();
+    let fl = forces.wheel(Corner::FrontLeft);
+    let fr = forces.wheel(Corner::FrontRight);
+    assert!(fl.bump_stop.struck(), "{:?}", fl.bump_stop.peak_force);
+    assert!(fl.bump_stop.contact_s > 0.0 && !fl.bump_stop.contacts.is_empty());
+    assert!(fl.bump_stop.energy_absorbed_j > 0.0);
+    // Hunt–Crossley damping dissipates part of what the stop took in, never more.
+    assert!(fl.bump_stop.energy_dissipated_j > 0.0);
+    assert!(fl.bump_stop.energy_dissipated_j < fl.bump_stop.energy_absorbed_j);
+    assert!(fl.damper.peak_force_n() > 0.0 && fl.damper.energy_dissipated_j > 0.0);
+    assert_eq!(
+        fr.bump_stop.peak_force.value, 0.0,
+        "the right wheel rides flat"
+    );
+    // The contact time is the stretches' sum, each inside the run.
+    let sum: f64 = fl
+        .bump_stop
+        .contacts
+        .iter()
+        .map(|s| s.end_s - s.start_s)
+        .sum();
+    assert!((sum - fl.bump_stop.contact_s).abs() < 1e-12);
+    let w = a.safety.wheel(Corner::FrontLeft);
+    assert!(w.bump_stop.stop.is_some() && w.bump_stop.hit());
+    assert!(!a.safety.wheel(Corner::FrontRight).bump_stop.hit());
+    let verdict = FullVerdict::of(&r, &a);
+    assert!(verdict.wheel(Corner::FrontLeft).stop_struck());
+    assert!(!verdict.wheel(Corner::FrontRight).stop_struck());
+    assert!(verdict.struck_wheels().contains(&Corner::FrontLeft));
+    assert!(!verdict.struck_wheels().contains(&Corner::FrontRight));
+    assert_eq!(
+        verdict.wheel(Corner::FrontLeft).stop_force_n,
+        Some(
+            fl.bump_stop
+                .peak_force
+                .value
+                .max(fl.rebound_stop.peak_force.value)
+        )
+    );
+    let warnings: Vec<String> = a.safety.warnings().iter().map(|w| w.to_string()).collect();
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.starts_with("front-left bump stop struck") && w.contains("kN")),
+        "{warnings:?}"
+    );
+    // A strike threshold above the peak: the stop is touched and the travel passed, but the
+    // verdict counts no strike.
+    let mut lenient = full.clone();
+    let section = lenient.scenario.vehicle.suspension.as_mut().unwrap();
+    for axle in [&mut section.front, &mut section.rear] {
+        // A wheel takes half of the axle's value: twice the front-left peak.
+        axle.strike_force_n = Some(4.0 * fl.bump_stop.peak_force.value);
+    }
+    let r2 = simulate_full(&lenient).unwrap();
+    let a2 = assess_full(&lenient.scenario.vehicle, &r2);
+    let v2 = FullVerdict::of(&r2, &a2);
+    let fl2 = v2.wheel(Corner::FrontLeft);
+    assert!(fl2.stop_excess_m > 0.0, "the travel is passed");
+    assert!(
+        !fl2.stop_struck(),
+        "but the force stays below the threshold"
+    );
+    assert!(!a2.safety.any_stop_hit());
+    // The design check reads each wheel's strike the same way.
+    let mut criteria = bumpsim::model::studies::check::DesignCriteria::new(30.0);
+    criteria.legal_speed_kmh = 30.0;
+    criteria.speed_step_kmh = 10.0;
+    criteria.validate().unwrap();
+    let check = bumpsim::model::studies::full::check_full(
+        &mut bumpsim::FullSimulator::new(),
+        &full,
+        &criteria,
+        &|| {},
+    )
+    .unwrap();
+    let front_left = check.stop_strike_from_kmh[Corner::FrontLeft.index()];
+    assert!(front_left.is_some_and(|kmh| kmh <= 30.0), "{front_left:?}");
+    assert_eq!(check.stop_strike_from_kmh[Corner::FrontRight.index()], None);
+    assert!(!check.passes());
+}

@@ -97,12 +97,6 @@ fn full_of(
     preset_lateral: crate::model::road::Lateral,
     layout: &crate::cli::args::LayoutArgs,
 ) -> Result<crate::model::fullcar::FullScenario> {
-    if scenario.vehicle.preferred_suspension() == SuspensionModel::Nonlinear {
-        return Err(crate::error::Error::input(
-            "suspension",
-            "the full vehicle has the paper's linear suspension only; drop --suspension nonlinear (or use the half-car)",
-        ));
-    }
     let full = crate::model::fullcar::FullScenario {
         scenario,
         lateral: layout.lateral(preset_lateral)?,

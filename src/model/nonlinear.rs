@@ -76,6 +76,8 @@ use crate::model::metrics::Peak;
 use crate::model::suspension::{self, AxleSuspension, STOP_REFERENCE_M, Stop, Suspension, Table};
 use crate::model::vehicle::{Axle, GRAVITY_MPS2, StaticLoads, Vehicle};
 
+pub(crate) mod corner;
+
 /// Mechanical states `[z_s, θ, z_uf, z_ur, ż_s, θ̇, ż_uf, ż_ur]`.
 const N: usize = 8;
 /// Quadratures per axle: bump absorbed, bump net, rebound absorbed, rebound net, damper.

@@ -96,6 +96,44 @@ pub struct FullRunReport<'a> {
     pub worst_occupant: Option<&'a str>,
     /// With `--lowpass`, as the half-car's `lowpass`; `null` without.
     pub lowpass: Option<crate::report::types::LowpassReport>,
+    /// `"nonlinear"` with the non-linear suspension; absent with the paper's linear one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub suspension: Option<&'static str>,
+    /// With the non-linear suspension, each wheel's stops and damper; absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub suspension_forces: Option<FullForcesReport<'a>>,
+}
+
+/// Each wheel's stops and damper over a non-linear full-vehicle run, as the half-car's
+/// `suspension_forces` has them per axle.
+#[derive(Debug, Clone, Serialize)]
+pub struct FullForcesReport<'a> {
+    #[serde(rename = "front-left")]
+    pub front_left: &'a crate::model::forces::AxleForces,
+    #[serde(rename = "front-right")]
+    pub front_right: &'a crate::model::forces::AxleForces,
+    #[serde(rename = "rear-left")]
+    pub rear_left: &'a crate::model::forces::AxleForces,
+    #[serde(rename = "rear-right")]
+    pub rear_right: &'a crate::model::forces::AxleForces,
+    /// Integrator steps taken.
+    pub steps: usize,
+    /// Element switches located.
+    pub switches: usize,
+}
+
+impl<'a> FullForcesReport<'a> {
+    fn new(forces: &'a crate::model::fullcar::FullSuspensionForces) -> FullForcesReport<'a> {
+        let [front_left, front_right, rear_left, rear_right] = &forces.wheels;
+        FullForcesReport {
+            front_left,
+            front_right,
+            rear_left,
+            rear_right,
+            steps: forces.steps,
+            switches: forces.switches,
+        }
+    }
 }
 
 impl<'a> FullRunReport<'a> {
@@ -175,6 +213,8 @@ impl<'a> FullRunReport<'a> {
                 .worst_occupant()
                 .map(|ride| ride.occupant.name.as_str()),
             lowpass: crate::report::types::LowpassReport::new(r),
+            suspension: response.forces.as_ref().map(|_| "nonlinear"),
+            suspension_forces: response.forces.as_ref().map(FullForcesReport::new),
         }
     }
 }
@@ -225,6 +265,42 @@ pub fn table(full: &FullScenario, response: &FullResponse, assessment: &FullAsse
             w.min_load.value,
             w.max_load.value,
             w.airborne_s * 1e3,
+        );
+    }
+    if let Some(forces) = &response.forces {
+        let _ = writeln!(
+            out,
+            "\nnon-linear suspension per wheel (elastic stops, damper, tables of the vehicle file)\n{:<12} {:>10} {:>10} {:>9} {:>10} {:>10} {:>9}  struck",
+            "wheel", "bump stop", "contact", "energy", "rebound st", "contact", "damper"
+        );
+        for corner in Corner::ALL {
+            let w = forces.wheel(corner);
+            let (b, r) = (&w.bump_stop, &w.rebound_stop);
+            let struck = match (b.struck(), r.struck()) {
+                (false, false) => "no",
+                (true, false) => "bump stop",
+                (false, true) => "rebound stop",
+                (true, true) => "both stops",
+            };
+            let _ = writeln!(
+                out,
+                "{:<12} {:>7.2} kN {:>7.1} ms {:>7.1} J {:>7.2} kN {:>7.1} ms {:>6.2} kN  {}",
+                corner.name(),
+                b.peak_force.value * 1e-3,
+                b.contact_s * 1e3,
+                b.energy_absorbed_j,
+                r.peak_force.value * 1e-3,
+                r.contact_s * 1e3,
+                w.damper.peak_force_n() * 1e-3,
+                struck,
+            );
+        }
+        let strike = forces.wheels[0].bump_stop.strike_force_n;
+        let _ = writeln!(
+            out,
+            "a stop counts as struck above its strike force ({:.2} kN on a front wheel, {:.2} kN on a rear one); energy: taken in while compressed",
+            strike * 1e-3,
+            forces.wheels[2].bump_stop.strike_force_n * 1e-3,
         );
     }
     let warnings = assessment.safety.warnings();
@@ -279,19 +355,40 @@ pub fn series_header() -> String {
     header
 }
 
-/// The time series of a full-vehicle run as CSV.
+/// The time series of a full-vehicle run as CSV; with the non-linear suspension each wheel's
+/// stop and damper forces follow ([`FORCE_COLUMNS`]).
 pub fn series(response: &FullResponse, assessment: &FullAssessment) -> String {
     let r = &response.response;
     let mut out = String::with_capacity(r.len() * 256);
     out.push_str(&series_header());
+    if response.forces.is_some() {
+        for kind in FORCE_COLUMNS {
+            for corner in Corner::ALL {
+                let _ = write!(out, ",{}_{}", kind, corner.short());
+            }
+        }
+    }
     out.push('\n');
     for k in 0..r.len() {
         let _ = write!(out, "{}", r.t_s[k]);
         series_cells(&mut out, response, assessment, k);
+        if let Some(forces) = &response.forces {
+            for w in &forces.wheels {
+                let _ = write!(out, ",{}", w.stop_force_n[k]);
+            }
+            for w in &forces.wheels {
+                let _ = write!(out, ",{}", w.damper_force_n[k]);
+            }
+        }
         out.push('\n');
     }
     out
 }
+
+/// The columns the non-linear suspension adds to the full vehicle's CSV, each per wheel
+/// (`_fl`, `_fr`, `_rl`, `_rr`): the net stop force (bump stop positive, rebound negative)
+/// and the damper force (positive resisting compression), N.
+pub const FORCE_COLUMNS: [&str; 2] = ["stop_force_n", "damper_force_n"];
 
 /// One sample of a full-vehicle run: the cells after `t_s` of [`series_header`], each after a
 /// comma.
@@ -548,6 +645,12 @@ pub struct WheelVerdictReport {
     pub min_load_ratio: f64,
     pub airborne_s: f64,
     pub stop_excess_m: f64,
+    /// With the non-linear suspension: the larger peak force of the wheel's two stops (N).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stop_force_n: Option<f64>,
+    /// With the non-linear suspension: a stop's force above its strike threshold.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stop_struck: Option<bool>,
 }
 
 fn wheel_reports(v: &FullVerdict) -> Vec<WheelVerdictReport> {
@@ -560,6 +663,8 @@ fn wheel_reports(v: &FullVerdict) -> Vec<WheelVerdictReport> {
                 min_load_ratio: w.min_load_ratio,
                 airborne_s: w.airborne_s,
                 stop_excess_m: w.stop_excess_m,
+                stop_force_n: w.stop_force_n,
+                stop_struck: w.stop_force_n.map(|_| w.stop_hit),
             }
         })
         .collect()

@@ -42,6 +42,8 @@ pub struct CornerWarning {
     pub interval: Interval,
     /// How far beyond the stop (m) for a travel warning; 0 for lift-off.
     pub excess_m: f64,
+    /// With the non-linear suspension, the stop's peak force (N).
+    pub stop_force_n: Option<f64>,
 }
 
 impl fmt::Display for CornerWarning {
@@ -54,6 +56,19 @@ impl fmt::Display for CornerWarning {
                 "{wheel} wheel off the road {start:.3}–{end:.3} s ({:.1} ms): no braking or steering",
                 self.interval.duration_s() * 1e3
             ),
+            WarningKind::BumpStop | WarningKind::ReboundStop if self.stop_force_n.is_some() => {
+                write!(
+                    f,
+                    "{wheel} {} stop struck {start:.3}–{end:.3} s: up to {:.1} kN, {:.1} mm into the stop",
+                    if self.kind == WarningKind::BumpStop {
+                        "bump"
+                    } else {
+                        "rebound"
+                    },
+                    self.stop_force_n.unwrap_or(0.0) * 1e-3,
+                    self.excess_m * 1e3
+                )
+            }
             WarningKind::BumpStop => write!(
                 f,
                 "{wheel} bump stop struck {start:.3}–{end:.3} s, up to {:.1} mm beyond the travel",
@@ -97,6 +112,7 @@ impl FullSafety {
                     kind: WarningKind::Airborne,
                     interval,
                     excess_m: 0.0,
+                    stop_force_n: None,
                 });
             }
             for (limit, kind) in [
@@ -109,6 +125,7 @@ impl FullSafety {
                         kind,
                         interval,
                         excess_m: -limit.margin_m,
+                        stop_force_n: limit.stop.as_ref().map(|s| s.peak_force.value),
                     });
                 }
             }
@@ -263,15 +280,20 @@ pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
         let p = positions[i];
         let (pitch_arm, roll_arm) = (-p.x_m.to_radians(), p.y_m.to_radians());
         let (road, compression) = (&full.road_m[i], &full.compression_m[i]);
-        let loads = wheel_loads(
-            (f0, kt, floor),
-            (pitch_arm, roll_arm),
-            road,
-            compression,
-            &r.bounce_m,
-            &r.pitch_deg,
-            roll,
-        );
+        let forces = full.forces.as_ref().map(|f| f.wheel(corner));
+        let loads = match forces {
+            // The non-linear run knows its tyre loads (a tyre table is not the linear rate).
+            Some(forces) => forces.tyre_load_n.clone(),
+            None => wheel_loads(
+                (f0, kt, floor),
+                (pitch_arm, roll_arm),
+                road,
+                compression,
+                &r.bounce_m,
+                &r.pitch_deg,
+                roll,
+            ),
+        };
         let load_scan = extremes(&loads);
         let compression_scan = extremes(compression);
         let (min_load, max_load) = (peak_at(t, load_scan.min), peak_at(t, load_scan.max));
@@ -281,7 +303,7 @@ pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
             TyreContact::Unilateral => flights(&full.contact_events, corner, end_s),
         };
         let [bump_stop, rebound_stop] =
-            crate::model::safety::travel_limits(axle, t, compression, &compression_scan, None);
+            crate::model::safety::travel_limits(axle, t, compression, &compression_scan, forces);
         wheels[i] = WheelSafety {
             static_load_n: f0,
             min_load,

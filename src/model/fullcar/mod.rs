@@ -4,7 +4,8 @@
 //!
 //! `model` (the matrices), `discretization` (the exact first-order-hold step, shared with the
 //! half-car), `split` (the same step for the vehicle's symmetric and antisymmetric motion,
-//! which the simulator runs), `contact` (unilateral tyres and their contact events), `simulate`
+//! which the simulator runs), `contact` (unilateral tyres and their contact events),
+//! `nonlinear` (the non-linear suspension on every wheel), `simulate`
 //! (scenario → response) and `assess` (loads, lift-off, stops, comfort), each importing only
 //! the ones before it.
 
@@ -12,11 +13,13 @@ pub mod assess;
 pub mod contact;
 pub mod discretization;
 pub mod model;
+pub mod nonlinear;
 pub mod simulate;
 pub mod split;
 
 pub use assess::{CornerWarning, FullAssessment, FullSafety, OccupantRide, assess_full};
 pub use model::{Corner, FullCar, WheelPosition, static_wheel_loads, wheel_positions};
+pub use nonlinear::{FullNonlinear, FullSuspensionForces};
 pub use simulate::{
     CornerEvent, FullPeaks, FullResponse, FullScenario, FullSimulator, check_offset, simulate_full,
 };

@@ -19,6 +19,7 @@ use crate::model::fullcar::contact::FullUnilateral;
 use crate::model::fullcar::model::{
     Corner, FullCar, INPUTS, State, TRACKED, Tracked, wheel_positions,
 };
+use crate::model::fullcar::nonlinear::{FullNonlinear, FullSuspensionForces};
 use crate::model::fullcar::split::SplitDiscretization;
 use crate::model::metrics::{self, Peak, Peaks};
 use crate::model::response::Response;
@@ -26,6 +27,7 @@ use crate::model::road::envelope::EnvelopedProfile;
 use crate::model::road::lateral::{Lateral, MAX_OFFSET_M};
 use crate::model::road::surface::RoadProfile;
 use crate::model::scenario::{LEAD_IN_M, Scenario};
+use crate::model::suspension::SuspensionModel;
 use crate::model::vehicle::{AxleSide, PARAMETERS, Vehicle};
 
 /// A full-vehicle scenario: the half-car's inputs, how the bump extends across the road, and
@@ -169,6 +171,11 @@ pub struct FullResponse {
     pub contact_events: Vec<CornerEvent>,
     /// Roll and per-wheel peaks.
     pub peaks: FullPeaks,
+    /// The suspension model the run used.
+    pub suspension: SuspensionModel,
+    /// With the non-linear suspension, each wheel's stop, damper and tyre forces; `None` with
+    /// the linear one.
+    pub forces: Option<FullSuspensionForces>,
 }
 
 impl FullResponse {
@@ -191,6 +198,9 @@ impl FullResponse {
                 &format!("the simulated {} compression", corner.name()),
                 &self.compression_m[corner.index()],
             )?;
+        }
+        if let Some(forces) = &self.forces {
+            forces.check_finite()?;
         }
         ensure_finite("the full-vehicle peaks", &self.peaks)
     }
@@ -299,8 +309,19 @@ impl FullSimulator {
             road_m[2].as_slice(),
             road_m[3].as_slice(),
         ];
-        match s.tyre_contact {
-            TyreContact::Linear => {
+        let mut forces = None;
+        match (s.suspension, s.tyre_contact) {
+            (SuspensionModel::Nonlinear, contact) => {
+                let record = forces.insert(FullSuspensionForces::default());
+                FullNonlinear::new(&s.vehicle, contact).run_into(
+                    &t_s,
+                    roads,
+                    &mut outputs,
+                    &mut contact_events,
+                    record,
+                )?;
+            }
+            (SuspensionModel::Linear, TyreContact::Linear) => {
                 // The pitch and roll accelerations (the last two series) serve the occupant
                 // points only.
                 let series = if s.vehicle.occupants.is_empty() {
@@ -315,12 +336,9 @@ impl FullSimulator {
                     &mut outputs,
                 )
             }
-            TyreContact::Unilateral => self.unilateral(&s.vehicle, dt)?.run_into(
-                &t_s,
-                roads,
-                &mut outputs,
-                &mut contact_events,
-            ),
+            (SuspensionModel::Linear, TyreContact::Unilateral) => self
+                .unilateral(&s.vehicle, dt)?
+                .run_into(&t_s, roads, &mut outputs, &mut contact_events),
         }
         let [
             accel,
@@ -351,6 +369,7 @@ impl FullSimulator {
             pitch_deg: pitch,
             bounce_m: bounce,
             tyre_contact: s.tyre_contact,
+            suspension: s.suspension,
             events: timing.events,
             ..Response::default()
         };
@@ -364,6 +383,8 @@ impl FullSimulator {
             road_m,
             wheel_lateral_m: full.wheel_lateral_positions_m(),
             contact_events,
+            suspension: s.suspension,
+            forces,
             ..FullResponse::default()
         };
         let r = &mut response;

@@ -93,6 +93,12 @@ pub struct WheelVerdict {
     pub airborne_s: f64,
     /// How far beyond its bump or rebound stop the suspension went (m); 0 within the travel.
     pub stop_excess_m: f64,
+    /// A stop struck: beyond the travel with the linear suspension (which has no stop), the
+    /// stop's force above its strike threshold with the non-linear one, as the half-car's
+    /// verdict counts it.
+    pub stop_hit: bool,
+    /// With the non-linear suspension, the larger peak force of the wheel's two stops (N).
+    pub stop_force_n: Option<f64>,
 }
 
 impl WheelVerdict {
@@ -104,6 +110,11 @@ impl WheelVerdict {
             stop_excess_m: (-w.bump_stop.margin_m)
                 .max(-w.rebound_stop.margin_m)
                 .max(0.0),
+            stop_hit: w.bump_stop.hit() || w.rebound_stop.hit(),
+            stop_force_n: match (&w.bump_stop.stop, &w.rebound_stop.stop) {
+                (Some(b), Some(r)) => Some(b.peak_force.value.max(r.peak_force.value)),
+                _ => None,
+            },
         }
     }
 
@@ -112,9 +123,10 @@ impl WheelVerdict {
         self.airborne_s > 0.0
     }
 
-    /// True when its suspension went beyond a stop.
+    /// True when its suspension struck a stop: beyond the travel with the linear suspension,
+    /// by the stop's force with the non-linear one.
     pub fn stop_struck(&self) -> bool {
-        self.stop_excess_m > 0.0
+        self.stop_hit
     }
 }
 

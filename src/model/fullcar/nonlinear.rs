@@ -1,0 +1,1198 @@
+//! The full vehicle with the non-linear suspension: each of the four wheels has its axle's
+//! `[suspension]` elements (spring table, asymmetric or tabulated damper, elastic progressive
+//! bump and rebound stops past its own travel, tyre table), the anti-roll bars stay linear.
+//!
+//! # Equations
+//!
+//! Coordinates, signs and outputs are the linear full vehicle's ([`crate::model::fullcar::model`]):
+//! `q = [z, θ, φ, z_FL, z_FR, z_RL, z_RR]`, the wheel at `(x_i, y_i)` under the body point
+//! `z − x_i·θ + y_i·φ`, its compression `c_i = z_ui − (z − x_i·θ + y_i·φ)`. Each wheel's
+//! suspension pushes body and wheel apart with
+//!
+//! `P_i = ΔF_spring(c_i) + F_damper(ċ_i) + F_bump(c_i − T_b) − F_rebound(−c_i − T_r) ± k_b/t²·(c_L − c_R)`
+//!
+//! (the last term the axle's anti-roll bar, `+` on the left wheel, `−` on the right), and its
+//! tyre pushes the wheel up with `F₀ + ΔF_tyre(z_r − z_u)`, clipped at 0 with the unilateral
+//! tyre. Then `m_s·z̈ = Σ P_i`, `J_y·θ̈ = −Σ x_i·P_i`, `J_x·φ̈ = Σ y_i·P_i` and
+//! `m_ui·z̈_ui = ΔF_tyre,i − P_i`. The vehicle file's `[suspension.front]`/`[suspension.rear]`
+//! values are whole-axle values, as the half-car uses them: each wheel gets half of every force
+//! (spring and tyre tables, damper coefficients or table, stop stiffness or table, strike force)
+//! and the axle's own travels, knee velocities, exponents and stop damping, so that with equal
+//! left and right road inputs the two wheels of an axle move as the half-car's one. The element
+//! curves are the half-car's own ([`crate::model::nonlinear`], through its `corner` adapter).
+//!
+//! # Integration
+//!
+//! The half-car's method, on the 14 states of the full vehicle: where every element is linear
+//! in its region and no stop pushes, a sample interval is stepped exactly with that region's
+//! first-order-hold exponential (the linear full vehicle's step with the region's rates and an
+//! input carrying the lines' intercepts), kept when every element's argument stays in its
+//! region at the end and on its cubic Hermite interpolant; otherwise the interval goes to an
+//! embedded Dormand–Prince 5(4) pair under error control (relative tolerance
+//! [`RELATIVE_TOLERANCE`]) with *region locking*: within a step each element keeps the formula
+//! of the region it started in, a region left during the step is located on the continuous
+//! extension (regula falsi, Illinois), the step is retaken to just past it and the element
+//! switches. So the error estimate is honest across every table breakpoint, damper reversal and
+//! knee, stop touch and release, and lift-off; no step crosses a sample time and the road is
+//! read linearly between samples, as in the linear model. Energies are extra quadrature states.
+//!
+//! Why this and not one fixed-step method: a stop's power law is not piecewise linear, so the
+//! exact per-state exponentials of the unilateral tyre do not extend to it, and a fixed step
+//! would either be far too fine for the free motion or lose its order at each kink. With every
+//! element linear and no stop reached each interval is the exact step, so the run equals the
+//! linear full vehicle to rounding (a test asks 1e-9 of each peak).
+
+use std::collections::HashMap;
+use std::rc::Rc;
+
+use nalgebra::SMatrix;
+use serde::Serialize;
+
+use crate::error::{Error, Result, num};
+use crate::model::contact::{ContactChange, TyreContact};
+use crate::model::discretization::{FohStep, accumulate};
+use crate::model::forces::{AxleForces, Span};
+use crate::model::fullcar::contact::CornerEvent;
+use crate::model::fullcar::model::{
+    Corner, DOF, STATES, StateMatrix, TRACKED, static_wheel_loads, wheel_positions,
+};
+use crate::model::metrics::Peak;
+use crate::model::nonlinear::corner::{
+    self, BUMP, CROSSING_TOLERANCE, CornerElements, DAMPER, GAUSS_HERMITE, REBOUND, SPRING, TYRE,
+    hermite_within,
+};
+use crate::model::suspension::{AxleSuspension, Damper, Stop, Suspension, TableCurve};
+use crate::model::vehicle::{Axle, AxleSide, GRAVITY_MPS2, Vehicle};
+
+/// Mechanical states.
+const N: usize = STATES;
+/// Elements per wheel.
+const PER: usize = corner::ELEMENTS;
+/// Every element of the vehicle.
+const ELEMENTS: usize = 4 * PER;
+/// Quadratures per wheel: bump absorbed, bump net, rebound absorbed, rebound net, damper.
+const Q_WHEEL: usize = 5;
+/// Every integrated component.
+const DIM: usize = N + 4 * Q_WHEEL;
+type Vector = [f64; DIM];
+type Road = [f64; 4];
+
+/// Relative tolerance of the error control (the half-car's).
+pub const RELATIVE_TOLERANCE: f64 = 1e-10;
+/// Absolute tolerance on displacements (m, rad) and on velocities (m/s, rad/s).
+const ABSOLUTE_TOLERANCE: [f64; 2] = [1e-12, 1e-11];
+/// Most iterations locating a crossing.
+const LOCATE_ITERATIONS: usize = 60;
+/// The smallest bracket of a located crossing, as a share of the step.
+const LOCATE_BRACKET: f64 = 1.0 / (1u64 << 45) as f64;
+/// Most steps (accepted or not) in one sample interval.
+const MAX_STEPS_PER_SAMPLE: usize = 10_000;
+/// Most steps in a run: this many per sample on average plus [`STEP_ALLOWANCE`] (as the
+/// half-car: an explicit step needs about 3/ω of the fastest motion, and a vehicle inside the
+/// bounds whose fastest motion is microseconds is refused rather than left to run for hours).
+const MAX_STEPS_PER_SAMPLE_ON_AVERAGE: usize = 20;
+const STEP_ALLOWANCE: usize = 100_000;
+/// Longest step (s), as the half-car's: a damper cannot reverse twice within one step unseen.
+const MAX_STEP_S: f64 = 0.01;
+/// Inputs of a region's linear system: the road under each wheel and a constant 1.
+const REGION_INPUTS: usize = 5;
+const REGION_AUGMENTED: usize = N + 2 * REGION_INPUTS;
+type RegionStep = FohStep<REGION_INPUTS, N>;
+type RegionInput = SMatrix<f64, N, REGION_INPUTS>;
+
+/// What the non-linear full vehicle records beyond the motion, per wheel.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct FullSuspensionForces {
+    /// Front left, front right, rear left, rear right: each wheel's stops (peak force and
+    /// deflection, contact time and stretches, energy, strike threshold), damper (peak forces,
+    /// energy) and the sampled stop, damper and tyre forces.
+    pub wheels: [AxleForces; 4],
+    /// Integrator steps taken (accepted).
+    pub steps: usize,
+    /// Element switches located (stop contacts, damper direction, knees, table breakpoints,
+    /// lift-offs).
+    pub switches: usize,
+}
+
+impl FullSuspensionForces {
+    /// One wheel's record.
+    pub fn wheel(&self, corner: Corner) -> &AxleForces {
+        &self.wheels[corner.index()]
+    }
+
+    /// Checks that every number is finite; the error names the first that is not.
+    pub fn check_finite(&self) -> Result<()> {
+        for corner in Corner::ALL {
+            let w = self.wheel(corner);
+            let name = corner.name();
+            crate::finite::ensure_finite_series(
+                &format!("the {name} stop force"),
+                &w.stop_force_n,
+            )?;
+            crate::finite::ensure_finite_series(
+                &format!("the {name} damper force"),
+                &w.damper_force_n,
+            )?;
+            crate::finite::ensure_finite_series(&format!("the {name} tyre load"), &w.tyre_load_n)?;
+            crate::finite::ensure_finite(&format!("the {name} suspension summary"), w)?;
+        }
+        Ok(())
+    }
+}
+
+/// Half of every force of an axle's `[suspension]` part: what one of its two wheels carries.
+fn halved(part: &AxleSuspension) -> AxleSuspension {
+    let half = |v: Option<f64>| v.map(|v| 0.5 * v);
+    let points = |t: &Vec<[f64; 2]>| t.iter().map(|&[x, f]| [x, 0.5 * f]).collect::<Vec<_>>();
+    let stop = |s: &Stop| Stop {
+        stiffness_n_per_m: half(s.stiffness_n_per_m),
+        exponent: s.exponent,
+        table: s.table.as_ref().map(points),
+        damping_s_per_m: s.damping_s_per_m,
+    };
+    AxleSuspension {
+        damper: part.damper.as_ref().map(|d| Damper {
+            compression_ns_per_m: half(d.compression_ns_per_m),
+            rebound_ns_per_m: half(d.rebound_ns_per_m),
+            knee_mps: d.knee_mps,
+            compression_high_ns_per_m: half(d.compression_high_ns_per_m),
+            rebound_high_ns_per_m: half(d.rebound_high_ns_per_m),
+            table: d.table.as_ref().map(points),
+        }),
+        spring: part.spring.as_ref().map(|s| TableCurve {
+            table: points(&s.table),
+        }),
+        bump_stop: part.bump_stop.as_ref().map(stop),
+        rebound_stop: part.rebound_stop.as_ref().map(stop),
+        tyre: part.tyre.as_ref().map(|s| TableCurve {
+            table: points(&s.table),
+        }),
+        strike_force_n: half(part.strike_force_n),
+    }
+}
+
+/// Half of an axle's linear values: one wheel's.
+fn half_axle(axle: &Axle) -> Axle {
+    Axle {
+        unsprung_mass_kg: 0.5 * axle.unsprung_mass_kg,
+        suspension_stiffness_n_per_m: 0.5 * axle.suspension_stiffness_n_per_m,
+        damping_ns_per_m: 0.5 * axle.damping_ns_per_m,
+        tyre_stiffness_n_per_m: 0.5 * axle.tyre_stiffness_n_per_m,
+        ..*axle
+    }
+}
+
+/// Forces of one wheel at one instant.
+#[derive(Debug, Clone, Copy, Default)]
+struct WheelState {
+    /// Suspension force pushing body and wheel apart, the bar's share included (N).
+    push: f64,
+    /// Tyre load change from static (N).
+    tyre: f64,
+    bump: f64,
+    rebound: f64,
+    damper: f64,
+    velocity: f64,
+    bump_deflection: f64,
+    rebound_deflection: f64,
+}
+
+/// The full vehicle with the non-linear suspension, ready to run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FullNonlinear {
+    wheels: [CornerElements; 4],
+    /// Each wheel's `(x, y)` from the centre of gravity (m).
+    positions: [(f64, f64); 4],
+    /// Per axle, the anti-roll bar's `k_b/t²` (N/m).
+    bars: [f64; 2],
+    /// `m_s, J_y, J_x` and the four unsprung masses (half the axle's each).
+    masses: [f64; DOF],
+}
+
+/// Where a run stands.
+struct Run {
+    t: f64,
+    x: Vector,
+    k1: Vector,
+    forces: [WheelState; 4],
+    locked: [usize; ELEMENTS],
+    h: f64,
+    steps: usize,
+    tried: usize,
+    budget: usize,
+    switches: usize,
+    touching: [[Option<f64>; 2]; 4],
+    /// Finished contacts: wheel, stop (0 bump, 1 rebound), when.
+    touched: Vec<(usize, usize, Span)>,
+}
+
+/// One region's exact step and what checking it needs.
+struct Region {
+    step: RegionStep,
+    a: StateMatrix,
+    b: RegionInput,
+    lines: [(f64, f64); ELEMENTS],
+    segments: [(f64, f64); ELEMENTS],
+    groups: [(f64, f64); ELEMENTS],
+}
+
+/// The regions a run has met, by their segments (the step is the run's sample step).
+type Regions = HashMap<[usize; ELEMENTS], Option<Rc<Region>>>;
+
+impl FullNonlinear {
+    /// The model of a (valid) vehicle, its `[suspension]` section (or the defaults) on every
+    /// wheel, with a tyre model.
+    pub fn new(vehicle: &Vehicle, contact: TyreContact) -> FullNonlinear {
+        let default = Suspension::default();
+        let section = vehicle.suspension.as_ref().unwrap_or(&default);
+        let loads = static_wheel_loads(vehicle);
+        let w_f = vehicle.front_weight_fraction;
+        let sprung = vehicle.sprung_mass_kg * GRAVITY_MPS2;
+        let wheels = Corner::ALL.map(|corner| {
+            let (part, sprung_n) = match corner.axle() {
+                AxleSide::Front => (&section.front, w_f * sprung),
+                AxleSide::Rear => (&section.rear, (1.0 - w_f) * sprung),
+            };
+            CornerElements::new(
+                &half_axle(corner.axle_of(vehicle)),
+                &halved(part),
+                loads[corner.index()],
+                0.5 * sprung_n,
+                contact,
+            )
+        });
+        let positions = wheel_positions(vehicle).map(|p| (p.x_m, p.y_m));
+        let bar = |axle: &Axle| {
+            let t = axle.track_width_m;
+            axle.anti_roll_stiffness_nm_per_rad / (t * t)
+        };
+        let mut masses = [0.0; DOF];
+        masses[0] = vehicle.sprung_mass_kg;
+        masses[1] = vehicle.pitch_inertia_kgm2;
+        masses[2] = vehicle.roll_inertia_kgm2;
+        for corner in Corner::ALL {
+            masses[corner.coordinate()] = 0.5 * corner.axle_of(vehicle).unsprung_mass_kg;
+        }
+        FullNonlinear {
+            wheels,
+            positions,
+            bars: [bar(&vehicle.front), bar(&vehicle.rear)],
+            masses,
+        }
+    }
+
+    /// The gradient of wheel `i`'s compression in `q`.
+    fn gradient(&self, i: usize) -> [f64; DOF] {
+        let (x, y) = self.positions[i];
+        let mut g = [0.0; DOF];
+        g[0] = -1.0;
+        g[1] = x;
+        g[2] = -y;
+        g[3 + i] = 1.0;
+        g
+    }
+
+    /// Every element's argument: per wheel compression, its rate, the stop deflections and
+    /// the tyre compression.
+    #[inline]
+    fn arguments(&self, x: &[f64], road: Road) -> [f64; ELEMENTS] {
+        let mut args = [0.0; ELEMENTS];
+        for (i, w) in self.wheels.iter().enumerate() {
+            let (px, py) = self.positions[i];
+            let s = x[3 + i] - x[0] + px * x[1] - py * x[2];
+            let v = x[DOF + 3 + i] - x[DOF] + px * x[DOF + 1] - py * x[DOF + 2];
+            let e = &mut args[i * PER..(i + 1) * PER];
+            e[SPRING] = s;
+            e[DAMPER] = v;
+            e[BUMP] = s - w.bump_travel_m();
+            e[REBOUND] = -s - w.rebound_travel_m();
+            e[TYRE] = road[i] - x[3 + i];
+        }
+        args
+    }
+
+    fn regions(&self, x: &[f64], road: Road) -> [usize; ELEMENTS] {
+        let args = self.arguments(x, road);
+        std::array::from_fn(|e| self.wheels[e / PER].segment(e % PER, args[e]))
+    }
+
+    /// The bars' push on each wheel, from the compressions in `args`.
+    #[inline]
+    fn bar_push(&self, args: &[f64; ELEMENTS]) -> [f64; 4] {
+        let c = |i: usize| args[i * PER + SPRING];
+        let front = self.bars[0] * (c(0) - c(1));
+        let rear = self.bars[1] * (c(2) - c(3));
+        [front, -front, rear, -rear]
+    }
+
+    /// The accelerations of the coordinates from each wheel's push and tyre force.
+    #[inline]
+    fn accelerations(&self, forces: &[WheelState; 4], d: &mut [f64]) {
+        let m = &self.masses;
+        let (mut fz, mut mt, mut mp) = (0.0, 0.0, 0.0);
+        for (i, f) in forces.iter().enumerate() {
+            let (px, py) = self.positions[i];
+            fz += f.push;
+            mt -= px * f.push;
+            mp += py * f.push;
+            d[DOF + 3 + i] = (f.tyre - f.push) / m[3 + i];
+        }
+        d[DOF] = fz / m[0];
+        d[DOF + 1] = mt / m[1];
+        d[DOF + 2] = mp / m[2];
+    }
+
+    /// The derivative of the state with every element in its locked region.
+    #[inline]
+    fn derivative(
+        &self,
+        x: &Vector,
+        road: Road,
+        locked: &[usize; ELEMENTS],
+    ) -> (Vector, [WheelState; 4]) {
+        let args = self.arguments(x, road);
+        let bars = self.bar_push(&args);
+        let mut forces = [WheelState::default(); 4];
+        for (i, w) in self.wheels.iter().enumerate() {
+            let e = &args[i * PER..(i + 1) * PER];
+            let r = &locked[i * PER..(i + 1) * PER];
+            let v = e[DAMPER];
+            let [bump_damping, rebound_damping] = w.stop_damping();
+            let stop = |k: usize, damping: f64, rate: f64| {
+                (w.eval(k, e[k], r[k]) * (1.0 + damping * rate)).max(0.0)
+            };
+            let bump = stop(BUMP, bump_damping, v);
+            let rebound = stop(REBOUND, rebound_damping, -v);
+            let damper = w.eval(DAMPER, v, r[DAMPER]);
+            let spring = w.eval(SPRING, e[SPRING], r[SPRING]);
+            forces[i] = WheelState {
+                push: spring + damper + bump - rebound + bars[i],
+                tyre: w.eval(TYRE, e[TYRE], r[TYRE]),
+                bump,
+                rebound,
+                damper,
+                velocity: v,
+                bump_deflection: e[BUMP],
+                rebound_deflection: e[REBOUND],
+            };
+        }
+        let mut d = [0.0; DIM];
+        d[..DOF].copy_from_slice(&x[DOF..N]);
+        self.accelerations(&forces, &mut d);
+        for (i, f) in forces.iter().enumerate() {
+            let q = N + i * Q_WHEEL;
+            let (pb, prb) = (f.bump * f.velocity, -f.rebound * f.velocity);
+            d[q] = pb.max(0.0);
+            d[q + 1] = pb;
+            d[q + 2] = prb.max(0.0);
+            d[q + 3] = prb;
+            d[q + 4] = f.damper * f.velocity;
+        }
+        (d, forces)
+    }
+
+    /// Runs from rest over the sampled road under each wheel (sample times `t_s`, one road
+    /// sample per wheel and time, [`Corner`] order) and fills the tracked series (as the
+    /// linear full vehicle, all [`TRACKED`] of them), the contact switches and the forces.
+    pub fn run_into(
+        &self,
+        t_s: &[f64],
+        roads: [&[f64]; 4],
+        outputs: &mut [Vec<f64>; TRACKED],
+        events: &mut Vec<CornerEvent>,
+        record: &mut FullSuspensionForces,
+    ) -> Result<()> {
+        let n = t_s.len();
+        assert!(
+            roads.iter().all(|r| r.len() == n),
+            "one road sample per wheel and time"
+        );
+        for series in outputs.iter_mut() {
+            series.clear();
+            series.reserve(n);
+        }
+        events.clear();
+        *record = FullSuspensionForces::default();
+        for (w, model) in record.wheels.iter_mut().zip(&self.wheels) {
+            for stop in [&mut w.bump_stop, &mut w.rebound_stop] {
+                stop.strike_force_n = model.strike_force_n();
+            }
+            for series in [
+                &mut w.stop_force_n,
+                &mut w.damper_force_n,
+                &mut w.tyre_load_n,
+            ] {
+                series.reserve(n);
+            }
+        }
+        let nonzero = |k: usize| roads.iter().any(|r| r[k] != 0.0);
+        let first_input = (0..n).position(nonzero).unwrap_or(n);
+        let start = first_input.saturating_sub(1);
+        let flat_from = (0..n).rposition(nonzero).map_or(0, |i| i + 1);
+        let x = [0.0; DIM];
+        let zero = [0.0; 4];
+        let locked = self.regions(&x, zero);
+        let (k1, forces) = self.derivative(&x, zero, &locked);
+        let dt = t_s.get(1).map_or(1.0, |t1| t1 - t_s[0]);
+        let mut run = Run {
+            t: t_s.get(start).copied().unwrap_or(0.0),
+            x,
+            k1,
+            forces,
+            locked,
+            h: dt,
+            steps: 0,
+            tried: 0,
+            budget: MAX_STEPS_PER_SAMPLE_ON_AVERAGE * n + STEP_ALLOWANCE,
+            switches: 0,
+            touching: [[None; 2]; 4],
+            touched: Vec::new(),
+        };
+        for &t in &t_s[..start] {
+            self.push_sample(&run, outputs, record, t);
+        }
+        let mut regions = Regions::new();
+        for k in start..n {
+            self.push_sample(&run, outputs, record, t_s[k]);
+            if k + 1 == n {
+                break;
+            }
+            let (u0, u1) = if k >= flat_from {
+                (zero, zero)
+            } else {
+                (roads.map(|r| r[k]), roads.map(|r| r[k + 1]))
+            };
+            if self.exact_interval(&mut run, &mut regions, dt, t_s[k], t_s[k + 1], u0, u1)? {
+                continue;
+            }
+            self.interval(&mut run, t_s[k], t_s[k + 1], u0, u1, events, record)?;
+        }
+        let end = t_s.last().copied().unwrap_or(0.0);
+        for &(wheel, which, span) in &run.touched {
+            let w = &mut record.wheels[wheel];
+            let stop = if which == 0 {
+                &mut w.bump_stop
+            } else {
+                &mut w.rebound_stop
+            };
+            stop.contacts.push(span);
+        }
+        for (i, w) in record.wheels.iter_mut().enumerate() {
+            for (stop, since) in [&mut w.bump_stop, &mut w.rebound_stop]
+                .into_iter()
+                .zip(run.touching[i])
+            {
+                if let Some(start_s) = since {
+                    stop.contacts.push(Span {
+                        start_s,
+                        end_s: end,
+                    });
+                }
+                stop.contact_s = stop
+                    .contacts
+                    .iter()
+                    .fold(0.0, |sum, s| sum + (s.end_s - s.start_s));
+            }
+            let q = N + i * Q_WHEEL;
+            w.bump_stop.energy_absorbed_j = run.x[q];
+            w.bump_stop.energy_dissipated_j = run.x[q + 1];
+            w.rebound_stop.energy_absorbed_j = run.x[q + 2];
+            w.rebound_stop.energy_dissipated_j = run.x[q + 3];
+            w.damper.energy_dissipated_j = run.x[q + 4];
+        }
+        record.steps = run.steps;
+        record.switches = run.switches;
+        Ok(())
+    }
+
+    fn push_sample(
+        &self,
+        run: &Run,
+        outputs: &mut [Vec<f64>; TRACKED],
+        record: &mut FullSuspensionForces,
+        t: f64,
+    ) {
+        let x = &run.x;
+        let d = &run.k1;
+        let degrees = 1f64.to_degrees();
+        outputs[0].push(d[DOF]);
+        outputs[1].push(x[1] * degrees);
+        outputs[2].push(x[2] * degrees);
+        outputs[3].push(x[DOF + 2] * degrees);
+        for i in 0..4 {
+            let (px, py) = self.positions[i];
+            outputs[4 + i].push(x[3 + i] - x[0] + px * x[1] - py * x[2]);
+        }
+        outputs[8].push(x[0]);
+        outputs[9].push(d[DOF + 1]);
+        outputs[10].push(d[DOF + 2]);
+        for (i, w) in record.wheels.iter_mut().enumerate() {
+            let f = &run.forces[i];
+            w.stop_force_n.push(f.bump - f.rebound);
+            w.damper_force_n.push(f.damper);
+            w.tyre_load_n.push(self.wheels[i].static_load_n() + f.tyre);
+            note_peaks(w, f, t);
+        }
+    }
+
+    /// True when every element's formula in its region is linear and no stop pushes.
+    fn linear_region(&self, locked: &[usize; ELEMENTS]) -> bool {
+        (0..ELEMENTS).all(|e| {
+            let line = self.wheels[e / PER].line(e % PER, locked[e]);
+            match e % PER {
+                BUMP | REBOUND => line == Some((0.0, 0.0)),
+                _ => line.is_some(),
+            }
+        })
+    }
+
+    /// The region's linear system `ẋ = A·x + B·[z_r,FL … z_r,RR, 1]`.
+    fn region_system(&self, locked: &[usize; ELEMENTS]) -> (StateMatrix, RegionInput) {
+        let mut a = StateMatrix::zeros();
+        let mut b = RegionInput::zeros();
+        for i in 0..DOF {
+            a[(i, DOF + i)] = 1.0;
+        }
+        let m = &self.masses;
+        for (i, w) in self.wheels.iter().enumerate() {
+            let line = |k: usize| w.line(k, locked[i * PER + k]).unwrap_or((0.0, 0.0));
+            let (ks, cs) = line(SPRING);
+            let (kd, cd) = line(DAMPER);
+            let (kt, ct) = line(TYRE);
+            let g = self.gradient(i);
+            // The push ks·c + kd·ċ + cs + cd acts on coordinate j with −g_j.
+            for j in 0..DOF {
+                if g[j] == 0.0 {
+                    continue;
+                }
+                let scale = -g[j] / m[j];
+                for col in 0..DOF {
+                    a[(DOF + j, col)] += scale * ks * g[col];
+                    a[(DOF + j, DOF + col)] += scale * kd * g[col];
+                }
+                b[(DOF + j, 4)] += scale * (cs + cd);
+            }
+            let c = 3 + i;
+            a[(DOF + c, c)] -= kt / m[c];
+            b[(DOF + c, i)] += kt / m[c];
+            b[(DOF + c, 4)] += ct / m[c];
+        }
+        for (axle, (l, r)) in [(0, 1), (2, 3)].into_iter().enumerate() {
+            let bar = self.bars[axle];
+            if bar == 0.0 {
+                continue;
+            }
+            let (gl, gr) = (self.gradient(l), self.gradient(r));
+            let d: [f64; DOF] = std::array::from_fn(|j| gl[j] - gr[j]);
+            for j in 0..DOF {
+                for col in 0..DOF {
+                    a[(DOF + j, col)] -= d[j] / m[j] * bar * d[col];
+                }
+            }
+        }
+        (a, b)
+    }
+
+    fn region(
+        &self,
+        regions: &mut Regions,
+        locked: &[usize; ELEMENTS],
+        h: f64,
+    ) -> Option<Rc<Region>> {
+        if let Some(found) = regions.get(locked) {
+            return found.clone();
+        }
+        let made = if self.linear_region(locked) {
+            let (a, b) = self.region_system(locked);
+            RegionStep::checked::<REGION_AUGMENTED>(&a, &b, h)
+                .ok()
+                .map(|step| {
+                    Rc::new(Region {
+                        step,
+                        a,
+                        b,
+                        lines: std::array::from_fn(|e| {
+                            self.wheels[e / PER]
+                                .line(e % PER, locked[e])
+                                .unwrap_or((0.0, 0.0))
+                        }),
+                        segments: std::array::from_fn(|e| {
+                            self.wheels[e / PER].bounds(e % PER, locked[e])
+                        }),
+                        groups: std::array::from_fn(|e| {
+                            self.wheels[e / PER].group(e % PER, locked[e]).1
+                        }),
+                    })
+                })
+        } else {
+            None
+        };
+        regions.insert(*locked, made.clone());
+        made
+    }
+
+    /// The rates of the elements' arguments at state `x` with derivative `d`.
+    #[inline]
+    fn rates(&self, x: &[f64], d: &[f64], road_rate: Road) -> [f64; ELEMENTS] {
+        let mut rates = [0.0; ELEMENTS];
+        for i in 0..4 {
+            let (px, py) = self.positions[i];
+            let v = x[DOF + 3 + i] - x[DOF] + px * x[DOF + 1] - py * x[DOF + 2];
+            let dv = d[DOF + 3 + i] - d[DOF] + px * d[DOF + 1] - py * d[DOF + 2];
+            let r = &mut rates[i * PER..(i + 1) * PER];
+            r[SPRING] = v;
+            r[DAMPER] = dv;
+            r[BUMP] = v;
+            r[REBOUND] = -v;
+            r[TYRE] = road_rate[i] - x[DOF + 3 + i];
+        }
+        rates
+    }
+
+    /// Steps over one sample interval exactly when the run is in a linear region and stays in
+    /// it (every element's argument at the end and on its cubic Hermite interpolant within its
+    /// region's formula, up to the crossing tolerance); false, the run untouched, otherwise.
+    #[allow(clippy::too_many_arguments)]
+    fn exact_interval(
+        &self,
+        run: &mut Run,
+        regions: &mut Regions,
+        dt: f64,
+        t0: f64,
+        t1: f64,
+        u0: Road,
+        u1: Road,
+    ) -> Result<bool> {
+        let mut h = t1 - t0;
+        if (h - dt).abs() <= 1e-9 * dt {
+            h = dt;
+        } else {
+            return Ok(false);
+        }
+        let Some(region) = self.region(regions, &run.locked, h) else {
+            return Ok(false);
+        };
+        let v0 = [u0[0], u0[1], u0[2], u0[3], 1.0];
+        let v1 = [u1[0], u1[1], u1[2], u1[3], 1.0];
+        let mut x1 = run.x;
+        {
+            let mut next = [0.0; N];
+            accumulate(&mut next, region.step.phi.as_slice(), &run.x[..N]);
+            accumulate(&mut next, region.step.gamma0.as_slice(), &v0);
+            accumulate(&mut next, region.step.gamma1.as_slice(), &v1);
+            x1[..N].copy_from_slice(&next);
+        }
+        let args1 = self.arguments(&x1, u1);
+        let mut locked = run.locked;
+        let mut changes = 0;
+        for e in 0..ELEMENTS {
+            let arg = args1[e];
+            let (lo, hi) = region.groups[e];
+            if arg < lo - CROSSING_TOLERANCE || arg > hi + CROSSING_TOLERANCE {
+                return Ok(false);
+            }
+            let (lo, hi) = region.segments[e];
+            if arg < lo || arg >= hi {
+                let w = &self.wheels[e / PER];
+                let segment = w.segment(e % PER, arg);
+                if w.group(e % PER, segment).0 == w.group(e % PER, locked[e]).0 {
+                    locked[e] = segment;
+                    changes += 1;
+                }
+            }
+        }
+        let mut d1 = [0.0; DIM];
+        d1[..DOF].copy_from_slice(&x1[DOF..N]);
+        {
+            let mut acc = [0.0; N];
+            accumulate(&mut acc, region.a.as_slice(), &x1[..N]);
+            accumulate(&mut acc, region.b.as_slice(), &v1);
+            d1[DOF..N].copy_from_slice(&acc[DOF..N]);
+        }
+        let bars = self.bar_push(&args1);
+        let mut forces = [WheelState::default(); 4];
+        for (i, f) in forces.iter_mut().enumerate() {
+            let base = i * PER;
+            let line = |k: usize| {
+                let (slope, c) = region.lines[base + k];
+                slope * args1[base + k] + c
+            };
+            let damper = line(DAMPER);
+            let v = args1[base + DAMPER];
+            *f = WheelState {
+                push: line(SPRING) + damper + bars[i],
+                tyre: line(TYRE),
+                bump: 0.0,
+                rebound: 0.0,
+                damper,
+                velocity: v,
+                bump_deflection: args1[base + BUMP],
+                rebound_deflection: args1[base + REBOUND],
+            };
+            d1[N + i * Q_WHEEL + 4] = damper * v;
+        }
+        let args0 = self.arguments(&run.x, u0);
+        let road_rate: Road = std::array::from_fn(|i| (u1[i] - u0[i]) / h);
+        let rates0 = self.rates(&run.x, &run.k1, road_rate);
+        let rates1 = self.rates(&x1, &d1, road_rate);
+        for e in 0..ELEMENTS {
+            let bounds = region.groups[e];
+            if (bounds.0.is_finite() || bounds.1.is_finite())
+                && !hermite_within(
+                    args0[e],
+                    args1[e],
+                    h * rates0[e],
+                    h * rates1[e],
+                    bounds,
+                    CROSSING_TOLERANCE,
+                )
+            {
+                return Ok(false);
+            }
+        }
+        for i in 0..4 {
+            let e = i * PER + DAMPER;
+            let (k, c) = region.lines[e];
+            let (s0, s1) = (args0[e], args1[e]);
+            let (m0, m1) = (h * rates0[e], h * rates1[e]);
+            let mut energy = 0.0;
+            for (w, h00, h10, h01, h11) in GAUSS_HERMITE {
+                let v = h00 * s0 + h10 * m0 + h01 * s1 + h11 * m1;
+                energy += w * (k * v + c) * v;
+            }
+            x1[N + i * Q_WHEEL + 4] += h * energy;
+        }
+        run.x = x1;
+        run.k1 = d1;
+        run.forces = forces;
+        run.locked = locked;
+        run.t = t1;
+        run.steps += 1;
+        run.switches += changes;
+        Ok(true)
+    }
+
+    /// Advances over one sample interval with the Dormand–Prince pair, the road linear from
+    /// `u0` to `u1`.
+    #[allow(clippy::too_many_arguments)]
+    fn interval(
+        &self,
+        run: &mut Run,
+        t0: f64,
+        t1: f64,
+        u0: Road,
+        u1: Road,
+        events: &mut Vec<CornerEvent>,
+        record: &mut FullSuspensionForces,
+    ) -> Result<()> {
+        let span = t1 - t0;
+        let rate: Road = std::array::from_fn(|i| (u1[i] - u0[i]) / span);
+        let road = |t: f64| -> Road {
+            let tau = t - t0;
+            std::array::from_fn(|i| u0[i] + rate[i] * tau)
+        };
+        run.t = t0;
+        let mut steps = 0;
+        while t1 - run.t > 1e-12 * span {
+            steps += 1;
+            if steps > MAX_STEPS_PER_SAMPLE {
+                return Err(Error::numerical(format!(
+                    "the non-linear suspension needed more than {MAX_STEPS_PER_SAMPLE} steps between two samples near {t0:.4} s; check the vehicle's suspension tables and stops"
+                )));
+            }
+            self.step(run, t1 - run.t, span, &road, events)?;
+            for (w, f) in record.wheels.iter_mut().zip(&run.forces) {
+                note_peaks(w, f, run.t);
+            }
+        }
+        run.t = t1;
+        Ok(())
+    }
+
+    /// One accepted step of at most `max_h` (shorter where an element leaves its region).
+    fn step(
+        &self,
+        run: &mut Run,
+        max_h: f64,
+        span: f64,
+        road: &impl Fn(f64) -> Road,
+        events: &mut Vec<CornerEvent>,
+    ) -> Result<()> {
+        for _ in 0..MAX_STEPS_PER_SAMPLE {
+            run.tried += 1;
+            if run.tried > run.budget {
+                return Err(Error::numerical(format!(
+                    "the non-linear suspension of this vehicle moves too fast for its integrator ({} steps by {:.4} s, steps of {} µs); its stiffest element (a stop, the tyre, or strong damping on a light wheel) needs a softer value, or use the linear suspension",
+                    run.tried - 1,
+                    run.t,
+                    num(run.h * 1e6)
+                )));
+            }
+            let mut h = run.h.min(max_h);
+            if max_h - h < 1e-9 * span {
+                h = max_h;
+            }
+            let trial = self.trial(run, h, road);
+            let err = error_norm(&run.x, &trial);
+            if !err.is_finite() || err > 1.0 {
+                let factor = if err.is_finite() {
+                    (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
+                } else {
+                    0.1
+                };
+                run.h = h * factor;
+                continue;
+            }
+            let grow = if err == 0.0 {
+                5.0
+            } else {
+                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+            };
+            if let Some((element, sigma)) = self.first_crossing(run, &trial, h, road) {
+                let hs = (sigma * h).max(1e-15 * span).min(h);
+                let retaken;
+                let cut = if hs < h {
+                    retaken = self.trial(run, hs, road);
+                    &retaken
+                } else {
+                    &trial
+                };
+                accept(run, cut, hs);
+                let t_new = run.t;
+                self.switch(run, element, road(t_new), events, t_new);
+                let (k1, forces) = self.derivative(&run.x, road(t_new), &run.locked);
+                run.k1 = k1;
+                run.forces = forces;
+                run.switches += 1;
+                run.h = h.max(hs);
+            } else {
+                accept(run, &trial, h);
+                run.h = (h * grow).min(MAX_STEP_S);
+            }
+            return Ok(());
+        }
+        Err(Error::numerical(format!(
+            "the non-linear suspension's step fell below any useful size near {:.4} s; check the vehicle's suspension tables and stops",
+            run.t
+        )))
+    }
+
+    /// Moves `element` into the region it has crossed into, recording a stop touch or release
+    /// and a tyre leaving or regaining the road.
+    fn switch(
+        &self,
+        run: &mut Run,
+        element: usize,
+        road: Road,
+        events: &mut Vec<CornerEvent>,
+        t: f64,
+    ) {
+        let args = self.arguments(&run.x, road);
+        let (wheel, kind) = (element / PER, element % PER);
+        let w = &self.wheels[wheel];
+        let old = run.locked[element];
+        let (lo, hi) = w.bounds(kind, old);
+        let mut new = w.segment(kind, args[element]);
+        if new == old {
+            let arg = args[element];
+            new = if arg - lo < hi - arg {
+                old.saturating_sub(1)
+            } else {
+                (old + 1).min(w.segments(kind) - 1)
+            };
+        }
+        run.locked[element] = new;
+        if kind == TYRE && w.unilateral() && (old == 0) != (new == 0) {
+            events.push(CornerEvent {
+                wheel: Corner::ALL[wheel],
+                change: if new == 0 {
+                    ContactChange::LiftOff
+                } else {
+                    ContactChange::Landing
+                },
+                time_s: t,
+            });
+        }
+        if kind == BUMP || kind == REBOUND {
+            let which = usize::from(kind == REBOUND);
+            let slot = &mut run.touching[wheel][which];
+            match (old == 0, new == 0) {
+                (true, false) => *slot = Some(t),
+                (false, true) => {
+                    if let Some(start_s) = slot.take() {
+                        run.touched.push((wheel, which, Span { start_s, end_s: t }));
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+
+    fn trial(&self, run: &Run, h: f64, road: &impl Fn(f64) -> Road) -> Trial {
+        let (x, t, locked) = (&run.x, run.t, &run.locked);
+        let f = |y: &Vector, tt: f64| self.derivative(y, road(tt), locked);
+        let k1 = run.k1;
+        let (k2, _) = f(&combine(x, h, &[(A21, &k1)]), t + C2 * h);
+        let (k3, _) = f(&combine(x, h, &[(A31, &k1), (A32, &k2)]), t + C3 * h);
+        let (k4, _) = f(
+            &combine(x, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
+            t + C4 * h,
+        );
+        let (k5, _) = f(
+            &combine(x, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+            t + C5 * h,
+        );
+        let (k6, _) = f(
+            &combine(
+                x,
+                h,
+                &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+            ),
+            t + h,
+        );
+        let y = combine(
+            x,
+            h,
+            &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+        );
+        let (k7, forces) = f(&y, t + h);
+        let err = combine(
+            &[0.0; DIM],
+            h,
+            &[
+                (E1, &k1),
+                (E3, &k3),
+                (E4, &k4),
+                (E5, &k5),
+                (E6, &k6),
+                (E7, &k7),
+            ],
+        );
+        Trial {
+            x: y,
+            err,
+            k: [k1, k2, k3, k4, k5, k6, k7],
+            forces,
+        }
+    }
+
+    /// The earliest element to leave its region during the step, and the share of the step
+    /// just past where it does.
+    fn first_crossing(
+        &self,
+        run: &Run,
+        trial: &Trial,
+        h: f64,
+        road: &impl Fn(f64) -> Road,
+    ) -> Option<(usize, f64)> {
+        let dense = Dense::new(&run.x, trial, h);
+        let margin = |args: &[f64; ELEMENTS], e: usize| {
+            let (lo, hi) = self.wheels[e / PER].bounds(e % PER, run.locked[e]);
+            (args[e] - lo).min(hi - args[e])
+        };
+        let at = |sigma: f64| {
+            if sigma == 0.0 {
+                return self.arguments(&run.x, road(run.t));
+            }
+            let x = if sigma == 1.0 {
+                trial.x
+            } else {
+                dense.at(sigma)
+            };
+            self.arguments(&x, road(run.t + sigma * h))
+        };
+        let probes = [
+            (0.25, at(0.25)),
+            (0.5, at(0.5)),
+            (0.75, at(0.75)),
+            (1.0, at(1.0)),
+        ];
+        let mut best: Option<(usize, f64)> = None;
+        for e in 0..ELEMENTS {
+            let Some(&(beyond, _)) = probes
+                .iter()
+                .find(|(_, args)| margin(args, e) < -CROSSING_TOLERANCE)
+            else {
+                continue;
+            };
+            let mut lo = beyond - 0.25;
+            if best.is_some_and(|(_, s)| s <= lo) {
+                continue;
+            }
+            let g = |sigma: f64| margin(&at(sigma), e) + 0.5 * CROSSING_TOLERANCE;
+            let mut hi = beyond;
+            let (mut g_lo, mut g_hi) = (g(lo), g(hi));
+            let mut g_hi_true = g_hi;
+            if g_lo < 0.0 {
+                hi = lo;
+            } else {
+                let mut side = 0;
+                for _ in 0..LOCATE_ITERATIONS {
+                    if g_hi_true >= -0.5 * CROSSING_TOLERANCE || hi - lo <= LOCATE_BRACKET {
+                        break;
+                    }
+                    let mut sigma = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+                    if !(sigma > lo && sigma < hi) {
+                        sigma = 0.5 * (lo + hi);
+                    }
+                    let gs = g(sigma);
+                    if gs < 0.0 {
+                        hi = sigma;
+                        g_hi = gs;
+                        g_hi_true = gs;
+                        if side == -1 {
+                            g_lo *= 0.5;
+                        }
+                        side = -1;
+                    } else {
+                        lo = sigma;
+                        g_lo = gs;
+                        if side == 1 {
+                            g_hi *= 0.5;
+                        }
+                        side = 1;
+                    }
+                }
+            }
+            if best.is_none_or(|(_, s)| hi < s) {
+                best = Some((e, hi));
+            }
+        }
+        best
+    }
+}
+
+fn accept(run: &mut Run, trial: &Trial, h: f64) {
+    run.x = trial.x;
+    run.k1 = trial.k[6];
+    run.forces = trial.forces;
+    run.t += h;
+    run.steps += 1;
+}
+
+fn raise(peak: &mut Peak, value: f64, t: f64) {
+    if value > peak.value {
+        *peak = Peak { value, time_s: t };
+    }
+}
+
+fn note_peaks(w: &mut AxleForces, f: &WheelState, t: f64) {
+    raise(&mut w.bump_stop.peak_force, f.bump, t);
+    raise(&mut w.rebound_stop.peak_force, f.rebound, t);
+    raise(&mut w.bump_stop.peak_deflection, f.bump_deflection, t);
+    raise(&mut w.rebound_stop.peak_deflection, f.rebound_deflection, t);
+    if f.damper >= 0.0 {
+        raise(&mut w.damper.peak_compression_force, f.damper, t);
+    } else {
+        raise(&mut w.damper.peak_rebound_force, -f.damper, t);
+    }
+}
+
+/// One Dormand–Prince step, not yet accepted.
+struct Trial {
+    x: Vector,
+    err: Vector,
+    k: [Vector; 7],
+    forces: [WheelState; 4],
+}
+
+// Dormand–Prince 5(4) (Hairer, Nørsett & Wanner, Solving ODEs I, §II.5 and its dopri5 code).
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+/// `x + h·Σ aᵢ·kᵢ`.
+#[inline]
+fn combine(x: &Vector, h: f64, terms: &[(f64, &Vector)]) -> Vector {
+    let mut y = *x;
+    for (a, k) in terms {
+        let ha = h * a;
+        for (yi, ki) in y.iter_mut().zip(k.iter()) {
+            *yi += ha * ki;
+        }
+    }
+    y
+}
+
+/// The continuous extension of a Dormand–Prince step (order 4), over the mechanical states.
+struct Dense {
+    r: [[f64; N]; 5],
+}
+
+impl Dense {
+    fn new(x0: &Vector, trial: &Trial, h: f64) -> Dense {
+        let k = &trial.k;
+        let mut r = [[0.0; N]; 5];
+        for i in 0..N {
+            let diff = trial.x[i] - x0[i];
+            let b = h * k[0][i] - diff;
+            r[0][i] = x0[i];
+            r[1][i] = diff;
+            r[2][i] = b;
+            r[3][i] = diff - h * k[6][i] - b;
+            r[4][i] = h
+                * (D1 * k[0][i]
+                    + D3 * k[2][i]
+                    + D4 * k[3][i]
+                    + D5 * k[4][i]
+                    + D6 * k[5][i]
+                    + D7 * k[6][i]);
+        }
+        Dense { r }
+    }
+
+    fn at(&self, sigma: f64) -> Vector {
+        let s1 = 1.0 - sigma;
+        let mut x = [0.0; DIM];
+        for (i, xi) in x.iter_mut().take(N).enumerate() {
+            let r = |j: usize| self.r[j][i];
+            *xi = r(0) + sigma * (r(1) + s1 * (r(2) + sigma * (r(3) + s1 * r(4))));
+        }
+        x
+    }
+}
+
+/// The error of a step against the tolerances (accepted at most 1), over the motion's states.
+fn error_norm(x0: &Vector, trial: &Trial) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..N {
+        let atol = ABSOLUTE_TOLERANCE[i / DOF];
+        let scale = atol + RELATIVE_TOLERANCE * x0[i].abs().max(trial.x[i].abs());
+        let e = trial.err[i] / scale;
+        sum += e * e;
+    }
+    (sum / N as f64).sqrt()
+}
