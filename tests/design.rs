@@ -82,10 +82,12 @@ fn every_feasible_design_passes_the_check_it_was_found_with() {
         .map(|n| Member {
             vehicle: presets::vehicle(n).unwrap(),
             role: Role::Calmed,
+            straddle: false,
         })
         .chain(std::iter::once(Member {
             vehicle: presets::vehicle("E").unwrap(),
             role: Role::Emergency { response_kmh: 40.0 },
+            straddle: false,
         }))
         .collect();
     let mut criteria = DesignRequest::criteria_for(40.0);
@@ -96,13 +98,13 @@ fn every_feasible_design_passes_the_check_it_was_found_with() {
         fixed: vec![(bumpsim::InputKey::PlateauLengthM, 4.0)],
         free: vec![
             FreeDimension {
-                key: bumpsim::InputKey::HeightM,
+                key: bumpsim::InputKey::HeightM.into(),
                 min: 0.06,
                 max: 0.10,
                 steps: 3,
             },
             FreeDimension {
-                key: bumpsim::InputKey::RampLengthM,
+                key: bumpsim::InputKey::RampLengthM.into(),
                 min: 1.0,
                 max: 3.0,
                 steps: 5,
@@ -116,6 +118,7 @@ fn every_feasible_design_passes_the_check_it_was_found_with() {
             ProfileMode::Exact,
             40.0,
         ),
+        model: bumpsim::model::studies::design::DesignModel::Half,
     };
     let outcome = design(&request, &|| {}).unwrap();
     assert!(outcome.recommended.is_some(), "{}", outcome.reason);

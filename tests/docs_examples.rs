@@ -281,7 +281,12 @@ fn the_limits_examples_print_what_they_show() {
 
 #[test]
 fn the_other_pages_have_no_stale_examples() {
-    for page in ["ARCHITECTURE.md", "docs/tui.md", "docs/performance.md"] {
+    for page in [
+        "ARCHITECTURE.md",
+        "docs/tui.md",
+        "docs/performance.md",
+        "docs/design.md",
+    ] {
         check_page(page);
     }
 }
@@ -690,6 +695,29 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
             "E@40",
         ],
         &[
+            "design",
+            "--model",
+            "full",
+            "--height",
+            "0.075",
+            "--ramp-length",
+            "1.2",
+            "--plateau-length",
+            "2.5",
+            "--cushion-width",
+            "1.4:1.8:0.4",
+            "--design-speed",
+            "30",
+            "--vehicles",
+            "C",
+            "--through",
+            "city-bus@25",
+            "--straddle",
+            "city-bus",
+            "--speed-step",
+            "10",
+        ],
+        &[
             "map",
             "--x",
             "length=0.1:0.3:0.2",
@@ -743,6 +771,31 @@ fn the_machine_interface_page_names_every_json_key_and_csv_column() {
             "30",
             "--vehicles",
             "C",
+        ],
+        &[
+            "design",
+            "--model",
+            "full",
+            "--height",
+            "0.075",
+            "--ramp-length",
+            "1.2",
+            "--plateau-length",
+            "2.5",
+            "--cushion-width",
+            "1.4:1.8:0.4",
+            "--side-ramp",
+            "4",
+            "--design-speed",
+            "30",
+            "--vehicles",
+            "C",
+            "--through",
+            "city-bus@25",
+            "--straddle",
+            "city-bus",
+            "--speed-step",
+            "10",
         ],
         &[
             "map",

@@ -560,7 +560,7 @@ impl LayoutArgs {
 }
 
 /// A gradient typed as `1:N` or `N` (horizontal run per unit rise).
-fn parse_gradient(field: &str, text: &str) -> Result<f64> {
+pub(crate) fn parse_gradient(field: &str, text: &str) -> Result<f64> {
     let run = match text.trim().split_once(':') {
         Some((rise, run)) if rise.trim() == "1" => run.trim(),
         Some(_) => {

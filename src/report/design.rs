@@ -7,13 +7,24 @@ use std::fmt::Write;
 use serde::Serialize;
 
 use crate::error::Result;
+use crate::model::road::Lateral;
 use crate::model::studies::check::{DesignCriteria, SafetySpeed};
 use crate::model::studies::design::{
-    Blocker, DesignOutcome, DesignRequest, DesignResult, FreeDimension, Margins, MemberResult, Role,
+    Blocker, DesignKey, DesignModel, DesignOutcome, DesignRequest, DesignResult, FreeDimension,
+    Margins, MemberResult, Role, WheelResult,
 };
 use crate::model::vehicle::GRAVITY_MPS2;
 use crate::report::types::{BumpReport, CrossingSpeedsReport};
 use crate::report::{describe_bump, printable, trim_float};
+
+fn member_role_text(role: Role, straddle: bool) -> String {
+    let text = role_text(role);
+    if straddle {
+        format!("{text}, straddling")
+    } else {
+        text
+    }
+}
 
 fn role_text(role: Role) -> String {
     match role {
@@ -29,7 +40,125 @@ fn role_text(role: Role) -> String {
 }
 
 fn dimension_name(d: &FreeDimension) -> String {
-    d.key.as_str().trim_end_matches("_m").replace('_', " ")
+    d.key.name()
+}
+
+/// A dimension's value with its unit: `1.4 m`, or `1:4` for a side ramp.
+fn value_text(key: DesignKey, v: f64) -> String {
+    match key {
+        DesignKey::SideRamp => format!("1:{}", trim_float(v)),
+        _ => format!("{} m", trim_float(v)),
+    }
+}
+
+/// How a design lies across the road, in words: `cushion 1.4 m wide (side ramps 1:4)`.
+fn across(lateral: &Lateral) -> String {
+    match *lateral {
+        Lateral::FullWidth => "full width".to_string(),
+        Lateral::Cushion {
+            plateau_width_m,
+            side_ramp_ratio,
+        } => format!(
+            "cushion {} m wide (side ramps 1:{})",
+            trim_float(plateau_width_m),
+            trim_float(side_ramp_ratio)
+        ),
+        Lateral::OneSided { side } => format!("one-sided ({} side)", side.name()),
+    }
+}
+
+/// The model line of the full vehicle's report: the layout, what is searched in it, the offset.
+fn model_line(request: &DesignRequest) -> Option<String> {
+    let DesignModel::Full { lateral, offset_m } = request.model else {
+        return None;
+    };
+    let searched: Vec<String> = request
+        .free
+        .iter()
+        .filter(|d| d.key.is_lateral())
+        .map(|d| d.key.name())
+        .collect();
+    let layout = match lateral {
+        Lateral::Cushion {
+            plateau_width_m,
+            side_ramp_ratio,
+        } => {
+            let width = if searched.iter().any(|n| n == "cushion width") {
+                "searched".to_string()
+            } else {
+                format!("{} m", trim_float(plateau_width_m))
+            };
+            let side = if searched.iter().any(|n| n == "side ramp") {
+                "searched".to_string()
+            } else {
+                format!("1:{}", trim_float(side_ramp_ratio))
+            };
+            format!("a cushion (plateau width {width}, side ramps {side})")
+        }
+        other => format!("a {} bump", across(&other)),
+    };
+    Some(format!(
+        "model     full vehicle over {layout}, offset {} m; each axle's criteria from the worse of its two wheels",
+        trim_float(offset_m)
+    ))
+}
+
+/// One line per vehicle of a full-vehicle design: where each wheel crosses the bump, its least
+/// load, and the wheels behind a failed criterion.
+fn wheel_line(out: &mut String, v: &MemberResult) {
+    let Some(wheels) = &v.wheels else {
+        return;
+    };
+    let road: Vec<String> = wheels
+        .iter()
+        .map(|w| {
+            format!(
+                "{} {}",
+                w.wheel.short().to_uppercase(),
+                if w.misses_bump() {
+                    "–".to_string()
+                } else {
+                    format!("{:.0} mm", w.bump_height_m * 1e3)
+                }
+            )
+        })
+        .collect();
+    let loads: Vec<String> = wheels
+        .iter()
+        .map(|w| format!("{:.2}", w.min_load_ratio))
+        .collect();
+    let mut line = format!(
+        "    wheels: bump met {} (– misses it); least load / static {}",
+        road.join(", "),
+        loads.join("/")
+    );
+    for (criterion, corners) in v.wheel_reasons() {
+        let from = |w: &WheelResult| match criterion {
+            crate::model::studies::design::Criterion::WheelsOnRoad => w.lift_off_from_kmh,
+            _ => w.stop_strike_from_kmh,
+        };
+        let named: Vec<String> = corners
+            .iter()
+            .filter_map(|c| wheels.iter().find(|w| w.wheel == *c))
+            .map(|w| format!("{} {}", w.wheel.short().to_uppercase(), opt_kmh(from(w))))
+            .collect();
+        let _ = match criterion {
+            crate::model::studies::design::Criterion::Straddle => write!(
+                line,
+                "; meets the cushion: {}",
+                corners
+                    .iter()
+                    .map(|c| c.short().to_uppercase())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            crate::model::studies::design::Criterion::WheelsOnRoad => {
+                write!(line, "; off the road: {}", named.join(", "))
+            }
+            _ => write!(line, "; stop struck: {}", named.join(", ")),
+        };
+    }
+    let _ = writeln!(out, "{line}");
 }
 
 fn criteria_lines(out: &mut String, request: &DesignRequest) {
@@ -106,6 +235,7 @@ fn vehicle_table(out: &mut String, vehicles: &[MemberResult]) {
                 fails.join("; ")
             }
         );
+        wheel_line(out, v);
     }
 }
 
@@ -133,11 +263,12 @@ pub fn table(request: &DesignRequest, outcome: &DesignOutcome, top: usize) -> St
         .free
         .iter()
         .map(|d| {
+            let (min, max) = (value_text(d.key, d.min), value_text(d.key, d.max));
             format!(
-                "{} {}–{} m ({} values)",
+                "{} {}–{} ({} values)",
                 dimension_name(d),
-                trim_float(d.min),
-                trim_float(d.max),
+                min.trim_end_matches(" m"),
+                max,
                 d.steps
             )
         })
@@ -185,17 +316,30 @@ pub fn table(request: &DesignRequest, outcome: &DesignOutcome, top: usize) -> St
     let fleet: Vec<String> = request
         .fleet
         .iter()
-        .map(|m| format!("{} ({})", printable(&m.vehicle.name), role_text(m.role)))
+        .map(|m| {
+            format!(
+                "{} ({})",
+                printable(&m.vehicle.name),
+                member_role_text(m.role, m.straddle)
+            )
+        })
         .collect();
     let _ = writeln!(out, "fleet     {}", fleet.join(", "));
+    if let Some(line) = model_line(request) {
+        let _ = writeln!(out, "{line}");
+    }
     criteria_lines(&mut out, request);
     let feasible = outcome.feasible_ranked();
     match outcome.recommendation() {
         Some(best) => {
             let _ = writeln!(
                 out,
-                "\nrecommended  {}",
-                describe_bump(&best.bump, request.template.profile)
+                "\nrecommended  {}{}",
+                describe_bump(&best.bump, request.template.profile),
+                match request.model {
+                    DesignModel::Full { .. } => format!(", {}", across(&best.lateral)),
+                    DesignModel::Half => String::new(),
+                }
             );
             let _ = writeln!(out, "  why: {}", outcome.reason);
             vehicle_table(&mut out, &best.vehicles);
@@ -218,7 +362,7 @@ pub fn table(request: &DesignRequest, outcome: &DesignOutcome, top: usize) -> St
             let names: Vec<String> = request
                 .free
                 .iter()
-                .map(|d| format!("{:>12}", format!("{} m", dimension_name(d))))
+                .map(|d| format!("{:>12}", format!("{} {}", dimension_name(d), d.key.unit())))
                 .collect();
             let _ = writeln!(
                 out,
@@ -277,6 +421,8 @@ fn design_row(out: &mut String, d: &DesignResult) {
 #[derive(Debug, Clone, Serialize)]
 struct DesignJson<'a> {
     bump: BumpReport<'a>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    lateral: Option<&'a Lateral>,
     values: &'a [f64],
     feasible: bool,
     pareto: bool,
@@ -298,6 +444,12 @@ struct MemberJson<'a> {
 /// What `bumpsim design --format json` prints.
 #[derive(Debug, Clone, Serialize)]
 struct DesignReport<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    model: Option<&'static str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    lateral: Option<Lateral>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    offset_m: Option<f64>,
     shape: &'static str,
     ramp_shape: &'static str,
     fixed: serde_json::Map<String, serde_json::Value>,
@@ -317,11 +469,21 @@ struct FleetJson<'a> {
     vehicle: &'a str,
     #[serde(flatten)]
     role: Role,
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    straddle: bool,
 }
 
 /// The JSON report.
 pub fn json(request: &DesignRequest, outcome: &DesignOutcome) -> Result<String> {
+    let (model, lateral, offset_m) = match request.model {
+        DesignModel::Half => (None, None, None),
+        DesignModel::Full { lateral, offset_m } => (Some("full"), Some(lateral), Some(offset_m)),
+    };
+    let full = model.is_some();
     let report = DesignReport {
+        model,
+        lateral,
+        offset_m,
         shape: request.shape.name(),
         ramp_shape: request.ramp_shape.name(),
         fixed: request
@@ -337,6 +499,7 @@ pub fn json(request: &DesignRequest, outcome: &DesignOutcome) -> Result<String> 
             .map(|m| FleetJson {
                 vehicle: &m.vehicle.name,
                 role: m.role,
+                straddle: m.straddle,
             })
             .collect(),
         feasible: outcome.designs.iter().filter(|d| d.feasible).count(),
@@ -349,6 +512,7 @@ pub fn json(request: &DesignRequest, outcome: &DesignOutcome) -> Result<String> 
             .iter()
             .map(|d| DesignJson {
                 bump: BumpReport::new(&d.bump, request.template.profile),
+                lateral: full.then_some(&d.lateral),
                 values: &d.values,
                 feasible: d.feasible,
                 pareto: d.pareto,
@@ -373,6 +537,14 @@ pub fn json(request: &DesignRequest, outcome: &DesignOutcome) -> Result<String> 
     Ok(super::json::to_text(&report))
 }
 
+/// A criterion's key, as JSON writes it (`wheels-on-road`).
+fn criterion_key(c: crate::model::studies::design::Criterion) -> String {
+    serde_json::to_value(c)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
+
 /// A CSV field, quoted when it holds a separator, a quote or a line break (RFC 4180).
 fn csv_field(text: &str) -> String {
     if text.contains([',', '"', '\n', '\r', ';', ':']) {
@@ -387,10 +559,16 @@ fn csv_field(text: &str) -> String {
 pub fn csv(request: &DesignRequest, outcome: &DesignOutcome) -> String {
     let mut out = String::new();
     let names: Vec<&str> = request.free.iter().map(|d| d.key.as_str()).collect();
+    let full = request.model != DesignModel::Half;
     let _ = writeln!(
         out,
-        "{},feasible,pareto,recommended,comfort_margin,effect_margin,grip_margin,smallest_margin,fails",
-        names.join(",")
+        "{},feasible,pareto,recommended,comfort_margin,effect_margin,grip_margin,smallest_margin,fails{}",
+        names.join(","),
+        if full {
+            ",model,wheel_fails,straddling"
+        } else {
+            ""
+        }
     );
     for (i, d) in outcome.designs.iter().enumerate() {
         let values: Vec<String> = d.values.iter().map(|v| v.to_string()).collect();
@@ -398,21 +576,46 @@ pub fn csv(request: &DesignRequest, outcome: &DesignOutcome) -> String {
             .vehicles
             .iter()
             .flat_map(|v| {
-                v.fails.iter().map(move |c| {
-                    format!(
-                        "{}:{}",
-                        csv_field(&v.vehicle),
-                        serde_json::to_value(c)
-                            .ok()
-                            .and_then(|v| v.as_str().map(str::to_string))
-                            .unwrap_or_default()
-                    )
-                })
+                v.fails
+                    .iter()
+                    .map(move |c| format!("{}:{}", csv_field(&v.vehicle), criterion_key(*c)))
             })
             .collect();
+        let extra = if full {
+            let wheel_fails: Vec<String> = d
+                .vehicles
+                .iter()
+                .flat_map(|v| {
+                    v.wheel_reasons().into_iter().flat_map(move |(c, corners)| {
+                        corners.into_iter().map(move |corner| {
+                            format!(
+                                "{}:{}:{}",
+                                csv_field(&v.vehicle),
+                                corner.name(),
+                                criterion_key(c)
+                            )
+                        })
+                    })
+                })
+                .collect();
+            let straddling: Vec<String> = d
+                .vehicles
+                .iter()
+                .flat_map(|v| {
+                    v.wheels
+                        .iter()
+                        .flatten()
+                        .filter(|w| w.misses_bump())
+                        .map(move |w| format!("{}:{}", csv_field(&v.vehicle), w.wheel.name()))
+                })
+                .collect();
+            format!(",full,{},{}", wheel_fails.join(";"), straddling.join(";"))
+        } else {
+            String::new()
+        };
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{}{extra}",
             values.join(","),
             d.feasible,
             d.pareto,

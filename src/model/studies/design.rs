@@ -34,6 +34,8 @@ use serde::Serialize;
 
 use crate::error::{Error, Result, num};
 use crate::model::comfort::ComfortReaction;
+use crate::model::fullcar::{Corner, FullScenario, FullSimulator};
+use crate::model::road::Lateral;
 use crate::model::road::bump::Bump;
 use crate::model::road::flat_top::RampShape;
 use crate::model::road::inputs::{InputKey, InputValue, Shape};
@@ -41,6 +43,7 @@ use crate::model::scenario::{Scenario, check_speed_kmh};
 use crate::model::simulate::Simulator;
 use crate::model::studies::check::{DesignCriteria, SafetySpeed, VehicleCheck, check_scenario};
 use crate::model::studies::crossing::{self, CrossingSpeeds, SpeedRange};
+use crate::model::studies::full::{self, FullVehicleCheck};
 use crate::model::vehicle::Vehicle;
 
 /// The reaction a calmed vehicle must reach at the legal speed by default: "uncomfortable"
@@ -93,13 +96,113 @@ pub struct Member {
     pub vehicle: Vehicle,
     /// What it must get from the bump.
     pub role: Role,
+    /// With the full vehicle over a cushion: its front wheels must straddle it (neither front
+    /// track line meets the cushion), as a bus's and a fire engine's do over a bus cushion.
+    pub straddle: bool,
+}
+
+/// A dimension of a design: one of the bump's inputs along the road, or, for a speed cushion
+/// crossed by the full vehicle, its width or side ramps across it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum DesignKey {
+    /// One of the bump's own inputs (a length in metres).
+    Bump(InputKey),
+    /// A cushion's plateau width across the road (m).
+    CushionWidth,
+    /// A cushion's side ramp gradient, as horizontal run per unit rise (4 for 1:4).
+    SideRamp,
+}
+
+impl DesignKey {
+    /// The key as reports write it: the bump's key (`height_m`), `plateau_width_m` or
+    /// `side_ramp_ratio` (the keys of a cushion in bump files).
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            DesignKey::Bump(key) => key.as_str(),
+            DesignKey::CushionWidth => "plateau_width_m",
+            DesignKey::SideRamp => "side_ramp_ratio",
+        }
+    }
+
+    /// The bump input, for a dimension along the road.
+    pub const fn input(self) -> Option<InputKey> {
+        match self {
+            DesignKey::Bump(key) => Some(key),
+            _ => None,
+        }
+    }
+
+    /// True for a cushion's dimension across the road.
+    pub const fn is_lateral(self) -> bool {
+        !matches!(self, DesignKey::Bump(_))
+    }
+
+    /// The dimension in words (`ramp length`, `cushion width`, `side ramp`).
+    pub fn name(self) -> String {
+        match self {
+            DesignKey::Bump(key) => key.as_str().trim_end_matches("_m").replace('_', " "),
+            DesignKey::CushionWidth => "cushion width".to_string(),
+            DesignKey::SideRamp => "side ramp".to_string(),
+        }
+    }
+
+    /// The unit of its values: `m`, or `1:N` for the side ramp's run per rise.
+    pub const fn unit(self) -> &'static str {
+        match self {
+            DesignKey::SideRamp => "1:N",
+            _ => "m",
+        }
+    }
+}
+
+impl From<InputKey> for DesignKey {
+    fn from(key: InputKey) -> Self {
+        DesignKey::Bump(key)
+    }
+}
+
+impl Serialize for DesignKey {
+    fn serialize<S: serde::Serializer>(
+        &self,
+        serializer: S,
+    ) -> std::result::Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.as_str())
+    }
+}
+
+/// The vehicle model a search runs, and for the full vehicle how the bump lies across the road.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[serde(tag = "model", rename_all = "lowercase")]
+pub enum DesignModel {
+    /// The paper's half-car (the default): a full-width bump, the verdict per axle.
+    #[default]
+    Half,
+    /// The full vehicle: each wheel reads the bump along its own track line; the half-car's
+    /// criteria are read per axle from the worse wheel, as `check --model full` does.
+    Full {
+        /// The bump across the road: its width and side ramps, for a cushion, unless searched
+        /// (a free [`DesignKey::CushionWidth`] or [`DesignKey::SideRamp`] replaces them).
+        lateral: Lateral,
+        /// The vehicles' centre line minus the bump's, left positive (m).
+        offset_m: f64,
+    },
+}
+
+impl DesignModel {
+    /// `half` or `full`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            DesignModel::Half => "half",
+            DesignModel::Full { .. } => "full",
+        }
+    }
 }
 
 /// One dimension the search varies: `steps` values evenly from `min` to `max` inclusive.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FreeDimension {
-    /// The bump input varied (a length in metres).
-    pub key: InputKey,
+    /// The dimension varied (a length in metres, or a cushion's side ramp as run per rise).
+    pub key: DesignKey,
     /// Smallest value (m).
     pub min: f64,
     /// Largest value (m).
@@ -145,6 +248,8 @@ pub struct DesignRequest {
     /// The model options of every run (profile mode, tyre contact, enveloping, time step):
     /// its vehicle, bump and speed are replaced by each member, design and speed checked.
     pub template: Scenario,
+    /// The half-car, or the full vehicle with the bump's layout across the road.
+    pub model: DesignModel,
 }
 
 /// A criterion of the design, in the order reports list them.
@@ -159,6 +264,8 @@ pub enum Criterion {
     WheelsOnRoad,
     /// No suspension stop is struck up to the checked speed.
     WithinTravel,
+    /// The front wheels straddle the cushion (asked of a member with [`Member::straddle`]).
+    Straddle,
 }
 
 impl Criterion {
@@ -177,6 +284,7 @@ impl Criterion {
             Criterion::Effect => "unpleasant at the legal speed",
             Criterion::WheelsOnRoad => "no wheel off the road",
             Criterion::WithinTravel => "no suspension stop struck",
+            Criterion::Straddle => "front wheels straddle the cushion",
         }
     }
 }
@@ -208,11 +316,77 @@ pub struct MemberResult {
     pub min_load_ratio: f64,
     /// The criteria this vehicle fails.
     pub fails: Vec<Criterion>,
+    /// With the full vehicle, each wheel in [`Corner`] order: where it crosses the bump and how
+    /// it fared (the axle's criteria fail on the worse of its two wheels); `None` for the
+    /// half-car.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wheels: Option<Vec<WheelResult>>,
     /// The speeds at which each criterion first fails, bisected to 0.1 km/h over
     /// [`crossing_range`]; for the designs on the Pareto front only (`None` for the others).
     /// Reports write it in the form `check` does.
     #[serde(skip)]
     pub crossings: Option<CrossingSpeeds>,
+}
+
+/// One wheel of a full vehicle over one design.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WheelResult {
+    /// The wheel.
+    pub wheel: Corner,
+    /// Its track line's lateral position from the bump's centre line, left positive (m).
+    pub lateral_position_m: f64,
+    /// The highest the bump rises along its track line (m), from the geometry: the crest on
+    /// a cushion's plateau, less on a side ramp, 0 where the wheel straddles or misses it.
+    pub bump_height_m: f64,
+    /// Smallest tyre load over its static load, every speed checked up to the safety limit.
+    pub min_load_ratio: f64,
+    /// The lowest speed checked, up to the safety limit, at which this wheel left the road.
+    pub lift_off_from_kmh: Option<f64>,
+    /// The lowest speed checked, up to the safety limit, at which its suspension struck a stop.
+    pub stop_strike_from_kmh: Option<f64>,
+}
+
+impl WheelResult {
+    /// True when the wheel's track line misses the bump (straddles a cushion).
+    pub fn misses_bump(&self) -> bool {
+        self.bump_height_m <= 0.0
+    }
+}
+
+impl MemberResult {
+    /// The wheels behind a failed criterion, with the full vehicle: `(criterion, wheels)` for
+    /// each wheel criterion failed (lift-off, stop strike: the wheels that failed it; straddling:
+    /// the front wheels that meet the cushion), the wheels in [`Corner`] order.
+    pub fn wheel_reasons(&self) -> Vec<(Criterion, Vec<Corner>)> {
+        let Some(wheels) = &self.wheels else {
+            return Vec::new();
+        };
+        let mut out = Vec::new();
+        for (criterion, failed) in [
+            (
+                Criterion::WheelsOnRoad,
+                &(|w: &WheelResult| w.lift_off_from_kmh.is_some()) as &dyn Fn(&WheelResult) -> bool,
+            ),
+            (Criterion::WithinTravel, &|w: &WheelResult| {
+                w.stop_strike_from_kmh.is_some()
+            }),
+            (Criterion::Straddle, &|w: &WheelResult| {
+                w.wheel.axle() == crate::model::vehicle::AxleSide::Front && !w.misses_bump()
+            }),
+        ] {
+            if self.fails.contains(&criterion) {
+                out.push((
+                    criterion,
+                    wheels
+                        .iter()
+                        .filter(|w| failed(w))
+                        .map(|w| w.wheel)
+                        .collect(),
+                ));
+            }
+        }
+        out
+    }
 }
 
 /// The margins of a design: each a fraction, positive when met.
@@ -241,7 +415,9 @@ impl Margins {
 pub struct DesignResult {
     /// The bump.
     pub bump: Bump,
-    /// The free dimensions' values, in the request's order (m).
+    /// How it lies across the road (the full width for the half-car).
+    pub lateral: Lateral,
+    /// The free dimensions' values, in the request's order (m, or 1:N for a side ramp).
     pub values: Vec<f64>,
     /// Whether every vehicle meets its role.
     pub feasible: bool,
@@ -278,7 +454,8 @@ pub struct DesignOutcome {
     pub recommended: Option<usize>,
     /// Why it was recommended, in words; or, when nothing is feasible, what stands in the way.
     pub reason: String,
-    /// Per criterion, how many designs meet it (all four listed even when feasible).
+    /// Per criterion, how many designs meet it (all four listed even when feasible, and the
+    /// straddling when a member must straddle).
     pub blockers: Vec<Blocker>,
 }
 
@@ -333,28 +510,24 @@ impl DesignRequest {
                 ),
             ));
         }
+        self.validate_model()?;
         for (i, dim) in self.free.iter().enumerate() {
-            let input = self.shape.input(dim.key).ok_or_else(|| {
-                Error::input(
-                    dim.key.as_str(),
-                    format!("a {} bump has no such dimension", self.shape.name()),
-                )
-            })?;
-            input.check_length(dim.min)?;
-            input.check_length(dim.max)?;
+            let field = self.check_dimension(dim.key, dim.min)?;
+            self.check_dimension(dim.key, dim.max)?;
             if dim.max < dim.min {
                 return Err(Error::input(
-                    input.field,
+                    field,
                     format!(
-                        "the range {}..{} m runs backwards; give the smaller value first",
+                        "the range {}..{} {} runs backwards; give the smaller value first",
                         num(dim.min),
-                        num(dim.max)
+                        num(dim.max),
+                        dim.key.unit()
                     ),
                 ));
             }
             if dim.steps == 0 || dim.steps > MAX_STEPS_PER_DIMENSION {
                 return Err(Error::input(
-                    input.field,
+                    field,
                     format!(
                         "{} steps; it must be 1 to {MAX_STEPS_PER_DIMENSION}",
                         dim.steps
@@ -363,13 +536,14 @@ impl DesignRequest {
             }
             if dim.steps == 1 && dim.max > dim.min {
                 return Err(Error::input(
-                    input.field,
+                    field,
                     "a range needs at least 2 steps (or give one value)",
                 ));
             }
-            if self.free[..i].iter().any(|d| d.key == dim.key) || self.fixed_has(dim.key) {
+            let fixed = dim.key.input().is_some_and(|key| self.fixed_has(key));
+            if self.free[..i].iter().any(|d| d.key == dim.key) || fixed {
                 return Err(Error::input(
-                    input.field,
+                    field,
                     "is given twice (free and fixed, or free twice)",
                 ));
             }
@@ -394,6 +568,24 @@ impl DesignRequest {
             return Err(Error::input("fleet", "no vehicle given"));
         }
         self.criteria.validate()?;
+        let cushion = matches!(
+            self.model,
+            DesignModel::Full {
+                lateral: Lateral::Cushion { .. },
+                ..
+            }
+        );
+        if let Some(member) = self.fleet.iter().find(|m| m.straddle)
+            && !cushion
+        {
+            return Err(Error::input(
+                "straddle",
+                format!(
+                    "{} cannot straddle a bump that is not a speed cushion crossed by the full vehicle (--model full --cushion-width)",
+                    member.vehicle.name
+                ),
+            ));
+        }
         for member in &self.fleet {
             match member.role {
                 Role::Calmed => {}
@@ -409,13 +601,83 @@ impl DesignRequest {
         Ok(())
     }
 
+    /// The model's own checks: the full vehicle's layout and offset; the half-car's bump is the
+    /// full width.
+    fn validate_model(&self) -> Result<()> {
+        if let DesignModel::Full { lateral, offset_m } = self.model {
+            lateral.validate()?;
+            crate::model::fullcar::check_offset(offset_m)?;
+        }
+        Ok(())
+    }
+
+    /// Checks one value of a dimension, returning the dimension's field name: a bump input
+    /// within its shape's range, a cushion's width or side ramp within the layout's (and only
+    /// for a cushion crossed by the full vehicle).
+    fn check_dimension(&self, key: DesignKey, value: f64) -> Result<&'static str> {
+        match key {
+            DesignKey::Bump(key) => {
+                let input = self.shape.input(key).ok_or_else(|| {
+                    Error::input(
+                        key.as_str(),
+                        format!("a {} bump has no such dimension", self.shape.name()),
+                    )
+                })?;
+                input.check_length(value)?;
+                Ok(input.field)
+            }
+            DesignKey::CushionWidth | DesignKey::SideRamp => {
+                let field = if key == DesignKey::CushionWidth {
+                    "plateau width"
+                } else {
+                    "side ramp"
+                };
+                let DesignModel::Full {
+                    lateral: Lateral::Cushion { .. },
+                    ..
+                } = self.model
+                else {
+                    return Err(Error::input(
+                        field,
+                        "belongs to a speed cushion crossed by the full vehicle (--model full --cushion-width)",
+                    ));
+                };
+                self.lateral_with(&[(key, value)]).validate()?;
+                Ok(field)
+            }
+        }
+    }
+
+    /// The request's layout across the road with the cushion dimensions of `values` set
+    /// (the full width for the half-car).
+    fn lateral_with(&self, values: &[(DesignKey, f64)]) -> Lateral {
+        let mut lateral = match self.model {
+            DesignModel::Half => return Lateral::FullWidth,
+            DesignModel::Full { lateral, .. } => lateral,
+        };
+        if let Lateral::Cushion {
+            plateau_width_m,
+            side_ramp_ratio,
+        } = &mut lateral
+        {
+            for &(key, value) in values {
+                match key {
+                    DesignKey::CushionWidth => *plateau_width_m = value,
+                    DesignKey::SideRamp => *side_ramp_ratio = value,
+                    DesignKey::Bump(_) => {}
+                }
+            }
+        }
+        lateral
+    }
+
     fn fixed_has(&self, key: InputKey) -> bool {
         self.fixed.iter().any(|(k, _)| *k == key)
     }
 
-    /// The bump of one combination of free values, or `None` when the shape does not allow it
-    /// (any other error is the request's and is returned).
-    fn bump_at(&self, values: &[f64]) -> Option<Bump> {
+    /// The bump of one combination of free values and its layout across the road, or `None`
+    /// when the shape does not allow it (any other error is the request's and is returned).
+    fn bump_at(&self, values: &[f64]) -> Option<(Bump, Lateral)> {
         let mut inputs: Vec<(InputKey, InputValue)> = self
             .fixed
             .iter()
@@ -425,7 +687,7 @@ impl DesignRequest {
             self.free
                 .iter()
                 .zip(values)
-                .map(|(d, v)| (d.key, InputValue::Length(*v))),
+                .filter_map(|(d, v)| d.key.input().map(|k| (k, InputValue::Length(*v)))),
         );
         if self.shape == Shape::FlatTop {
             inputs.push((
@@ -433,7 +695,14 @@ impl DesignRequest {
                 InputValue::Choice(self.ramp_shape.name()),
             ));
         }
-        Bump::from_inputs(self.shape, &inputs).ok()
+        let lateral: Vec<(DesignKey, f64)> = self
+            .free
+            .iter()
+            .zip(values)
+            .map(|(d, v)| (d.key, *v))
+            .collect();
+        let bump = Bump::from_inputs(self.shape, &inputs).ok()?;
+        Some((bump, self.lateral_with(&lateral)))
     }
 
     /// Every combination of the free values, the last dimension varying fastest.
@@ -481,6 +750,24 @@ impl DesignRequest {
         }
     }
 
+    /// The full vehicle's run of one member over one design laid across the road as
+    /// `lateral`; `None` for the half-car.
+    pub fn full_scenario(
+        &self,
+        member: &Member,
+        bump: Bump,
+        lateral: Lateral,
+    ) -> Option<FullScenario> {
+        match self.model {
+            DesignModel::Half => None,
+            DesignModel::Full { offset_m, .. } => Some(FullScenario {
+                scenario: self.scenario(member, bump),
+                lateral,
+                offset_m,
+            }),
+        }
+    }
+
     /// The speeds one member is simulated at over each design (km/h).
     pub fn member_speeds_kmh(&self, role: Role) -> Vec<f64> {
         self.member_criteria(role).speeds_kmh()
@@ -492,7 +779,7 @@ impl DesignRequest {
         self.grid()
             .iter()
             .rev()
-            .find_map(|values| self.bump_at(values))
+            .find_map(|values| self.bump_at(values).map(|(bump, _)| bump))
     }
 
     /// The combinations of the grid (valid bumps or not): what a front end uses, with
@@ -502,7 +789,64 @@ impl DesignRequest {
     }
 }
 
-fn member_result(member: &Member, criteria: &DesignCriteria, check: &VehicleCheck) -> MemberResult {
+/// A simulator of each model, one set per thread.
+struct Simulators {
+    half: Simulator,
+    full: FullSimulator,
+}
+
+impl Simulators {
+    fn new() -> Self {
+        Simulators {
+            half: Simulator::new(),
+            full: FullSimulator::new(),
+        }
+    }
+}
+
+/// Each wheel of a full vehicle over a design: where its track line crosses the bump (from the
+/// geometry) and what the check found for it up to the safety limit.
+fn wheel_results(
+    full: &FullScenario,
+    criteria: &DesignCriteria,
+    check: &FullVehicleCheck,
+) -> Vec<WheelResult> {
+    let crest = full.scenario.bump.height_m();
+    let positions = full.wheel_lateral_positions_m();
+    let safety_limit = criteria.safety_limit_kmh() + 1e-9;
+    Corner::ALL
+        .into_iter()
+        .map(|corner| {
+            let i = corner.index();
+            let y = positions[i];
+            WheelResult {
+                wheel: corner,
+                lateral_position_m: y,
+                bump_height_m: full
+                    .lateral
+                    .cap_m(crest, y)
+                    .map_or(crest, |cap| cap.min(crest)),
+                min_load_ratio: check
+                    .check
+                    .speeds
+                    .iter()
+                    .zip(&check.speeds)
+                    .filter(|(s, _)| s.speed_kmh <= safety_limit)
+                    .map(|(_, v)| v.wheel(corner).min_load_ratio)
+                    .fold(f64::INFINITY, f64::min),
+                lift_off_from_kmh: check.lift_off_from_kmh[i],
+                stop_strike_from_kmh: check.stop_strike_from_kmh[i],
+            }
+        })
+        .collect()
+}
+
+fn member_result(
+    member: &Member,
+    criteria: &DesignCriteria,
+    check: &VehicleCheck,
+    wheels: Option<Vec<WheelResult>>,
+) -> MemberResult {
     let mut fails = Vec::new();
     if !check.comfortable_at_design_speed {
         fails.push(Criterion::Comfort);
@@ -516,6 +860,15 @@ fn member_result(member: &Member, criteria: &DesignCriteria, check: &VehicleChec
     }
     if !check.suspension_within_travel() {
         fails.push(Criterion::WithinTravel);
+    }
+    if member.straddle
+        && !wheels.as_ref().is_some_and(|w| {
+            w.iter()
+                .filter(|w| w.wheel.axle() == crate::model::vehicle::AxleSide::Front)
+                .all(WheelResult::misses_bump)
+        })
+    {
+        fails.push(Criterion::Straddle);
     }
     MemberResult {
         vehicle: member.vehicle.name.clone(),
@@ -534,6 +887,7 @@ fn member_result(member: &Member, criteria: &DesignCriteria, check: &VehicleChec
             .flat_map(|s| s.min_load_ratio)
             .fold(f64::INFINITY, f64::min),
         fails,
+        wheels,
         crossings: None,
     }
 }
@@ -596,41 +950,55 @@ fn dominates(a: &Margins, b: &Margins) -> bool {
 pub fn design(request: &DesignRequest, on_check: &(dyn Fn() + Sync)) -> Result<DesignOutcome> {
     request.validate()?;
     let grid = request.grid();
-    let candidates: Vec<(Vec<f64>, Bump)> = grid
+    let candidates: Vec<(Vec<f64>, Bump, Lateral)> = grid
         .into_iter()
-        .filter_map(|values| request.bump_at(&values).map(|b| (values, b)))
+        .filter_map(|values| {
+            request
+                .bump_at(&values)
+                .map(|(bump, lateral)| (values, bump, lateral))
+        })
         .collect();
     let skipped = request.design_count() - candidates.len();
     let jobs: Vec<(usize, usize)> = (0..candidates.len())
         .flat_map(|d| (0..request.fleet.len()).map(move |m| (d, m)))
         .collect();
-    let results = jobs
-        .par_iter()
-        .map_init(Simulator::new, |simulator, &(d, m)| {
-            let member = &request.fleet[m];
-            let mut criteria = request.member_criteria(member.role);
-            // The scan is enough to judge; the crossing speeds of the designs on the Pareto
-            // front are found below.
-            criteria.crossing_tolerance_kmh = None;
-            let check = check_scenario(
-                simulator,
-                &request.scenario(member, candidates[d].1.clone()),
-                &criteria,
-            );
-            on_check();
-            check.map(|c| member_result(member, &criteria, &c))
-        })
-        .collect::<Vec<_>>()
-        .into_iter()
-        .collect::<Result<Vec<_>>>()?;
+    let results =
+        jobs.par_iter()
+            .map_init(Simulators::new, |simulators, &(d, m)| {
+                let member = &request.fleet[m];
+                let mut criteria = request.member_criteria(member.role);
+                // The scan is enough to judge; the crossing speeds of the designs on the Pareto
+                // front are found below.
+                criteria.crossing_tolerance_kmh = None;
+                let (_, bump, lateral) = &candidates[d];
+                let result = match request.full_scenario(member, bump.clone(), *lateral) {
+                    None => check_scenario(
+                        &mut simulators.half,
+                        &request.scenario(member, bump.clone()),
+                        &criteria,
+                    )
+                    .map(|c| member_result(member, &criteria, &c, None)),
+                    Some(full) => full::check_full(&mut simulators.full, &full, &criteria, &|| {})
+                        .map(|c| {
+                            let wheels = wheel_results(&full, &criteria, &c);
+                            member_result(member, &criteria, &c.check, Some(wheels))
+                        }),
+                };
+                on_check();
+                result
+            })
+            .collect::<Vec<_>>()
+            .into_iter()
+            .collect::<Result<Vec<_>>>()?;
     let fleet = request.fleet.len();
     let mut designs: Vec<DesignResult> = candidates
         .into_iter()
         .zip(results.chunks(fleet.max(1)))
-        .map(|((values, bump), vehicles)| {
+        .map(|((values, bump, lateral), vehicles)| {
             let vehicles = vehicles.to_vec();
             DesignResult {
                 bump,
+                lateral,
                 values,
                 feasible: vehicles.iter().all(|v| v.fails.is_empty()),
                 margins: margins(&vehicles, &request.criteria),
@@ -654,28 +1022,42 @@ pub fn design(request: &DesignRequest, on_check: &(dyn Fn() + Sync)) -> Result<D
         .filter(|&d| designs[d].pareto)
         .flat_map(|d| (0..fleet).map(move |m| (d, m)))
         .collect();
+    let tolerance_kmh = request
+        .criteria
+        .crossing_tolerance_kmh
+        .unwrap_or(crossing::DEFAULT_TOLERANCE_KMH);
     let found = refine
         .par_iter()
-        .map_init(Simulator::new, |simulator, &(d, m)| {
-            crossing::crossing_speeds(
-                simulator,
-                &request.scenario(&request.fleet[m], designs[d].bump.clone()),
-                request.criteria.lowpass_hz,
-                &range,
-                request.criteria.discomfort_limit_mps2,
-                request
-                    .criteria
-                    .crossing_tolerance_kmh
-                    .unwrap_or(crossing::DEFAULT_TOLERANCE_KMH),
-                &mut || {},
-            )
+        .map_init(Simulators::new, |simulators, &(d, m)| {
+            let (member, design) = (&request.fleet[m], &designs[d]);
+            match request.full_scenario(member, design.bump.clone(), design.lateral) {
+                None => crossing::crossing_speeds(
+                    &mut simulators.half,
+                    &request.scenario(member, design.bump.clone()),
+                    request.criteria.lowpass_hz,
+                    &range,
+                    request.criteria.discomfort_limit_mps2,
+                    tolerance_kmh,
+                    &mut || {},
+                ),
+                Some(full) => full::crossing_speeds_full(
+                    &mut simulators.full,
+                    &full,
+                    request.criteria.lowpass_hz,
+                    &range,
+                    request.criteria.discomfort_limit_mps2,
+                    tolerance_kmh,
+                ),
+            }
         })
         .collect::<Vec<_>>();
     for (&(d, m), crossings) in refine.iter().zip(found) {
         designs[d].vehicles[m].crossings = Some(crossings?);
     }
+    let straddle = request.fleet.iter().any(|m| m.straddle);
     let blockers: Vec<Blocker> = Criterion::ALL
         .into_iter()
+        .chain(straddle.then_some(Criterion::Straddle))
         .map(|criterion| {
             let designs_meeting = designs
                 .iter()
@@ -779,6 +1161,28 @@ fn recommendation_reason(request: &DesignRequest, d: &DesignResult, feasible: us
         "tyre loads stay at {} of static or more",
         pct(d.margins.grip)
     ));
+    if matches!(d.lateral, Lateral::Cushion { .. }) {
+        let straddling: Vec<String> = d
+            .vehicles
+            .iter()
+            .filter_map(|v| {
+                let missed: Vec<&str> = v
+                    .wheels
+                    .iter()
+                    .flatten()
+                    .filter(|w| w.misses_bump())
+                    .map(|w| w.wheel.short())
+                    .collect();
+                (!missed.is_empty())
+                    .then(|| format!("{} {}", v.vehicle, missed.join("/").to_uppercase()))
+            })
+            .collect();
+        parts.push(if straddling.is_empty() {
+            "every wheel meets the cushion".to_string()
+        } else {
+            format!("straddling the cushion: {}", straddling.join(", "))
+        });
+    }
     parts.join("; ")
 }
 
@@ -844,13 +1248,13 @@ mod tests {
             fixed: vec![(InputKey::PlateauLengthM, 4.0)],
             free: vec![
                 FreeDimension {
-                    key: InputKey::HeightM,
+                    key: InputKey::HeightM.into(),
                     min: 0.06,
                     max: 0.10,
                     steps: 3,
                 },
                 FreeDimension {
-                    key: InputKey::RampLengthM,
+                    key: InputKey::RampLengthM.into(),
                     min: 0.5,
                     max: 3.0,
                     steps: 6,
@@ -862,6 +1266,7 @@ mod tests {
                 ..DesignRequest::criteria_for(design)
             },
             template: template(),
+            model: DesignModel::Half,
         }
     }
 
@@ -886,6 +1291,7 @@ mod tests {
             .map(|n| Member {
                 vehicle: car(n),
                 role: Role::Calmed,
+                straddle: false,
             })
             .collect();
         let request = flat_top_request(30.0, fleet);
@@ -939,22 +1345,24 @@ mod tests {
                 Member {
                     vehicle: car("C"),
                     role: Role::Calmed,
+                    straddle: false,
                 },
                 Member {
                     vehicle: car("E"),
                     role: Role::Emergency { response_kmh: 60.0 },
+                    straddle: false,
                 },
             ],
         );
         request.free = vec![
             FreeDimension {
-                key: InputKey::HeightM,
+                key: InputKey::HeightM.into(),
                 min: 0.10,
                 max: 0.12,
                 steps: 2,
             },
             FreeDimension {
-                key: InputKey::RampLengthM,
+                key: InputKey::RampLengthM.into(),
                 min: 0.3,
                 max: 0.5,
                 steps: 2,
@@ -978,6 +1386,7 @@ mod tests {
             vec![Member {
                 vehicle: car("E"),
                 role: Role::Emergency { response_kmh: 60.0 },
+                straddle: false,
             }],
         );
         let criteria = request.member_criteria(request.fleet[0].role);
@@ -1003,13 +1412,14 @@ mod tests {
         r.fleet.push(Member {
             vehicle: car("C"),
             role: Role::Calmed,
+            straddle: false,
         });
         r.free[0].steps = 1;
         assert!(r.validate().unwrap_err().to_string().contains("height"));
         r.free[0].steps = 3;
-        r.free[1].key = InputKey::PlateauLengthM;
+        r.free[1].key = InputKey::PlateauLengthM.into();
         assert!(r.validate().unwrap_err().to_string().contains("twice"));
-        r.free[1].key = InputKey::LengthM;
+        r.free[1].key = InputKey::LengthM.into();
         assert!(
             r.validate()
                 .unwrap_err()
@@ -1017,7 +1427,7 @@ mod tests {
                 .contains("no such dimension")
         );
         r.free[1] = FreeDimension {
-            key: InputKey::RampLengthM,
+            key: InputKey::RampLengthM.into(),
             min: 3.0,
             max: 1.0,
             steps: 3,
@@ -1033,7 +1443,7 @@ mod tests {
             ramp_shape: RampShape::Straight,
             fixed: vec![(InputKey::LengthM, 0.1)],
             free: vec![FreeDimension {
-                key: InputKey::HeightM,
+                key: InputKey::HeightM.into(),
                 min: 0.02,
                 max: 0.2,
                 steps: 4,
@@ -1041,9 +1451,11 @@ mod tests {
             fleet: vec![Member {
                 vehicle: car("C"),
                 role: Role::Calmed,
+                straddle: false,
             }],
             criteria: DesignRequest::criteria_for(30.0),
             template: template(),
+            model: DesignModel::Half,
         };
         let outcome = design(&request, &|| {}).unwrap();
         assert_eq!(outcome.designs.len() + outcome.skipped, 4);

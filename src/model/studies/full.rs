@@ -594,3 +594,41 @@ pub fn sensitivity_full(
         worn_damper_pct,
     })
 }
+
+/// Simulates `base` at `speed_kmh` on four wheels and reads what the crossing-speed criteria
+/// need, each axle's two wheels read together (as [`check_full`] reads its speeds).
+pub fn sample_full(
+    simulator: &mut FullSimulator,
+    base: &FullScenario,
+    lowpass_hz: Option<f64>,
+    speed_kmh: f64,
+) -> Result<SpeedSample> {
+    let mut at = base.clone();
+    at.scenario.speed_mps = kmh_to_mps(speed_kmh);
+    let outcome = FullRun {
+        full: at,
+        lowpass_hz,
+    }
+    .run(simulator)?;
+    Ok(speed_result(speed_kmh, &outcome).axles.sample())
+}
+
+/// The crossing speeds of a full vehicle (its speed ignored) over `range`, bisected to
+/// `tolerance_kmh`, as [`crossing::crossing_speeds`] finds the half-car's.
+pub fn crossing_speeds_full(
+    simulator: &mut FullSimulator,
+    base: &FullScenario,
+    lowpass_hz: Option<f64>,
+    range: &crossing::SpeedRange,
+    discomfort_limit_mps2: f64,
+    tolerance_kmh: f64,
+) -> Result<crossing::CrossingSpeeds> {
+    range.validate()?;
+    let mut evaluate = |kmh: f64| sample_full(simulator, base, lowpass_hz, kmh);
+    let grid = range
+        .speeds_kmh()
+        .into_iter()
+        .map(&mut evaluate)
+        .collect::<Result<Vec<_>>>()?;
+    crossing::from_scan(&grid, discomfort_limit_mps2, tolerance_kmh, &mut evaluate)
+}

@@ -51,6 +51,17 @@ impl Grid {
         })
     }
 
+    /// The bump input along the horizontal axis (a grid is made of the bump's own inputs only,
+    /// see [`Grid::around`]).
+    pub fn x_key(&self) -> InputKey {
+        self.x.key.input().unwrap_or(InputKey::LengthM)
+    }
+
+    /// The bump input along the vertical axis (the height).
+    pub fn y_key(&self) -> InputKey {
+        self.y.key.input().unwrap_or(InputKey::HeightM)
+    }
+
     /// The index of the value nearest `value` along a dimension.
     fn nearest(dimension: &FreeDimension, value: f64) -> usize {
         dimension
@@ -68,8 +79,8 @@ impl Grid {
             _ => 0.0,
         };
         (
-            Grid::nearest(&self.x, value(self.x.key)),
-            Grid::nearest(&self.y, value(self.y.key)),
+            Grid::nearest(&self.x, value(self.x_key())),
+            Grid::nearest(&self.y, value(self.y_key())),
         )
     }
 
@@ -78,9 +89,9 @@ impl Grid {
         let (x, y) = (self.x.values(), self.y.values());
         format!(
             "{} {} × {} {}",
-            dimension_name(self.y.key),
+            dimension_name(self.y_key()),
             length_text(y.get(j).copied().unwrap_or(f64::NAN)),
-            dimension_name(self.x.key),
+            dimension_name(self.x_key()),
             length_text(x.get(i).copied().unwrap_or(f64::NAN)),
         )
     }
@@ -97,11 +108,11 @@ impl Grid {
 
     /// The map's axes.
     pub fn axes(&self) -> (MapAxis, MapAxis) {
-        let axis = |d: &FreeDimension| MapAxis {
-            input: MapInput::Bump(d.key),
+        let axis = |key: InputKey, d: &FreeDimension| MapAxis {
+            input: MapInput::Bump(key),
             values: d.values(),
         };
-        (axis(&self.x), axis(&self.y))
+        (axis(self.x_key(), &self.x), axis(self.y_key(), &self.y))
     }
 
     /// The bump at a cell: the bump the grid was made around with the two dimensions set;
@@ -109,9 +120,9 @@ impl Grid {
     pub fn bump_at(&self, (i, j): (usize, usize)) -> Option<Bump> {
         let mut bump = self.around.clone();
         let (x, y) = (self.x.values(), self.y.values());
-        bump.set_input(self.x.key, InputValue::Length(*x.get(i)?))
+        bump.set_input(self.x_key(), InputValue::Length(*x.get(i)?))
             .ok()?;
-        bump.set_input(self.y.key, InputValue::Length(*y.get(j)?))
+        bump.set_input(self.y_key(), InputValue::Length(*y.get(j)?))
             .ok()?;
         bump.validate().ok()?;
         Some(bump)
@@ -138,7 +149,7 @@ impl Grid {
             .inputs()
             .iter()
             .filter(|i| matches!(i.kind, InputKind::Length { .. }))
-            .filter(|i| i.key != self.x.key && i.key != self.y.key)
+            .filter(|i| i.key != self.x_key() && i.key != self.y_key())
             .filter_map(|i| match self.around.input(i.key) {
                 Some(InputValue::Length(v)) => Some((i.key, v)),
                 _ => None,
@@ -154,10 +165,12 @@ impl Grid {
                 .map(|s| Member {
                     vehicle: s.vehicle.clone(),
                     role: Role::Calmed,
+                    straddle: false,
                 })
                 .collect(),
             criteria,
             template,
+            model: crate::model::studies::design::DesignModel::Half,
         };
         request.validate()?;
         Ok(request)
@@ -212,7 +225,7 @@ fn dimension(bump: &Bump, key: InputKey) -> Option<FreeDimension> {
     let max = round(value * 2.0).min(max_m).max(min);
     let steps = if max > min { GRID_STEPS } else { 1 };
     Some(FreeDimension {
-        key,
+        key: key.into(),
         min,
         max,
         steps,
@@ -361,8 +374,8 @@ mod tests {
         let mut design = Design::default();
         design.follow(&Bump::PAPER_EXAMPLE);
         let grid = design.grid.clone().unwrap();
-        assert_eq!(grid.x.key, InputKey::LengthM);
-        assert_eq!(grid.y.key, InputKey::HeightM);
+        assert_eq!(grid.x_key(), InputKey::LengthM);
+        assert_eq!(grid.y_key(), InputKey::HeightM);
         assert_eq!((grid.x.min, grid.x.max, grid.x.steps), (2.0, 8.0, 13));
         assert_eq!((grid.y.min, grid.y.max, grid.y.steps), (0.03, 0.12, 13));
         // 4 m × 6 cm is the fifth value of both.
@@ -424,7 +437,7 @@ mod tests {
     fn a_flat_top_maps_height_against_ramp_length_and_keeps_its_plateau() {
         let bump = Bump::default_of(Shape::FlatTop).unwrap();
         let grid = Grid::around(&bump).unwrap();
-        assert_eq!(grid.x.key, InputKey::RampLengthM);
+        assert_eq!(grid.x_key(), InputKey::RampLengthM);
         let request = grid
             .request(
                 &[Scenario::new(

@@ -130,9 +130,9 @@ pub fn render(
     };
     let ranges = format!(
         "{} {} ↑ × {} {} → ({}×{}), {} km/h",
-        dimension_name(grid.y.key),
+        dimension_name(grid.y_key()),
         span_text(grid.y.min, grid.y.max),
-        dimension_name(grid.x.key),
+        dimension_name(grid.x_key()),
         span_text(grid.x.min, grid.x.max),
         grid.y.steps,
         grid.x.steps,
@@ -313,7 +313,7 @@ fn map_lines<'a>(
     let grid_width = cell_width * columns;
     let first = length_text(map.x.values[0]);
     let last = length_text(*map.x.values.last().unwrap_or(&0.0));
-    let name = format!("{} →", dimension_name(grid.x.key));
+    let name = format!("{} →", dimension_name(grid.x_key()));
     let gap = grid_width.saturating_sub(first.chars().count() + last.chars().count());
     let name_room = gap.saturating_sub(2);
     let name: String = name.chars().take(name_room).collect();
