@@ -463,3 +463,181 @@ fn the_half_car_studies_refuse_the_full_vehicles_options() {
         &["offset", "-10 m to 10 m"],
     );
 }
+
+/// The non-linear suspension on four wheels through every command that takes the full
+/// vehicle: over a full-width bump `check` gives the non-linear half-car's verdict, and over a
+/// one-sided module the JSON names each wheel's stops (the left ones struck by force, the
+/// right ones untouched) and the CSV carries each wheel's stop and damper forces.
+#[test]
+fn the_nonlinear_suspension_runs_on_four_wheels_in_every_command() {
+    let check: Vec<&str> = [
+        "check",
+        "--bump",
+        "paper-10x90",
+        "--design-speed",
+        "30",
+        "--vehicles",
+        "D",
+        "--speed-step",
+        "10",
+        "--suspension",
+        "nonlinear",
+        "--format",
+        "json",
+    ]
+    .to_vec();
+    let (half, half_code) = check_json(&check);
+    let mut full_args = check.clone();
+    full_args.extend(["--model", "full"]);
+    let (full, full_code) = check_json(&full_args);
+    assert_eq!(half_code, full_code);
+    let (h, f) = (&half["vehicles"][0], &full["vehicles"][0]);
+    assert!(!h["stop_strike_from_kmh"].is_null(), "{half}");
+    for key in [
+        "pass",
+        "wheels_stay_on_the_road",
+        "suspension_within_travel",
+        "lift_off_from_kmh",
+        "stop_strike_from_kmh",
+    ] {
+        assert_eq!(h[key], f[key], "{key}");
+    }
+    for wheel in f["wheels"].as_array().unwrap() {
+        assert_eq!(wheel["stop_strike_from_kmh"], h["stop_strike_from_kmh"]);
+    }
+    let design = &f["full_at_design_speed"]["wheels"][0];
+    assert_eq!(design["stop_struck"], true, "{design}");
+    assert!(design["stop_force_n"].as_f64().unwrap() > 1000.0);
+
+    let run = json_of(&[
+        "run",
+        "--model",
+        "full",
+        "--vehicle",
+        "D",
+        "--bump",
+        "paper-10x90",
+        "--speed",
+        "30",
+        "--one-sided",
+        "left",
+        "--suspension",
+        "nonlinear",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(run["suspension"], "nonlinear");
+    let forces = &run["suspension_forces"];
+    for (wheel, key, struck) in [
+        ("front-left", "front_left", true),
+        ("front-right", "front_right", false),
+        ("rear-left", "rear_left", true),
+        ("rear-right", "rear_right", false),
+    ] {
+        let stop = &forces[key]["bump_stop"];
+        let force = stop["peak_force"]["value"].as_f64().unwrap();
+        let threshold = stop["strike_force_n"].as_f64().unwrap();
+        assert_eq!(force > threshold, struck, "{wheel}: {stop}");
+        assert_eq!(stop["contact_s"].as_f64().unwrap() > 0.0, struck, "{wheel}");
+        assert_eq!(
+            stop["energy_absorbed_j"].as_f64().unwrap() > 0.0,
+            struck,
+            "{wheel}"
+        );
+        assert!(
+            forces[wheel]["damper"]["energy_dissipated_j"]
+                .as_f64()
+                .unwrap()
+                > 0.0
+        );
+        let report = run["wheels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|w| w["wheel"] == wheel)
+            .unwrap();
+        assert_eq!(report["bump_stop"]["stop"], *stop, "{wheel}");
+    }
+    assert!(forces["steps"].as_u64().unwrap() > 0);
+    let warnings = run["warnings"].as_array().unwrap();
+    assert!(
+        warnings.iter().any(|w| w
+            .as_str()
+            .unwrap()
+            .starts_with("front-left bump stop struck")),
+        "{warnings:?}"
+    );
+
+    let csv = stdout_of(&[
+        "run",
+        "--model",
+        "full",
+        "--vehicle",
+        "D",
+        "--bump",
+        "paper-10x90",
+        "--speed",
+        "30",
+        "--one-sided",
+        "left",
+        "--suspension",
+        "nonlinear",
+        "--format",
+        "csv",
+    ]);
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (fl, fr) = (column("stop_force_n_fl"), column("stop_force_n_fr"));
+    column("damper_force_n_rr");
+    let (mut most_fl, mut most_fr) = (0.0_f64, 0.0_f64);
+    for line in lines {
+        let cells: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
+        assert_eq!(cells.len(), header.len());
+        most_fl = most_fl.max(cells[fl]);
+        most_fr = most_fr.max(cells[fr].abs());
+    }
+    assert!(most_fl > 1000.0 && most_fr == 0.0, "{most_fl} {most_fr}");
+
+    for args in [
+        &[
+            "sweep",
+            "--vehicles",
+            "D",
+            "--bump",
+            "paper-10x90",
+            "--speed",
+            "20:40:10",
+        ][..],
+        &[
+            "sensitivity",
+            "--vehicle",
+            "D",
+            "--bump",
+            "paper-10x90",
+            "--speed",
+            "30",
+        ][..],
+        &[
+            "compare",
+            "--vehicles",
+            "C,D",
+            "--bump",
+            "paper-10x90",
+            "--speed",
+            "30",
+        ][..],
+    ] {
+        let mut all = args.to_vec();
+        all.extend([
+            "--model",
+            "full",
+            "--suspension",
+            "nonlinear",
+            "--format",
+            "json",
+        ]);
+        let report = json_of(&all);
+        assert!(!report.is_null(), "{all:?}");
+    }
+}

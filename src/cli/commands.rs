@@ -111,8 +111,13 @@ fn full_work_units(
     full: &crate::model::fullcar::FullScenario,
     lowpass_hz: Option<f64>,
 ) -> Result<f64> {
+    let nonlinear = match full.scenario.suspension {
+        SuspensionModel::Linear => 1.0,
+        SuspensionModel::Nonlinear => crate::model::studies::full::FULL_NONLINEAR_WORK_FACTOR,
+    };
     Ok(batch::assessed_work_units(&full.scenario, lowpass_hz)?
-        * crate::model::studies::full::FULL_WORK_FACTOR)
+        * crate::model::studies::full::FULL_WORK_FACTOR
+        * nonlinear)
 }
 
 /// `bumpsim compare --model full`: every vehicle over one bump, on four wheels each.

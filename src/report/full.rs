@@ -108,13 +108,9 @@ pub struct FullRunReport<'a> {
 /// `suspension_forces` has them per axle.
 #[derive(Debug, Clone, Serialize)]
 pub struct FullForcesReport<'a> {
-    #[serde(rename = "front-left")]
     pub front_left: &'a crate::model::forces::AxleForces,
-    #[serde(rename = "front-right")]
     pub front_right: &'a crate::model::forces::AxleForces,
-    #[serde(rename = "rear-left")]
     pub rear_left: &'a crate::model::forces::AxleForces,
-    #[serde(rename = "rear-right")]
     pub rear_right: &'a crate::model::forces::AxleForces,
     /// Integrator steps taken.
     pub steps: usize,

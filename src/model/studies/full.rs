@@ -31,6 +31,12 @@ use crate::model::vehicle::{AxleSide, PARAMETERS};
 /// more, so the limit counts with a margin).
 pub const FULL_WORK_FACTOR: f64 = 4.0;
 
+/// The non-linear suspension on four wheels costs about this many linear full-vehicle runs
+/// of the same scenario (measured 6–9× with D's asymmetric damper, over the paper's example
+/// and the 10 × 90 cm module under the left wheels: docs/performance.md; counted with a
+/// margin).
+pub const FULL_NONLINEAR_WORK_FACTOR: f64 = 12.0;
+
 /// A full-vehicle scenario to run, with the low-pass cutoff (Hz) its peaks are read through.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FullRun {

@@ -136,6 +136,36 @@ mod tests {
         assert_eq!(scenario.suspension, SuspensionModel::Nonlinear);
     }
 
+    /// With the full vehicle on (`M`), the switch runs the non-linear suspension on its four
+    /// wheels: the scenarios it hands the simulator carry it, and their runs record each
+    /// wheel's stops.
+    #[test]
+    fn the_switch_reaches_the_full_vehicle_on_every_wheel() {
+        use crate::model::road::bump::Bump;
+        use crate::tui::app::fullcar::FullCarState;
+        use crate::tui::worker::Analysis;
+        let vehicle = crate::presets::vehicle("D").unwrap();
+        let mut pane = InputsPane::default();
+        pane.values.bump = Bump::Circular {
+            length_m: 0.9,
+            height_m: 0.1,
+        };
+        pane.values.speed_kmh = 30.0;
+        let _ = toggle(&mut pane, &vehicle);
+        let scenario = pane.values.scenario(vehicle).unwrap();
+        let full = FullCarState {
+            full: true,
+            ..FullCarState::default()
+        };
+        let Some(Analysis::Full(runs)) = full.analysis(&[scenario], &pane.values) else {
+            panic!("the full vehicle's analysis");
+        };
+        assert_eq!(runs[0].scenario.suspension, SuspensionModel::Nonlinear);
+        let response = crate::model::fullcar::simulate_full(&runs[0]).unwrap();
+        let forces = response.forces.expect("the non-linear run's forces");
+        assert!(forces.wheels.iter().all(|w| w.bump_stop.struck()));
+    }
+
     #[test]
     fn the_form_note_names_the_file_section_and_the_values() {
         let note = form_note(&crate::presets::vehicle("D").unwrap());
