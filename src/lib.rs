@@ -64,7 +64,7 @@ pub use model::fullcar::{
 };
 pub use model::halfcar::{HalfCar, Signal};
 pub use model::metrics::{Oscillation, Peak, Peaks};
-pub use model::response::{AppliedLowpass, Response};
+pub use model::response::{AppliedLowpass, CoarseTail, Response};
 pub use model::road::{
     Bump, CircularSegment, EnvelopedProfile, Geometry, InputKey, InputKind, InputValue, Lateral,
     ProfileMode, RampShape, RoadProfile, Shape, ShapeInput, Side,

@@ -96,18 +96,31 @@ impl Simulator {
         response: &Response,
         assessment: &mut Assessment,
     ) {
-        let weighting = self.weighting(response.time_step_s);
-        fill(vehicle, response, weighting, assessment);
+        if let Some(tail) = &response.tail
+            && self
+                .coarse_weighting
+                .as_ref()
+                .is_none_or(|filter| filter.time_step_s() != tail.step_s)
+        {
+            self.coarse_weighting = Some(WkFilter::new(tail.step_s));
+        }
+        self.weighting(response.time_step_s);
+        let fine = self.weighting.as_ref().expect("set just above");
+        let coarse = self
+            .coarse_weighting
+            .as_ref()
+            .filter(|_| response.tail.is_some());
+        fill(vehicle, response, (fine, coarse), assessment);
     }
 }
 
 /// Fills `assessment` from the response's time axis, road, signals, bounce and contact
 /// switches; `weighting` is the Wk filter for the response's step.
-fn fill(vehicle: &Vehicle, response: &Response, weighting: &WkFilter, assessment: &mut Assessment) {
+fn fill(vehicle: &Vehicle, response: &Response, weighting: Weighting, assessment: &mut Assessment) {
     #[cfg(target_arch = "x86_64")]
     {
         #[target_feature(enable = "avx2")]
-        fn wide(vehicle: &Vehicle, response: &Response, weighting: &WkFilter, a: &mut Assessment) {
+        fn wide(vehicle: &Vehicle, response: &Response, weighting: Weighting, a: &mut Assessment) {
             fill_inline(vehicle, response, weighting, a)
         }
         if std::arch::is_x86_feature_detected!("avx2") {
@@ -118,8 +131,11 @@ fn fill(vehicle: &Vehicle, response: &Response, weighting: &WkFilter, assessment
     fill_inline(vehicle, response, weighting, assessment)
 }
 
+/// The Wk filter at the response's step, and at its tail's when it has one.
+type Weighting<'a> = (&'a WkFilter, Option<&'a WkFilter>);
+
 #[inline(always)]
-fn fill_inline(vehicle: &Vehicle, r: &Response, weighting: &WkFilter, a: &mut Assessment) {
+fn fill_inline(vehicle: &Vehicle, r: &Response, weighting: Weighting, a: &mut Assessment) {
     let mut scan = tyre::load_series(
         vehicle,
         r,
@@ -134,10 +150,19 @@ fn fill_inline(vehicle: &Vehicle, r: &Response, weighting: &WkFilter, a: &mut As
         scan.rear_load = tyre::extremes(&a.rear_tyre_load_n);
     }
     a.safety = safety::assess_scanned(vehicle, r, &a.front_tyre_load_n, &a.rear_tyre_load_n, &scan);
-    let sums = weighting.weigh_inline(
-        &r.vertical_acceleration_mps2,
-        &mut a.weighted_acceleration_mps2,
-    );
+    let sums = match (weighting, &r.tail) {
+        ((fine, Some(coarse)), Some(tail)) => fine.weigh_two_rate_inline(
+            coarse,
+            &r.vertical_acceleration_mps2,
+            tail.from,
+            tail.ratio,
+            &mut a.weighted_acceleration_mps2,
+        ),
+        ((fine, _), _) => fine.weigh_inline(
+            &r.vertical_acceleration_mps2,
+            &mut a.weighted_acceleration_mps2,
+        ),
+    };
     a.comfort = sums.comfort(&r.t_s, r.time_step_s);
 }
 
@@ -166,7 +191,12 @@ mod tests {
             let dispatched = simulator.assess(&scenario.vehicle, &response);
             let mut portable = Assessment::default();
             let weighting = WkFilter::new(response.time_step_s);
-            fill_inline(&scenario.vehicle, &response, &weighting, &mut portable);
+            fill_inline(
+                &scenario.vehicle,
+                &response,
+                (&weighting, None),
+                &mut portable,
+            );
             assert_eq!(dispatched, portable, "{contact:?}");
             assert!(dispatched.safety.any_airborne());
         }

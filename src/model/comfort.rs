@@ -327,6 +327,7 @@ impl WkFilter {
         let (squares, fourth, peak_squared) = lanes.total();
         Sums {
             samples: n,
+            length: n,
             squares,
             fourth,
             peak: peak_squared.sqrt(),
@@ -340,11 +341,138 @@ impl WkFilter {
     }
 }
 
+impl WkFilter {
+    /// Filters `input` from rest into `output` (cleared first) starting from the cascade state
+    /// `w`, eight samples at a time as [`WkFilter::apply_into`] does.
+    #[inline(always)]
+    fn filter_from_inline(&self, mut w: [f64; ORDER], input: &[f64], output: &mut Vec<f64>) {
+        let n = input.len();
+        output.clear();
+        output.resize(n, 0.0);
+        let (state_columns, input_columns) = self.block.split_at(ORDER * BLOCK_SIZE);
+        let mut k = 0;
+        while k + BLOCK <= n {
+            let mut from_state = [0.0; BLOCK_SIZE];
+            accumulate(&mut from_state, state_columns, &w);
+            let mut from_input = [0.0; BLOCK_SIZE];
+            accumulate(&mut from_input, input_columns, &input[k..k + BLOCK]);
+            for j in 0..BLOCK {
+                output[k + j] = from_state[j] + from_input[j];
+            }
+            for r in 0..ORDER {
+                w[r] = from_state[BLOCK + r] + from_input[BLOCK + r];
+            }
+            k += BLOCK;
+        }
+        for at in k..n {
+            output[at] = cascade_step(&self.sections, &mut w, input[at]);
+        }
+    }
+
+    /// [`WkFilter::weigh_inline`] for a two-rate series (see
+    /// [`CoarseTail`](crate::model::response::CoarseTail)): samples `0..=from` `self`'s step
+    /// apart, the rest `coarse`'s, `ratio` times as long. The fine samples are weighted as a
+    /// uniform run weights them; the tail by `coarse`, started from the state the coarse
+    /// filter reaches over the fine samples at its own rate (every `ratio`-th), so that its
+    /// memory of the bump (the 0.4 Hz high-pass holds it for seconds) carries on. Each tail
+    /// sample stands for `ratio` fine samples in the sums, and the running r.m.s. window is
+    /// the last second whatever the spacing inside it.
+    #[inline(always)]
+    pub(crate) fn weigh_two_rate_inline(
+        &self,
+        coarse: &WkFilter,
+        input: &[f64],
+        from: usize,
+        ratio: usize,
+        output: &mut Vec<f64>,
+    ) -> Sums {
+        let n = input.len();
+        let fine = self.weigh_inline(&input[..=from], output);
+        let mut w = [0.0; ORDER];
+        let start = input[..=from]
+            .iter()
+            .position(|&v| v != 0.0)
+            .unwrap_or(from)
+            / ratio
+            * ratio;
+        for k in (start..=from).step_by(ratio) {
+            cascade_step(&coarse.sections, &mut w, input[k]);
+        }
+        let mut tail = Vec::new();
+        coarse.filter_from_inline(w, &input[from + 1..], &mut tail);
+        output.extend_from_slice(&tail);
+        let r = ratio as f64;
+        let (mut squares, mut fourth, mut peak_squared) = (0.0, 0.0, 0.0f64);
+        for &y in &tail {
+            let y2 = y * y;
+            squares += y2;
+            fourth += y2 * y2;
+            peak_squared = peak_squared.max(y2);
+        }
+        // The running window over the tail, in units of fine samples: it starts as the last
+        // second of the fine part and, per tail sample, takes in `ratio` fine samples' worth
+        // and lets go of `ratio` fine samples or one tail sample.
+        let fine_window = ((RUNNING_RMS_WINDOW_S / self.time_step_s).round() as usize).max(1);
+        let coarse_window = fine_window / ratio;
+        let square = |k: usize| output[k] * output[k];
+        let mut sum: f64 = ((from + 1).saturating_sub(fine_window)..=from)
+            .map(square)
+            .sum();
+        let (mut best, mut best_at) = (fine.window_squares, fine.window_at);
+        for j in 1..n - from {
+            sum += r * square(from + j);
+            if j > coarse_window {
+                sum -= r * square(from + j - coarse_window);
+            } else {
+                // Fine samples (from + (j−1)·ratio − W, from + j·ratio − W] leave the window.
+                let hi = (from + j * ratio).checked_sub(fine_window);
+                let lo = (from + (j - 1) * ratio).checked_sub(fine_window);
+                if let Some(hi) = hi {
+                    let lo = lo.map_or(0, |lo| lo + 1);
+                    for k in lo..=hi.min(from) {
+                        sum -= square(k);
+                    }
+                }
+            }
+            if sum > best {
+                best = sum;
+                best_at = from + j;
+            }
+        }
+        let peak = if peak_squared > fine.peak * fine.peak {
+            (
+                peak_squared.sqrt(),
+                from + 1
+                    + tail
+                        .iter()
+                        .position(|&v| v * v == peak_squared)
+                        .unwrap_or(0),
+            )
+        } else {
+            (fine.peak, fine.peak_at)
+        };
+        Sums {
+            samples: from + 1 + ratio * (n - 1 - from),
+            length: n,
+            squares: fine.squares + r * squares,
+            fourth: fine.fourth + r * fourth,
+            peak: peak.0,
+            peak_at: peak.1,
+            window_squares: best,
+            window_at: best_at,
+        }
+    }
+}
+
 /// What the ISO 2631-1 measures of a series are made of: sums over its samples, its largest
 /// |value|, and the largest sum of squares over the running-r.m.s. window.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub(crate) struct Sums {
+    /// The number of samples the sums stand for: the series' length when it is uniform, the
+    /// fine-step equivalent of a two-rate series.
     samples: usize,
+    /// The series' length.
+    length: usize,
     squares: f64,
     fourth: f64,
     peak: f64,
@@ -376,7 +504,7 @@ impl Sums {
                 time_s: time(self.peak_at),
             },
             crest_factor: if rms > 0.0 { self.peak / rms } else { 0.0 },
-            duration_s: run_duration(t_s, self.samples, time_step_s),
+            duration_s: run_duration(t_s, self.length, time_step_s),
             band: ComfortBand::of(mtvv.value),
         }
     }

@@ -35,6 +35,14 @@ pub struct Discretization {
     free_outputs: Lifted,
     /// Φ^B, the transition over one block.
     free_phi: StateMatrix,
+    /// Φʲ for j = 0..B, column-major: the state a few samples into a block of free motion,
+    /// from which a coarse tail's fine samples are recomputed ([`crate::model::response::CoarseTail`]).
+    pub(crate) powers: Box<[[f64; STATES * STATES]; FREE_BLOCK]>,
+    /// The energy form P = blockdiag(K, M) of the free motion (`xᵀPx` is twice the stored and
+    /// kinetic energy, which the dampers only take away), column-major.
+    pub(crate) energy: [f64; STATES * STATES],
+    /// P⁻¹ = blockdiag(K⁻¹, M⁻¹), column-major; `None` when K is singular.
+    pub(crate) energy_inverse: Option<[f64; STATES * STATES]>,
 }
 
 const AUGMENTED: usize = STATES + 2 * INPUTS;
@@ -69,13 +77,16 @@ impl Discretization {
 
         let mut free_outputs = SMatrix::<f64, LIFTED_ROWS, STATES>::zeros();
         let mut power = StateMatrix::identity();
-        for j in 0..FREE_BLOCK {
+        let mut powers = Box::new([[0.0; STATES * STATES]; FREE_BLOCK]);
+        for (j, stored) in powers.iter_mut().enumerate() {
+            stored.copy_from_slice(power.as_slice());
             let rows = output * power;
             for signal in 0..TRACKED {
                 free_outputs.set_row(signal * FREE_BLOCK + j, &rows.row(signal));
             }
             power = phi * power;
         }
+        let (energy, energy_inverse) = energy_forms(halfcar);
         check_exponential(free_outputs.as_slice())?;
         let free_outputs = Lifted(
             free_outputs
@@ -91,6 +102,9 @@ impl Discretization {
             output,
             free_outputs,
             free_phi: power,
+            powers,
+            energy,
+            energy_inverse,
         })
     }
 
@@ -203,12 +217,14 @@ impl Discretization {
             forced_steps: k - start,
             ..RunWork::default()
         };
-        self.free_inline(x, n - k, outputs, &mut work);
+        self.free_inline(x, n - k, outputs, &mut work, None);
         work
     }
 
     /// The free motion (the road flat from here on) from the state `x`: `count` samples of
     /// each series appended, in blocks of [`FREE_BLOCK`] and single steps for the rest.
+    /// Returns the state after the last sample; with `record`, the state at the start of each
+    /// block (and of the single steps after the last) is pushed onto it.
     #[inline(always)]
     fn free_inline(
         &self,
@@ -216,10 +232,14 @@ impl Discretization {
         count: usize,
         outputs: &mut [Vec<f64>; TRACKED],
         work: &mut RunWork,
-    ) {
+        mut record: Option<&mut Vec<[f64; STATES]>>,
+    ) -> [f64; STATES] {
         let (lifted, free_phi) = (&self.free_outputs.0[..], self.free_phi.as_slice());
         let mut left = count;
         while left >= FREE_BLOCK {
+            if let Some(states) = record.as_mut() {
+                states.push(x);
+            }
             for (signal, series) in outputs.iter_mut().enumerate() {
                 // Small enough to live in vector registers while the columns are summed.
                 let mut block = [0.0; FREE_BLOCK];
@@ -237,6 +257,9 @@ impl Discretization {
             left -= FREE_BLOCK;
             work.free_blocks += 1;
         }
+        if let Some(states) = record {
+            states.push(x);
+        }
         let phi = self.phi.as_slice();
         for _ in 0..left {
             self.push_outputs(&x, outputs);
@@ -245,6 +268,7 @@ impl Discretization {
             x = next;
             work.free_steps += 1;
         }
+        x
     }
 
     /// Appends `count` samples of the free motion (the road flat and both tyres on it) from the
@@ -268,7 +292,7 @@ impl Discretization {
                 outputs: &mut [Vec<f64>; TRACKED],
                 work: &mut RunWork,
             ) {
-                d.free_inline(x, count, outputs, work)
+                d.free_inline(x, count, outputs, work, None);
             }
             if std::arch::is_x86_feature_detected!("avx2") {
                 // SAFETY: the CPU supports AVX2, as checked on the line above.
@@ -276,7 +300,115 @@ impl Discretization {
                 return work;
             }
         }
-        self.free_inline(x, count, outputs, &mut work);
+        self.free_inline(x, count, outputs, &mut work, None);
+        work
+    }
+
+    /// The run of a response with a coarse tail (see [`crate::model::response::CoarseTail`]):
+    /// samples `0..from` as [`Discretization::run_into`] gives them, then, from the state at
+    /// sample `from` (where the road under both wheels is flat), `tail + 1` samples of the free
+    /// motion at the step of `coarse`, whose block-start states are recorded in `states`
+    /// (cleared first). `road_front` and `road_rear` hold at least `from + 1` samples and are
+    /// zero from `from − 1` on.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn run_two_rate_into(
+        &self,
+        coarse: &Discretization,
+        road_front: &[f64],
+        road_rear: &[f64],
+        from: usize,
+        tail: usize,
+        outputs: &mut [Vec<f64>; TRACKED],
+        states: &mut Vec<[f64; STATES]>,
+    ) -> RunWork {
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            #[allow(clippy::too_many_arguments)]
+            fn avx2(
+                fine: &Discretization,
+                coarse: &Discretization,
+                road_front: &[f64],
+                road_rear: &[f64],
+                from: usize,
+                tail: usize,
+                outputs: &mut [Vec<f64>; TRACKED],
+                states: &mut Vec<[f64; STATES]>,
+            ) -> RunWork {
+                fine.two_rate_inline(coarse, road_front, road_rear, from, tail, outputs, states)
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU supports AVX2, as checked on the line above.
+                return unsafe {
+                    avx2(
+                        self, coarse, road_front, road_rear, from, tail, outputs, states,
+                    )
+                };
+            }
+        }
+        self.two_rate_inline(coarse, road_front, road_rear, from, tail, outputs, states)
+    }
+
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn two_rate_inline(
+        &self,
+        coarse: &Discretization,
+        road_front: &[f64],
+        road_rear: &[f64],
+        from: usize,
+        tail: usize,
+        outputs: &mut [Vec<f64>; TRACKED],
+        states: &mut Vec<[f64; STATES]>,
+    ) -> RunWork {
+        let (road_front, road_rear) = (&road_front[..from], &road_rear[..from]);
+        for series in outputs.iter_mut() {
+            series.clear();
+            series.reserve(from + tail + 1);
+        }
+        let first_input = first_nonzero(road_front).min(first_nonzero(road_rear));
+        let flat_from = flat_after(road_front).max(flat_after(road_rear));
+        let (phi, gamma0, gamma1) = (
+            self.phi.as_slice(),
+            self.gamma0.as_slice(),
+            self.gamma1.as_slice(),
+        );
+        let start = first_input.saturating_sub(1);
+        for series in outputs.iter_mut() {
+            series.resize(start, 0.0);
+        }
+        // Between the wheels (the front wheel off the bump, the rear one not yet on it) the
+        // motion is free too: steps k with u[k] = u[k+1] = 0 under both wheels, in blocks.
+        let front_off = flat_after(road_front);
+        let rear_on = first_nonzero(road_rear);
+        let gap = (front_off.max(start), rear_on.saturating_sub(1));
+        let mut work = RunWork::default();
+        let mut x = [0.0; STATES];
+        let mut k = start;
+        while k < flat_from {
+            if k == gap.0 && gap.1 >= gap.0 + FREE_BLOCK {
+                x = self.free_inline(x, gap.1 - gap.0, outputs, &mut work, None);
+                k = gap.1;
+                continue;
+            }
+            self.push_outputs(&x, outputs);
+            let u0 = [road_front[k], road_rear[k]];
+            let u1 = if k + 1 < from {
+                [road_front[k + 1], road_rear[k + 1]]
+            } else {
+                [0.0; INPUTS]
+            };
+            let mut next = [0.0; STATES];
+            accumulate(&mut next, phi, &x);
+            accumulate(&mut next, gamma0, &u0);
+            accumulate(&mut next, gamma1, &u1);
+            x = next;
+            k += 1;
+            work.forced_steps += 1;
+        }
+        let x = self.free_inline(x, from - k, outputs, &mut work, None);
+        states.clear();
+        coarse.free_inline(x, tail + 1, outputs, &mut work, Some(states));
         work
     }
 
@@ -288,6 +420,28 @@ impl Discretization {
             series.push(value);
         }
     }
+}
+
+/// The energy form P = blockdiag(K, M) of the half-car's free motion and its inverse, both
+/// column-major (the inverse `None` when K is singular).
+fn energy_forms(halfcar: &HalfCar) -> ([f64; STATES * STATES], Option<[f64; STATES * STATES]>) {
+    let dof = STATES / 2;
+    let mut p = StateMatrix::zeros();
+    p.fixed_view_mut::<4, 4>(0, 0).copy_from(&halfcar.stiffness);
+    p.fixed_view_mut::<4, 4>(dof, dof).copy_from(&halfcar.mass);
+    let inverse = halfcar.stiffness.try_inverse().and_then(|k_inv| {
+        let m_inv = halfcar.mass.try_inverse()?;
+        let mut q = StateMatrix::zeros();
+        q.fixed_view_mut::<4, 4>(0, 0).copy_from(&k_inv);
+        q.fixed_view_mut::<4, 4>(dof, dof).copy_from(&m_inv);
+        let q: [f64; STATES * STATES] = q.as_slice().try_into().ok()?;
+        q.iter().all(|v| v.is_finite()).then_some(q)
+    });
+    let p: [f64; STATES * STATES] = p
+        .as_slice()
+        .try_into()
+        .expect("the energy form has states × states entries");
+    (p, inverse)
 }
 
 /// One exact first-order-hold step of a linear system `ẋ = A x + B u` with `S` states and `I`

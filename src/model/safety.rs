@@ -7,8 +7,9 @@ use serde::Serialize;
 
 use crate::model::contact::{ContactChange, ContactEvent, TyreContact, Wheel};
 use crate::model::forces::{AxleForces, StopRecord};
+use crate::model::halfcar::{BOUNCE_ROW, TRACKED};
 use crate::model::metrics::Peak;
-use crate::model::response::Response;
+use crate::model::response::{CoarseTail, Probe, Response};
 use crate::model::tyre::{self, Extremes, LoadScan};
 use crate::model::vehicle::{Axle, StaticLoads, Vehicle};
 
@@ -425,8 +426,67 @@ pub(crate) fn assess_scanned(
             }
             TyreContact::Unilateral => (peak_at(t, load_scan.min), peak_at(t, load_scan.max)),
         };
+        // A two-rate response's tail is read at the fine step wherever it could matter.
+        let tail = response.tail.as_ref().map(|tail| {
+            let axle = &tyre::tyre_axles(vehicle)[wheel as usize];
+            let k2 = axle.tyre_stiffness_n_per_m;
+            let arm = axle.arm_m * std::f64::consts::PI / 180.0;
+            let compression_row = 2 + wheel as usize;
+            let mut load = [0.0; TRACKED];
+            load[compression_row] = -k2;
+            load[BOUNCE_ROW] = -k2;
+            load[1] = -k2 * arm;
+            let mut travel = [0.0; TRACKED];
+            travel[compression_row] = 1.0;
+            (
+                tail,
+                tail.probe(load, axle.static_load_n),
+                tail.probe(travel, 0.0),
+            )
+        });
+        let (min_load, max_load) = match &tail {
+            Some((tail, probe, _)) => {
+                let low = tail.refine_max(
+                    probe,
+                    load,
+                    |v| -v,
+                    (-min_load.value, min_load.value, min_load.time_s),
+                );
+                let high = tail.refine_max(
+                    probe,
+                    load,
+                    |v| v,
+                    (max_load.value, max_load.value, max_load.time_s),
+                );
+                (
+                    Peak {
+                        value: low.1,
+                        time_s: low.2,
+                    },
+                    Peak {
+                        value: high.1,
+                        time_s: high.2,
+                    },
+                )
+            }
+            None => (min_load, max_load),
+        };
         let airborne = match tyre_contact {
             TyreContact::Linear if min_load.value < 0.0 => {
+                let expanded = tail.as_ref().map(|(tail, probe, _)| {
+                    let static_load = probe.offset();
+                    tail.expanded(
+                        probe,
+                        t,
+                        load,
+                        |left, right, slack| left.abs() <= slack || (left < 0.0) != (right < 0.0),
+                        |deviation| deviation < static_load,
+                    )
+                });
+                let (t, load) = match &expanded {
+                    Some((t, load)) => (&t[..], &load[..]),
+                    None => (&t[..], load),
+                };
                 let mut airborne = negative_intervals(t, |k| load[k]);
                 if airborne.is_empty() {
                     // Only the corner itself pulls: the stretch around it, read linearly
@@ -442,8 +502,12 @@ pub(crate) fn assess_scanned(
             Wheel::Front => &f.front,
             Wheel::Rear => &f.rear,
         });
-        let [bump_stop, rebound_stop] =
+        let [mut bump_stop, mut rebound_stop] =
             travel_limits(axle, t, compression, compression_scan, forces);
+        if let Some((tail, _, probe)) = &tail {
+            refine_travel(tail, probe, t, compression, &mut bump_stop, 1.0);
+            refine_travel(tail, probe, t, compression, &mut rebound_stop, -1.0);
+        }
         WheelSafety {
             static_load_n,
             min_load,
@@ -463,6 +527,42 @@ pub(crate) fn assess_scanned(
         tyre_contact,
         front: wheel(Wheel::Front),
         rear: wheel(Wheel::Rear),
+    }
+}
+
+/// A travel limit of a two-rate response (the linear suspension's) with its peak and its
+/// stretches beyond the stop read at the fine step over the tail: `sign` 1 for the bump stop
+/// (compression), −1 for the rebound stop (extension).
+fn refine_travel(
+    tail: &CoarseTail,
+    probe: &Probe,
+    t: &[f64],
+    compression: &[f64],
+    limit: &mut TravelLimit,
+    sign: f64,
+) {
+    let peak = limit.peak;
+    let (value, _, time_s) = tail.refine_max(
+        probe,
+        compression,
+        |v| sign * v,
+        (peak.value, sign * peak.value, peak.time_s),
+    );
+    limit.peak = Peak { value, time_s };
+    limit.margin_m = limit.travel_m - value;
+    if value > limit.travel_m {
+        let travel = limit.travel_m;
+        let (t, used) = tail.expanded(
+            probe,
+            t,
+            compression,
+            |left, right, slack| {
+                (travel - sign * left).abs() <= slack
+                    || (travel - sign * left < 0.0) != (travel - sign * right < 0.0)
+            },
+            |deviation| deviation < travel,
+        );
+        limit.exceeded = negative_intervals(&t, |k| travel - sign * used[k]);
     }
 }
 

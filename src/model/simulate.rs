@@ -12,13 +12,15 @@ use crate::error::Result;
 use crate::model::comfort::WkFilter;
 use crate::model::contact::{TyreContact, Unilateral};
 use crate::model::discretization::Discretization;
+use crate::model::discretization::FREE_BLOCK;
 use crate::model::forces::SuspensionForces;
+use crate::model::halfcar::TRACKED;
 use crate::model::halfcar::{HalfCar, State};
 use crate::model::metrics::{self, Peaks};
 use crate::model::nonlinear::Nonlinear;
-use crate::model::response::{Response, RoadCorners};
+use crate::model::response::{CoarseTail, Response, RoadCorners};
 use crate::model::road::surface::RoadProfile;
-use crate::model::scenario::{LEAD_IN_M, Scenario};
+use crate::model::scenario::{DEFAULT_TIME_STEP_S, LEAD_IN_M, Scenario};
 use crate::model::suspension::SuspensionModel;
 use crate::model::vehicle::Vehicle;
 
@@ -30,9 +32,13 @@ pub struct Simulator {
     /// The unilateral-tyre model per (vehicle, time step), built on first use.
     unilateral: HashMap<CacheKey, Arc<Unilateral>>,
     /// The Wk filter of the last time step assessed.
-    weighting: Option<WkFilter>,
+    pub(crate) weighting: Option<WkFilter>,
     /// The longest time axis built so far and its step, copied rather than recomputed.
     time_axis: (f64, Vec<f64>),
+    /// The same at the output rate, for the tails of two-rate runs.
+    coarse_axis: (f64, Vec<f64>),
+    /// The Wk filter at the output rate, for the tails of two-rate runs.
+    pub(crate) coarse_weighting: Option<WkFilter>,
 }
 
 type CacheKey = ([u64; crate::model::vehicle::PARAMETERS.len()], u64);
@@ -109,6 +115,33 @@ impl Simulator {
     /// untouched; when the motion comes out non-finite (which the parameter bounds are there to
     /// prevent) it is emptied and the error says which signal failed.
     pub fn simulate_into(&mut self, scenario: &Scenario, response: &mut Response) -> Result<()> {
+        self.simulate_sampled_into(scenario, response, false)
+    }
+
+    /// [`Simulator::simulate_into`] with the free motion after the bump sampled at the output
+    /// rate: where the bump made the automatic step finer than 1 ms (a short bump, a high
+    /// speed), the samples after the rear wheel has left it are 1 ms apart, each one the fine
+    /// run's sample at that time (see [`CoarseTail`](crate::model::response::CoarseTail)).
+    /// The peaks and oscillation are the fine run's (the fine samples between two tail samples
+    /// are recomputed exactly wherever they could matter), and so are the safety readings of
+    /// [`Simulator::assess_into`]; the comfort measures weight the tail at the output rate.
+    /// Only the paper's model (linear tyre and suspension) with the automatic step runs at two
+    /// rates; every other scenario is simulated as [`Simulator::simulate_into`] does it. This
+    /// is what a sweep runs; [`Response::make_uniform`] gives the uniform run back.
+    pub fn simulate_two_rate_into(
+        &mut self,
+        scenario: &Scenario,
+        response: &mut Response,
+    ) -> Result<()> {
+        self.simulate_sampled_into(scenario, response, true)
+    }
+
+    fn simulate_sampled_into(
+        &mut self,
+        scenario: &Scenario,
+        response: &mut Response,
+        two_rate: bool,
+    ) -> Result<()> {
         scenario.vehicle.validate()?;
         let profile = scenario.road_profile()?;
         let timing = scenario.timing(profile.as_ref())?;
@@ -117,6 +150,24 @@ impl Simulator {
 
         let v = scenario.speed_mps;
         let wheelbase = scenario.vehicle.wheelbase_m;
+        let plan = if two_rate
+            && scenario.suspension == SuspensionModel::Linear
+            && scenario.tyre_contact == TyreContact::Linear
+            && scenario.time_step_s.is_none()
+        {
+            two_rate_plan(profile.as_ref(), v, wheelbase, dt, timing.samples)
+        } else {
+            None
+        };
+        // The output-rate step of a vehicle whose fastest motion it cannot resolve leaves the
+        // run uniform.
+        let tail_discretization = match plan {
+            Some(_) => self
+                .discretization(&scenario.vehicle, DEFAULT_TIME_STEP_S)
+                .ok(),
+            None => None,
+        };
+        let plan = plan.filter(|_| tail_discretization.is_some());
         let r = response;
         let (axis_step, axis) = &mut self.time_axis;
         if *axis_step != dt || axis.len() < timing.samples {
@@ -128,7 +179,22 @@ impl Simulator {
             axis.extend((0..timing.samples).map(|k| k as f64 / rate));
         }
         r.t_s.clear();
-        r.t_s.extend_from_slice(&axis[..timing.samples]);
+        match plan {
+            None => r.t_s.extend_from_slice(&axis[..timing.samples]),
+            Some(plan) => {
+                r.t_s.extend_from_slice(&axis[..plan.from]);
+                let (coarse_step, coarse_axis) = &mut self.coarse_axis;
+                let last = plan.from / plan.ratio + plan.tail;
+                if *coarse_step != DEFAULT_TIME_STEP_S || coarse_axis.len() <= last {
+                    let rate = 1.0 / DEFAULT_TIME_STEP_S;
+                    *coarse_step = DEFAULT_TIME_STEP_S;
+                    coarse_axis.clear();
+                    coarse_axis.extend((0..=last).map(|k| k as f64 / rate));
+                }
+                r.t_s
+                    .extend_from_slice(&coarse_axis[plan.from / plan.ratio..=last]);
+            }
+        }
         // Distance travelled past the bump's start: front wheel s = v·t − L0, the rear wheel
         // one wheelbase (wheelbase/v seconds) behind.
         sample_road(profile.as_ref(), &r.t_s, v, LEAD_IN_M, &mut r.road_front_m);
@@ -151,7 +217,31 @@ impl Simulator {
         r.tyre_contact = scenario.tyre_contact;
         r.suspension = scenario.suspension;
         let mut forces = r.forces.take();
+        let (mut states, energy) = r
+            .tail
+            .take()
+            .map(CoarseTail::into_buffers)
+            .unwrap_or_default();
+        let mut coarse = None;
         let run = match (scenario.suspension, scenario.tyre_contact) {
+            (SuspensionModel::Linear, TyreContact::Linear) if plan.is_some() => {
+                let plan = plan.expect("matched above");
+                let tail = tail_discretization
+                    .clone()
+                    .expect("a plan has its tail's step");
+                forces = None;
+                discretization.run_two_rate_into(
+                    &tail,
+                    &r.road_front_m,
+                    &r.road_rear_m,
+                    plan.from,
+                    plan.tail,
+                    &mut outputs,
+                    &mut states,
+                );
+                coarse = Some((plan, tail));
+                Ok(())
+            }
             (SuspensionModel::Nonlinear, contact) => {
                 let record = forces.get_or_insert_with(SuspensionForces::default);
                 Nonlinear::new(&scenario.vehicle, contact).run_into(
@@ -204,7 +294,7 @@ impl Simulator {
                 ))
             }),
         });
-        let peaks = match scanned {
+        let mut peaks = match scanned {
             Ok(peaks) => peaks,
             Err(error) => {
                 *r = Response::default();
@@ -215,16 +305,130 @@ impl Simulator {
         corners_into(profile.as_ref(), v, wheelbase, &mut r.road_corners);
         r.events = timing.events;
         r.lowpass = None;
-        r.oscillation = metrics::oscillation_with_peak(
-            &r.t_s,
-            &r.vertical_acceleration_mps2,
-            peaks.vertical_acceleration.value,
-            &timing.events,
-        );
+        r.tail = coarse.map(|(plan, tail)| {
+            CoarseTail::new(
+                plan.from,
+                plan.ratio,
+                discretization.clone(),
+                tail,
+                states,
+                energy,
+            )
+        });
+        match &r.tail {
+            None => {
+                r.oscillation = metrics::oscillation_with_peak(
+                    &r.t_s,
+                    &r.vertical_acceleration_mps2,
+                    peaks.vertical_acceleration.value,
+                    &timing.events,
+                );
+            }
+            Some(tail) => {
+                refine_peaks(tail, r, &mut peaks);
+                r.oscillation = tail_oscillation(tail, r, peaks.vertical_acceleration.value);
+            }
+        }
         r.peaks = peaks;
 
         Ok(())
     }
+}
+
+/// Where a two-rate run changes its spacing (see [`Simulator::simulate_two_rate_into`]).
+#[derive(Debug, Clone, Copy)]
+struct TwoRatePlan {
+    /// Index of the first tail sample (a multiple of `ratio`).
+    from: usize,
+    /// Fine steps per output step.
+    ratio: usize,
+    /// Tail samples after the first.
+    tail: usize,
+}
+
+/// The two-rate plan of a run at step `dt` with `samples` fine samples, `None` when the step
+/// is the output rate already or the tail would be too short to gain anything. The tail starts
+/// at the first output-rate sample at least three fine samples after the last one at which the
+/// rear wheel can be on the bump (so that the cubic read at a road corner, four samples wide,
+/// stays on the fine samples), and ends at the first output-rate sample at or after the fine
+/// run's last.
+fn two_rate_plan(
+    profile: &dyn RoadProfile,
+    speed_mps: f64,
+    wheelbase_m: f64,
+    dt: f64,
+    samples: usize,
+) -> Option<TwoRatePlan> {
+    if dt >= DEFAULT_TIME_STEP_S {
+        return None;
+    }
+    let ratio = (DEFAULT_TIME_STEP_S / dt).round() as usize;
+    if ratio < 2 || (ratio as f64 * dt - DEFAULT_TIME_STEP_S).abs() > 1e-9 * DEFAULT_TIME_STEP_S {
+        return None;
+    }
+    // The last sample `sample_road` can make non-zero under the rear wheel, plus one.
+    let behind = LEAD_IN_M + wheelbase_m;
+    let last_road = ((behind + profile.extent_m()) / speed_mps / dt).ceil() as usize + 1;
+    let from = (last_road + 3).div_ceil(ratio) * ratio;
+    let end = (samples - 1).div_ceil(ratio);
+    if from / ratio + 2 * FREE_BLOCK > end {
+        return None;
+    }
+    Some(TwoRatePlan {
+        from,
+        ratio,
+        tail: end - from / ratio,
+    })
+}
+
+/// The four peaks of a two-rate response, refined over the fine samples of its tail.
+fn refine_peaks(tail: &CoarseTail, r: &Response, peaks: &mut Peaks) {
+    for (signal, peak, absolute) in [
+        (0, &mut peaks.vertical_acceleration, true),
+        (1, &mut peaks.pitch, true),
+        (2, &mut peaks.front_compression, false),
+        (3, &mut peaks.rear_compression, false),
+    ] {
+        let mut coefficients = [0.0; TRACKED];
+        coefficients[signal] = 1.0;
+        let probe = tail.probe(coefficients, 0.0);
+        let series = [
+            &r.vertical_acceleration_mps2,
+            &r.pitch_deg,
+            &r.front_compression_m,
+            &r.rear_compression_m,
+        ][signal];
+        let best = (peak.value, peak.value, peak.time_s);
+        let (value, _, time_s) = if absolute {
+            tail.refine_max(&probe, series, f64::abs, best)
+        } else {
+            tail.refine_max(&probe, series, |v| v, best)
+        };
+        *peak = metrics::Peak { value, time_s };
+    }
+}
+
+/// The oscillation of a two-rate response, read off its acceleration with every tail interval
+/// where a lobe could end or the band be crossed recomputed at the fine step: the count and
+/// the settling time of the fine run.
+fn tail_oscillation(tail: &CoarseTail, r: &Response, overall: f64) -> metrics::Oscillation {
+    let band = metrics::SETTLING_BAND * overall;
+    let mut coefficients = [0.0; TRACKED];
+    coefficients[0] = 1.0;
+    let probe = tail.probe(coefficients, 0.0);
+    let (t, a) = tail.expanded(
+        &probe,
+        &r.t_s,
+        &r.vertical_acceleration_mps2,
+        |left, right, slack| {
+            left.abs() <= slack
+                || (left < 0.0) != (right < 0.0)
+                || (left.abs() - band).abs() <= slack
+                || (left.abs() > band) != (right.abs() > band)
+        },
+        |deviation| deviation <= band,
+    );
+    metrics::oscillation_with_peak(&t, &a, overall, &r.events)
 }
 
 /// The peaks of the paper's four signals, `None` when a tracked series is not finite: one

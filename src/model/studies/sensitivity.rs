@@ -190,9 +190,13 @@ pub fn analyse_with_progress(
     let step = check_step(step)?;
     let mut response = Response::default();
     let mut peaks_of = |scenario: &Scenario, response: &mut Response| -> Result<[f64; 4]> {
-        simulator.simulate_into(scenario, response)?;
-        if let Some(cutoff_hz) = lowpass_hz {
-            response.apply_lowpass(cutoff_hz)?;
+        // Only the peaks are read: the two-rate run gives the fine run's.
+        match lowpass_hz {
+            Some(cutoff_hz) => {
+                simulator.simulate_into(scenario, response)?;
+                response.apply_lowpass(cutoff_hz)?;
+            }
+            None => simulator.simulate_two_rate_into(scenario, response)?,
         }
         Ok(response.peaks.values())
     };

@@ -329,7 +329,13 @@ pub fn point(
     case: &SweepCase,
     lowpass_hz: Option<f64>,
 ) -> Result<SweepPoint> {
-    simulator.simulate_into(&case.scenario, response)?;
+    // A point reads peaks, verdicts and comfort measures, never the series: the free motion
+    // after the bump at the output rate is enough (the low-pass needs the uniform run).
+    if lowpass_hz.is_some() {
+        simulator.simulate_into(&case.scenario, response)?;
+    } else {
+        simulator.simulate_two_rate_into(&case.scenario, response)?;
+    }
     simulator.assess_into(&case.scenario.vehicle, response, assessment);
     let verdict = Verdict::of(assessment);
     if let Some(cutoff_hz) = lowpass_hz {
