@@ -161,6 +161,18 @@ fn other_bumps(c: &mut Criterion) {
             simulator.assess_into(&short.vehicle, &response, &mut assessment)
         })
     });
+    // The same as a sweep point runs it: the free motion after the bump at 1 ms.
+    c.bench_function(
+        "simulate_and_assess/short_90cm_10cm_C_100kmh_two_rate",
+        |b| {
+            b.iter(|| {
+                simulator
+                    .simulate_two_rate_into(black_box(&short), &mut response)
+                    .unwrap();
+                simulator.assess_into(&short.vehicle, &response, &mut assessment)
+            })
+        },
+    );
 }
 
 /// The paper's 10 × 90 cm case at 30 km/h on the segment D car, which passes the front stop:

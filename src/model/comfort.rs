@@ -13,6 +13,8 @@
 //! ISO 8041-1 tolerances (+12 %/−11 % from 0.63 to 63 Hz, +26 %/−21 % beyond); the tests check
 //! every one-third-octave band from 0.1 to 80 Hz. Steps coarser than 1 ms, which only an
 //! explicit `--time-step` gives, weight the top of the band less accurately.
+//! A two-rate response (a sweep point over a short bump) is weighted at its fine step up to
+//! its tail and at 1 ms over the tail, so the statement holds for both parts.
 //!
 //! bumpsim weights the acceleration at the centre of gravity, where the paper's accelerometer
 //! sat; a seat would add its own transmissibility.
