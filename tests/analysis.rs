@@ -40,10 +40,15 @@ fn sweep_values_equal_single_runs_at_the_same_points() {
         let name = row["vehicle"].as_str().unwrap();
         let single = simulate(&scenario(name, 0.9, 0.1, kmh)).unwrap().peaks;
         for signal in Signal::ALL {
-            assert_eq!(
+            // A sweep point over a short bump runs at two rates (docs/performance.md): the
+            // fine run's peaks to 1e-12.
+            let (got, want) = (
                 row[signal.peak_key()].as_f64().unwrap(),
                 single.of(signal).value,
-                "{name} at {kmh}: {}",
+            );
+            assert!(
+                (got - want).abs() <= 1e-12 * want.abs(),
+                "{name} at {kmh}: {} {got} against {want}",
                 signal.key()
             );
         }
@@ -87,9 +92,13 @@ fn height_and_length_sweeps_match_single_runs_too() {
                 _ => (value, 0.07),
             };
             let single = simulate(&scenario("C", l, h, 30.0)).unwrap().peaks;
-            assert_eq!(
+            let (got, want) = (
                 row["vertical_acceleration_mps2"].as_f64().unwrap(),
-                single.vertical_acceleration.value
+                single.vertical_acceleration.value,
+            );
+            assert!(
+                (got - want).abs() <= 1e-12 * want.abs(),
+                "{got} against {want}"
             );
         }
     }

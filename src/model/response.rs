@@ -75,7 +75,7 @@ pub struct Response {
 /// time. Once the rear wheel has left the bump the motion is free, `x(t + τ) = e^{Aτ}x(t)`,
 /// and exact at any spacing; the tail keeps the states from which the fine samples between
 /// two of its samples are recomputed exactly, so that the extremes and crossings read off a
-/// two-rate response are those of the fine run (see [`CoarseTail::probe`]).
+/// two-rate response are those of the fine run (docs/performance.md, "Short bumps: two rates").
 #[derive(Debug, Clone, PartialEq)]
 pub struct CoarseTail {
     /// Index of the last sample at the fine step, the first of the tail; a multiple of `ratio`.
