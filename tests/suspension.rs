@@ -438,3 +438,196 @@ fn a_stop_touched_on_the_flat_road_after_the_bump_is_located() {
         "the stop holds the rebound back ({over} m past)"
     );
 }
+
+use bumpsim::model::forces::SuspensionForces;
+use bumpsim::model::nonlinear::{Nonlinear, NonlinearWork};
+use bumpsim::{ContactChange, ContactEvent};
+
+/// The run of `s` again through the model itself, with its work counted.
+fn counted(s: &Scenario) -> (bumpsim::Response, SuspensionForces, NonlinearWork) {
+    let r = simulate(s).unwrap();
+    let mut outputs: [Vec<f64>; bumpsim::model::halfcar::TRACKED] = Default::default();
+    let mut events: Vec<ContactEvent> = Vec::new();
+    let mut record = SuspensionForces::default();
+    let work = Nonlinear::new(&s.vehicle, s.tyre_contact)
+        .run_counted(
+            &r.t_s,
+            &r.road_front_m,
+            &r.road_rear_m,
+            &mut outputs,
+            &mut events,
+            &mut record,
+        )
+        .unwrap();
+    assert_eq!(outputs[2], r.front_compression_m, "the same run");
+    (r, record, work)
+}
+
+/// Where an element leaves its linear region (a damper reversing or passing its knee, a stop
+/// touched, a tyre leaving the road), the crossing is located on the region's exact flow:
+/// the Dormand–Prince pair integrates only the intervals in which a stop pushes, and every
+/// reversal of a damper's force outside them was located on the flow.
+#[test]
+fn the_dormand_prince_pair_runs_only_where_a_stop_pushes() {
+    for (vehicle, kmh, contact) in [
+        ("D", 30.0, TyreContact::Linear),
+        ("D", 50.0, TyreContact::Unilateral),
+        ("C", 50.0, TyreContact::Linear),
+    ] {
+        let mut s = Scenario::new(
+            presets::vehicle(vehicle).unwrap(),
+            Bump::Circular {
+                length_m: 0.9,
+                height_m: 0.1,
+            },
+            ProfileMode::Exact,
+            kmh,
+        );
+        s.suspension = SuspensionModel::Nonlinear;
+        s.tyre_contact = contact;
+        let (r, record, work) = counted(&s);
+        let n = r.t_s.len();
+        let pushes =
+            |k: usize| record.front.stop_force_n[k] != 0.0 || record.rear.stop_force_n[k] != 0.0;
+        // The sample intervals that overlap a stop's contact.
+        let spans: Vec<_> = [&record.front, &record.rear]
+            .iter()
+            .flat_map(|a| a.bump_stop.contacts.iter().chain(&a.rebound_stop.contacts))
+            .copied()
+            .collect();
+        let in_contact = (0..n - 1)
+            .filter(|&k| {
+                spans
+                    .iter()
+                    .any(|c| c.start_s < r.t_s[k + 1] && c.end_s > r.t_s[k])
+            })
+            .count();
+        // A damper's force changing sign between two samples, away from the stops.
+        let reversals: usize = [&record.front, &record.rear]
+            .iter()
+            .map(|a| {
+                (0..n - 1)
+                    .filter(|&k| !pushes(k) && !pushes(k + 1))
+                    .filter(|&k| a.damper_force_n[k] * a.damper_force_n[k + 1] < 0.0)
+                    .count()
+            })
+            .sum();
+        eprintln!(
+            "{vehicle} {kmh} {contact:?}: {work:?}, {in_contact} intervals in a stop's contact, {reversals} reversals"
+        );
+        assert!(reversals > 0, "{vehicle}: the dampers reverse");
+        assert!(
+            work.flow_crossings >= reversals,
+            "{vehicle}: {} crossings on the flow, {reversals} reversals",
+            work.flow_crossings
+        );
+        assert!(
+            work.integrated_intervals <= in_contact,
+            "{vehicle}: {} intervals integrated, {in_contact} with a stop pushing",
+            work.integrated_intervals
+        );
+    }
+}
+
+/// The first time after `after` at which `f` of the state and the road rises through 0, on a
+/// fine-step RK4 from rest (`substeps` per sample), the substep that holds it bisected (each
+/// trial one RK4 step from the substep's start).
+fn reference_crossing(
+    s: &Scenario,
+    r: &bumpsim::Response,
+    substeps: usize,
+    after: f64,
+    f: impl Fn(&[f64; 8], [f64; 2]) -> f64,
+) -> f64 {
+    let unilateral = s.tyre_contact == TyreContact::Unilateral;
+    let v = &s.vehicle;
+    let mut x = [0.0; 8];
+    for k in 0..r.t_s.len() - 1 {
+        let dt = r.t_s[k + 1] - r.t_s[k];
+        let h = dt / substeps as f64;
+        let road = |tau: f64| {
+            let w = tau / dt;
+            [
+                r.road_front_m[k] * (1.0 - w) + r.road_front_m[k + 1] * w,
+                r.road_rear_m[k] * (1.0 - w) + r.road_rear_m[k + 1] * w,
+            ]
+        };
+        let step = |x: &[f64; 8], tau: f64, h: f64| {
+            let add = |x: &[f64; 8], k: &[f64; 8], c: f64| std::array::from_fn(|i| x[i] + c * k[i]);
+            let k1 = reference_derivative(v, unilateral, x, road(tau));
+            let k2 =
+                reference_derivative(v, unilateral, &add(x, &k1, h / 2.0), road(tau + h / 2.0));
+            let k3 =
+                reference_derivative(v, unilateral, &add(x, &k2, h / 2.0), road(tau + h / 2.0));
+            let k4 = reference_derivative(v, unilateral, &add(x, &k3, h), road(tau + h));
+            let next: [f64; 8] = std::array::from_fn(|i| {
+                x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+            });
+            next
+        };
+        for j in 0..substeps {
+            let tau = j as f64 * h;
+            let next = step(&x, tau, h);
+            let t = r.t_s[k] + tau;
+            if t + h > after && f(&x, road(tau)) <= 0.0 && f(&next, road(tau + h)) > 0.0 {
+                let (mut lo, mut hi) = (0.0, h);
+                for _ in 0..60 {
+                    let mid = 0.5 * (lo + hi);
+                    if f(&step(&x, tau, mid), road(tau + mid)) > 0.0 {
+                        hi = mid;
+                    } else {
+                        lo = mid;
+                    }
+                }
+                return t + hi;
+            }
+            x = next;
+        }
+    }
+    panic!("no crossing after {after} s");
+}
+
+/// A stop's first touch and a tyre's lift-off, both reached from a linear region and so
+/// located on its exact flow, fall where an independent fine-step RK4 with bisection puts
+/// them (a crossing left at a sample would be up to a sample step, 0.5 ms, off).
+#[test]
+fn crossings_located_on_the_exact_flow_agree_with_a_fine_step_reference() {
+    let mut s = scenario("D", 0.9, 0.1, 30.0);
+    s.vehicle.suspension = Some(nonlinear_section());
+    s.suspension = SuspensionModel::Nonlinear;
+    let (r, record, work) = counted(&s);
+    assert!(work.flow_crossings > 0);
+    let v = s.vehicle.clone();
+    let lf = (1.0 - v.front_weight_fraction) * v.wheelbase_m;
+    let touch = record.front.bump_stop.contacts[0].start_s;
+    let reference = reference_crossing(&s, &r, 256, 0.0, |x, _| {
+        x[2] - x[0] + lf * x[1] - v.front.bump_travel_m
+    });
+    eprintln!("front bump stop touched at {touch} s, reference {reference} s");
+    assert!(
+        (touch - reference).abs() < 1e-10,
+        "touched at {touch} s, the reference at {reference} s"
+    );
+
+    let mut s = scenario("D", 0.9, 0.1, 50.0);
+    s.vehicle.suspension = Some(nonlinear_section());
+    s.suspension = SuspensionModel::Nonlinear;
+    s.tyre_contact = TyreContact::Unilateral;
+    let (r, _, _) = counted(&s);
+    let loads = StaticLoads::of(&s.vehicle);
+    let kt = s.vehicle.rear.tyre_stiffness_n_per_m;
+    let lift = r
+        .contact_events
+        .iter()
+        .find(|e| e.wheel == bumpsim::Wheel::Rear && e.change == ContactChange::LiftOff)
+        .expect("the rear wheel leaves the road")
+        .time_s;
+    let reference = reference_crossing(&s, &r, 256, 0.0, |x, road| {
+        -(loads.rear_n + kt * (road[1] - x[3]))
+    });
+    eprintln!("rear wheel lifts off at {lift} s, reference {reference} s");
+    assert!(
+        (lift - reference).abs() < 1e-10,
+        "lifts off at {lift} s, the reference at {reference} s"
+    );
+}

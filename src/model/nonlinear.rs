@@ -42,8 +42,13 @@
 //! exponential as in the linear model ([`FohStep`]). The step is kept when every element's
 //! argument stays inside its region over the interval: at its end, and on the cubic Hermite
 //! interpolant through both ends' values and rates (its extrema checked), up to the crossing
-//! tolerance. Otherwise (a kink crossed, a stop touched, a power law in force) that interval
-//! goes to the Dormand–Prince pair above. A breakpoint between two equal lines (a linear
+//! tolerance. Where an element leaves its region in the interval (a damper reversing or
+//! passing its knee, a table's breakpoint, a tyre leaving the road, a stop touched), the
+//! crossing is located on the region's exact flow, summed as its Taylor series from the
+//! interval's start ([`Flow`]; each argument is then a scalar series, and the crossing its
+//! root, by regula falsi), the run moves there exactly, the element switches, and the interval
+//! goes on from there on the new region's flow. Only where a stop pushes (a power law) does the
+//! Dormand–Prince pair above integrate, from the touch on. A breakpoint between two equal lines (a linear
 //! table's points, the damper's direction change when its coefficients are equal) is no kink:
 //! the element changes segment within the exact step. The damper's energy in an exact step is
 //! the 3-point Gauss–Legendre quadrature of `F·ṡ` on the same Hermite interpolant (the stops'
@@ -127,7 +132,13 @@ enum Curve {
         lines: Vec<(f64, f64)>,
     },
     /// `0` below 0, `k·δ₀·(δ/δ₀)ⁿ` above (two regions), extended oddly below 0.
-    Power { stiffness: f64, exponent: f64 },
+    Power {
+        stiffness: f64,
+        exponent: f64,
+        /// `2·n` where that is a whole number up to [`MAX_HALVES`]: the power is then formed
+        /// by products (and one square root for a half-integer `n`) rather than `powf`.
+        halves: Option<u32>,
+    },
 }
 
 impl Curve {
@@ -208,12 +219,38 @@ impl Curve {
             Curve::Power {
                 stiffness,
                 exponent,
+                halves,
             } => {
                 let r = x / STOP_REFERENCE_M;
-                stiffness * STOP_REFERENCE_M * r.signum() * r.abs().powf(*exponent)
+                let a = r.abs();
+                let power = match halves {
+                    Some(m) => power_of_halves(a, *m),
+                    None => a.powf(*exponent),
+                };
+                stiffness * STOP_REFERENCE_M * r.signum() * power
             }
         }
     }
+}
+
+/// The largest `2·n` of a stop's exponent `n` formed by products ([`power_of_halves`]).
+const MAX_HALVES: u32 = 10;
+
+/// `2·n` when the exponent `n` is a whole or half number from 1/2 to [`MAX_HALVES`]/2.
+fn halves_of(exponent: f64) -> Option<u32> {
+    let m = 2.0 * exponent;
+    (m.fract() == 0.0 && m >= 1.0 && m <= f64::from(MAX_HALVES)).then_some(m as u32)
+}
+
+/// `a^(m/2)` for `a ≥ 0` by products and, for odd `m`, one square root: within a few units in
+/// the last place of `powf`, several times cheaper in the stops' force.
+#[inline]
+fn power_of_halves(a: f64, m: u32) -> f64 {
+    let mut p = if m % 2 == 1 { a.sqrt() } else { 1.0 };
+    for _ in 0..m / 2 {
+        p *= a;
+    }
+    p
 }
 
 /// A run of neighbouring segments of a curve with one formula.
@@ -252,6 +289,7 @@ fn stop_curve(stop: &Stop) -> Curve {
         (None, stiffness) => Curve::Power {
             stiffness: stiffness.unwrap_or(0.0),
             exponent: stop.exponent,
+            halves: halves_of(stop.exponent),
         },
     }
 }
@@ -411,6 +449,36 @@ struct Run {
     touching: [[Option<f64>; 2]; 2],
     /// Finished contacts: axle, stop (0 bump, 1 rebound), when.
     touched: Vec<(usize, usize, Span)>,
+    work: NonlinearWork,
+}
+
+/// The work of one non-linear run by kind ([`Nonlinear::run_counted`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct NonlinearWork {
+    /// Sample intervals stepped by one region's exponential, one at a time.
+    pub exact_steps: usize,
+    /// Blocks of free motion after the bump, and the sample intervals they covered.
+    pub free_blocks: usize,
+    pub free_block_samples: usize,
+    /// Sample intervals in which an element left its linear region and the crossing was
+    /// located on the region's exact flow, and the crossings so located.
+    pub flow_intervals: usize,
+    pub flow_crossings: usize,
+    /// Sample intervals (or their rest after a crossing located on the exact flow) integrated
+    /// by the Dormand–Prince pair, and its accepted steps.
+    pub integrated_intervals: usize,
+    pub integrator_steps: usize,
+}
+
+/// How a sample interval is to be stepped, as the exact step found it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Exact {
+    /// Stepped exactly within its region.
+    Stepped,
+    /// The region is linear, but an element leaves it within the interval.
+    Leaves,
+    /// The region is not linear (a stop pushes, a power law) or has no exponential.
+    NotLinear,
 }
 
 impl Nonlinear {
@@ -547,6 +615,21 @@ impl Nonlinear {
         events: &mut Vec<ContactEvent>,
         record: &mut SuspensionForces,
     ) -> crate::error::Result<()> {
+        self.run_counted(t_s, road_front, road_rear, outputs, events, record)
+            .map(|_| ())
+    }
+
+    /// [`Nonlinear::run_into`], returning the work the run took by kind (counted, not timed,
+    /// so that a test can hold it in place).
+    pub fn run_counted(
+        &self,
+        t_s: &[f64],
+        road_front: &[f64],
+        road_rear: &[f64],
+        outputs: &mut [Vec<f64>; TRACKED],
+        events: &mut Vec<ContactEvent>,
+        record: &mut SuspensionForces,
+    ) -> crate::error::Result<NonlinearWork> {
         assert!(
             road_front.len() == road_rear.len() && t_s.len() == road_front.len(),
             "one road sample per wheel and time"
@@ -597,6 +680,7 @@ impl Nonlinear {
             switches: 0,
             touching: [[None; 2]; 2],
             touched: Vec::new(),
+            work: NonlinearWork::default(),
         };
         // At rest before the road rises: the static forces.
         for &t in &t_s[..start] {
@@ -610,14 +694,18 @@ impl Nonlinear {
             .map_or(0, |i| i + 1);
         let mut exact = ExactSteps::default();
         let mut k = start;
+        // The free block ended before an interval that leaves its region: that interval goes
+        // straight to the crossing search on the exact flow.
+        let mut leaves = false;
         while k < n {
             self.push_sample(&run, outputs, record, t_s[k]);
             if k + 1 == n {
                 break;
             }
-            if k >= flat_from {
-                let advanced =
+            if k >= flat_from && !leaves {
+                let (advanced, ended) =
                     self.free_block(&mut run, &mut exact, dt, &t_s[k..], outputs, record);
+                leaves = ended;
                 if advanced > 0 {
                     k += advanced;
                     continue;
@@ -631,11 +719,31 @@ impl Nonlinear {
                     [road_front[k + 1], road_rear[k + 1]],
                 )
             };
-            if self.exact_interval(&mut run, &mut exact, dt, t_s[k], t_s[k + 1], u0, u1) {
-                k += 1;
-                continue;
+            let (t0, t1) = (t_s[k], t_s[k + 1]);
+            let outcome = if leaves {
+                Exact::Leaves
+            } else {
+                self.exact_interval(&mut run, &mut exact, dt, t0, t1, u0, u1)
+            };
+            leaves = false;
+            match outcome {
+                Exact::Stepped => {}
+                Exact::Leaves => {
+                    self.flow_interval(
+                        &mut run,
+                        &mut exact,
+                        dt,
+                        (t0, t1),
+                        (u0, u1),
+                        events,
+                        record,
+                    )?;
+                }
+                Exact::NotLinear => {
+                    run.work.integrated_intervals += 1;
+                    self.interval(&mut run, t0, t1, u0, u1, events, record)?;
+                }
             }
-            self.interval(&mut run, t_s[k], t_s[k + 1], u0, u1, events, record)?;
             k += 1;
         }
         let end = t_s.last().copied().unwrap_or(0.0);
@@ -685,7 +793,7 @@ impl Nonlinear {
         }
         record.steps = run.steps;
         record.switches = run.switches;
-        Ok(())
+        Ok(run.work)
     }
 
     fn push_sample(
@@ -801,7 +909,9 @@ impl Nonlinear {
         )))
     }
 
-    /// Advances over one sample interval, the road linear from `u0` to `u1`.
+    /// Advances over one sample interval from where the run stands (its start, or a crossing
+    /// located on the exact flow within it) to its end, the road linear from `u0` at `t0` to
+    /// `u1` at `t1`.
     #[allow(clippy::too_many_arguments)]
     fn interval(
         &self,
@@ -819,7 +929,6 @@ impl Nonlinear {
             let tau = t - t0;
             [u0[0] + rate[0] * tau, u0[1] + rate[1] * tau]
         };
-        run.t = t0;
         let mut steps = 0;
         while t1 - run.t > 1e-12 * span {
             steps += 1;
@@ -841,6 +950,7 @@ impl Nonlinear {
         run.forces = trial.forces;
         run.t += h;
         run.steps += 1;
+        run.work.integrator_steps += 1;
     }
 
     /// Moves `element` into the region it has crossed into, recording a stop touch or release
@@ -1483,9 +1593,10 @@ impl Nonlinear {
 
     /// Steps over one sample interval exactly when the run is in a linear region and stays
     /// in it (its elements' arguments, on their cubic Hermite interpolants over the interval,
-    /// keep within their regions' bounds up to the crossing tolerance). Returns false, with the
-    /// run untouched, where the interval must be left to the Dormand–Prince pair: a
-    /// non-linear region (a stop pushing, a power law), or a kink crossed in the interval.
+    /// keep within their regions' bounds up to the crossing tolerance). Otherwise the run is
+    /// left untouched and the answer says why: an element leaves the region in the interval
+    /// ([`Nonlinear::flow_interval`] then locates where), or the region is not linear (a stop
+    /// pushing, a power law: the Dormand–Prince pair steps it).
     /// An interval that is the run's sample step `dt` up to rounding is stepped by `dt`'s
     /// step, so that one exponential serves each region.
     #[allow(clippy::too_many_arguments)]
@@ -1498,13 +1609,13 @@ impl Nonlinear {
         t1: f64,
         u0: Road,
         u1: Road,
-    ) -> bool {
+    ) -> Exact {
         let mut h = t1 - t0;
         if (h - dt).abs() <= 1e-9 * dt {
             h = dt;
         }
         let Some(region) = self.region_data(seen, &run.locked, h) else {
-            return false;
+            return Exact::NotLinear;
         };
         let (v0, v1) = ([u0[0], u0[1], 1.0], [u1[0], u1[1], 1.0]);
         let mut x1 = run.x;
@@ -1523,7 +1634,7 @@ impl Nonlinear {
             let arg = args1[e];
             let (lo, hi) = region.groups[e];
             if arg < lo - CROSSING_TOLERANCE || arg > hi + CROSSING_TOLERANCE {
-                return false;
+                return Exact::Leaves;
             }
             let (lo, hi) = region.segments[e];
             if arg < lo || arg >= hi {
@@ -1582,7 +1693,7 @@ impl Nonlinear {
                     CROSSING_TOLERANCE,
                 )
             {
-                return false;
+                return Exact::Leaves;
             }
         }
         // The damper's energy, ∫ F·ṡ dt with F = k·ṡ + c, on the Hermite interpolant of ṡ.
@@ -1605,7 +1716,378 @@ impl Nonlinear {
         run.t = t1;
         run.steps += 1;
         run.switches += changes;
-        true
+        run.work.exact_steps += 1;
+        Exact::Stepped
+    }
+}
+
+/// Most terms of the Taylor series of a region's flow ([`Flow`]); a region whose series has
+/// not converged by then (motion far faster than the sample step) is left to the
+/// Dormand–Prince pair.
+const FLOW_TERMS: usize = 24;
+/// A term of the flow's series smaller than this share of the sum of the terms before it,
+/// component by component, twice in a row, ends the series (below rounding).
+const FLOW_CONVERGED: f64 = 1e-18;
+/// Most crossings located on the exact flow in one sample interval before its rest is left
+/// to the Dormand–Prince pair.
+const MAX_FLOW_CROSSINGS: usize = 8;
+
+/// The 3-point Gauss–Legendre rule on `[0, 1]`: `(node, weight)`.
+const GAUSS3: [(f64, f64); 3] = [
+    (0.5 - 0.387_298_334_620_741_7, 5.0 / 18.0),
+    (0.5, 8.0 / 18.0),
+    (0.5 + 0.387_298_334_620_741_7, 5.0 / 18.0),
+];
+
+/// The exact motion of a linear region from a state over (the rest of) a sample interval,
+/// as its Taylor series in the time `σ` from that state: with the road linear in time,
+/// `v(σ) = v₀ + v̇·σ` (the two road heights and the constant 1 of the intercepts), the flow of
+/// `ẋ = A·x + B·v` is `x(σ) = Σ cₖ·σᵏ` with `c₀ = x₀`, `c₁ = A·c₀ + B·v₀`,
+/// `c₂ = (A·c₁ + B·v̇)/2` and `cₖ₊₁ = A·cₖ/(k + 1)`. Over a sample step (‖A‖·h well below 1
+/// in the vehicle's own modes) the terms fall factorially and the series is summed to
+/// rounding: the region's exponential action without forming `e^{Aσ}` for every `σ` a
+/// crossing search tries. Each element's argument is a fixed linear function of the state
+/// and the road, so it is a series of the same kind, `p(σ) = Σ pₖ·σᵏ`, and a crossing is a
+/// root of a scalar polynomial.
+struct Flow {
+    terms: usize,
+    c: [[f64; N]; FLOW_TERMS],
+    /// Per element, the series of its argument.
+    p: [[f64; FLOW_TERMS]; ELEMENTS],
+}
+
+impl Flow {
+    /// The flow of the region `ẋ = A·x + B·v` from `x0` with `v0`, `rate` over `span`, or
+    /// `None` where its series does not converge in [`FLOW_TERMS`] terms.
+    fn new(
+        model: &Nonlinear,
+        region: &RegionData,
+        x0: &[f64],
+        road: Road,
+        road_rate: Road,
+        span: f64,
+    ) -> Option<Flow> {
+        let mut c = [[0.0; N]; FLOW_TERMS];
+        c[0].copy_from_slice(&x0[..N]);
+        let (a, b) = (region.a.as_slice(), region.b.as_slice());
+        let v0 = [road[0], road[1], 1.0];
+        let dv = [road_rate[0], road_rate[1], 0.0];
+        let mut sum = c[0].map(f64::abs);
+        let mut scale = 1.0;
+        let mut quiet = 0;
+        let mut terms = 0;
+        for k in 1..FLOW_TERMS {
+            let mut next = [0.0; N];
+            accumulate(&mut next, a, &c[k - 1]);
+            match k {
+                1 => accumulate(&mut next, b, &v0),
+                2 => accumulate(&mut next, b, &dv),
+                _ => {}
+            }
+            let inv = 1.0 / k as f64;
+            for v in &mut next {
+                *v *= inv;
+            }
+            c[k] = next;
+            scale *= span;
+            let mut largest: f64 = 0.0;
+            for i in 0..N {
+                let term = next[i].abs() * scale;
+                if !term.is_finite() {
+                    return None;
+                }
+                if term > 0.0 {
+                    largest = largest.max(term / sum[i]);
+                }
+                sum[i] += term;
+            }
+            quiet = if largest <= FLOW_CONVERGED {
+                quiet + 1
+            } else {
+                0
+            };
+            if quiet == 2 {
+                terms = k + 1;
+                break;
+            }
+        }
+        if terms == 0 {
+            return None;
+        }
+        let mut p = [[0.0; FLOW_TERMS]; ELEMENTS];
+        for (i, axle) in model.axles.iter().enumerate() {
+            let base = i * PER_AXLE;
+            for (k, ck) in c.iter().enumerate().take(terms) {
+                let s = ck[2 + i] - ck[0] - axle.arm_m * ck[1];
+                let v = ck[6 + i] - ck[4] - axle.arm_m * ck[5];
+                p[base + Kind::Spring as usize][k] = s;
+                p[base + Kind::Damper as usize][k] = v;
+                p[base + Kind::Bump as usize][k] = s;
+                p[base + Kind::Rebound as usize][k] = -s;
+                p[base + Kind::Tyre as usize][k] = -ck[2 + i];
+            }
+            p[base + Kind::Bump as usize][0] -= axle.bump_travel_m;
+            p[base + Kind::Rebound as usize][0] -= axle.rebound_travel_m;
+            p[base + Kind::Tyre as usize][0] += road[i];
+            p[base + Kind::Tyre as usize][1] += road_rate[i];
+        }
+        Some(Flow { terms, c, p })
+    }
+
+    /// The state at `σ`.
+    fn at(&self, sigma: f64) -> [f64; N] {
+        let mut x = self.c[self.terms - 1];
+        for ck in self.c[..self.terms - 1].iter().rev() {
+            for (xi, ci) in x.iter_mut().zip(ck) {
+                *xi = *xi * sigma + ci;
+            }
+        }
+        x
+    }
+
+    /// Element `e`'s argument at `σ`.
+    #[inline]
+    fn arg(&self, e: usize, sigma: f64) -> f64 {
+        self.p[e][..self.terms]
+            .iter()
+            .rev()
+            .fold(0.0, |acc, &pk| acc * sigma + pk)
+    }
+
+    /// Element `e`'s argument's first and second derivatives at `σ`.
+    fn arg_slopes(&self, e: usize, sigma: f64) -> (f64, f64) {
+        let (mut d1, mut d2) = (0.0, 0.0);
+        for k in (1..self.terms).rev() {
+            let pk = self.p[e][k] * k as f64;
+            d2 = d2 * sigma + d1;
+            d1 = d1 * sigma + pk;
+        }
+        (d1, d2)
+    }
+
+    /// The earliest `σ` in `(0, span]`, before `before`, where element `e`'s argument has
+    /// left `[lo − tol, hi + tol]`: just past its bound, by between half the tolerance and
+    /// the tolerance (as a crossing located on the Dormand–Prince pair's extension), found by
+    /// regula falsi (Illinois) in a bracket where the argument is monotone. `None` when it
+    /// stays within.
+    fn first_exit(&self, e: usize, (lo, hi): (f64, f64), span: f64, before: f64) -> Option<f64> {
+        let tol = CROSSING_TOLERANCE;
+        let p = &self.p[e][..self.terms];
+        // Cheap and safe: the argument cannot move further than Σ|pₖ|·spanᵏ.
+        let mut reach = 0.0;
+        let mut scale = 1.0;
+        for &pk in &p[1..] {
+            scale *= span;
+            reach += pk.abs() * scale;
+        }
+        if p[0] - reach >= lo - tol && p[0] + reach <= hi + tol {
+            return None;
+        }
+        // The points to try in time order: the argument's extrema in the span (roots of
+        // p′, from the quadratic of its first three terms and refined by Newton's method on
+        // the whole series), the quarter points and the end.
+        let mut points = [span; 7];
+        points[..3].copy_from_slice(&[0.25 * span, 0.5 * span, 0.75 * span]);
+        let mut count = 4;
+        let (qa, qb, qc) = (3.0 * p.get(3).copied().unwrap_or(0.0), 2.0 * p[2], p[1]);
+        let mut roots = [f64::NAN; 2];
+        if qa.abs() * span <= 1e-14 * (qb.abs() + qc.abs() / span) {
+            if qb != 0.0 {
+                roots[0] = -qc / qb;
+            }
+        } else {
+            let disc = qb * qb - 4.0 * qa * qc;
+            if disc >= 0.0 {
+                let sq = disc.sqrt();
+                let q = -0.5 * (qb + qb.signum() * sq);
+                roots = [q / qa, if q != 0.0 { qc / q } else { f64::NAN }];
+            }
+        }
+        for mut r in roots {
+            if !(r > -0.5 * span && r < 1.5 * span) {
+                continue;
+            }
+            for _ in 0..4 {
+                let (d1, d2) = self.arg_slopes(e, r);
+                if d2 == 0.0 {
+                    break;
+                }
+                r -= d1 / d2;
+            }
+            if r > 0.0 && r < span {
+                points[count] = r;
+                count += 1;
+            }
+        }
+        let points = &mut points[..count];
+        points.sort_unstable_by(f64::total_cmp);
+        let mut from = 0.0;
+        for &sigma in points.iter() {
+            if from >= before {
+                return None;
+            }
+            let value = self.arg(e, sigma);
+            let (bound, side) = if value > hi + tol {
+                (hi, 1.0)
+            } else if value < lo - tol {
+                (lo, -1.0)
+            } else {
+                from = sigma;
+                continue;
+            };
+            // g > 0 short of the crossing, < 0 past it by more than half the tolerance.
+            let g = |s: f64| 0.5 * tol - side * (self.arg(e, s) - bound);
+            let (mut a, mut b) = (from, sigma);
+            let (mut g_a, mut g_b) = (g(a), g(b));
+            if g_a < 0.0 {
+                // Already past by more than half the tolerance (not by the whole): there.
+                return Some(a);
+            }
+            let mut side_kept = 0;
+            for _ in 0..LOCATE_ITERATIONS {
+                if g_b >= -0.5 * tol || b - a <= LOCATE_BRACKET * span {
+                    break;
+                }
+                let mut s = (a * g_b - b * g_a) / (g_b - g_a);
+                if !(s > a && s < b) {
+                    s = 0.5 * (a + b);
+                }
+                let gs = g(s);
+                if gs < 0.0 {
+                    b = s;
+                    g_b = gs;
+                    if side_kept == -1 {
+                        g_a *= 0.5;
+                    }
+                    side_kept = -1;
+                } else {
+                    a = s;
+                    g_a = gs;
+                    if side_kept == 1 {
+                        g_b *= 0.5;
+                    }
+                    side_kept = 1;
+                }
+            }
+            return Some(b);
+        }
+        None
+    }
+}
+
+impl Nonlinear {
+    /// Steps a sample interval in which an element leaves its linear region, on the region's
+    /// exact flow ([`Flow`]): the earliest crossing of any element is located on the flow
+    /// (a root of its argument's series), the run moves there exactly, the element switches
+    /// region, and the rest of the interval goes on from there on the new region's flow, until
+    /// the interval's end. Where the new region is not linear (a stop touched) the rest goes
+    /// to the Dormand–Prince pair, which then starts at the touch. The damper's energy on each
+    /// piece is the 3-point Gauss–Legendre quadrature of `F·ṡ` on the flow.
+    #[allow(clippy::too_many_arguments)]
+    fn flow_interval(
+        &self,
+        run: &mut Run,
+        seen: &mut ExactSteps,
+        dt: f64,
+        (t0, t1): (f64, f64),
+        (u0, u1): (Road, Road),
+        events: &mut Vec<ContactEvent>,
+        record: &mut SuspensionForces,
+    ) -> crate::error::Result<()> {
+        let mut h = t1 - t0;
+        if (h - dt).abs() <= 1e-9 * dt {
+            h = dt;
+        }
+        let road_rate = [(u1[0] - u0[0]) / (t1 - t0), (u1[1] - u0[1]) / (t1 - t0)];
+        let road = |t: f64| {
+            let tau = t - t0;
+            [u0[0] + road_rate[0] * tau, u0[1] + road_rate[1] * tau]
+        };
+        // Time from the interval's start, where the run stands.
+        let mut at = 0.0;
+        run.work.flow_intervals += 1;
+        for _ in 0..=MAX_FLOW_CROSSINGS {
+            let Some(region) = self.region_data(seen, &run.locked, h) else {
+                break;
+            };
+            let span = h - at;
+            let here = if at == 0.0 { u0 } else { road(t0 + at) };
+            let Some(flow) = Flow::new(self, &region, &run.x, here, road_rate, span) else {
+                break;
+            };
+            let mut first: Option<(usize, f64)> = None;
+            for e in 0..ELEMENTS {
+                let bounds = region.groups[e];
+                if !(bounds.0.is_finite() || bounds.1.is_finite()) {
+                    continue;
+                }
+                let before = first.map_or(f64::INFINITY, |(_, s)| s);
+                if let Some(sigma) = flow.first_exit(e, bounds, span, before)
+                    && sigma < before
+                {
+                    first = Some((e, sigma));
+                }
+            }
+            let sigma = first.map_or(span, |(_, s)| s);
+            // Move along the flow to the crossing (or the interval's end).
+            let x = flow.at(sigma);
+            for i in 0..2 {
+                let e = i * PER_AXLE + Kind::Damper as usize;
+                let (k, c) = region.lines[e];
+                let energy: f64 = GAUSS3
+                    .iter()
+                    .map(|&(node, w)| {
+                        let v = flow.arg(e, node * sigma);
+                        w * (k * v + c) * v
+                    })
+                    .sum();
+                run.x[N + i * Q_AXLE + 4] += sigma * energy;
+            }
+            run.x[..N].copy_from_slice(&x);
+            let Some((element, _)) = first else {
+                self.resegment(run, u1, usize::MAX);
+                let (k1, forces) = self.derivative(&run.x, u1, &run.locked);
+                run.k1 = k1;
+                run.forces = forces;
+                run.t = t1;
+                run.steps += 1;
+                return Ok(());
+            };
+            at += sigma;
+            let t = t0 + at;
+            run.t = t;
+            let there = road(t);
+            self.resegment(run, there, element);
+            self.switch(run, element, there, events, t);
+            let (k1, forces) = self.derivative(&run.x, there, &run.locked);
+            run.k1 = k1;
+            run.forces = forces;
+            run.switches += 1;
+            run.work.flow_crossings += 1;
+            note_all_peaks(record, &run.forces, t);
+        }
+        // The rest of the interval in a region that is not linear (or too fast for the series).
+        run.work.integrated_intervals += 1;
+        self.interval(run, t0, t1, u0, u1, events, record)
+    }
+
+    /// Moves every element but `except` whose argument has passed into another segment of
+    /// its group of equal formulas (a breakpoint between equal lines) into that segment.
+    fn resegment(&self, run: &mut Run, road: Road, except: usize) {
+        let args = self.arguments(&run.x, road);
+        for (e, &arg) in args.iter().enumerate() {
+            if e == except {
+                continue;
+            }
+            let (lo, hi) = self.curve(e).bounds(run.locked[e]);
+            if arg < lo || arg >= hi {
+                let segment = self.curve(e).segment(arg);
+                if self.group(e, segment).id == self.group(e, run.locked[e]).id {
+                    run.locked[e] = segment;
+                    run.switches += 1;
+                }
+            }
+        }
     }
 }
 
@@ -1621,7 +2103,8 @@ impl Nonlinear {
     /// breakpoint): the run stands at the last good sample and that interval is left to the
     /// single exact step or the Dormand–Prince pair, so no region change is stepped over.
     /// Pushes the samples between and returns how many intervals it advanced (0 when the
-    /// region is not linear or the first interval already fails).
+    /// region is not linear or the first interval already fails), and whether it ended before
+    /// an interval that fails the check (which then goes to [`Nonlinear::flow_interval`]).
     fn free_block(
         &self,
         run: &mut Run,
@@ -1630,13 +2113,13 @@ impl Nonlinear {
         times: &[f64],
         outputs: &mut [Vec<f64>; TRACKED],
         record: &mut SuspensionForces,
-    ) -> usize {
+    ) -> (usize, bool) {
         let count = (times.len() - 1).min(FREE_BLOCK);
         if count == 0 {
-            return 0;
+            return (0, false);
         }
         let Some(region) = self.region_data(seen, &run.locked, dt) else {
-            return 0;
+            return (0, false);
         };
         let Some(lifted) = region
             .step
@@ -1644,7 +2127,7 @@ impl Nonlinear {
             .get_or_init(|| CachedRegion::lifted(&region.step.foh, &region.a, &region.b))
             .as_deref()
         else {
-            return 0;
+            return (0, false);
         };
         let mut x0 = [1.0; FREE_COLUMNS];
         x0[..N].copy_from_slice(&run.x[..N]);
@@ -1682,6 +2165,7 @@ impl Nonlinear {
         let (mut args0, mut rates0) = arguments(&run.x[..N], &run.k1[4..N]);
         let mut energy = [0.0; 2];
         let mut advanced = 0;
+        let mut ended = false;
         // The last good sample: its states and accelerations, and its forces.
         let mut last = [0.0; FREE_SIGNALS];
         let mut last_forces = [AxleState::default(); 2];
@@ -1714,6 +2198,7 @@ impl Nonlinear {
                     )
             });
             if !inside {
+                ended = true;
                 break;
             }
             if j > 0 {
@@ -1756,7 +2241,7 @@ impl Nonlinear {
             advanced = j + 1;
         }
         if advanced == 0 {
-            return 0;
+            return (0, ended);
         }
         run.x[..N].copy_from_slice(&last[..N]);
         for (i, e) in energy.iter().enumerate() {
@@ -1772,7 +2257,9 @@ impl Nonlinear {
         run.forces = last_forces;
         run.t = times[advanced];
         run.steps += advanced;
-        advanced
+        run.work.free_blocks += 1;
+        run.work.free_block_samples += advanced;
+        (advanced, ended)
     }
 }
 
