@@ -545,7 +545,7 @@ fn the_nonlinear_suspension_runs_on_four_wheels_in_every_command() {
             "{wheel}"
         );
         assert!(
-            forces[wheel]["damper"]["energy_dissipated_j"]
+            forces[key]["damper"]["energy_dissipated_j"]
                 .as_f64()
                 .unwrap()
                 > 0.0
