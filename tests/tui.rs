@@ -2473,3 +2473,79 @@ fn imperial_units_at_100x30() {
     h.press(KeyCode::Enter);
     assert!((h.app.inputs.values.bump.height_m() - 0.0762).abs() < 1e-12);
 }
+
+/// `B` (a city bus, a fire engine and car C over the TRL PR32 bus cushion, full vehicle), then
+/// the fire engine unmarked: the bus and the car.
+fn bus_and_car(width: u16, height: u16) -> Harness {
+    let mut h = Harness::new(width, height);
+    h.type_text("B");
+    let fire = h
+        .app
+        .vehicles
+        .entries
+        .iter()
+        .position(|e| e.vehicle.name == "fire-engine")
+        .expect("the fleet is in the vehicle list");
+    h.app.vehicles.marked[fire] = false;
+    let request = h.app.request();
+    h.run(request);
+    h
+}
+
+/// The full vehicle's key line of a vehicle (its wheels and the road each met).
+fn wheel_line<'a>(text: &'a str, name: &str) -> &'a str {
+    text.lines()
+        .find(|l| l.contains(&format!(" {name} ")) && l.contains("FL "))
+        .unwrap_or_else(|| panic!("no key line for {name} in\n{text}"))
+}
+
+/// The cushion's plateau width is an input like the bump's own: typed in the inputs pane, it
+/// changes which wheels meet the cushion (from the track widths and the side ramps); a width
+/// out of range is refused with the field and the range named, the previous width kept.
+#[test]
+fn the_cushion_width_edited_in_the_inputs_decides_which_wheels_meet_it() {
+    for (w, h, name) in [
+        (80, 24, "cushion_width_2m_80x24"),
+        (100, 30, "cushion_width_2m_100x30"),
+    ] {
+        let mut harness = bus_and_car(w, h);
+        let before = harness.text();
+        // 1.4 m plateau, 1:4 side ramps, 75 mm: 2 m at the road; the bus's 2.1 m front track
+        // straddles it.
+        assert!(wheel_line(&before, "city-bus").contains("FL –"), "{before}");
+        harness.app.focus = bumpsim::tui::app::Focus::Inputs;
+        while harness.app.inputs.field != bumpsim::tui::app::Field::PlateauWidth {
+            harness.press(KeyCode::Down);
+        }
+        // Out of range: refused, the field and the range named, 1.4 m kept.
+        harness.type_text("0.05");
+        harness.press(KeyCode::Enter);
+        let refused = harness.text();
+        assert!(
+            refused.contains("plateau width") && refused.contains("0.1"),
+            "{refused}"
+        );
+        harness.press(KeyCode::Esc);
+        assert!(matches!(
+            harness.app.inputs.values.lateral,
+            bumpsim::Lateral::Cushion { plateau_width_m, .. } if plateau_width_m == 1.4
+        ));
+        // 2 m: the base is 2.6 m wide; the bus's front wheels (±1.05 m) ride the side ramps
+        // 5 cm beyond the plateau: 75 mm − 50 mm / 4 = 62.5 mm.
+        harness.app.focus = bumpsim::tui::app::Focus::Inputs;
+        harness.type_text("2");
+        harness.press(KeyCode::Enter);
+        let text = harness.text();
+        let bus = wheel_line(&text, "city-bus");
+        assert!(!bus.contains("FL –") && !bus.contains("FR –"), "{text}");
+        let met: f64 = bus
+            .split("FL ")
+            .nth(1)
+            .and_then(|rest| rest.split(" mm").next())
+            .and_then(|n| n.trim().parse().ok())
+            .unwrap_or_else(|| panic!("no FL height in {bus}"));
+        assert!((met - 62.5).abs() <= 0.5, "{bus}");
+        assert!(text.contains("cushion 2 m"), "{text}");
+        insta::assert_snapshot!(name, text);
+    }
+}

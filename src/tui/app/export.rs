@@ -371,19 +371,38 @@ impl App {
             args.push("--vehicles".into());
             args.push(join_vehicles(names)?);
         }
-        // The layout across the road is the preset's while the bump is the preset's (see
-        // `FullCarState::lateral`): the preset by name carries it; any other bump is full-width.
+        // The preset by name carries its layout across the road while both its bump and its
+        // layout are unchanged; any other bump is written by its shape and dimensions, and
+        // its layout by the layout options.
+        let lateral = selected.full.lateral;
         let preset = self
             .inputs
             .values
             .preset
             .as_deref()
             .and_then(|name| crate::bumps::resolve_bump(name).ok())
-            .filter(|p| p.bump == scenario.bump);
+            .filter(|p| p.bump == scenario.bump && p.lateral == lateral);
         let mut bump = Vec::new();
         match preset {
             Some(p) => bump.extend(["--bump".to_string(), p.name.clone()]),
-            None => bump_shape_args(&scenario.bump, &mut |a| bump.push(a)),
+            None => {
+                bump_shape_args(&scenario.bump, &mut |a| bump.push(a));
+                match lateral {
+                    crate::model::road::Lateral::FullWidth => {}
+                    crate::model::road::Lateral::Cushion {
+                        plateau_width_m,
+                        side_ramp_ratio,
+                    } => bump.extend([
+                        "--cushion-width".to_string(),
+                        number(plateau_width_m),
+                        "--side-ramp".to_string(),
+                        format!("1:{}", number(side_ramp_ratio)),
+                    ]),
+                    crate::model::road::Lateral::OneSided { side } => {
+                        bump.extend(["--one-sided".to_string(), side.name().to_string()]);
+                    }
+                }
+            }
         }
         bump.extend(model_args(scenario));
         args.extend(bump);

@@ -51,15 +51,10 @@ impl Default for FullCarState {
 }
 
 impl FullCarState {
-    /// How the bump of the inputs extends across the road: its preset's layout while the bump
-    /// is still the preset's, else the full width.
+    /// How the bump of the inputs extends across the road: its preset's layout, with the
+    /// cushion's width and side ramps as edited in the inputs pane (see [`Inputs::lateral`]).
     pub fn lateral(inputs: &Inputs) -> Lateral {
-        inputs
-            .preset
-            .as_deref()
-            .and_then(|name| crate::bumps::bump_preset(name).ok())
-            .filter(|preset| preset.bump == inputs.bump)
-            .map_or(Lateral::FullWidth, |preset| preset.lateral)
+        inputs.lateral
     }
 
     /// The full-vehicle scenarios of the shown vehicles, when the full vehicle is on.
@@ -141,18 +136,50 @@ mod tests {
     use super::*;
 
     #[test]
-    fn the_cushion_presets_layout_holds_while_its_bump_is_unchanged() {
-        let mut inputs = Inputs::default();
-        assert_eq!(FullCarState::lateral(&inputs), Lateral::FullWidth);
-        let preset = crate::bumps::bump_preset(FLEET_CUSHION).unwrap();
-        inputs.bump = preset.bump.clone();
-        inputs.preset = Some(preset.name.clone());
+    fn the_cushion_presets_layout_is_kept_and_its_width_edited_with_the_other_inputs() {
+        use crate::tui::app::inputs::{Field, InputsPane};
+        let mut pane = InputsPane::default();
+        let vehicle = crate::presets::vehicle("C").unwrap();
+        assert_eq!(FullCarState::lateral(&pane.values), Lateral::FullWidth);
+        assert!(!pane.values.fields().contains(&Field::PlateauWidth));
+        pane.field = Field::Preset;
+        while pane.values.preset.as_deref() != Some(FLEET_CUSHION) {
+            let _ = pane.handle(Action::Increase, &vehicle);
+        }
+        assert!(pane.values.fields().contains(&Field::PlateauWidth));
+        pane.field = Field::PlateauWidth;
+        assert!(pane.handle(Action::Increase, &vehicle).recompute);
+        let Lateral::Cushion {
+            plateau_width_m, ..
+        } = FullCarState::lateral(&pane.values)
+        else {
+            panic!("a cushion");
+        };
+        assert!((plateau_width_m - 1.5).abs() < 1e-12);
+        // The reset takes the preset's value back.
+        assert!(pane.handle(Action::ResetField, &vehicle).recompute);
         assert!(matches!(
-            FullCarState::lateral(&inputs),
-            Lateral::Cushion { .. }
+            pane.values.lateral,
+            Lateral::Cushion { plateau_width_m, .. } if (plateau_width_m - 1.4).abs() < 1e-12
         ));
-        inputs.bump = crate::model::road::Bump::PAPER_EXAMPLE;
-        assert_eq!(FullCarState::lateral(&inputs), Lateral::FullWidth);
+        // A dimension along the road edited: still a cushion.
+        pane.field = Field::Dimension(crate::model::road::InputKey::HeightM);
+        let _ = pane.handle(Action::Increase, &vehicle);
+        assert!(matches!(pane.values.lateral, Lateral::Cushion { .. }));
+        // Below the narrowest plateau: refused, naming the field and the range; kept.
+        pane.field = Field::PlateauWidth;
+        for _ in 0..20 {
+            let _ = pane.handle(Action::Decrease, &vehicle);
+        }
+        let message = pane.error.clone().unwrap_or_default();
+        assert!(
+            message.contains("plateau width") && message.contains("0.1"),
+            "{message}"
+        );
+        assert!(matches!(
+            pane.values.lateral,
+            Lateral::Cushion { plateau_width_m, .. } if plateau_width_m >= 0.1
+        ));
     }
 
     #[test]

@@ -6,7 +6,7 @@ use crate::config::Units;
 use crate::error::Error;
 use crate::model::contact::TyreContact;
 use crate::model::road::InputKey;
-use crate::model::road::{Bump, ProfileMode};
+use crate::model::road::{Bump, Lateral, ProfileMode};
 use crate::model::road::{InputKind, InputValue, Shape, ShapeInput};
 use crate::model::scenario::{Scenario, mps_to_kmh};
 use crate::model::suspension::SuspensionModel;
@@ -27,6 +27,10 @@ pub enum Field {
     Shape,
     /// One of the shape's own inputs, by key (`length_m`, `height_m`, `ramp_length_m`, …).
     Dimension(InputKey),
+    /// A speed cushion's plateau width across the road (shown for a cushion).
+    PlateauWidth,
+    /// A speed cushion's side ramp gradient, 1:N (shown for a cushion).
+    SideRamp,
     /// Vehicle speed.
     Speed,
     /// Exact arc or the paper's discretization (circular bumps).
@@ -49,6 +53,8 @@ impl Field {
             Field::Preset => "preset",
             Field::Shape => "shape",
             Field::Dimension(key) => shape_input(key).map_or(key.as_str(), |input| input.field),
+            Field::PlateauWidth => "plateau width",
+            Field::SideRamp => "side ramp",
             Field::Speed => "speed",
             Field::Profile => "profile",
             Field::Points => "points",
@@ -62,7 +68,8 @@ impl Field {
     fn steps(self) -> (f64, f64) {
         match self {
             Field::Dimension(InputKey::HeightM) => (0.01, 0.001),
-            Field::Dimension(_) => (0.1, 0.01),
+            Field::Dimension(_) | Field::PlateauWidth => (0.1, 0.01),
+            Field::SideRamp => (1.0, 0.5),
             Field::Speed => (5.0, 1.0),
             _ => (1.0, 1.0),
         }
@@ -72,11 +79,13 @@ impl Field {
     /// Whether the field holds a number that can be typed straight away (a digit opens its
     /// editor with that digit).
     pub fn takes_digits(self) -> bool {
-        matches!(self, Field::Speed | Field::Points)
-            || matches!(self, Field::Dimension(key) if matches!(
-                shape_input(key).map(|i| i.kind),
-                Some(InputKind::Length { .. })
-            ))
+        matches!(
+            self,
+            Field::Speed | Field::Points | Field::PlateauWidth | Field::SideRamp
+        ) || matches!(self, Field::Dimension(key) if matches!(
+            shape_input(key).map(|i| i.kind),
+            Some(InputKind::Length { .. })
+        ))
     }
 
     fn cycles(self) -> bool {
@@ -115,6 +124,10 @@ pub struct Inputs {
     pub tyre_contact: TyreContact,
     /// The non-linear suspension for every vehicle (`Linear`: each vehicle's own choice).
     pub suspension: SuspensionModel,
+    /// How the bump extends across the road, for the full vehicle: a preset's layout (a
+    /// cushion, a one-sided bump) when one is chosen, kept while the bump's dimensions are
+    /// edited; the full width otherwise. The half-car reads the bump across the whole road.
+    pub lateral: Lateral,
 }
 
 impl Default for Inputs {
@@ -129,6 +142,7 @@ impl Default for Inputs {
             enveloping: false,
             tyre_contact: TyreContact::Linear,
             suspension: SuspensionModel::Linear,
+            lateral: Lateral::FullWidth,
         }
     }
 }
@@ -145,6 +159,9 @@ impl Inputs {
                 .iter()
                 .map(|input| Field::Dimension(input.key)),
         );
+        if matches!(self.lateral, Lateral::Cushion { .. }) {
+            fields.extend([Field::PlateauWidth, Field::SideRamp]);
+        }
         fields.push(Field::Speed);
         if self.bump.shape() == Shape::Circular {
             fields.push(Field::Profile);
@@ -183,6 +200,18 @@ impl Inputs {
                 Some(InputValue::File(f)) => f,
                 None => String::new(),
             },
+            Field::PlateauWidth => match self.lateral {
+                Lateral::Cushion {
+                    plateau_width_m, ..
+                } => format!("{} m", trim_float(plateau_width_m)),
+                _ => String::new(),
+            },
+            Field::SideRamp => match self.lateral {
+                Lateral::Cushion {
+                    side_ramp_ratio, ..
+                } => format!("1:{}", trim_float(side_ramp_ratio)),
+                _ => String::new(),
+            },
             Field::Speed => format!("{} km/h", trim_float(self.speed_kmh)),
             Field::Profile => if self.paper_profile { "paper" } else { "exact" }.to_string(),
             Field::Points => self.points.to_string(),
@@ -211,6 +240,7 @@ impl Inputs {
             scenario.suspension = SuspensionModel::Nonlinear;
         }
         scenario.validate()?;
+        self.lateral.validate()?;
         Ok(scenario)
     }
 
@@ -223,6 +253,18 @@ impl Inputs {
                 _ => self.text(field),
             },
             Field::Speed => units.edit_speed(self.speed_kmh),
+            Field::PlateauWidth => match self.lateral {
+                Lateral::Cushion {
+                    plateau_width_m, ..
+                } => units.edit_length(plateau_width_m, false),
+                _ => String::new(),
+            },
+            Field::SideRamp => match self.lateral {
+                Lateral::Cushion {
+                    side_ramp_ratio, ..
+                } => crate::format::trim_float(side_ramp_ratio),
+                _ => String::new(),
+            },
             Field::Preset if self.preset.is_none() => String::new(),
             _ => self.text(field),
         }
@@ -269,6 +311,12 @@ impl InputsPane {
     pub fn shown(&self, field: Field) -> String {
         match field {
             Field::Speed => self.units.speed(self.values.speed_kmh),
+            Field::PlateauWidth => match self.values.lateral {
+                Lateral::Cushion {
+                    plateau_width_m, ..
+                } => self.units.length(plateau_width_m, false),
+                _ => String::new(),
+            },
             Field::Dimension(key) => match self.values.bump.input(key) {
                 Some(InputValue::Length(v)) => self.units.length(v, key == InputKey::HeightM),
                 _ => self.values.text(field),
@@ -402,6 +450,7 @@ impl InputsPane {
                 };
                 candidate.bump = presets[next].bump.clone();
                 candidate.preset = Some(presets[next].name.clone());
+                candidate.lateral = presets[next].lateral;
                 Ok(())
             }
             Field::Shape => {
@@ -455,6 +504,25 @@ impl InputsPane {
             Field::Speed => {
                 candidate.speed_kmh = round(candidate.speed_kmh + step);
                 Ok(())
+            }
+            Field::PlateauWidth | Field::SideRamp => {
+                let field = self.field;
+                match &mut candidate.lateral {
+                    Lateral::Cushion {
+                        plateau_width_m,
+                        side_ramp_ratio,
+                    } => {
+                        let value = if field == Field::PlateauWidth {
+                            plateau_width_m
+                        } else {
+                            side_ramp_ratio
+                        };
+                        *value = round(*value + step);
+                        candidate.preset = None;
+                        candidate.lateral.validate()
+                    }
+                    _ => return Effect::NONE,
+                }
             }
             Field::Profile => {
                 candidate.paper_profile = !candidate.paper_profile;
@@ -556,6 +624,42 @@ impl InputsPane {
                     return Effect::NONE;
                 }
             }
+            Field::PlateauWidth | Field::SideRamp => {
+                // The cushion's own values: the preset whose bump this is, else the defaults'.
+                let origin = self
+                    .presets
+                    .iter()
+                    .find(|p| {
+                        p.bump == candidate.bump && matches!(p.lateral, Lateral::Cushion { .. })
+                    })
+                    .map(|p| p.lateral)
+                    .or_else(|| {
+                        matches!(defaults.lateral, Lateral::Cushion { .. })
+                            .then_some(defaults.lateral)
+                    });
+                let (
+                    Some(Lateral::Cushion {
+                        plateau_width_m: w0,
+                        side_ramp_ratio: n0,
+                    }),
+                    Lateral::Cushion {
+                        plateau_width_m,
+                        side_ramp_ratio,
+                    },
+                ) = (origin, &mut candidate.lateral)
+                else {
+                    self.error = Some(format!(
+                        "{}: this cushion has no default; choose a cushion preset",
+                        self.field.label()
+                    ));
+                    return Effect::NONE;
+                };
+                if self.field == Field::PlateauWidth {
+                    *plateau_width_m = w0;
+                } else {
+                    *side_ramp_ratio = n0;
+                }
+            }
             Field::Speed => candidate.speed_kmh = defaults.speed_kmh,
             Field::Profile => candidate.paper_profile = defaults.paper_profile,
             Field::Points => candidate.points = defaults.points,
@@ -563,13 +667,17 @@ impl InputsPane {
             Field::Contact => candidate.tyre_contact = defaults.tyre_contact,
             Field::Suspension => candidate.suspension = defaults.suspension,
         }
-        candidate.preset = if candidate.bump == defaults.bump {
-            defaults.preset.clone()
-        } else if candidate.bump == self.values.bump {
-            candidate.preset.clone()
-        } else {
-            None
-        };
+        if matches!(self.field, Field::Preset | Field::Shape) {
+            candidate.lateral = defaults.lateral;
+        }
+        candidate.preset =
+            if candidate.bump == defaults.bump && candidate.lateral == defaults.lateral {
+                defaults.preset.clone()
+            } else if candidate.bump == self.values.bump {
+                candidate.preset.clone()
+            } else {
+                None
+            };
         match self.adopt(candidate, vehicle) {
             Ok(()) => Effect::RECOMPUTE,
             Err(_) => Effect::NONE,
@@ -616,8 +724,34 @@ impl InputsPane {
             Field::Preset => crate::bumps::resolve_bump(trimmed).and_then(|preset| {
                 candidate.bump = preset.full_width_bump()?;
                 candidate.preset = Some(preset.name);
+                candidate.lateral = preset.lateral;
                 Ok(())
             }),
+            Field::PlateauWidth | Field::SideRamp => {
+                let value = if field == Field::PlateauWidth {
+                    units::parse_length_m(
+                        label,
+                        &self.units.typed(text, self.units.length_unit(false)),
+                    )
+                } else {
+                    parse_ratio(label, trimmed)
+                };
+                value.and_then(|v| {
+                    if let Lateral::Cushion {
+                        plateau_width_m,
+                        side_ramp_ratio,
+                    } = &mut candidate.lateral
+                    {
+                        if field == Field::PlateauWidth {
+                            *plateau_width_m = v;
+                        } else {
+                            *side_ramp_ratio = v;
+                        }
+                        candidate.preset = None;
+                    }
+                    candidate.lateral.validate()
+                })
+            }
             // A shape's name, or the path of a CSV profile.
             Field::Shape => match Shape::from_name(trimmed) {
                 Ok(shape) => candidate
@@ -672,4 +806,23 @@ impl InputsPane {
         };
         parsed.map(|()| candidate).map_err(|e| e.to_string())
     }
+}
+
+/// A gradient typed as `1:N` or `N` (horizontal run per unit rise); its range is checked with
+/// the layout.
+fn parse_ratio(field: &str, text: &str) -> Result<f64, Error> {
+    let run = match text.split_once(':') {
+        Some((rise, run)) if rise.trim() == "1" => run.trim(),
+        Some(_) => "",
+        None => text,
+    };
+    run.parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite())
+        .ok_or_else(|| {
+            Error::input(
+                field,
+                format!("`{text}` is not a gradient; write it as 1:N or N, e.g. 1:4"),
+            )
+        })
 }

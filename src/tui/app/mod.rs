@@ -304,6 +304,7 @@ impl App {
         inputs.units = settings.units;
         if let Some(preset) = settings.bump {
             inputs.values.bump = preset.bump;
+            inputs.values.lateral = preset.lateral;
             inputs.values.preset = Some(preset.name);
         }
         if let Some(kmh) = settings.speed_kmh {
@@ -627,6 +628,7 @@ impl App {
             return Effect::NONE;
         };
         self.inputs.values.bump = preset.bump;
+        self.inputs.values.lateral = preset.lateral;
         self.inputs.values.preset = Some(preset.name);
         self.inputs.error = None;
         self.inputs.values.speed_kmh = fullcar::FLEET_SPEED_KMH;

@@ -202,12 +202,17 @@ fn inputs_from(
         }
         Bump::from_inputs(shape, &values).map_err(|e| e.to_string())?
     };
-    // The preset's name is kept only while the bump is still that preset.
+    // The preset's name is kept only while the bump is still that preset, and with it its
+    // layout across the road (a cushion's edited width is not kept between sessions).
     let preset = state
         .preset
         .as_ref()
         .filter(|name| presets.iter().any(|p| &p.name == *name && p.bump == bump))
         .cloned();
+    let lateral = preset
+        .as_ref()
+        .and_then(|name| presets.iter().find(|p| &p.name == name))
+        .map_or(crate::model::road::Lateral::FullWidth, |p| p.lateral);
     let tyre_contact = TyreContact::ALL
         .into_iter()
         .find(|c| c.name() == state.tyre_contact)
@@ -222,5 +227,6 @@ fn inputs_from(
         tyre_contact,
         // Not kept between sessions: a session starts with each vehicle's own model.
         suspension: crate::model::suspension::SuspensionModel::Linear,
+        lateral,
     })
 }

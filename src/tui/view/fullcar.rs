@@ -293,16 +293,19 @@ pub fn render_peaks(frame: &mut Frame, app: &App, area: Rect) {
             Line::from(text)
         });
     }
+    // The body and the worst seat are kept on a short pane; the wheels fill what is left
+    // (the key line above the charts gives each wheel's road).
+    let mut body = Vec::new();
     let roll = if r.peaks.roll_deg.value < ROLL_NOISE_DEG {
         0.0
     } else {
         r.peaks.roll_deg.value
     };
-    lines.push(Line::from(format!(
+    body.push(Line::from(format!(
         "accel {:.2} m/s²  pitch {:.2}°  roll {roll:.2}°",
         p.vertical_acceleration.value, p.pitch.value
     )));
-    lines.push(Line::from(match a.worst_occupant() {
+    body.push(Line::from(match a.worst_occupant() {
         Some(o) => format!(
             "worst seat {} MTVV {:.2} m/s²",
             o.occupant.name, o.comfort.mtvv.value
@@ -311,6 +314,8 @@ pub fn render_peaks(frame: &mut Frame, app: &App, area: Rect) {
     }));
     let block = pane(theme, &title, false);
     let inner = usize::from(block.inner(area).height);
+    lines.truncate(inner.saturating_sub(body.len()));
+    lines.extend(body);
     lines.truncate(inner);
     frame.render_widget(Paragraph::new(lines).block(block), area);
 }
