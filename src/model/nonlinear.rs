@@ -45,7 +45,7 @@
 //! tolerance. Where an element leaves its region in the interval (a damper reversing or
 //! passing its knee, a table's breakpoint, a tyre leaving the road, a stop touched), the
 //! crossing is located on the region's exact flow, summed as its Taylor series from the
-//! interval's start ([`Flow`]; each argument is then a scalar series, and the crossing its
+//! interval's start (`Flow`; each argument is then a scalar series, and the crossing its
 //! root, by regula falsi), the run moves there exactly, the element switches, and the interval
 //! goes on from there on the new region's flow. Only where a stop pushes (a power law) does the
 //! Dormand–Prince pair above integrate, from the touch on. A breakpoint between two equal lines (a linear
@@ -457,16 +457,19 @@ struct Run {
 pub struct NonlinearWork {
     /// Sample intervals stepped by one region's exponential, one at a time.
     pub exact_steps: usize,
-    /// Blocks of free motion after the bump, and the sample intervals they covered.
+    /// Blocks of free motion after the bump.
     pub free_blocks: usize,
+    /// Sample intervals the blocks of free motion covered.
     pub free_block_samples: usize,
-    /// Sample intervals in which an element left its linear region and the crossing was
-    /// located on the region's exact flow, and the crossings so located.
+    /// Sample intervals in which an element left its linear region, stepped on the region's
+    /// exact flow.
     pub flow_intervals: usize,
+    /// Crossings located on a region's exact flow.
     pub flow_crossings: usize,
     /// Sample intervals (or their rest after a crossing located on the exact flow) integrated
-    /// by the Dormand–Prince pair, and its accepted steps.
+    /// by the Dormand–Prince pair.
     pub integrated_intervals: usize,
+    /// The Dormand–Prince pair's accepted steps.
     pub integrator_steps: usize,
 }
 
