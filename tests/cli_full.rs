@@ -237,10 +237,13 @@ fn a_full_vehicle_sweep_over_a_full_width_bump_is_the_half_cars() {
             "rear_compression_m",
             "front_stop_excess_m",
             "rear_stop_excess_m",
-            "mtvv_mps2",
         ] {
             close(&h[key], &f[key], 1e-7, key);
         }
+        // Over this short bump the half-car's sweep weighs the free motion after the bump at
+        // the output rate (two-rate runs, docs/performance.md), the full vehicle at the fine
+        // step throughout: the MTVV agrees to the two-rate runs' documented bound, 1 %.
+        close(&h["mtvv_mps2"], &f["mtvv_mps2"], 1e-2, "mtvv_mps2");
         for key in ["front_airborne_s", "rear_airborne_s"] {
             close(&h[key], &f[key], 1e-6, key);
         }

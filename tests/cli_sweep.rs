@@ -116,6 +116,35 @@ fn old_columns(format: &str, new: &str, old: &str) -> String {
     }
 }
 
+/// `printed` equals `expected` word for word, except that numbers may differ by 1e-12 of their
+/// size: over a short bump the sweep's runs sample the free motion at the output rate (two-rate
+/// runs, docs/performance.md), whose peaks equal the fine run's to 1e-12, not bit for bit.
+fn assert_same_numbers(printed: &str, expected: &str, what: &str) {
+    let split = |s: &str| -> Vec<String> {
+        s.split(|c: char| c.is_whitespace() || c == ',' || c == ':')
+            .map(|w| {
+                w.trim_matches(|c| c == '"' || c == '[' || c == ']' || c == '{' || c == '}')
+                    .to_string()
+            })
+            .collect()
+    };
+    let (p, e) = (split(printed), split(expected));
+    assert_eq!(
+        p.len(),
+        e.len(),
+        "{what}: different shape\n{printed}\n{expected}"
+    );
+    for (a, b) in p.iter().zip(&e) {
+        match (a.parse::<f64>(), b.parse::<f64>()) {
+            (Ok(x), Ok(y)) => assert!(
+                (x - y).abs() <= 1e-12 * x.abs().max(y.abs()),
+                "{what}: {a} against {b}"
+            ),
+            _ => assert_eq!(a, b, "{what}"),
+        }
+    }
+}
+
 #[test]
 fn streamed_sweeps_print_what_the_whole_sweep_printed() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/sweep");
@@ -126,10 +155,10 @@ fn streamed_sweeps_print_what_the_whole_sweep_printed() {
             all.extend(["--format", format]);
             let expected = std::fs::read_to_string(dir.join(format!("{name}.{format}"))).unwrap();
             let printed = stdout_of(&all);
-            assert_eq!(
-                old_columns(format, &printed, &expected),
-                expected,
-                "{name}.{format}"
+            assert_same_numbers(
+                &old_columns(format, &printed, &expected),
+                &expected,
+                &format!("{name}.{format}"),
             );
             assert_ne!(printed, expected, "{name}.{format} gained the verdict");
         }
