@@ -503,12 +503,14 @@ fn occupant_points_feel_bounce_pitch_and_roll_with_the_stated_signs() {
             x_m: 0.8,
             y_m: 0.4,
             z_m: 0.3,
+            ..Default::default()
         },
         bumpsim::Occupant {
             name: "rear right".into(),
             x_m: -0.9,
             y_m: -0.45,
             z_m: 0.3,
+            ..Default::default()
         },
     ];
     let mut full = FullScenario::new(Scenario::new(

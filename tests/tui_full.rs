@@ -105,6 +105,8 @@ fn a_bus_and_a_car_over_the_pr32_cushion_at_80x24_and_100x30() {
         let car = key_line(&text, "C");
         assert!(!car.contains('–'), "{car}");
         assert!(text.contains("cushion 1.4"), "{text}");
+        // The peaks pane has no room for four wheel rows: one line keeps their verdict.
+        assert!(text.contains("4 wheels ok · least 0.13"), "{text}");
         insta::assert_snapshot!(name, text);
     }
 }
@@ -173,4 +175,35 @@ fn the_study_views_say_they_run_the_half_car_while_the_full_vehicle_is_on() {
         h.press('M');
         assert!(!h.text().contains("half-car"), "{}", h.text());
     }
+}
+
+/// `a` steps the acceleration chart through the occupant points of the vehicles on screen (the
+/// selected vehicle's first), then back to the centre of gravity; a vehicle without the point
+/// is left off the chart and named in the notice.
+#[test]
+fn a_steps_the_acceleration_chart_through_the_seats() {
+    let mut h = Harness::bus_and_car(100, 30);
+    assert!(h.text().contains("vertical acceleration (m/s²)"));
+    // The bus (its seats) is on screen; the selected vehicle is car C, which has none.
+    h.press('a');
+    assert_eq!(h.app.fullcar.seat.as_deref(), Some("driver"));
+    let text = h.text();
+    assert!(text.contains("driver: acceleration (m/s²)"), "{text}");
+    assert!(
+        text.contains("not drawn for C: no such point"),
+        "the notice names the vehicle left off: {text}"
+    );
+    insta::assert_snapshot!("pr32_bus_and_car_driver_seat_100x30", text);
+    h.press('a');
+    assert_eq!(h.app.fullcar.seat.as_deref(), Some("standing, centre"));
+    h.press('a');
+    assert_eq!(h.app.fullcar.seat.as_deref(), Some("rear bench"));
+    h.press('a');
+    assert_eq!(h.app.fullcar.seat, None);
+    assert!(h.text().contains("vertical acceleration (m/s²)"));
+    // The half-car has no occupant points: refused, nothing changes.
+    h.press('M');
+    h.press('a');
+    assert_eq!(h.app.fullcar.seat, None);
+    assert!(h.text().contains("press M"));
 }

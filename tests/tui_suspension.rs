@@ -148,3 +148,33 @@ fn the_non_linear_suspension_at_80x24() {
     );
     insta::assert_snapshot!("nonlinear_d_10x90_30kmh_80x24", h.frame());
 }
+
+/// With the full vehicle too, a struck bump stop is drawn on the wheel's compression chart and
+/// its peak force, the full run's own, is in the chart's title.
+#[test]
+fn the_full_vehicle_shows_each_wheels_struck_stop_on_its_compression_chart() {
+    let mut h = Harness::new(100, 30);
+    d_on_the_module_with_stops(&mut h);
+    h.press(KeyCode::Char('M'));
+    let (scenario, _) = h.app.simulation.selected().cloned().unwrap();
+    let full = bumpsim::FullScenario::new(scenario);
+    let response = bumpsim::FullSimulator::new().simulate(&full).unwrap();
+    let forces = response
+        .forces
+        .as_ref()
+        .expect("the non-linear run's forces");
+    let peak = forces.wheels[0].bump_stop.peak_force.value;
+    assert!(peak > 500.0, "the front left stop is struck: {peak} N");
+    let kn = if peak >= 10e3 {
+        format!("stop {:.1} kN", peak / 1e3)
+    } else {
+        format!("stop {:.2} kN", peak / 1e3)
+    };
+    let text = h.text();
+    assert!(
+        // At 100×30 the title is longer than the chart: the force comes first.
+        text.contains(&format!("{kn} · FL compression")),
+        "the chart's title gives {kn}: {text}"
+    );
+    insta::assert_snapshot!("nonlinear_full_d_10x90_30kmh_100x30", text);
+}

@@ -144,6 +144,17 @@ pub struct Occupant {
     pub y_m: f64,
     /// Above it (m); small-angle vertical acceleration does not depend on it.
     pub z_m: f64,
+    /// The occupant's mass on a seat cushion at the point (kg). With the cushion's stiffness
+    /// and damping (all three or none), the point's comfort is read on the cushion; see
+    /// [`crate::model::fullcar::seat`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seat_mass_kg: Option<f64>,
+    /// The seat cushion's vertical stiffness (N/m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seat_stiffness_n_per_m: Option<f64>,
+    /// The seat cushion's vertical damping (N·s/m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seat_damping_n_s_per_m: Option<f64>,
 }
 
 /// Farthest an occupant point may be from the centre of gravity along x (m): the half-length of
@@ -155,6 +166,14 @@ pub const MAX_OCCUPANT_Y_M: f64 = 2.0;
 pub const MAX_OCCUPANT_Z_M: f64 = 5.0;
 /// Most occupant points a vehicle may have.
 pub const MAX_OCCUPANTS: usize = 16;
+/// The seat cushion's accepted ranges, each end included: the occupant's mass on it (kg), its
+/// stiffness (N/m) and damping (N·s/m). They hold a child on a firm seat to a heavy adult on a
+/// soft one, and suspension seats (about 1.5 Hz) to stiff car seats (about 8 Hz) with room.
+pub const SEAT_RANGES: [(&str, f64, f64, &str); 3] = [
+    ("occupant.seat_mass_kg", 10.0, 200.0, "kg"),
+    ("occupant.seat_stiffness_n_per_m", 1e3, 1e6, "N/m"),
+    ("occupant.seat_damping_n_s_per_m", 0.0, 2e4, "N·s/m"),
+];
 
 impl Occupant {
     /// Checks the point: a name, and each coordinate finite and within its bound.
@@ -184,7 +203,79 @@ impl Occupant {
                 ));
             }
         }
+        let seat = [
+            self.seat_mass_kg,
+            self.seat_stiffness_n_per_m,
+            self.seat_damping_n_s_per_m,
+        ];
+        if seat.iter().any(Option::is_some) && !seat.iter().all(Option::is_some) {
+            return Err(Error::input(
+                "occupant.seat_mass_kg",
+                format!(
+                    "the seat cushion of `{}` needs all three of seat_mass_kg, \
+                     seat_stiffness_n_per_m and seat_damping_n_s_per_m (or none)",
+                    self.name
+                ),
+            ));
+        }
+        for ((key, lo, hi, unit), value) in SEAT_RANGES.iter().zip(seat) {
+            let Some(value) = value else { continue };
+            require_finite(key, value)?;
+            if !(*lo..=*hi).contains(&value) {
+                return Err(Error::input(
+                    *key,
+                    format!(
+                        "{} {unit} is not allowed for `{}`; it must be from {} to {} {unit}",
+                        num(value),
+                        self.name,
+                        num(*lo),
+                        num(*hi)
+                    ),
+                ));
+            }
+        }
         Ok(())
+    }
+
+    /// The seat cushion at the point, if the file gives one.
+    pub fn cushion(&self) -> Option<SeatCushion> {
+        Some(SeatCushion {
+            mass_kg: self.seat_mass_kg?,
+            stiffness_n_per_m: self.seat_stiffness_n_per_m?,
+            damping_n_s_per_m: self.seat_damping_n_s_per_m?,
+        })
+    }
+}
+
+/// A seat cushion under an occupant point: the occupant's mass on a spring and damper standing
+/// on the body (the full vehicle's `fullcar::seat` steps it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeatCushion {
+    /// The occupant's mass resting on the cushion (kg).
+    pub mass_kg: f64,
+    /// The cushion's vertical stiffness (N/m).
+    pub stiffness_n_per_m: f64,
+    /// The cushion's vertical damping (N·s/m).
+    pub damping_n_s_per_m: f64,
+}
+
+impl SeatCushion {
+    /// The undamped natural frequency √(k/m)/2π (Hz).
+    pub fn natural_frequency_hz(&self) -> f64 {
+        (self.stiffness_n_per_m / self.mass_kg).sqrt() / std::f64::consts::TAU
+    }
+
+    /// The damping ratio c / (2·√(k·m)).
+    pub fn damping_ratio(&self) -> f64 {
+        self.damping_n_s_per_m / (2.0 * (self.stiffness_n_per_m * self.mass_kg).sqrt())
+    }
+
+    /// The steady-state ratio of the occupant's acceleration amplitude to the point's for a
+    /// sinusoid of `frequency_hz`: √((1 + (2ζr)²) / ((1 − r²)² + (2ζr)²)), r = f/fₙ.
+    pub fn transmissibility(&self, frequency_hz: f64) -> f64 {
+        let r = frequency_hz / self.natural_frequency_hz();
+        let z = 2.0 * self.damping_ratio() * r;
+        ((1.0 + z * z) / ((1.0 - r * r).powi(2) + z * z)).sqrt()
     }
 }
 

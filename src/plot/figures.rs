@@ -665,6 +665,35 @@ pub fn full_figure(runs: &[(&FullScenario, &FullResponse, &FullAssessment)]) -> 
         body("Pitch angle", "deg", 1.0, "deg", &|r| &r.response.pitch_deg),
         body("Roll angle", "deg", 1.0, "deg", &|r| &r.roll_deg),
     ];
+    // Each vehicle's occupant points (the seats the TUI's `a` steps through), when any has.
+    let seats: Vec<Series> = runs
+        .iter()
+        .flat_map(|&(f, r, a)| {
+            a.occupants.iter().map(move |ride| {
+                Series::line(
+                    format!(
+                        "{} {} (peak {} m/s², MTVV {} m/s²)",
+                        f.scenario.vehicle.name,
+                        ride.occupant.name,
+                        trim_float(round_to(ride.peak.value, 4)),
+                        trim_float(round_to(ride.comfort.mtvv.value, 4))
+                    ),
+                    curve(&r.response.t_s, &ride.acceleration_mps2, 1.0),
+                )
+            })
+        })
+        .collect();
+    if !seats.is_empty() {
+        panels.push(Panel {
+            title: "Vertical acceleration at the occupant points".to_string(),
+            y_label: "m/s²".to_string(),
+            series: seats,
+            secondary: Vec::new(),
+            secondary_label: String::new(),
+            marks: Vec::new(),
+            levels: Vec::new(),
+        });
+    }
     let name = &first.scenario.vehicle.name;
     for corner in Corner::ALL {
         let i = corner.index();

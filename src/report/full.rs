@@ -62,6 +62,24 @@ pub struct OccupantReport<'a> {
     pub max_abs_time_s: f64,
     /// ISO 2631-1 at the point, as the run's `comfort`.
     pub comfort: &'a Comfort,
+    /// max |z̈ − x·θ̈ + y·φ̈| of the body at the point (m/s²): the maximum above without a seat
+    /// cushion.
+    pub point_max_abs_acceleration_mps2: f64,
+    /// The point's seat cushion, `null` without one; with one, the maximum and the comfort
+    /// above are the occupant's on the cushion.
+    pub seat_cushion: Option<SeatCushionReport>,
+}
+
+/// A seat cushion in a full-vehicle run's JSON.
+#[derive(Debug, Clone, Serialize)]
+pub struct SeatCushionReport {
+    pub mass_kg: f64,
+    pub stiffness_n_per_m: f64,
+    pub damping_n_s_per_m: f64,
+    /// √(k/m)/2π (Hz).
+    pub natural_frequency_hz: f64,
+    /// c / (2·√(k·m)).
+    pub damping_ratio: f64,
 }
 
 /// What `bumpsim run --model full --format json` prints.
@@ -203,6 +221,14 @@ impl<'a> FullRunReport<'a> {
                     max_abs_acceleration_mps2: ride.peak.value,
                     max_abs_time_s: ride.peak.time_s,
                     comfort: &ride.comfort,
+                    point_max_abs_acceleration_mps2: ride.point_peak.value,
+                    seat_cushion: ride.occupant.cushion().map(|c| SeatCushionReport {
+                        mass_kg: c.mass_kg,
+                        stiffness_n_per_m: c.stiffness_n_per_m,
+                        damping_n_s_per_m: c.damping_n_s_per_m,
+                        natural_frequency_hz: c.natural_frequency_hz(),
+                        damping_ratio: c.damping_ratio(),
+                    }),
                 })
                 .collect(),
             worst_occupant: assessment
@@ -334,6 +360,15 @@ pub fn table(full: &FullScenario, response: &FullResponse, assessment: &FullAsse
             ride.comfort.mtvv.value,
             ride.comfort.band
         );
+        if let Some(c) = o.cushion() {
+            let _ = writeln!(
+                out,
+                "         on its seat cushion ({:.1} Hz, damping ratio {:.2}); the body at the point: max |acceleration| {:.3} m/s²",
+                c.natural_frequency_hz(),
+                c.damping_ratio(),
+                ride.point_peak.value
+            );
+        }
     }
     out
 }

@@ -143,6 +143,9 @@ pub enum Action {
     ToggleModel,
     /// Full vehicle: show the next wheel's compression or load on the charts.
     NextWheel,
+    /// Full vehicle: show the next occupant point's acceleration (then the centre of
+    /// gravity's again) on the acceleration chart.
+    NextSeat,
     /// Full vehicle: move the crossing 0.1 m to the left of the bump's centre line.
     OffsetLeft,
     /// Full vehicle: move the crossing 0.1 m to the right.
@@ -634,6 +637,13 @@ pub const BINDINGS: &[Binding] = &[
         action: Action::NextWheel,
         scope: Scope::Simulation,
         help: "full vehicle: the next wheel on the compression and load charts",
+        hint: None,
+    },
+    Binding {
+        keys: &[ch('a')],
+        action: Action::NextSeat,
+        scope: Scope::Simulation,
+        help: "full vehicle: the acceleration at the next seat (occupant point), then the CG's",
         hint: None,
     },
     Binding {

@@ -157,12 +157,15 @@ pub struct FullAssessment {
 pub struct OccupantRide {
     /// The point.
     pub occupant: Occupant,
-    /// Its vertical acceleration (m/s²).
+    /// The occupant's vertical acceleration (m/s²): the point's, or on its seat cushion the
+    /// cushion's response to it.
     pub acceleration_mps2: Vec<f64>,
     /// The same weighted with Wk (m/s²).
     pub weighted_acceleration_mps2: Vec<f64>,
     /// max |acceleration| and when.
     pub peak: Peak,
+    /// max |z̈ − x·θ̈ + y·φ̈| of the body at the point and when: `peak` without a cushion.
+    pub point_peak: Peak,
     /// ISO 2631-1 measures and comfort band at the point.
     pub comfort: Comfort,
 }
@@ -335,10 +338,19 @@ pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
                 .zip(&full.roll_acceleration_rad_per_s2)
                 .map(|((&z, &theta), &phi)| z - x * theta + y * phi)
                 .collect();
+            // On a seat cushion the occupant feels the cushion's response to the point.
+            let point_peak = metrics::max_abs(t, &acceleration);
+            let acceleration = match occupant.cushion() {
+                Some(cushion) => {
+                    crate::model::fullcar::seat::respond(&cushion, &acceleration, r.time_step_s)
+                }
+                None => acceleration,
+            };
             let mut weighted = Vec::new();
             let sums = weighting.weigh_inline(&acceleration, &mut weighted);
             OccupantRide {
                 occupant: occupant.clone(),
+                point_peak,
                 peak: metrics::max_abs(t, &acceleration),
                 comfort: sums.comfort(t, r.time_step_s),
                 acceleration_mps2: acceleration,

@@ -14,6 +14,7 @@ pub mod contact;
 pub mod discretization;
 pub mod model;
 pub mod nonlinear;
+pub mod seat;
 pub mod simulate;
 pub mod split;
 

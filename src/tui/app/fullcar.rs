@@ -10,6 +10,7 @@
 use crate::model::fullcar::{Corner, FullScenario, check_offset};
 use crate::model::road::Lateral;
 use crate::model::scenario::Scenario;
+use crate::model::vehicle::Vehicle;
 use crate::tui::app::inputs::Inputs;
 use crate::tui::app::{Effect, Notice};
 use crate::tui::keys::Action;
@@ -37,6 +38,9 @@ pub struct FullCarState {
     pub wheel: Corner,
     /// The vehicle's centre line minus the bump's, left positive (m).
     pub offset_m: f64,
+    /// The occupant point the acceleration chart shows, by name (`driver`); `None` for the
+    /// centre of gravity, the paper's signal.
+    pub seat: Option<String>,
 }
 
 impl Default for FullCarState {
@@ -46,6 +50,7 @@ impl Default for FullCarState {
             full: false,
             wheel: Corner::FrontLeft,
             offset_m: 0.0,
+            seat: None,
         }
     }
 }
@@ -92,6 +97,77 @@ impl FullCarState {
             "full · {across} · off {} m",
             crate::format::trim_float(self.offset_m)
         )
+    }
+
+    /// The occupant points of the vehicles on screen, each name once, the selected vehicle's
+    /// (the last) first and in file order, then the others' in screen order.
+    pub fn seats(vehicles: &[&Vehicle]) -> Vec<String> {
+        let mut names: Vec<String> = Vec::new();
+        let order = vehicles.iter().rev().take(1).chain(vehicles.iter());
+        for vehicle in order {
+            for occupant in &vehicle.occupants {
+                if !names.contains(&occupant.name) {
+                    names.push(occupant.name.clone());
+                }
+            }
+        }
+        names
+    }
+
+    /// `a`: the acceleration chart shows the next occupant point of the vehicles on screen,
+    /// after the last the centre of gravity again. A notice names the point and the vehicles
+    /// that have none of that name (they are left off the chart rather than drawn at another
+    /// point).
+    pub fn next_seat(&mut self, vehicles: &[&Vehicle]) -> Effect {
+        if !self.full {
+            return Effect::notice(Notice {
+                text: "the occupant points need the full vehicle: press M".into(),
+                is_error: true,
+            });
+        }
+        let seats = Self::seats(vehicles);
+        if seats.is_empty() {
+            self.seat = None;
+            return Effect::notice(Notice {
+                text: "no vehicle on screen has occupant points ([[occupant]] in its file): \
+                       the chart shows the centre of gravity"
+                    .into(),
+                is_error: false,
+            });
+        }
+        let next = match &self.seat {
+            None => Some(0),
+            Some(name) => seats
+                .iter()
+                .position(|s| s == name)
+                .map_or(Some(0), |i| (i + 1 < seats.len()).then_some(i + 1)),
+        };
+        self.seat = next.map(|i| seats[i].clone());
+        let text = match &self.seat {
+            None => "acceleration at the centre of gravity".to_string(),
+            Some(name) => {
+                let without: Vec<String> = vehicles
+                    .iter()
+                    .filter(|v| !v.occupants.iter().any(|o| &o.name == name))
+                    .map(|v| crate::format::printable(&v.name).into_owned())
+                    .collect();
+                let mut text = format!(
+                    "acceleration at the seat `{}`",
+                    crate::format::printable(name)
+                );
+                if !without.is_empty() {
+                    text.push_str(&format!(
+                        " (not drawn for {}: no such point)",
+                        without.join(", ")
+                    ));
+                }
+                text
+            }
+        };
+        Effect::notice(Notice {
+            text,
+            is_error: false,
+        })
     }
 
     /// The full vehicle's keys of the simulation view.

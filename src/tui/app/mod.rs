@@ -527,6 +527,15 @@ impl App {
             {
                 self.fullcar.handle(action)
             }
+            Scope::Simulation if action == Action::NextSeat => {
+                let shown: Vec<&crate::model::vehicle::Vehicle> = self
+                    .vehicles
+                    .displayed()
+                    .into_iter()
+                    .map(|i| &self.vehicles.entries[i].vehicle)
+                    .collect();
+                self.fullcar.next_seat(&shown)
+            }
             Scope::Simulation => self.simulation.handle(action),
             Scope::Sweep | Scope::Sensitivity if action == Action::NextPeak => {
                 self.studies.next_peak()

@@ -11,6 +11,8 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Dataset, Paragraph};
 
+use super::suspension::{StopMarks, stop_marks_of};
+use crate::model::fullcar::assess::OccupantRide;
 use crate::model::fullcar::{Corner, FullScenario};
 use crate::model::studies::full::{FullRunOutcome, ROLL_NOISE_DEG};
 use crate::tui::app::App;
@@ -38,8 +40,8 @@ fn short(corner: Corner) -> String {
     corner.short().to_uppercase()
 }
 
-/// One chart's values of a run.
-type Series<'a> = dyn Fn(&FullRunOutcome) -> Vec<f64> + 'a;
+/// One chart's values of a run; `None` where its vehicle has no such signal (a seat).
+type Series<'a> = dyn Fn(&FullRunOutcome) -> Option<Vec<f64>> + 'a;
 
 /// The simulation view with the full vehicle.
 pub fn render(frame: &mut Frame, app: &App, area: Rect) {
@@ -136,51 +138,91 @@ pub fn render(frame: &mut Frame, app: &App, area: Rect) {
     }
     let wheel = app.fullcar.wheel;
     let loads = app.simulation.show_loads;
-    let charts: [(&str, &Series<'_>); 4] = [
-        ("vertical acceleration (m/s²)", &|r| {
-            r.response.response.vertical_acceleration_mps2.clone()
+    // The occupant point chosen with `a`, if a vehicle on screen has it: the others are left
+    // off that chart rather than drawn at another point.
+    let seat = app
+        .fullcar
+        .seat
+        .as_deref()
+        .filter(|name| runs.iter().any(|r| seat_ride(r, name).is_some()));
+    let acceleration_title = match seat {
+        Some(name) => format!("{}: acceleration (m/s²)", crate::format::printable(name)),
+        None => "vertical acceleration (m/s²)".to_string(),
+    };
+    let charts: [(String, &Series<'_>); 4] = [
+        (acceleration_title, &|r| match seat {
+            Some(name) => seat_ride(r, name).map(|ride| ride.acceleration_mps2.clone()),
+            None => Some(r.response.response.vertical_acceleration_mps2.clone()),
         }),
-        ("pitch (deg)", &|r| r.response.response.pitch_deg.clone()),
+        ("pitch (deg)".to_string(), &|r| {
+            Some(r.response.response.pitch_deg.clone())
+        }),
         // A symmetric crossing rolls by rounding error only: drawn as none.
-        ("roll (deg)", &|r| {
+        ("roll (deg)".to_string(), &|r| {
             let noise = r.response.peaks.roll_deg.value < ROLL_NOISE_DEG;
-            r.response
-                .roll_deg
-                .iter()
-                .map(|&v| if noise { 0.0 } else { v })
-                .collect()
+            Some(
+                r.response
+                    .roll_deg
+                    .iter()
+                    .map(|&v| if noise { 0.0 } else { v })
+                    .collect(),
+            )
         }),
         if loads {
-            ("tyre load", &|r| {
-                r.assessment.tyre_load_n[wheel.index()]
-                    .iter()
-                    .map(|v| v / 1e3)
-                    .collect()
+            (format!("{} tyre load (kN)", short(wheel)), &|r| {
+                Some(
+                    r.assessment.tyre_load_n[wheel.index()]
+                        .iter()
+                        .map(|v| v / 1e3)
+                        .collect(),
+                )
             })
         } else {
-            ("compression", &|r| {
-                r.response.compression_m[wheel.index()]
-                    .iter()
-                    .map(|v| v * 1e3)
-                    .collect()
+            (format!("{} compression (mm)", short(wheel)), &|r| {
+                Some(
+                    r.response.compression_m[wheel.index()]
+                        .iter()
+                        .map(|v| v * 1e3)
+                        .collect(),
+                )
             })
         },
     ];
-    for (i, ((name, values), area)) in charts.into_iter().zip(areas).enumerate() {
-        let title = if i == 3 {
-            format!(
-                "{} {name} ({})",
-                short(wheel),
-                if loads { "kN" } else { "mm" }
-            )
+    for (i, ((title, values), area)) in charts.into_iter().zip(areas).enumerate() {
+        // The compression chart: the selected vehicle's bump stop at its travel when struck,
+        // and with the non-linear suspension where it pushed and its peak force.
+        let stop = if i == 3 && !loads {
+            wheel_stop(selected, wheel)
         } else {
-            name.to_string()
+            None
         };
-        chart(frame, app, theme, runs, &title, values, area);
+        chart(frame, app, theme, runs, &title, values, stop, area);
     }
 }
 
-/// One chart: a curve per vehicle, the selected one last.
+/// The occupant point of that name in a run, if its vehicle has one.
+fn seat_ride<'a>(run: &'a FullRunOutcome, name: &str) -> Option<&'a OccupantRide> {
+    run.assessment
+        .occupants
+        .iter()
+        .find(|ride| ride.occupant.name == name)
+}
+
+/// A wheel's bump stop on its compression chart (mm): its travel when the run reached it, and
+/// the stretches and peak force where the non-linear suspension's stop pushed.
+fn wheel_stop(run: &FullRunOutcome, wheel: Corner) -> Option<(f64, Option<StopMarks>)> {
+    let limit = &run.assessment.safety.wheel(wheel).bump_stop;
+    let marks = run
+        .response
+        .forces
+        .as_ref()
+        .and_then(|f| stop_marks_of(f.wheel(wheel), limit.travel_m));
+    (limit.hit() || marks.is_some()).then_some((limit.travel_m, marks))
+}
+
+/// One chart: a curve per vehicle that has the signal, the selected one last; a struck stop
+/// (travel, and where it pushed) in red.
+#[allow(clippy::too_many_arguments)]
 fn chart(
     frame: &mut Frame,
     app: &App,
@@ -188,6 +230,7 @@ fn chart(
     runs: &[FullRunOutcome],
     title: &str,
     values: &Series<'_>,
+    stop: Option<(f64, Option<StopMarks>)>,
     area: Rect,
 ) {
     let columns = usize::from(area.width.saturating_sub(8)).max(1) * 2;
@@ -196,32 +239,60 @@ fn chart(
         .filter_map(|r| r.response.response.t_s.last().copied())
         .fold(0.0, f64::max);
     let x = NiceAxis::fitting(0.0, t_end.max(1e-3), graph_width(area));
-    let curves: Vec<Vec<(f64, f64)>> = runs
+    let last = runs.len() - 1;
+    let curves: Vec<(usize, Vec<(f64, f64)>)> = runs
         .iter()
-        .map(|r| decimate(&r.response.response.t_s, &values(r), columns, x.hi))
+        .enumerate()
+        .filter_map(|(i, r)| {
+            values(r).map(|v| (i, decimate(&r.response.response.t_s, &v, columns, x.hi)))
+        })
         .collect();
     let (mut lo, mut hi) = (0.0f64, 0.0f64);
-    for &(_, v) in curves.iter().flatten() {
+    for &(_, v) in curves.iter().flat_map(|(_, c)| c) {
         lo = lo.min(v);
         hi = hi.max(v);
     }
+    // The stop's travel, in the chart's millimetres.
+    let travel_mm = stop.as_ref().map(|(travel, _)| travel * 1e3);
+    if let Some(travel) = travel_mm {
+        hi = hi.max(travel);
+    }
     let y = NiceAxis::new(lo, hi, y_ticks(area));
-    let last = runs.len() - 1;
-    let datasets: Vec<Dataset> = curves
+    let marks = stop.and_then(|(_, marks)| marks);
+    let titled = marks
+        .as_ref()
+        .map(|m| m.title(title, usize::from(area.width.saturating_sub(4))));
+    let stop_line = travel_mm.map(|travel| [(0.0, travel), (x.hi, travel)]);
+    let stretches: Vec<[(f64, f64); 2]> = marks
         .iter()
-        .zip(runs)
-        .enumerate()
-        .map(|(i, (curve, r))| {
-            let s = &r.full.scenario;
-            line(
-                vehicle_marker(theme, &app.vehicles, s, i == last),
-                vehicle_style(theme, &app.vehicles, s),
-                curve,
-            )
-        })
+        .flat_map(|m| &m.stretches)
+        .map(|s| s.map(|(t, v)| (t, v * 1e3)))
         .collect();
+    let mut datasets: Vec<Dataset> = Vec::new();
+    if let Some(stop) = &stop_line {
+        datasets.push(line(theme.other_marker, theme.error, stop));
+    }
+    datasets.extend(
+        stretches
+            .iter()
+            .map(|mark| line(theme.marker, theme.error, mark)),
+    );
+    datasets.extend(curves.iter().map(|(i, curve)| {
+        let s = &runs[*i].full.scenario;
+        line(
+            vehicle_marker(theme, &app.vehicles, s, *i == last),
+            vehicle_style(theme, &app.vehicles, s),
+            curve,
+        )
+    }));
     frame.render_widget(
-        time_chart(theme, pane(theme, title, false), datasets, &x, &y),
+        time_chart(
+            theme,
+            pane(theme, titled.as_deref().unwrap_or(title), false),
+            datasets,
+            &x,
+            &y,
+        ),
         area,
     );
 }
@@ -293,29 +364,72 @@ pub fn render_peaks(frame: &mut Frame, app: &App, area: Rect) {
             Line::from(text)
         });
     }
-    // The body and the worst seat are kept on a short pane; the wheels fill what is left
-    // (the key line above the charts gives each wheel's road).
-    let mut body = Vec::new();
     let roll = if r.peaks.roll_deg.value < ROLL_NOISE_DEG {
         0.0
     } else {
         r.peaks.roll_deg.value
     };
-    body.push(Line::from(format!(
+    let peaks = Line::from(format!(
         "accel {:.2} m/s²  pitch {:.2}°  roll {roll:.2}°",
         p.vertical_acceleration.value, p.pitch.value
-    )));
-    body.push(Line::from(match a.worst_occupant() {
-        Some(o) => format!(
+    ));
+    let seat = a.worst_occupant().map(|o| {
+        Line::from(format!(
             "worst seat {} MTVV {:.2} m/s²",
-            o.occupant.name, o.comfort.mtvv.value
-        ),
-        None => "no occupant points".to_string(),
-    }));
+            crate::format::printable(&o.occupant.name),
+            o.comfort.mtvv.value
+        ))
+    });
     let block = pane(theme, &title, false);
     let inner = usize::from(block.inner(area).height);
-    lines.truncate(inner.saturating_sub(body.len()));
-    lines.extend(body);
+    if inner >= lines.len() + 2 {
+        lines.push(peaks);
+        lines.push(seat.unwrap_or_else(|| Line::from("no occupant points")));
+    } else {
+        // Where the four wheel rows do not fit, one line keeps every wheel's verdict (the
+        // wheels off the road or at a stop, or the least load of the four), then the worst
+        // seat's comfort, then the peaks (which the charts also show).
+        lines = vec![wheels_line(theme, a)];
+        lines.extend(seat);
+        lines.push(peaks);
+    }
     lines.truncate(inner);
     frame.render_widget(Paragraph::new(lines).block(block), area);
+}
+
+/// The four wheels' verdict in one line: `✗ off FL,FR · stop all` in red, or
+/// `4 wheels ok · least 0.37 FL` (the least load over the static one).
+fn wheels_line(theme: &Theme, a: &crate::model::fullcar::FullAssessment) -> Line<'static> {
+    let named = |test: &dyn Fn(&crate::model::safety::WheelSafety) -> bool| -> Vec<String> {
+        Corner::ALL
+            .iter()
+            .filter(|&&c| test(a.safety.wheel(c)))
+            .map(|&c| short(c))
+            .collect()
+    };
+    let list = |wheels: &[String]| {
+        if wheels.len() == Corner::ALL.len() {
+            "all".to_string()
+        } else {
+            wheels.join(",")
+        }
+    };
+    let off = named(&|w| !w.airborne.is_empty());
+    let stop = named(&|w| w.bump_stop.hit() || w.rebound_stop.hit());
+    if off.is_empty() && stop.is_empty() {
+        let (corner, least) = Corner::ALL
+            .iter()
+            .map(|&c| (c, a.safety.wheel(c).min_load_ratio))
+            .min_by(|x, y| x.1.total_cmp(&y.1))
+            .unwrap_or((Corner::FrontLeft, 1.0));
+        return Line::from(format!("4 wheels ok · least {least:.2} {}", short(corner)));
+    }
+    let mut parts = Vec::new();
+    if !off.is_empty() {
+        parts.push(format!("off {}", list(&off)));
+    }
+    if !stop.is_empty() {
+        parts.push(format!("stop {}", list(&stop)));
+    }
+    Line::styled(format!("✗ {}", parts.join(" · ")), theme.error)
 }

@@ -37,11 +37,18 @@ impl StopMarks {
 /// The bump stop of the chart's axle when the non-linear run touched it.
 pub fn stop_marks(scenario: &Scenario, response: &Response, signal: Signal) -> Option<StopMarks> {
     let forces = response.forces.as_ref()?;
-    let (axle, travel_m) = match signal {
-        Signal::FrontCompression => (&forces.front, scenario.vehicle.front.bump_travel_m),
-        Signal::RearCompression => (&forces.rear, scenario.vehicle.rear.bump_travel_m),
-        _ => return None,
-    };
+    match signal {
+        Signal::FrontCompression => {
+            stop_marks_of(&forces.front, scenario.vehicle.front.bump_travel_m)
+        }
+        Signal::RearCompression => stop_marks_of(&forces.rear, scenario.vehicle.rear.bump_travel_m),
+        _ => None,
+    }
+}
+
+/// The marks of one suspension's bump stop (an axle of the half-car, a wheel of the full
+/// vehicle) at its travel (m), when the non-linear run touched it.
+pub fn stop_marks_of(axle: &AxleForces, travel_m: f64) -> Option<StopMarks> {
     let stop = &axle.bump_stop;
     if stop.contacts.is_empty() || !stop.peak_force.value.is_finite() {
         return None;
