@@ -135,6 +135,72 @@ pub struct WheelSafety {
     pub rebound_stop: TravelLimit,
 }
 
+impl WheelSafety {
+    /// The record of a wheel from its static load, its extreme loads, its stretches off the
+    /// road and its two travel limits (bump, rebound); the load ratios and the time off the
+    /// road follow from them. The half-car's wheels and the full vehicle's are made by it.
+    pub(crate) fn from_parts(
+        static_load_n: f64,
+        min_load: Peak,
+        max_load: Peak,
+        airborne: Vec<Interval>,
+        [bump_stop, rebound_stop]: [TravelLimit; 2],
+    ) -> Self {
+        WheelSafety {
+            static_load_n,
+            min_load,
+            max_load,
+            min_load_ratio: min_load.value / static_load_n,
+            max_load_ratio: max_load.value / static_load_n,
+            airborne_s: airborne
+                .iter()
+                .map(Interval::duration_s)
+                .fold(0.0, |a, d| a + d),
+            airborne,
+            bump_stop,
+            rebound_stop,
+        }
+    }
+
+    /// True when the wheel left the road.
+    pub(crate) fn left_the_road(&self) -> bool {
+        !self.airborne.is_empty()
+    }
+
+    /// True when the wheel's suspension reached a stop.
+    pub(crate) fn stop_hit(&self) -> bool {
+        self.bump_stop.hit() || self.rebound_stop.hit()
+    }
+
+    /// The wheel's lift-offs, then its bump-stop and rebound-stop strikes: each one's kind,
+    /// stretch, excess beyond the stop (m, 0 for lift-off) and, with the non-linear suspension,
+    /// the stop's peak force (N).
+    pub(crate) fn incidents(
+        &self,
+    ) -> impl Iterator<Item = (WarningKind, Interval, f64, Option<f64>)> + '_ {
+        let flights = self
+            .airborne
+            .iter()
+            .map(|&interval| (WarningKind::Airborne, interval, 0.0, None));
+        let strikes = [
+            (&self.bump_stop, WarningKind::BumpStop),
+            (&self.rebound_stop, WarningKind::ReboundStop),
+        ]
+        .into_iter()
+        .flat_map(|(limit, kind)| {
+            limit.exceeded.iter().map(move |&interval| {
+                (
+                    kind,
+                    interval,
+                    -limit.margin_m,
+                    limit.stop.as_ref().map(|s| s.peak_force.value),
+                )
+            })
+        });
+        flights.chain(strikes)
+    }
+}
+
 /// Loads, lift-off and travel for both wheels.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct Safety {
@@ -185,87 +251,86 @@ impl Safety {
 
     /// True when a wheel left the road.
     pub fn any_airborne(&self) -> bool {
-        !(self.front.airborne.is_empty() && self.rear.airborne.is_empty())
+        [&self.front, &self.rear].iter().any(|w| w.left_the_road())
     }
 
     /// True when a suspension reached a stop.
     pub fn any_stop_hit(&self) -> bool {
-        [&self.front, &self.rear]
-            .iter()
-            .any(|w| w.bump_stop.hit() || w.rebound_stop.hit())
+        [&self.front, &self.rear].iter().any(|w| w.stop_hit())
     }
 
     /// Every lift-off and stop strike, in time order.
     pub fn warnings(&self) -> Vec<SafetyWarning> {
-        let mut warnings = Vec::new();
-        for wheel in Wheel::BOTH {
-            let w = self.wheel(wheel);
-            for &interval in &w.airborne {
-                warnings.push(SafetyWarning {
-                    wheel,
-                    kind: WarningKind::Airborne,
-                    interval,
-                    excess_m: 0.0,
-                    stop_force_n: None,
-                });
-            }
-            for (limit, kind) in [
-                (&w.bump_stop, WarningKind::BumpStop),
-                (&w.rebound_stop, WarningKind::ReboundStop),
-            ] {
-                for &interval in &limit.exceeded {
-                    warnings.push(SafetyWarning {
+        let mut warnings: Vec<SafetyWarning> = Wheel::BOTH
+            .into_iter()
+            .flat_map(|wheel| {
+                self.wheel(wheel).incidents().map(
+                    move |(kind, interval, excess_m, stop_force_n)| SafetyWarning {
                         wheel,
                         kind,
                         interval,
-                        excess_m: -limit.margin_m,
-                        stop_force_n: limit.stop.as_ref().map(|s| s.peak_force.value),
-                    });
-                }
-            }
-        }
+                        excess_m,
+                        stop_force_n,
+                    },
+                )
+            })
+            .collect();
         warnings.sort_by(|a, b| a.interval.start_s.total_cmp(&b.interval.start_s));
         warnings
     }
 }
 
+/// A warning in words: the wheel's name, what happened, when and how far beyond the stop; the
+/// half-car's [`SafetyWarning`] and the full vehicle's alike.
+pub(crate) fn describe_warning(
+    f: &mut fmt::Formatter<'_>,
+    wheel: &str,
+    kind: WarningKind,
+    interval: Interval,
+    excess_m: f64,
+    stop_force_n: Option<f64>,
+) -> fmt::Result {
+    let (start, end) = (interval.start_s, interval.end_s);
+    match (kind, stop_force_n) {
+        (WarningKind::Airborne, _) => write!(
+            f,
+            "{wheel} wheel off the road {start:.3}–{end:.3} s ({:.1} ms): no braking or steering",
+            interval.duration_s() * 1e3
+        ),
+        (WarningKind::BumpStop | WarningKind::ReboundStop, Some(force_n)) => write!(
+            f,
+            "{wheel} {} stop struck {start:.3}–{end:.3} s: up to {:.1} kN, {:.1} mm into the stop",
+            if kind == WarningKind::BumpStop {
+                "bump"
+            } else {
+                "rebound"
+            },
+            force_n * 1e-3,
+            excess_m * 1e3
+        ),
+        (WarningKind::BumpStop, None) => write!(
+            f,
+            "{wheel} bump stop struck {start:.3}–{end:.3} s, up to {:.1} mm beyond the travel",
+            excess_m * 1e3
+        ),
+        (WarningKind::ReboundStop, None) => write!(
+            f,
+            "{wheel} rebound stop reached {start:.3}–{end:.3} s, up to {:.1} mm beyond the travel",
+            excess_m * 1e3
+        ),
+    }
+}
+
 impl fmt::Display for SafetyWarning {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (start, end) = (self.interval.start_s, self.interval.end_s);
-        match self.kind {
-            WarningKind::Airborne => write!(
-                f,
-                "{} wheel off the road {start:.3}–{end:.3} s ({:.1} ms): no braking or steering",
-                self.wheel.name(),
-                self.interval.duration_s() * 1e3
-            ),
-            WarningKind::BumpStop | WarningKind::ReboundStop if self.stop_force_n.is_some() => {
-                write!(
-                    f,
-                    "{} {} stop struck {start:.3}–{end:.3} s: up to {:.1} kN, {:.1} mm into the stop",
-                    self.wheel.name(),
-                    if self.kind == WarningKind::BumpStop {
-                        "bump"
-                    } else {
-                        "rebound"
-                    },
-                    self.stop_force_n.unwrap_or(0.0) * 1e-3,
-                    self.excess_m * 1e3
-                )
-            }
-            WarningKind::BumpStop => write!(
-                f,
-                "{} bump stop struck {start:.3}–{end:.3} s, up to {:.1} mm beyond the travel",
-                self.wheel.name(),
-                self.excess_m * 1e3
-            ),
-            WarningKind::ReboundStop => write!(
-                f,
-                "{} rebound stop reached {start:.3}–{end:.3} s, up to {:.1} mm beyond the travel",
-                self.wheel.name(),
-                self.excess_m * 1e3
-            ),
-        }
+        describe_warning(
+            f,
+            self.wheel.name(),
+            self.kind,
+            self.interval,
+            self.excess_m,
+            self.stop_force_n,
+        )
     }
 }
 
@@ -274,15 +339,31 @@ const MIN_FLIGHT_S: f64 = 1e-9;
 
 /// The airborne stretches of one wheel from the unilateral model's contact switches.
 pub fn flights(events: &[ContactEvent], wheel: Wheel, end_s: f64) -> Vec<Interval> {
+    flights_of(
+        events
+            .iter()
+            .filter(|e| e.wheel == wheel)
+            .map(|e| (e.change, e.time_s)),
+        end_s,
+    )
+}
+
+/// The airborne stretches from one wheel's contact switches, `(change, time)` in time order:
+/// each lift-off to the next landing, the last flight to `end_s`; grazes shorter than
+/// [`MIN_FLIGHT_S`] are dropped. The half-car's wheels and the full vehicle's are read by it.
+pub(crate) fn flights_of(
+    switches: impl IntoIterator<Item = (ContactChange, f64)>,
+    end_s: f64,
+) -> Vec<Interval> {
     let mut flights = Vec::new();
     let mut start = None;
-    for event in events.iter().filter(|e| e.wheel == wheel) {
-        match (event.change, start) {
-            (ContactChange::LiftOff, None) => start = Some(event.time_s),
+    for (change, time_s) in switches {
+        match (change, start) {
+            (ContactChange::LiftOff, None) => start = Some(time_s),
             (ContactChange::Landing, Some(s)) => {
                 flights.push(Interval {
                     start_s: s,
-                    end_s: event.time_s,
+                    end_s: time_s,
                 });
                 start = None;
             }
@@ -502,26 +583,13 @@ pub(crate) fn assess_scanned(
             Wheel::Front => &f.front,
             Wheel::Rear => &f.rear,
         });
-        let [mut bump_stop, mut rebound_stop] =
-            travel_limits(axle, t, compression, compression_scan, forces);
+        let mut limits = travel_limits(axle, t, compression, compression_scan, forces);
         if let Some((tail, _, probe)) = &tail {
-            refine_travel(tail, probe, t, compression, &mut bump_stop, 1.0);
-            refine_travel(tail, probe, t, compression, &mut rebound_stop, -1.0);
+            let [bump_stop, rebound_stop] = &mut limits;
+            refine_travel(tail, probe, t, compression, bump_stop, 1.0);
+            refine_travel(tail, probe, t, compression, rebound_stop, -1.0);
         }
-        WheelSafety {
-            static_load_n,
-            min_load,
-            max_load,
-            min_load_ratio: min_load.value / static_load_n,
-            max_load_ratio: max_load.value / static_load_n,
-            airborne_s: airborne
-                .iter()
-                .map(Interval::duration_s)
-                .fold(0.0, |a, d| a + d),
-            airborne,
-            bump_stop,
-            rebound_stop,
-        }
+        WheelSafety::from_parts(static_load_n, min_load, max_load, airborne, limits)
     };
     Safety {
         tyre_contact,

@@ -11,16 +11,16 @@ use std::fmt;
 use serde::Serialize;
 
 use crate::model::comfort::{Comfort, WkFilter};
-use crate::model::contact::{ContactChange, TyreContact};
+use crate::model::contact::TyreContact;
 use crate::model::fullcar::model::{Corner, static_wheel_loads, wheel_positions};
 use crate::model::fullcar::simulate::{CornerEvent, FullResponse};
 use crate::model::metrics::{self, Peak};
-use crate::model::safety::{Interval, WarningKind, WheelSafety, negative_intervals, peak_at};
+use crate::model::safety::{
+    Interval, WarningKind, WheelSafety, describe_warning, flights_of, negative_intervals, peak_at,
+    travel_limits,
+};
 use crate::model::tyre::extremes;
 use crate::model::vehicle::{Occupant, Vehicle};
-
-/// Airborne stretches shorter than this are a wheel grazing the road, not a flight (s).
-const MIN_FLIGHT_S: f64 = 1e-9;
 
 /// Each wheel's loads, contact and travel over a full-vehicle run.
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
@@ -48,38 +48,14 @@ pub struct CornerWarning {
 
 impl fmt::Display for CornerWarning {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (start, end) = (self.interval.start_s, self.interval.end_s);
-        let wheel = self.wheel.name();
-        match self.kind {
-            WarningKind::Airborne => write!(
-                f,
-                "{wheel} wheel off the road {start:.3}–{end:.3} s ({:.1} ms): no braking or steering",
-                self.interval.duration_s() * 1e3
-            ),
-            WarningKind::BumpStop | WarningKind::ReboundStop if self.stop_force_n.is_some() => {
-                write!(
-                    f,
-                    "{wheel} {} stop struck {start:.3}–{end:.3} s: up to {:.1} kN, {:.1} mm into the stop",
-                    if self.kind == WarningKind::BumpStop {
-                        "bump"
-                    } else {
-                        "rebound"
-                    },
-                    self.stop_force_n.unwrap_or(0.0) * 1e-3,
-                    self.excess_m * 1e3
-                )
-            }
-            WarningKind::BumpStop => write!(
-                f,
-                "{wheel} bump stop struck {start:.3}–{end:.3} s, up to {:.1} mm beyond the travel",
-                self.excess_m * 1e3
-            ),
-            WarningKind::ReboundStop => write!(
-                f,
-                "{wheel} rebound stop reached {start:.3}–{end:.3} s, up to {:.1} mm beyond the travel",
-                self.excess_m * 1e3
-            ),
-        }
+        describe_warning(
+            f,
+            self.wheel.name(),
+            self.kind,
+            self.interval,
+            self.excess_m,
+            self.stop_force_n,
+        )
     }
 }
 
@@ -91,45 +67,30 @@ impl FullSafety {
 
     /// True when a wheel left the road.
     pub fn any_airborne(&self) -> bool {
-        self.wheels.iter().any(|w| !w.airborne.is_empty())
+        self.wheels.iter().any(|w| w.left_the_road())
     }
 
     /// True when a suspension reached a stop.
     pub fn any_stop_hit(&self) -> bool {
-        self.wheels
-            .iter()
-            .any(|w| w.bump_stop.hit() || w.rebound_stop.hit())
+        self.wheels.iter().any(|w| w.stop_hit())
     }
 
     /// Every lift-off and stop strike, in time order.
     pub fn warnings(&self) -> Vec<CornerWarning> {
-        let mut warnings = Vec::new();
-        for corner in Corner::ALL {
-            let w = self.wheel(corner);
-            for &interval in &w.airborne {
-                warnings.push(CornerWarning {
-                    wheel: corner,
-                    kind: WarningKind::Airborne,
-                    interval,
-                    excess_m: 0.0,
-                    stop_force_n: None,
-                });
-            }
-            for (limit, kind) in [
-                (&w.bump_stop, WarningKind::BumpStop),
-                (&w.rebound_stop, WarningKind::ReboundStop),
-            ] {
-                for &interval in &limit.exceeded {
-                    warnings.push(CornerWarning {
+        let mut warnings: Vec<CornerWarning> = Corner::ALL
+            .into_iter()
+            .flat_map(|corner| {
+                self.wheel(corner).incidents().map(
+                    move |(kind, interval, excess_m, stop_force_n)| CornerWarning {
                         wheel: corner,
                         kind,
                         interval,
-                        excess_m: -limit.margin_m,
-                        stop_force_n: limit.stop.as_ref().map(|s| s.peak_force.value),
-                    });
-                }
-            }
-        }
+                        excess_m,
+                        stop_force_n,
+                    },
+                )
+            })
+            .collect();
         warnings.sort_by(|a, b| a.interval.start_s.total_cmp(&b.interval.start_s));
         warnings
     }
@@ -207,29 +168,13 @@ impl FullAssessment {
 
 /// The airborne stretches of one wheel from the unilateral model's contact switches.
 fn flights(events: &[CornerEvent], corner: Corner, end_s: f64) -> Vec<Interval> {
-    let mut flights = Vec::new();
-    let mut start = None;
-    for event in events.iter().filter(|e| e.wheel == corner) {
-        match (event.change, start) {
-            (ContactChange::LiftOff, None) => start = Some(event.time_s),
-            (ContactChange::Landing, Some(s)) => {
-                flights.push(Interval {
-                    start_s: s,
-                    end_s: event.time_s,
-                });
-                start = None;
-            }
-            _ => {}
-        }
-    }
-    if let Some(s) = start {
-        flights.push(Interval {
-            start_s: s,
-            end_s: end_s.max(s),
-        });
-    }
-    flights.retain(|i| i.duration_s() > MIN_FLIGHT_S);
-    flights
+    flights_of(
+        events
+            .iter()
+            .filter(|e| e.wheel == corner)
+            .map(|e| (e.change, e.time_s)),
+        end_s,
+    )
 }
 
 /// One wheel's tyre load `max(F₀ + k_t·(z_r − (c + z + a_θ·θ + a_φ·φ)), floor)` at every
@@ -302,22 +247,8 @@ pub fn assess_full(vehicle: &Vehicle, full: &FullResponse) -> FullAssessment {
             TyreContact::Linear => Vec::new(),
             TyreContact::Unilateral => flights(&full.contact_events, corner, end_s),
         };
-        let [bump_stop, rebound_stop] =
-            crate::model::safety::travel_limits(axle, t, compression, &compression_scan, forces);
-        wheels[i] = WheelSafety {
-            static_load_n: f0,
-            min_load,
-            max_load,
-            min_load_ratio: min_load.value / f0,
-            max_load_ratio: max_load.value / f0,
-            airborne_s: airborne
-                .iter()
-                .map(Interval::duration_s)
-                .fold(0.0, |a, d| a + d),
-            airborne,
-            bump_stop,
-            rebound_stop,
-        };
+        let limits = travel_limits(axle, t, compression, &compression_scan, forces);
+        wheels[i] = WheelSafety::from_parts(f0, min_load, max_load, airborne, limits);
         tyre_load_n[i] = loads;
     }
     let weighting = WkFilter::new(r.time_step_s);
