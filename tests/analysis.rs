@@ -1,12 +1,11 @@
 //! Sweeps and sensitivity against single runs and finite differences computed here.
 
-use assert_cmd::Command;
 use bumpsim::model::studies::sensitivity;
 use bumpsim::model::studies::sweep::{self, SweepRange, SweepVariable};
 use bumpsim::{Bump, ProfileMode, Scenario, Signal, Simulator, presets, simulate};
 
 mod common;
-use common::json_of;
+use common::{bumpsim, json_of};
 
 fn scenario(name: &str, length_m: f64, height_m: f64, kmh: f64) -> Scenario {
     Scenario::new(
@@ -229,18 +228,13 @@ fn sensitivity_cli_prints_every_input_in_every_format() {
     );
     let fraction = json_of(&["sensitivity", "--step", "0.1", "--format", "json"]);
     assert_eq!(fraction["rows"], v["rows"]);
-    let table = Command::cargo_bin("bumpsim")
-        .unwrap()
-        .args(["sensitivity"])
-        .output()
-        .unwrap();
+    let table = bumpsim().args(["sensitivity"]).output().unwrap();
     let text = String::from_utf8(table.stdout).unwrap();
     assert!(
         text.contains("front damping") && text.contains("speed (km/h)"),
         "{text}"
     );
-    let csv = Command::cargo_bin("bumpsim")
-        .unwrap()
+    let csv = bumpsim()
         .args(["sensitivity", "--format", "csv"])
         .output()
         .unwrap();
@@ -269,11 +263,7 @@ fn bad_sweeps_and_steps_are_one_line_errors_with_status_2() {
         (vec!["sensitivity", "--step", "x"], "not a number"),
         (vec!["run", "--speed", "10:20:5"], "bumpsim sweep"),
     ] {
-        let output = Command::cargo_bin("bumpsim")
-            .unwrap()
-            .args(&args)
-            .output()
-            .unwrap();
+        let output = bumpsim().args(&args).output().unwrap();
         let stderr = String::from_utf8_lossy(&output.stderr);
         assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
         assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");

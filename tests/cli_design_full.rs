@@ -5,19 +5,12 @@
 
 mod common;
 
-use common::{assert_rejected, bumpsim};
+use common::{assert_rejected, bumpsim, verdict_json};
 use serde_json::Value;
 
 /// The JSON a `design` or `check` prints, whatever its verdict (exit status 0 or 1).
 fn json(args: &[&str]) -> Value {
-    let output = bumpsim().args(args).output().unwrap();
-    let code = output.status.code().unwrap();
-    assert!(
-        code == 0 || code == 1,
-        "{args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    serde_json::from_slice(&output.stdout).unwrap()
+    verdict_json(args).0
 }
 
 fn with<'a>(base: &[&'a str], more: &[&'a str]) -> Vec<&'a str> {

@@ -5,20 +5,8 @@
 
 mod common;
 
-use common::{assert_rejected, bumpsim, json_of, stdout_of};
+use common::{assert_rejected, bumpsim, json_of, stdout_of, verdict_json as check_json};
 use serde_json::Value;
-
-/// The JSON a `check` prints, whatever its verdict (exit status 0 or 1).
-fn check_json(args: &[&str]) -> (Value, i32) {
-    let output = bumpsim().args(args).output().unwrap();
-    let code = output.status.code().unwrap();
-    assert!(
-        code == 0 || code == 1,
-        "{args:?}: {}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    (serde_json::from_slice(&output.stdout).unwrap(), code)
-}
 
 fn close(a: &Value, b: &Value, tolerance: f64, what: &str) {
     let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());

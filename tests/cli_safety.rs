@@ -1,36 +1,15 @@
 //! The command line's tyre contact, safety, comfort and design check.
 
-use assert_cmd::Command;
+mod common;
+
 use bumpsim::{Bump, ProfileMode, Scenario, TyreContact, assess, presets, simulate};
+use common::{json_of, outcome as output, stdout_of};
 use serde_json::Value;
-
-fn bumpsim() -> Command {
-    Command::cargo_bin("bumpsim").unwrap()
-}
-
-fn output(args: &[&str]) -> (Option<i32>, String, String) {
-    let out = bumpsim().args(args).output().unwrap();
-    (
-        out.status.code(),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
 
 /// The command line and the library parse speeds by different (equally correct) roundings, so
 /// their numbers may differ in the last bit.
 fn close(json: &Value, library: f64) -> bool {
     (json.as_f64().unwrap() - library).abs() <= 1e-12 * library.abs().max(1e-300)
-}
-
-fn stdout_of(args: &[&str]) -> String {
-    let (code, stdout, stderr) = output(args);
-    assert_eq!(code, Some(0), "{args:?}: {stderr}");
-    stdout
-}
-
-fn json_of(args: &[&str]) -> Value {
-    serde_json::from_str(&stdout_of(args)).unwrap()
 }
 
 fn library(

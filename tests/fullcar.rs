@@ -2,6 +2,8 @@
 //! static roll on a one-sided bump, an RK4 integration of equations of motion written here from
 //! the forces, and the geometry of a cushion under wide and narrow tracks.
 
+mod common;
+
 use bumpsim::model::fullcar::model::Corner;
 use bumpsim::model::vehicle::GRAVITY_MPS2;
 use bumpsim::{
@@ -557,21 +559,7 @@ fn occupant_points_feel_bounce_pitch_and_roll_with_the_stated_signs() {
 }
 
 mod cli {
-    use assert_cmd::Command;
-
-    fn bumpsim() -> Command {
-        Command::cargo_bin("bumpsim").unwrap()
-    }
-
-    fn json(args: &[&str]) -> serde_json::Value {
-        let out = bumpsim().args(args).output().unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        serde_json::from_slice(&out.stdout).unwrap()
-    }
+    use crate::common::{bumpsim, json_of as json};
 
     #[test]
     fn a_bus_and_a_car_cross_the_pr32_cushion_centred() {

@@ -26,6 +26,29 @@ pub fn json_of(args: &[&str]) -> Value {
     serde_json::from_str(&stdout_of(args)).unwrap()
 }
 
+/// Exit status, standard output and standard error of a run, whatever its outcome.
+pub fn outcome(args: &[&str]) -> (Option<i32>, String, String) {
+    let out = bumpsim().args(args).output().unwrap();
+    (
+        out.status.code(),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+/// The JSON a `check` or `design` prints whatever its verdict (exit status 0 or 1), and that
+/// status.
+pub fn verdict_json(args: &[&str]) -> (Value, i32) {
+    let output = bumpsim().args(args).output().unwrap();
+    let code = output.status.code().unwrap();
+    assert!(
+        code == 0 || code == 1,
+        "{args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    (serde_json::from_slice(&output.stdout).unwrap(), code)
+}
+
 /// A run that takes longer than this has stopped making progress (a hang detector, not a
 /// speed target): the test fails instead of stalling the suite.
 pub const HANG_GUARD: std::time::Duration = std::time::Duration::from_secs(30);
