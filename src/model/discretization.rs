@@ -173,44 +173,19 @@ impl Discretization {
             "one road sample per wheel and time"
         );
         let n = road_front.len();
-        for series in outputs.iter_mut() {
-            series.clear();
-            series.reserve(n);
-        }
         let first_input = first_nonzero(road_front).min(first_nonzero(road_rear));
         let flat_from = flat_after(road_front).max(flat_after(road_rear));
-        // Matrix–vector products are written as plain loops over column-major slices
-        // (`accumulate`) so that they inline into the AVX2 build.
-        let (phi, gamma0, gamma1) = (
-            self.phi.as_slice(),
-            self.gamma0.as_slice(),
-            self.gamma1.as_slice(),
-        );
-
         // At rest until the step that ends on the first input sample (Γ₁ feeds u[k+1]).
         let start = if x0.iter().all(|&v| v == 0.0) {
             first_input.saturating_sub(1)
         } else {
             0
         };
-        for series in outputs.iter_mut() {
-            series.resize(start, 0.0);
-        }
+        start_outputs(outputs, n, start);
         let mut x: [f64; STATES] = x0.into();
         let mut k = start;
         while k < flat_from {
-            self.push_outputs(&x, outputs);
-            let u0 = [road_front[k], road_rear[k]];
-            let u1 = if k + 1 < n {
-                [road_front[k + 1], road_rear[k + 1]]
-            } else {
-                [0.0; INPUTS]
-            };
-            let mut next = [0.0; STATES];
-            accumulate(&mut next, phi, &x);
-            accumulate(&mut next, gamma0, &u0);
-            accumulate(&mut next, gamma1, &u1);
-            x = next;
+            x = self.forced_step(&x, road_front, road_rear, k, outputs);
             k += 1;
         }
         let mut work = RunWork {
@@ -362,21 +337,10 @@ impl Discretization {
         states: &mut Vec<[f64; STATES]>,
     ) -> RunWork {
         let (road_front, road_rear) = (&road_front[..from], &road_rear[..from]);
-        for series in outputs.iter_mut() {
-            series.clear();
-            series.reserve(from + tail + 1);
-        }
         let first_input = first_nonzero(road_front).min(first_nonzero(road_rear));
         let flat_from = flat_after(road_front).max(flat_after(road_rear));
-        let (phi, gamma0, gamma1) = (
-            self.phi.as_slice(),
-            self.gamma0.as_slice(),
-            self.gamma1.as_slice(),
-        );
         let start = first_input.saturating_sub(1);
-        for series in outputs.iter_mut() {
-            series.resize(start, 0.0);
-        }
+        start_outputs(outputs, from + tail + 1, start);
         // Between the wheels (the front wheel off the bump, the rear one not yet on it) the
         // motion is free too: steps k with u[k] = u[k+1] = 0 under both wheels, in blocks.
         let front_off = flat_after(road_front);
@@ -391,18 +355,7 @@ impl Discretization {
                 k = gap.1;
                 continue;
             }
-            self.push_outputs(&x, outputs);
-            let u0 = [road_front[k], road_rear[k]];
-            let u1 = if k + 1 < from {
-                [road_front[k + 1], road_rear[k + 1]]
-            } else {
-                [0.0; INPUTS]
-            };
-            let mut next = [0.0; STATES];
-            accumulate(&mut next, phi, &x);
-            accumulate(&mut next, gamma0, &u0);
-            accumulate(&mut next, gamma1, &u1);
-            x = next;
+            x = self.forced_step(&x, road_front, road_rear, k, outputs);
             k += 1;
             work.forced_steps += 1;
         }
@@ -412,6 +365,34 @@ impl Discretization {
         work
     }
 
+    /// One step of the forced motion from sample `k`, its outputs pushed first: the road under
+    /// each wheel at `k` and at `k + 1` (zero past the end of the slices), `x⁺ = Φ x + Γ₀ u₀ +
+    /// Γ₁ u₁`. The uniform run and the two-rate run step by it. Matrix–vector products are
+    /// written as plain loops over column-major slices (`accumulate`) so that they inline into
+    /// the AVX2 build.
+    #[inline(always)]
+    fn forced_step(
+        &self,
+        x: &[f64; STATES],
+        road_front: &[f64],
+        road_rear: &[f64],
+        k: usize,
+        outputs: &mut [Vec<f64>; TRACKED],
+    ) -> [f64; STATES] {
+        self.push_outputs(x, outputs);
+        let u0 = [road_front[k], road_rear[k]];
+        let u1 = if k + 1 < road_front.len() {
+            [road_front[k + 1], road_rear[k + 1]]
+        } else {
+            [0.0; INPUTS]
+        };
+        let mut next = [0.0; STATES];
+        accumulate(&mut next, self.phi.as_slice(), x);
+        accumulate(&mut next, self.gamma0.as_slice(), &u0);
+        accumulate(&mut next, self.gamma1.as_slice(), &u1);
+        next
+    }
+
     #[inline(always)]
     fn push_outputs(&self, x: &[f64; STATES], outputs: &mut [Vec<f64>; TRACKED]) {
         let mut y = [0.0; TRACKED];
@@ -419,6 +400,17 @@ impl Discretization {
         for (series, value) in outputs.iter_mut().zip(y) {
             series.push(value);
         }
+    }
+}
+
+/// Clears every series, reserves `capacity` samples and fills the first `start` (at rest) with
+/// zeros.
+#[inline(always)]
+fn start_outputs(outputs: &mut [Vec<f64>; TRACKED], capacity: usize, start: usize) {
+    for series in outputs.iter_mut() {
+        series.clear();
+        series.reserve(capacity);
+        series.resize(start, 0.0);
     }
 }
 
