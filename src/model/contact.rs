@@ -16,7 +16,7 @@
 //! step is continued from there in the new state. The load is continuous across a switch, so
 //! nothing jumps.
 //!
-//! The method is written once, in [`ContactModes`], for any number of wheels and states: the
+//! The method is written once, in `ContactModes`, for any number of wheels and states: the
 //! half-car's two wheels here, the full vehicle's four in `fullcar::contact`.
 
 use nalgebra::{Const, DimMin, SMatrix, SVector};
