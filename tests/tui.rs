@@ -493,7 +493,7 @@ fn sweep_view_at_120x40() {
     let mut h = Harness::new(120, 40);
     three_vehicles(&mut h);
     h.press(KeyCode::Char('2'));
-    let Some((_, bumpsim::tui::worker::AnalysisResult::Sweep(series, _))) = &h.app.studies.shown
+    let Some((_, bumpsim::tui::worker::AnalysisResult::Sweep(series, _, _))) = &h.app.studies.shown
     else {
         panic!()
     };
@@ -1997,7 +1997,7 @@ fn the_sweep_marks_where_a_wheel_first_leaves_the_road() {
         h.press(KeyCode::Char('2'));
         let Some((
             bumpsim::tui::worker::Analysis::Sweep { cases, .. },
-            bumpsim::tui::worker::AnalysisResult::Sweep(_, crossings),
+            bumpsim::tui::worker::AnalysisResult::Sweep(_, crossings, _),
         )) = h.app.studies.shown.clone()
         else {
             panic!("a sweep on screen");

@@ -248,3 +248,64 @@ fn the_full_vehicle_on_screen_exports_as_the_full_vehicle() {
         d.read(&format!("{stem}.csv"))
     );
 }
+
+/// The sweep view with the full vehicle runs every point on four wheels over the cushion, and
+/// `o` exports `bumpsim sweep --model full` with the cushion's layout: the exported CSV is the
+/// one the command prints, each point's peaks and wheels the library's `sweep_point`, and the
+/// SVG marks where a wheel first leaves the road.
+#[test]
+fn the_full_vehicle_sweep_view_is_the_full_vehicle_sweep_command() {
+    use bumpsim::model::studies::full as study;
+    let mut d = Driven::new();
+    d.press('B');
+    d.press('2');
+    let Some((
+        worker::Analysis::Sweep {
+            cases,
+            full: Some(layout),
+            ..
+        },
+        worker::AnalysisResult::Sweep(series, _, Some(wheels)),
+    )) = &d.app.studies.shown
+    else {
+        panic!("a full-vehicle sweep on screen");
+    };
+    assert_eq!(cases.len(), 3, "bus, fire engine and car C");
+    // Every 20th point of the bus against the library's own full-vehicle sweep point.
+    let mut simulator = bumpsim::FullSimulator::new();
+    for (case, (point, wheel)) in cases[0]
+        .iter()
+        .zip(series[0].iter().zip(&wheels[0]))
+        .step_by(20)
+    {
+        let full = bumpsim::FullScenario {
+            scenario: case.scenario.clone(),
+            lateral: layout.lateral,
+            offset_m: layout.offset_m,
+        };
+        let expected = study::sweep_point(&mut simulator, full, case.value, None).unwrap();
+        assert_eq!(point.peaks, expected.peaks);
+        assert_eq!(point.verdict, expected.verdict);
+        assert_eq!(wheel, &expected);
+    }
+    let stem = d.export();
+    let line = d.read(&format!("{stem}.txt"));
+    for fragment in [
+        "sweep --vehicles city-bus,fire-engine,C",
+        "--model full",
+        "--cushion-width 1.4 --side-ramp 1:4",
+    ] {
+        assert!(line.contains(fragment), "{fragment} in {line}");
+    }
+    let csv = d.read(&format!("{stem}.csv"));
+    assert!(
+        csv.lines().next().unwrap().contains("min_load_ratio_fl"),
+        "{csv}"
+    );
+    assert_eq!(d.run_command(&stem, &["--format", "csv"]), csv);
+    let svg = d.read(&format!("{stem}.svg"));
+    assert!(
+        svg.contains("wheel leaves the road"),
+        "a crossing is marked"
+    );
+}

@@ -156,15 +156,21 @@ fn m_switches_the_model_and_the_wheel_and_offset_keys_follow() {
     assert!(!h.text().contains("FR compression"));
 }
 
-/// The study views run the half-car: with the full vehicle on, each says so on its first line,
-/// at the smallest size too, and the note goes with the full vehicle.
+/// The sensitivity, validation and design views run the half-car: with the full vehicle on,
+/// each says so on its first line, at the smallest size too, and the note goes with the full
+/// vehicle; the sweep runs the full vehicle.
 #[test]
 fn the_study_views_say_they_run_the_half_car_while_the_full_vehicle_is_on() {
     for (width, height) in [(80, 24), (100, 30)] {
         let mut h = Harness::new(width, height);
         h.press('B');
         assert!(!h.text().contains("half-car here"));
-        for tab in ['2', '3', '4', '5'] {
+        // The sweep runs the full vehicle itself.
+        h.press('2');
+        let text = h.text();
+        assert!(!text.contains("half-car"), "{text}");
+        assert!(text.contains("· full"), "the sweep's title says so: {text}");
+        for tab in ['3', '4', '5'] {
             h.press(tab);
             let text = h.text();
             assert!(

@@ -407,52 +407,8 @@ fn sweep_full(args: &SweepArgs, context: &Context) -> Result<Output> {
         .into_iter()
         .collect::<Result<Vec<_>>>()?;
     drop(progress);
-    args.export.write(|| {
-        let mut vehicles = Vec::new();
-        let mut crossings = Vec::new();
-        for (i, base) in bases.iter().enumerate() {
-            let name = base.scenario.vehicle.name.clone();
-            let points: Vec<&study::FullSweepPoint> = rows
-                .iter()
-                .filter(|(v, _)| *v == i)
-                .map(|(_, p)| p)
-                .collect();
-            for corner in crate::model::fullcar::Corner::ALL {
-                for (what, fails) in [
-                    (
-                        "leaves the road",
-                        study::WheelVerdict::lift_off as fn(&study::WheelVerdict) -> bool,
-                    ),
-                    ("strikes a stop", study::WheelVerdict::stop_struck),
-                ] {
-                    if let Some(p) = points.iter().find(|p| fails(p.full.wheel(corner))) {
-                        crossings.push(figures::Crossing {
-                            vehicle: name.clone(),
-                            what: format!("{} wheel {what}", corner.name()),
-                            value: p.value,
-                        });
-                    }
-                }
-            }
-            let points = points
-                .iter()
-                .map(|p| crate::model::studies::sweep::SweepPoint {
-                    value: p.value,
-                    peaks: p.peaks,
-                    verdict: p.verdict,
-                })
-                .collect();
-            vehicles.push((name, points));
-        }
-        let base = &bases[0];
-        let title = format!(
-            "peaks against {} over {}, {}",
-            variable.name(),
-            report::describe_bump(&base.scenario.bump, base.scenario.profile),
-            report::full::describe_layout(base)
-        );
-        figures::sweep_figure(&title, variable, &vehicles, &crossings)
-    })?;
+    args.export
+        .write(|| figures::full_sweep_figure(variable, &bases, &rows))?;
     Ok(Output::Text(match args.format {
         Format::Table => {
             report::full::sweep_table(variable, &bases, &rows) + &report::lowpass_note(lowpass_hz)

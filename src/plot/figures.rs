@@ -7,6 +7,7 @@ use crate::model::response::Response;
 use crate::model::safety::Safety;
 use crate::model::scenario::Scenario;
 use crate::model::studies::check::{DesignCriteria, VehicleCheck};
+use crate::model::studies::full::FullSweepPoint;
 use crate::model::studies::run::RunOutcome;
 use crate::model::studies::sensitivity::Sensitivity;
 use crate::model::studies::sweep::{SweepPoint, SweepVariable};
@@ -271,6 +272,63 @@ pub struct Crossing {
     pub what: String,
     /// The swept value (km/h or m).
     pub value: f64,
+}
+
+/// The figure of `bumpsim sweep --model full`: the peaks of each vehicle against the swept
+/// input, and where each wheel first leaves the road or strikes a stop. `rows` holds each
+/// point with the index of its vehicle in `bases`.
+pub fn full_sweep_figure(
+    variable: SweepVariable,
+    bases: &[FullScenario],
+    rows: &[(usize, FullSweepPoint)],
+) -> Figure {
+    use crate::model::studies::full::WheelVerdict;
+    let mut vehicles = Vec::new();
+    let mut crossings = Vec::new();
+    for (i, base) in bases.iter().enumerate() {
+        let name = base.scenario.vehicle.name.clone();
+        let points: Vec<&FullSweepPoint> = rows
+            .iter()
+            .filter(|(v, _)| *v == i)
+            .map(|(_, p)| p)
+            .collect();
+        for corner in Corner::ALL {
+            for (what, fails) in [
+                (
+                    "leaves the road",
+                    WheelVerdict::lift_off as fn(&WheelVerdict) -> bool,
+                ),
+                ("strikes a stop", WheelVerdict::stop_struck),
+            ] {
+                if let Some(p) = points.iter().find(|p| fails(p.full.wheel(corner))) {
+                    crossings.push(Crossing {
+                        vehicle: name.clone(),
+                        what: format!("{} wheel {what}", corner.name()),
+                        value: p.value,
+                    });
+                }
+            }
+        }
+        let points = points
+            .iter()
+            .map(|p| crate::model::studies::sweep::SweepPoint {
+                value: p.value,
+                peaks: p.peaks,
+                verdict: p.verdict,
+            })
+            .collect();
+        vehicles.push((name, points));
+    }
+    let Some(base) = bases.first() else {
+        return Figure::default();
+    };
+    let title = format!(
+        "peaks against {} over {}, {}",
+        variable.name(),
+        describe_bump(&base.scenario.bump, base.scenario.profile),
+        crate::report::full::describe_layout(base)
+    );
+    sweep_figure(&title, variable, &vehicles, &crossings)
 }
 
 /// `bumpsim sweep`: each peak against the swept variable, one curve per vehicle, with the

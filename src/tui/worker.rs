@@ -22,6 +22,7 @@ use crate::model::response::Response;
 use crate::model::scenario::Scenario;
 use crate::model::simulate::Simulator;
 use crate::model::studies::design::{self, DesignOutcome, DesignRequest};
+use crate::model::studies::full::FullSweepPoint;
 use crate::model::studies::map::{self, Map, MapAxis};
 use crate::model::studies::run::Run;
 use crate::model::studies::sensitivity::{self, Sensitivity};
@@ -44,6 +45,9 @@ pub enum Analysis {
         variable: SweepVariable,
         /// The cases of each vehicle.
         cases: Vec<Vec<SweepCase>>,
+        /// With the full vehicle on (`M`): how the bump lies across the road and the
+        /// crossing's offset, each case run on four wheels as `bumpsim sweep --model full`.
+        full: Option<FullLayout>,
     },
     /// Sensitivity of the peaks to every input of one scenario.
     Sensitivity {
@@ -76,14 +80,29 @@ pub enum Analysis {
     },
 }
 
+/// The full vehicle's choices a sweep keeps: the bump across the road and the offset.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FullLayout {
+    /// How the bump extends across the road.
+    pub lateral: crate::model::road::Lateral,
+    /// The vehicle's centre line minus the bump's, left positive (m).
+    pub offset_m: f64,
+}
+
 /// What an analysis produced.
 #[derive(Debug, Clone, PartialEq)]
 pub enum AnalysisResult {
     /// One full-vehicle run per scenario, in order.
     Full(Vec<crate::model::studies::full::FullRunOutcome>),
     /// One list of points per vehicle, as requested, and where each vehicle's sweep first
-    /// leaves the road and first strikes a stop.
-    Sweep(Vec<Vec<SweepPoint>>, Vec<FirstCrossings>),
+    /// leaves the road and first strikes a stop; with the full vehicle also each point's
+    /// wheels (the points' peaks and verdicts are the full vehicle's, per axle the worse
+    /// wheel, as `bumpsim sweep --model full` reports them).
+    Sweep(
+        Vec<Vec<SweepPoint>>,
+        Vec<FirstCrossings>,
+        Option<Vec<Vec<FullSweepPoint>>>,
+    ),
     /// The sensitivity table.
     Sensitivity(Sensitivity),
     /// The validation report (boxed: it holds a response per case).
@@ -197,7 +216,7 @@ pub fn compute(
         .unzip();
     let analysis = match &job.analysis {
         None => None,
-        Some(Analysis::Sweep { cases, .. }) => {
+        Some(Analysis::Sweep { cases, full, .. }) => {
             // On every core, a chunk at a time: between chunks the progress is reported and a
             // newer request can stop the sweep.
             const CHUNK: usize = 64;
@@ -205,16 +224,34 @@ pub fn compute(
             let mut done = 0;
             let mut series = Vec::with_capacity(cases.len());
             let mut crossings = Vec::with_capacity(cases.len());
+            let mut wheels = Vec::with_capacity(cases.len());
             for vehicle_cases in cases {
                 let mut points = Vec::with_capacity(vehicle_cases.len());
                 let mut verdicts = Vec::with_capacity(vehicle_cases.len());
+                let mut full_points = Vec::new();
                 for chunk in vehicle_cases.chunks(CHUNK) {
                     if !progress(done, total) {
                         return Ok(None);
                     }
-                    for (point, safety) in
-                        crate::batch::sweep_points_with_safety(chunk).map_err(|e| e.to_string())?
-                    {
+                    let computed = match full {
+                        None => crate::batch::sweep_points_with_safety(chunk),
+                        Some(layout) => full_sweep_points(chunk, *layout).map(|computed| {
+                            computed
+                                .into_iter()
+                                .map(|p| {
+                                    let point = SweepPoint {
+                                        value: p.value,
+                                        peaks: p.peaks,
+                                        verdict: p.verdict,
+                                    };
+                                    full_points.push(p);
+                                    (point, sweep::PointSafety::of_verdict(&point.verdict))
+                                })
+                                .collect()
+                        }),
+                    }
+                    .map_err(|e| e.to_string())?;
+                    for (point, safety) in computed {
                         verdicts.push((point.value, safety));
                         points.push(point);
                     }
@@ -222,9 +259,14 @@ pub fn compute(
                 }
                 series.push(points);
                 crossings.push(sweep::first_crossings(verdicts));
+                wheels.push(full_points);
             }
             crate::finite::ensure_finite("the sweep", &series).map_err(|e| e.to_string())?;
-            Some(AnalysisResult::Sweep(series, crossings))
+            Some(AnalysisResult::Sweep(
+                series,
+                crossings,
+                full.is_some().then_some(wheels),
+            ))
         }
         Some(Analysis::Validation {
             cases,
@@ -674,6 +716,29 @@ impl<E: Send + 'static> Supervisor<E> {
     }
 }
 
+/// A chunk of a sweep's cases on the full vehicle, on every core: each case's scenario
+/// across the road as `layout` says, run as `bumpsim sweep --model full` runs a point.
+fn full_sweep_points(
+    chunk: &[SweepCase],
+    layout: FullLayout,
+) -> crate::error::Result<Vec<FullSweepPoint>> {
+    use rayon::prelude::*;
+    chunk
+        .par_iter()
+        .map_init(
+            crate::model::fullcar::FullSimulator::new,
+            |simulator, case| {
+                let full = crate::model::fullcar::FullScenario {
+                    scenario: case.scenario.clone(),
+                    lateral: layout.lateral,
+                    offset_m: layout.offset_m,
+                };
+                crate::model::studies::full::sweep_point(simulator, full, case.value, None)
+            },
+        )
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -981,6 +1046,7 @@ mod tests {
                 analysis: Some(Analysis::Sweep {
                     variable: SweepVariable::Speed,
                     cases: vec![cases],
+                    full: None,
                 }),
             },
         }
@@ -1016,7 +1082,7 @@ mod tests {
         )
         .unwrap();
         let Ok(JobResult {
-            analysis: Some(AnalysisResult::Sweep(series, _)),
+            analysis: Some(AnalysisResult::Sweep(series, _, _)),
             ..
         }) = outcome.result
         else {

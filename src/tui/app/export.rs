@@ -33,7 +33,7 @@ use crate::plot::figures::{self, Crossing};
 use crate::plot::{Mark, Panel, Series};
 use crate::tui::app::vehicles::Origin;
 use crate::tui::app::{App, Effect, Notice, Tab};
-use crate::tui::worker::{Analysis, AnalysisResult};
+use crate::tui::worker::{Analysis, AnalysisResult, FullLayout};
 
 /// How many numbered names (`-2` … `-99`) are tried before giving up.
 const MAX_NUMBER: usize = 99;
@@ -387,21 +387,7 @@ impl App {
             Some(p) => bump.extend(["--bump".to_string(), p.name.clone()]),
             None => {
                 bump_shape_args(&scenario.bump, &mut |a| bump.push(a));
-                match lateral {
-                    crate::model::road::Lateral::FullWidth => {}
-                    crate::model::road::Lateral::Cushion {
-                        plateau_width_m,
-                        side_ramp_ratio,
-                    } => bump.extend([
-                        "--cushion-width".to_string(),
-                        number(plateau_width_m),
-                        "--side-ramp".to_string(),
-                        format!("1:{}", number(side_ramp_ratio)),
-                    ]),
-                    crate::model::road::Lateral::OneSided { side } => {
-                        bump.extend(["--one-sided".to_string(), side.name().to_string()]);
-                    }
-                }
+                bump.extend(lateral_args(lateral));
             }
         }
         bump.extend(model_args(scenario));
@@ -442,8 +428,14 @@ impl App {
 
     /// The sweep view: `bumpsim sweep` over the range the view computed.
     fn sweep_export(&self) -> Result<Export, Error> {
-        let Some((Analysis::Sweep { variable, cases }, AnalysisResult::Sweep(points, _))) =
-            &self.studies.shown
+        let Some((
+            Analysis::Sweep {
+                variable,
+                cases,
+                full,
+            },
+            AnalysisResult::Sweep(points, _, wheels),
+        )) = &self.studies.shown
         else {
             return Err(nothing_yet());
         };
@@ -490,12 +482,26 @@ impl App {
             bump[at + 1] = range_text.clone();
         }
         args.extend(bump);
+        // On the full vehicle: the model, the bump's layout across the road (the bump itself
+        // is given by its shape whenever its preset lies across part of the road) and the
+        // offset.
+        if let Some(layout) = full {
+            args.extend(["--model".to_string(), "full".to_string()]);
+            args.extend(lateral_args(layout.lateral));
+            if layout.offset_m != 0.0 {
+                args.push("--offset".into());
+                args.push(number(layout.offset_m));
+            }
+        }
         args.push("--speed".into());
         args.push(if variable == SweepVariable::Speed {
             range_text
         } else {
             speed_text(first.speed_mps, self.units)
         });
+        if let (Some(layout), Some(wheels)) = (full, wheels) {
+            return self.full_sweep_export(args, variable, &bases, *layout, wheels, vehicle_file);
+        }
         let vehicles: Vec<(String, Vec<SweepPoint>)> = bases
             .iter()
             .zip(points)
@@ -531,6 +537,48 @@ impl App {
             ),
             svg: crate::plot::render_svg(&figure)?,
             csv: String::from_utf8_lossy(&csv).into_owned(),
+            args,
+            vehicle_file,
+        })
+    }
+
+    /// The sweep view on the full vehicle: `bumpsim sweep --model full` (in `args`), its
+    /// figure and its CSV as the command writes them, from the points on screen.
+    fn full_sweep_export(
+        &self,
+        args: Vec<Arg>,
+        variable: SweepVariable,
+        bases: &[&Scenario],
+        layout: FullLayout,
+        wheels: &[Vec<crate::model::studies::full::FullSweepPoint>],
+        vehicle_file: Option<String>,
+    ) -> Result<Export, Error> {
+        let bases: Vec<crate::model::fullcar::FullScenario> = bases
+            .iter()
+            .map(|s| crate::model::fullcar::FullScenario {
+                scenario: (*s).clone(),
+                lateral: layout.lateral,
+                offset_m: layout.offset_m,
+            })
+            .collect();
+        let rows: Vec<(usize, crate::model::studies::full::FullSweepPoint)> = wheels
+            .iter()
+            .enumerate()
+            .flat_map(|(vehicle, points)| points.iter().map(move |p| (vehicle, p.clone())))
+            .collect();
+        let figure = figures::full_sweep_figure(variable, &bases, &rows);
+        let names: Vec<&str> = bases
+            .iter()
+            .map(|s| s.scenario.vehicle.name.as_str())
+            .collect();
+        Ok(Export {
+            stem: format!(
+                "bumpsim-sweep-full-{}-{}",
+                name_part(&names.join("+")),
+                variable.name()
+            ),
+            svg: crate::plot::render_svg(&figure)?,
+            csv: crate::report::full::sweep_csv(variable, &bases, &rows),
             args,
             vehicle_file,
         })
@@ -944,6 +992,24 @@ pub fn write_export(dir: &Path, export: &Export) -> Result<Written, Error> {
             dir.display()
         ),
     ))
+}
+
+/// The command line's options for how a bump lies across the road (none for the full width).
+fn lateral_args(lateral: crate::model::road::Lateral) -> Vec<Arg> {
+    use crate::model::road::Lateral;
+    match lateral {
+        Lateral::FullWidth => Vec::new(),
+        Lateral::Cushion {
+            plateau_width_m,
+            side_ramp_ratio,
+        } => vec![
+            "--cushion-width".to_string(),
+            number(plateau_width_m),
+            "--side-ramp".to_string(),
+            format!("1:{}", number(side_ramp_ratio)),
+        ],
+        Lateral::OneSided { side } => vec!["--one-sided".to_string(), side.name().to_string()],
+    }
 }
 
 #[cfg(test)]

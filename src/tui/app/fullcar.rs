@@ -14,7 +14,7 @@ use crate::model::vehicle::Vehicle;
 use crate::tui::app::inputs::Inputs;
 use crate::tui::app::{Effect, Notice};
 use crate::tui::keys::Action;
-use crate::tui::worker::Analysis;
+use crate::tui::worker::{Analysis, FullLayout};
 
 /// The offset keys' step (m).
 pub const OFFSET_STEP_M: f64 = 0.1;
@@ -60,6 +60,15 @@ impl FullCarState {
     /// cushion's width and side ramps as edited in the inputs pane (see [`Inputs::lateral`]).
     pub fn lateral(inputs: &Inputs) -> Lateral {
         inputs.lateral
+    }
+
+    /// The bump across the road and the offset, when the full vehicle is on (the sweep view
+    /// runs its points on four wheels then).
+    pub fn layout(&self, inputs: &Inputs) -> Option<FullLayout> {
+        self.full.then(|| FullLayout {
+            lateral: Self::lateral(inputs),
+            offset_m: self.offset_m,
+        })
     }
 
     /// The full-vehicle scenarios of the shown vehicles, when the full vehicle is on.

@@ -832,7 +832,11 @@ impl App {
             .collect::<Result<Vec<_>, _>>()?;
         let analysis = match self.tab {
             Tab::Simulation => self.fullcar.analysis(&scenarios, &self.inputs.values),
-            Tab::Sweep => Some(self.sweep.analysis(&self.inputs.values, &scenarios)?),
+            Tab::Sweep => Some(self.sweep.analysis(
+                &self.inputs.values,
+                &scenarios,
+                self.fullcar.layout(&self.inputs.values),
+            )?),
             Tab::Sensitivity => self.sensitivity.analysis(&scenarios),
             Tab::Validation => Some(
                 self.validation

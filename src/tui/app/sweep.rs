@@ -12,7 +12,7 @@ use crate::tui::app::editor::{Editor, Typed};
 use crate::tui::app::inputs::Inputs;
 use crate::tui::app::{Effect, next, position};
 use crate::tui::keys::Action;
-use crate::tui::worker::Analysis;
+use crate::tui::worker::{Analysis, FullLayout};
 use ratatui::crossterm::event::KeyEvent;
 
 /// Most values the sweep view computes per vehicle: more than a chart has columns.
@@ -120,8 +120,14 @@ impl Sweep {
         Ok(Some(range))
     }
 
-    /// The sweep of each scenario on screen over the tab's range for these inputs.
-    pub fn analysis(&self, inputs: &Inputs, scenarios: &[Scenario]) -> Result<Analysis, Error> {
+    /// The sweep of each scenario on screen over the tab's range for these inputs; on the
+    /// full vehicle when `full` gives its layout.
+    pub fn analysis(
+        &self,
+        inputs: &Inputs,
+        scenarios: &[Scenario],
+        full: Option<FullLayout>,
+    ) -> Result<Analysis, Error> {
         if !sweepable(self.variable, &inputs.bump) {
             return Err(not_sweepable(self.variable, &inputs.bump));
         }
@@ -136,6 +142,7 @@ impl Sweep {
         Ok(Analysis::Sweep {
             variable: self.variable,
             cases,
+            full,
         })
     }
 

@@ -186,7 +186,12 @@ fn tabs_ask_for_their_analysis_once() {
     let mut simulator = Simulator::new();
     app.apply(run_request(&mut simulator, compute, &first, &mut |_, _| true).unwrap());
     let sweep = app.handle_key(press(KeyCode::Char('2'))).unwrap();
-    let Some(Analysis::Sweep { variable, cases }) = &sweep.job.analysis else {
+    let Some(Analysis::Sweep {
+        variable,
+        cases,
+        full: None,
+    }) = &sweep.job.analysis
+    else {
         panic!()
     };
     assert_eq!(*variable, SweepVariable::Speed);

@@ -104,13 +104,14 @@ impl Areas {
         ])
         .areas(left);
         // The study views run the half-car: with the full vehicle on, their first line says so.
-        let (half_car_note, right) = if app.fullcar.full && app.tab != Tab::Simulation {
-            let [note, rest] =
-                Layout::vertical([Constraint::Length(1), Constraint::Min(0)]).areas(right);
-            (note, rest)
-        } else {
-            (Rect::default(), right)
-        };
+        let (half_car_note, right) =
+            if app.fullcar.full && !matches!(app.tab, Tab::Simulation | Tab::Sweep) {
+                let [note, rest] =
+                    Layout::vertical([Constraint::Length(1), Constraint::Min(0)]).areas(right);
+                (note, rest)
+            } else {
+                (Rect::default(), right)
+            };
         let mut charts = [simulation::ChartArea::default(); 4];
         if app.tab == Tab::Simulation {
             let drawn = simulation::chart_areas(&app.simulation, &app.vehicles, &app.theme, right);
@@ -416,7 +417,7 @@ pub fn scenario_title(
 /// wording that fits `width` columns.
 fn half_car_note_text(width: usize) -> &'static str {
     const WORDINGS: [&str; 4] = [
-        "half-car in this view, the bump across the full width (the full vehicle's: bumpsim sweep|sensitivity|check --model full)",
+        "half-car in this view, the bump across the full width (the full vehicle's: bumpsim sensitivity|check --model full)",
         "half-car here, the bump across the full width; full vehicle: bumpsim … --model full",
         "half-car here (full vehicle: bumpsim … --model full)",
         "half-car here",

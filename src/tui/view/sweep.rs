@@ -155,14 +155,27 @@ pub fn render(
             variable.unit()
         )
     };
+    // On the full vehicle the peaks and verdicts are its own (per axle the worse wheel).
+    let full = matches!(
+        &studies.shown,
+        Some((Analysis::Sweep { full: Some(_), .. }, _))
+    );
+    let title = if full && title.chars().count() + 20 <= usize::from(area.width) {
+        format!("{title} · full vehicle")
+    } else if full {
+        format!("{title} · full")
+    } else {
+        title
+    };
     let block = pane(theme, &title, false);
     let shown = match &studies.shown {
         Some((
             Analysis::Sweep {
                 variable: shown_variable,
                 cases,
+                ..
             },
-            AnalysisResult::Sweep(series, crossings),
+            AnalysisResult::Sweep(series, crossings, _),
         )) if *shown_variable == variable => Some((cases, series, crossings)),
         _ => None,
     };
