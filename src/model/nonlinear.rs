@@ -703,8 +703,13 @@ impl Nonlinear {
         // The free block ended before an interval that leaves its region: that interval goes
         // straight to the crossing search on the exact flow.
         let mut leaves = false;
+        // A free block pushes its samples itself, the last one (where the run stands) too.
+        let mut pushed = false;
         while k < n {
-            self.push_sample(&run, outputs, record, t_s[k]);
+            if !pushed {
+                self.push_sample(&run, outputs, record, t_s[k]);
+            }
+            pushed = false;
             if k + 1 == n {
                 break;
             }
@@ -714,6 +719,7 @@ impl Nonlinear {
                 leaves = ended;
                 if advanced > 0 {
                     k += advanced;
+                    pushed = true;
                     continue;
                 }
             }
@@ -1198,8 +1204,10 @@ type CachedStep = Option<Rc<CachedRegion>>;
 
 /// A region's exact step, and (taken the first time the flat road after the bump meets the
 /// region) its lifted free motion: the states and accelerations of [`FREE_BLOCK`] samples,
-/// `[C; C·Φ̃; …] · [x; 1]`, column-major over the [`FREE_COLUMNS`] columns, sample by sample
-/// ([`FREE_SIGNALS`] rows each). `None` inside when a power of the step is not finite.
+/// `[C; C·Φ̃; …] · [x; 1]`, column-major over the [`FREE_COLUMNS`] columns, in chunks of
+/// [`FREE_CHUNK`] samples, signal by signal within a chunk (row
+/// `chunk·FREE_CHUNK_ROWS + signal·FREE_CHUNK + sample`), so that a chunk's product holds
+/// each signal's samples side by side. `None` inside when a power of the step is not finite.
 struct CachedRegion {
     foh: RegionStep,
     free: OnceCell<Option<Box<[f64]>>>,
@@ -1243,7 +1251,8 @@ impl CachedRegion {
             let rows = c * power;
             for col in 0..FREE_COLUMNS {
                 for r in 0..FREE_SIGNALS {
-                    lifted[col * FREE_ROWS + j * FREE_SIGNALS + r] = rows[(r, col)];
+                    let row = (j / FREE_CHUNK) * FREE_CHUNK_ROWS + r * FREE_CHUNK + j % FREE_CHUNK;
+                    lifted[col * FREE_ROWS + row] = rows[(r, col)];
                 }
             }
             power = phi * power;
@@ -1256,6 +1265,10 @@ impl CachedRegion {
 /// has paid for at most this many samples past it.
 const FREE_CHUNK: usize = 8;
 const FREE_CHUNK_ROWS: usize = FREE_SIGNALS * FREE_CHUNK;
+const _: () = assert!(
+    FREE_BLOCK.is_multiple_of(FREE_CHUNK),
+    "a block is whole chunks"
+);
 
 /// `y = M·x` for the samples `chunk·FREE_CHUNK …` of the lifted free motion `M`
 /// ([`FREE_ROWS`] × [`FREE_COLUMNS`], column-major).
@@ -1273,34 +1286,6 @@ fn lifted_product(
             *a += m * xc;
         }
     }
-}
-
-/// [`lifted_product`], in the AVX2 build where the CPU has it (the same rounding: no fused
-/// multiply–add either way).
-fn lifted_product_wide(
-    lifted: &[f64],
-    chunk: usize,
-    x: &[f64; FREE_COLUMNS],
-    y: &mut [f64; FREE_CHUNK_ROWS],
-) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        #[target_feature(enable = "avx2")]
-        fn avx2(
-            lifted: &[f64],
-            chunk: usize,
-            x: &[f64; FREE_COLUMNS],
-            y: &mut [f64; FREE_CHUNK_ROWS],
-        ) {
-            lifted_product(lifted, chunk, x, y)
-        }
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, as checked on the line above.
-            unsafe { avx2(lifted, chunk, x, y) };
-            return;
-        }
-    }
-    lifted_product(lifted, chunk, x, y)
 }
 
 /// Entries in this thread's cache of region steps before it is emptied.
@@ -1332,6 +1317,19 @@ struct RegionData {
     /// Each element's segment bounds, and the bounds of its group of equal formulas.
     segments: [(f64, f64); ELEMENTS],
     groups: [(f64, f64); ELEMENTS],
+    /// The elements whose segment has a finite bound, first `bounded_count` entries: only
+    /// they can leave their segment or group (a spring or a bilateral tyre on one line
+    /// cannot), so only they are checked step by step.
+    bounded: [usize; ELEMENTS],
+    bounded_count: usize,
+}
+
+impl RegionData {
+    /// The elements whose segment has a finite bound.
+    #[inline(always)]
+    fn bounded(&self) -> &[usize] {
+        &self.bounded[..self.bounded_count]
+    }
 }
 
 /// The regions one run has met, by their segments and step, and the one it is in.
@@ -1366,17 +1364,28 @@ const GAUSS_HERMITE: [(f64, f64, f64, f64, f64); 3] = {
 
 /// True when the cubic Hermite interpolant from `a0` (slope `m0`, per unit step) to `a1`
 /// (slope `m1`) stays within `[lo − tol, hi + tol]` on the step.
-#[inline]
+///
+/// The common case, both ends farther inside than the slopes can carry the cubic (the Hermite
+/// weights of the slopes are at most 4/27 in size), is decided here, inline; only an
+/// interpolant that may reach a bound has its extrema located ([`hermite_extrema_within`]).
+#[inline(always)]
 fn hermite_within(a0: f64, a1: f64, m0: f64, m1: f64, (lo, hi): (f64, f64), tol: f64) -> bool {
     let (lo, hi) = (lo - tol, hi + tol);
+    let slack = 4.0 / 27.0 * (m0.abs() + m1.abs());
+    // Each comparison false for a NaN, which then goes to the full check (and fails there).
+    if a0 - slack >= lo && a1 - slack >= lo && a0 + slack <= hi && a1 + slack <= hi {
+        return true;
+    }
+    hermite_extrema_within(a0, a1, m0, m1, lo, hi)
+}
+
+/// [`hermite_within`] past its quick test, with the widened bounds `[lo, hi]`: both ends
+/// inside, and the cubic's extrema within the step too.
+#[inline(never)]
+fn hermite_extrema_within(a0: f64, a1: f64, m0: f64, m1: f64, lo: f64, hi: f64) -> bool {
     let inside = |v: f64| v >= lo && v <= hi;
     if !inside(a0) || !inside(a1) {
         return false;
-    }
-    // The Hermite weights of the slopes are at most 4/27 in size.
-    let slack = 4.0 / 27.0 * (m0.abs() + m1.abs());
-    if a0.min(a1) - slack >= lo && a0.max(a1) + slack <= hi {
-        return true;
     }
     // p(τ) = a0 + m0·τ + c2·τ² + c3·τ³: check its extrema inside the step.
     let c2 = 3.0 * (a1 - a0) - 2.0 * m0 - m1;
@@ -1519,13 +1528,25 @@ impl Nonlinear {
             step
         });
         let data = step.map(|step| {
+            let segments: [(f64, f64); ELEMENTS] =
+                std::array::from_fn(|e| self.curve(e).bounds(locked[e]));
+            let mut bounded = [0; ELEMENTS];
+            let mut bounded_count = 0;
+            for (e, &(lo, hi)) in segments.iter().enumerate() {
+                if lo.is_finite() || hi.is_finite() {
+                    bounded[bounded_count] = e;
+                    bounded_count += 1;
+                }
+            }
             Rc::new(RegionData {
                 step,
                 a,
                 b,
                 lines: std::array::from_fn(|e| self.curve(e).line(locked[e]).unwrap_or((0.0, 0.0))),
-                segments: std::array::from_fn(|e| self.curve(e).bounds(locked[e])),
+                segments,
                 groups: std::array::from_fn(|e| self.group(e, locked[e]).bounds),
+                bounded,
+                bounded_count,
             })
         });
         seen.seen.push((*locked, bits, data.clone()));
@@ -1590,7 +1611,8 @@ impl Nonlinear {
         let args1 = self.arguments(&x1, u1);
         let mut locked = run.locked;
         let mut changes = 0;
-        for e in 0..ELEMENTS {
+        // An element whose segment is unbounded has an unbounded group too: it stays.
+        for &e in region.bounded() {
             let arg = args1[e];
             let (lo, hi) = region.groups[e];
             if arg < lo - CROSSING_TOLERANCE || arg > hi + CROSSING_TOLERANCE {
@@ -1641,7 +1663,7 @@ impl Nonlinear {
         let road_rate = [(u1[0] - u0[0]) / h, (u1[1] - u0[1]) / h];
         let rates0 = self.rates(&run.x, &run.k1, road_rate);
         let rates1 = self.rates(&x1, &d1, road_rate);
-        for e in 0..ELEMENTS {
+        for &e in region.bounded() {
             let bounds = region.groups[e];
             if (bounds.0.is_finite() || bounds.1.is_finite())
                 && !hermite_within(
@@ -1976,7 +1998,7 @@ impl Nonlinear {
                 break;
             };
             let mut first: Option<(usize, f64)> = None;
-            for e in 0..ELEMENTS {
+            for &e in region.bounded() {
                 let bounds = region.groups[e];
                 if !(bounds.0.is_finite() || bounds.1.is_finite()) {
                     continue;
@@ -2062,9 +2084,16 @@ impl Nonlinear {
     /// fails (a damper's reversal, a stop's clearance, a tyre leaving the road, a table's
     /// breakpoint): the run stands at the last good sample and that interval is left to the
     /// single exact step or the Dormand–Prince pair, so no region change is stepped over.
-    /// Pushes the samples between and returns how many intervals it advanced (0 when the
-    /// region is not linear or the first interval already fails), and whether it ended before
-    /// an interval that fails the check (which then goes to [`Nonlinear::flow_interval`]).
+    /// Pushes the samples after `times[0]` up to and including the one the run then stands
+    /// at, and returns how many intervals it advanced (0 when the region is not linear or the
+    /// first interval already fails), and whether it ended before an interval that fails the
+    /// check (which then goes to [`Nonlinear::flow_interval`]).
+    ///
+    /// The work goes [`FREE_CHUNK`] samples at a time, each signal's samples side by side: the
+    /// product, the arguments of the elements with a bound, the quick test of every interval
+    /// ([`hermite_within`]'s, for all of them at once), and the pushes of the samples and
+    /// forces. An interval that fails the quick test is checked in full, as the single step
+    /// checks it. Compiled for AVX2 where the CPU has it.
     fn free_block(
         &self,
         run: &mut Run,
@@ -2074,7 +2103,44 @@ impl Nonlinear {
         outputs: &mut [Vec<f64>; TRACKED],
         record: &mut SuspensionForces,
     ) -> (usize, bool) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            fn avx2(
+                model: &Nonlinear,
+                run: &mut Run,
+                seen: &mut ExactSteps,
+                dt: f64,
+                times: &[f64],
+                outputs: &mut [Vec<f64>; TRACKED],
+                record: &mut SuspensionForces,
+            ) -> (usize, bool) {
+                model.free_block_inline(run, seen, dt, times, outputs, record)
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU supports AVX2, as checked on the line above.
+                return unsafe { avx2(self, run, seen, dt, times, outputs, record) };
+            }
+        }
+        self.free_block_inline(run, seen, dt, times, outputs, record)
+    }
+
+    #[inline(always)]
+    fn free_block_inline(
+        &self,
+        run: &mut Run,
+        seen: &mut ExactSteps,
+        dt: f64,
+        times: &[f64],
+        outputs: &mut [Vec<f64>; TRACKED],
+        record: &mut SuspensionForces,
+    ) -> (usize, bool) {
+        const W: usize = FREE_CHUNK;
+        // The intervals of the block: up to the first that is not the run's step.
         let count = (times.len() - 1).min(FREE_BLOCK);
+        let count = (0..count)
+            .find(|&j| ((times[j + 1] - times[j]) - dt).abs() > 1e-9 * dt)
+            .unwrap_or(count);
         if count == 0 {
             return (0, false);
         }
@@ -2122,86 +2188,182 @@ impl Nonlinear {
             }
             (args, rates)
         };
+        // Where each interval starts: the argument and rate of every element at the sample
+        // before it (the run's own for the block's first interval).
         let (mut args0, mut rates0) = arguments(&run.x[..N], &run.k1[4..N]);
+        // The elements with a bound, their quick-test bounds and whether their group has one.
+        let bounded = region.bounded();
+        let widened: [(f64, f64); ELEMENTS] = std::array::from_fn(|e| {
+            let (lo, hi) = region.groups[e];
+            (lo - CROSSING_TOLERANCE, hi + CROSSING_TOLERANCE)
+        });
+        let grouped: [bool; ELEMENTS] = std::array::from_fn(|e| {
+            let (lo, hi) = region.groups[e];
+            lo.is_finite() || hi.is_finite()
+        });
         let mut energy = [0.0; 2];
         let mut advanced = 0;
         let mut ended = false;
-        // The last good sample: its states and accelerations, and its forces.
+        // The last good sample: its states and accelerations.
         let mut last = [0.0; FREE_SIGNALS];
-        let mut last_forces = [AxleState::default(); 2];
-        for j in 0..count {
-            if ((times[j + 1] - times[j]) - dt).abs() > 1e-9 * dt {
+        for chunk in 0..count.div_ceil(W) {
+            let lanes = (count - chunk * W).min(W);
+            lifted_product(lifted, chunk, &x0, &mut y);
+            let signal = |r: usize| -> &[f64; W] {
+                (&y[r * W..(r + 1) * W])
+                    .try_into()
+                    .expect("a chunk's signal has FREE_CHUNK samples")
+            };
+            // Per axle the compression, its rate and its acceleration, sample by sample.
+            let mut s = [[0.0; W]; 2];
+            let mut v = [[0.0; W]; 2];
+            let mut dv = [[0.0; W]; 2];
+            for i in 0..2 {
+                let arm = arms[i];
+                let (zs, th, zu) = (signal(0), signal(1), signal(2 + i));
+                let (vs, om, vu) = (signal(4), signal(5), signal(6 + i));
+                let (az, al, au) = (signal(N), signal(N + 1), signal(N + 2 + i));
+                for w in 0..W {
+                    s[i][w] = zu[w] - zs[w] - arm * th[w];
+                    v[i][w] = vu[w] - vs[w] - arm * om[w];
+                    dv[i][w] = au[w] - az[w] - arm * al[w];
+                }
+            }
+            // The arguments and rates of the elements with a bound, and the quick test of
+            // every interval of the chunk.
+            let mut args = [[0.0; W]; ELEMENTS];
+            let mut rates = [[0.0; W]; ELEMENTS];
+            let mut quick = [true; W];
+            for &e in bounded {
+                let i = e / PER_AXLE;
+                let (arg, rate) = (&mut args[e], &mut rates[e]);
+                match e % PER_AXLE {
+                    k if k == Kind::Spring as usize => {
+                        *arg = s[i];
+                        *rate = v[i];
+                    }
+                    k if k == Kind::Damper as usize => {
+                        *arg = v[i];
+                        *rate = dv[i];
+                    }
+                    k if k == Kind::Bump as usize => {
+                        *arg = s[i].map(|s| s - travels[i][0]);
+                        *rate = v[i];
+                    }
+                    k if k == Kind::Rebound as usize => {
+                        *arg = s[i].map(|s| -s - travels[i][1]);
+                        *rate = v[i].map(|v| -v);
+                    }
+                    _ => {
+                        *arg = signal(2 + i).map(|z| -z);
+                        *rate = signal(6 + i).map(|z| -z);
+                    }
+                }
+                let (seg_lo, seg_hi) = region.segments[e];
+                let (lo, hi) = widened[e];
+                let check_group = grouped[e];
+                let mut a0 = [0.0; W];
+                let mut m0 = [0.0; W];
+                a0[0] = args0[e];
+                m0[0] = rates0[e];
+                a0[1..].copy_from_slice(&arg[..W - 1]);
+                m0[1..].copy_from_slice(&rate[..W - 1]);
+                for w in 0..W {
+                    let (a0, a1) = (a0[w], arg[w]);
+                    let slack = 4.0 / 27.0 * ((h * m0[w]).abs() + (h * rate[w]).abs());
+                    let in_segment = a1 >= seg_lo && a1 < seg_hi;
+                    let in_group = !check_group
+                        || (a0 - slack >= lo
+                            && a1 - slack >= lo
+                            && a0 + slack <= hi
+                            && a1 + slack <= hi);
+                    quick[w] &= in_segment && in_group;
+                }
+            }
+            // The intervals that pass: up to the first that fails the full check.
+            let mut good = lanes;
+            for (w, &passed) in quick.iter().enumerate().take(lanes) {
+                if passed {
+                    continue;
+                }
+                let holds = bounded.iter().all(|&e| {
+                    let (a0, m0) = if w == 0 {
+                        (args0[e], rates0[e])
+                    } else {
+                        (args[e][w - 1], rates[e][w - 1])
+                    };
+                    let (seg_lo, seg_hi) = region.segments[e];
+                    let a1 = args[e][w];
+                    if a1 < seg_lo || a1 >= seg_hi {
+                        return false;
+                    }
+                    !grouped[e]
+                        || hermite_within(
+                            a0,
+                            a1,
+                            h * m0,
+                            h * rates[e][w],
+                            region.groups[e],
+                            CROSSING_TOLERANCE,
+                        )
+                });
+                if !holds {
+                    good = w;
+                    ended = true;
+                    break;
+                }
+            }
+            if good > 0 {
+                let t = &times[chunk * W + 1..chunk * W + 1 + good];
+                self.push_free(&y, &s, &v, good, t, &region.lines, outputs, record);
+                // The damper's energy on each interval, as in the single exact step.
+                for (i, energy) in energy.iter_mut().enumerate() {
+                    let e = i * PER_AXLE + Kind::Damper as usize;
+                    let (kd, cd) = region.lines[e];
+                    let (mut s0, mut m0) = (args0[e], h * rates0[e]);
+                    for w in 0..good {
+                        let (s1, m1) = (v[i][w], h * dv[i][w]);
+                        let mut sum = 0.0;
+                        for (wt, h00, h10, h01, h11) in GAUSS_HERMITE {
+                            let v = h00 * s0 + h10 * m0 + h01 * s1 + h11 * m1;
+                            sum += wt * (kd * v + cd) * v;
+                        }
+                        *energy += h * sum;
+                        (s0, m0) = (s1, m1);
+                    }
+                }
+                for (r, value) in last.iter_mut().enumerate() {
+                    *value = y[r * W + good - 1];
+                }
+                (args0, rates0) = arguments(&last[..N], &last[N..]);
+                advanced += good;
+            }
+            if ended {
                 break;
             }
-            let within = j % FREE_CHUNK;
-            if within == 0 {
-                lifted_product_wide(lifted, j / FREE_CHUNK, &x0, &mut y);
-            }
-            let sample = &y[within * FREE_SIGNALS..(within + 1) * FREE_SIGNALS];
-            let (x1, d1) = sample.split_at(N);
-            let (args1, rates1) = arguments(x1, d1);
-            let inside = (0..ELEMENTS).all(|e| {
-                let (lo, hi) = region.segments[e];
-                let arg = args1[e];
-                if arg < lo || arg >= hi {
-                    return false;
-                }
-                let bounds = region.groups[e];
-                !(bounds.0.is_finite() || bounds.1.is_finite())
-                    || hermite_within(
-                        args0[e],
-                        arg,
-                        h * rates0[e],
-                        h * rates1[e],
-                        bounds,
-                        CROSSING_TOLERANCE,
-                    )
-            });
-            if !inside {
-                ended = true;
-                break;
-            }
-            if j > 0 {
-                self.push_state(&last, last[N], &last_forces, outputs, record, times[j]);
-            }
-            let mut forces = [AxleState::default(); 2];
-            for (i, f) in forces.iter_mut().enumerate() {
-                let base = i * PER_AXLE;
-                let line = |k: Kind| {
-                    let (slope, c) = region.lines[base + k as usize];
-                    slope * args1[base + k as usize] + c
-                };
-                let damper = line(Kind::Damper);
-                let v = args1[base + Kind::Damper as usize];
-                *f = AxleState {
-                    push: line(Kind::Spring) + damper,
-                    tyre: line(Kind::Tyre),
-                    bump: 0.0,
-                    rebound: 0.0,
-                    damper,
-                    velocity: v,
-                    bump_deflection: args1[base + Kind::Bump as usize],
-                    rebound_deflection: args1[base + Kind::Rebound as usize],
-                };
-                // The damper's energy on the interval, as in the single exact step.
-                let e = base + Kind::Damper as usize;
-                let (kd, cd) = region.lines[e];
-                let (s0, s1) = (args0[e], args1[e]);
-                let (m0, m1) = (h * rates0[e], h * rates1[e]);
-                let mut sum = 0.0;
-                for (w, h00, h10, h01, h11) in GAUSS_HERMITE {
-                    let v = h00 * s0 + h10 * m0 + h01 * s1 + h11 * m1;
-                    sum += w * (kd * v + cd) * v;
-                }
-                energy[i] += h * sum;
-            }
-            last.copy_from_slice(sample);
-            last_forces = forces;
-            (args0, rates0) = (args1, rates1);
-            advanced = j + 1;
         }
         if advanced == 0 {
             return (0, ended);
+        }
+        let args1 = args0;
+        let mut forces = [AxleState::default(); 2];
+        for (i, f) in forces.iter_mut().enumerate() {
+            let base = i * PER_AXLE;
+            let line = |k: Kind| {
+                let (slope, c) = region.lines[base + k as usize];
+                slope * args1[base + k as usize] + c
+            };
+            let damper = line(Kind::Damper);
+            *f = AxleState {
+                push: line(Kind::Spring) + damper,
+                tyre: line(Kind::Tyre),
+                bump: 0.0,
+                rebound: 0.0,
+                damper,
+                velocity: args1[base + Kind::Damper as usize],
+                bump_deflection: args1[base + Kind::Bump as usize],
+                rebound_deflection: args1[base + Kind::Rebound as usize],
+            };
         }
         run.x[..N].copy_from_slice(&last[..N]);
         for (i, e) in energy.iter().enumerate() {
@@ -2210,16 +2372,83 @@ impl Nonlinear {
         let mut d = [0.0; DIM];
         d[..4].copy_from_slice(&last[4..N]);
         d[4..N].copy_from_slice(&last[N..]);
-        for (i, f) in last_forces.iter().enumerate() {
+        for (i, f) in forces.iter().enumerate() {
             d[N + i * Q_AXLE + 4] = f.damper * f.velocity;
         }
         run.k1 = d;
-        run.forces = last_forces;
+        run.forces = forces;
         run.t = times[advanced];
         run.steps += advanced;
         run.work.free_blocks += 1;
         run.work.free_block_samples += advanced;
         (advanced, ended)
+    }
+
+    /// Appends the first `good` samples of a chunk of free motion (`y` signal by signal, with
+    /// each axle's compression `s` and its rate `v`) at the times `t`: the tracked signals
+    /// and the forces (no stop pushes in a linear region), as [`Nonlinear::push_state`] would
+    /// one by one.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn push_free(
+        &self,
+        y: &[f64; FREE_CHUNK_ROWS],
+        s: &[[f64; FREE_CHUNK]; 2],
+        v: &[[f64; FREE_CHUNK]; 2],
+        good: usize,
+        t: &[f64],
+        lines: &[(f64, f64); ELEMENTS],
+        outputs: &mut [Vec<f64>; TRACKED],
+        record: &mut SuspensionForces,
+    ) {
+        const W: usize = FREE_CHUNK;
+        let signal = |r: usize| &y[r * W..r * W + good];
+        let lf = -self.axles[0].arm_m;
+        let lr = self.axles[1].arm_m;
+        let (zs, th) = (signal(0), signal(1));
+        outputs[0].extend_from_slice(signal(N));
+        outputs[1].extend(th.iter().map(|th| th.to_degrees()));
+        outputs[2].extend((0..good).map(|w| signal(2)[w] - zs[w] + lf * th[w]));
+        outputs[3].extend((0..good).map(|w| signal(3)[w] - zs[w] - lr * th[w]));
+        outputs[4].extend_from_slice(zs);
+        for (i, axle) in [&mut record.front, &mut record.rear]
+            .into_iter()
+            .enumerate()
+        {
+            let base = i * PER_AXLE;
+            let (kd, cd) = lines[base + Kind::Damper as usize];
+            let (kt, ct) = lines[base + Kind::Tyre as usize];
+            let static_load = self.axles[i].static_load_n;
+            let mut damper = [0.0; W];
+            for w in 0..good {
+                damper[w] = kd * v[i][w] + cd;
+            }
+            let damper = &damper[..good];
+            axle.stop_force_n.extend(std::iter::repeat_n(0.0, good));
+            axle.damper_force_n.extend_from_slice(damper);
+            axle.tyre_load_n
+                .extend(signal(2 + i).iter().map(|z| static_load + (kt * -z + ct)));
+            // The peaks, sample by sample as `note_peaks` raises them (the stops' forces are 0).
+            let (travel_b, travel_r) =
+                (self.axles[i].bump_travel_m, self.axles[i].rebound_travel_m);
+            for w in 0..good {
+                let t = t[w];
+                raise(&mut axle.bump_stop.peak_force, 0.0, t);
+                raise(&mut axle.rebound_stop.peak_force, 0.0, t);
+                raise(&mut axle.bump_stop.peak_deflection, s[i][w] - travel_b, t);
+                raise(
+                    &mut axle.rebound_stop.peak_deflection,
+                    -s[i][w] - travel_r,
+                    t,
+                );
+                let f = damper[w];
+                if f >= 0.0 {
+                    raise(&mut axle.damper.peak_compression_force, f, t);
+                } else {
+                    raise(&mut axle.damper.peak_rebound_force, -f, t);
+                }
+            }
+        }
     }
 }
 

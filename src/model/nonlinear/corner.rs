@@ -30,7 +30,7 @@ pub(crate) const CROSSING_TOLERANCE: f64 = super::CROSSING_TOLERANCE;
 pub(crate) const GAUSS_HERMITE: [(f64, f64, f64, f64, f64); 3] = super::GAUSS_HERMITE;
 
 /// The half-car's check that a cubic Hermite interpolant stays within bounds on a step.
-#[inline]
+#[inline(always)]
 pub(crate) fn hermite_within(
     a0: f64,
     a1: f64,
