@@ -1270,8 +1270,18 @@ const _: () = assert!(
     "a block is whole chunks"
 );
 
+/// Rows of the lifted free motion summed at once: four AVX2 registers, so that the sums stay
+/// in registers over the columns (a whole chunk's 96 rows do not fit, and were stored and
+/// loaded again for every column).
+const FREE_TILE: usize = 16;
+const _: () = assert!(
+    FREE_CHUNK_ROWS.is_multiple_of(FREE_TILE),
+    "a chunk is whole tiles"
+);
+
 /// `y = M·x` for the samples `chunk·FREE_CHUNK …` of the lifted free motion `M`
-/// ([`FREE_ROWS`] × [`FREE_COLUMNS`], column-major).
+/// ([`FREE_ROWS`] × [`FREE_COLUMNS`], column-major). Each row is summed over the columns in
+/// their order, from 0, whatever the tiling.
 #[inline(always)]
 fn lifted_product(
     lifted: &[f64],
@@ -1279,12 +1289,16 @@ fn lifted_product(
     x: &[f64; FREE_COLUMNS],
     y: &mut [f64; FREE_CHUNK_ROWS],
 ) {
-    *y = [0.0; FREE_CHUNK_ROWS];
     let first = chunk * FREE_CHUNK_ROWS;
-    for (column, &xc) in lifted.chunks_exact(FREE_ROWS).zip(x) {
-        for (a, &m) in y.iter_mut().zip(&column[first..first + FREE_CHUNK_ROWS]) {
-            *a += m * xc;
+    for (tile, out) in y.chunks_exact_mut(FREE_TILE).enumerate() {
+        let from = first + tile * FREE_TILE;
+        let mut acc = [0.0; FREE_TILE];
+        for (column, &xc) in lifted.chunks_exact(FREE_ROWS).zip(x) {
+            for (a, &m) in acc.iter_mut().zip(&column[from..from + FREE_TILE]) {
+                *a += m * xc;
+            }
         }
+        out.copy_from_slice(&acc);
     }
 }
 
@@ -1580,8 +1594,45 @@ impl Nonlinear {
     /// pushing, a power law: the Dormand–Prince pair steps it).
     /// An interval that is the run's sample step `dt` up to rounding is stepped by `dt`'s
     /// step, so that one exponential serves each region.
+    /// Compiled for AVX2 where the CPU has it (the same rounding either way).
     #[allow(clippy::too_many_arguments)]
     fn exact_interval(
+        &self,
+        run: &mut Run,
+        seen: &mut ExactSteps,
+        dt: f64,
+        t0: f64,
+        t1: f64,
+        u0: Road,
+        u1: Road,
+    ) -> Exact {
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            #[allow(clippy::too_many_arguments)]
+            fn avx2(
+                model: &Nonlinear,
+                run: &mut Run,
+                seen: &mut ExactSteps,
+                dt: f64,
+                t0: f64,
+                t1: f64,
+                u0: Road,
+                u1: Road,
+            ) -> Exact {
+                model.exact_interval_inline(run, seen, dt, t0, t1, u0, u1)
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU supports AVX2, as checked on the line above.
+                return unsafe { avx2(self, run, seen, dt, t0, t1, u0, u1) };
+            }
+        }
+        self.exact_interval_inline(run, seen, dt, t0, t1, u0, u1)
+    }
+
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn exact_interval_inline(
         &self,
         run: &mut Run,
         seen: &mut ExactSteps,
@@ -2206,6 +2257,9 @@ impl Nonlinear {
         let mut ended = false;
         // The last good sample: its states and accelerations.
         let mut last = [0.0; FREE_SIGNALS];
+        // A chunk's arguments and rates of the elements with a bound (only theirs are set).
+        let mut args = [[0.0; W]; ELEMENTS];
+        let mut rates = [[0.0; W]; ELEMENTS];
         for chunk in 0..count.div_ceil(W) {
             let lanes = (count - chunk * W).min(W);
             lifted_product(lifted, chunk, &x0, &mut y);
@@ -2231,8 +2285,6 @@ impl Nonlinear {
             }
             // The arguments and rates of the elements with a bound, and the quick test of
             // every interval of the chunk.
-            let mut args = [[0.0; W]; ELEMENTS];
-            let mut rates = [[0.0; W]; ELEMENTS];
             let mut quick = [true; W];
             for &e in bounded {
                 let i = e / PER_AXLE;
@@ -2271,13 +2323,14 @@ impl Nonlinear {
                 for w in 0..W {
                     let (a0, a1) = (a0[w], arg[w]);
                     let slack = 4.0 / 27.0 * ((h * m0[w]).abs() + (h * rate[w]).abs());
-                    let in_segment = a1 >= seg_lo && a1 < seg_hi;
+                    // Without short cuts (`&`, not `&&`), so that the lanes run side by side.
+                    let in_segment = (a1 >= seg_lo) & (a1 < seg_hi);
                     let in_group = !check_group
-                        || (a0 - slack >= lo
-                            && a1 - slack >= lo
-                            && a0 + slack <= hi
-                            && a1 + slack <= hi);
-                    quick[w] &= in_segment && in_group;
+                        | ((a0 - slack >= lo)
+                            & (a1 - slack >= lo)
+                            & (a0 + slack <= hi)
+                            & (a1 + slack <= hi));
+                    quick[w] &= in_segment & in_group;
                 }
             }
             // The intervals that pass: up to the first that fails the full check.
