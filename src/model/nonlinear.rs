@@ -1351,6 +1351,9 @@ impl RegionData {
 struct ExactSteps {
     seen: Vec<([usize; ELEMENTS], u64, Option<Rc<RegionData>>)>,
     current: Option<usize>,
+    /// The flow of the interval being stepped on the exact flow, filled in place (its
+    /// series is a few kilobytes, which were zeroed and moved for every piece).
+    flow: Box<Flow>,
 }
 
 /// Hermite basis weights of the cubic on a step at the 3-point Gauss–Legendre nodes, for the
@@ -1789,18 +1792,30 @@ struct Flow {
     p: [[f64; FLOW_TERMS]; ELEMENTS],
 }
 
+impl Default for Flow {
+    fn default() -> Flow {
+        Flow {
+            terms: 0,
+            c: [[0.0; N]; FLOW_TERMS],
+            p: [[0.0; FLOW_TERMS]; ELEMENTS],
+        }
+    }
+}
+
 impl Flow {
-    /// The flow of the region `ẋ = A·x + B·v` from `x0` with `v0`, `rate` over `span`, or
-    /// `None` where its series does not converge in [`FLOW_TERMS`] terms.
-    fn new(
+    /// Sets this to the flow of the region `ẋ = A·x + B·v` from `x0` with `v0`, `rate` over
+    /// `span`; false (and this not to be read) where its series does not converge in
+    /// [`FLOW_TERMS`] terms. Only the first `terms` terms are written and read.
+    fn fill(
+        &mut self,
         model: &Nonlinear,
         region: &RegionData,
         x0: &[f64],
         road: Road,
         road_rate: Road,
         span: f64,
-    ) -> Option<Flow> {
-        let mut c = [[0.0; N]; FLOW_TERMS];
+    ) -> bool {
+        let c = &mut self.c;
         c[0].copy_from_slice(&x0[..N]);
         let (a, b) = (region.a.as_slice(), region.b.as_slice());
         let v0 = [road[0], road[1], 1.0];
@@ -1827,7 +1842,7 @@ impl Flow {
             for i in 0..N {
                 let term = next[i].abs() * scale;
                 if !term.is_finite() {
-                    return None;
+                    return false;
                 }
                 if term > 0.0 {
                     largest = largest.max(term / sum[i]);
@@ -1845,9 +1860,9 @@ impl Flow {
             }
         }
         if terms == 0 {
-            return None;
+            return false;
         }
-        let mut p = [[0.0; FLOW_TERMS]; ELEMENTS];
+        let p = &mut self.p;
         for (i, axle) in model.axles.iter().enumerate() {
             let base = i * PER_AXLE;
             for (k, ck) in c.iter().enumerate().take(terms) {
@@ -1864,7 +1879,8 @@ impl Flow {
             p[base + Kind::Tyre as usize][0] += road[i];
             p[base + Kind::Tyre as usize][1] += road_rate[i];
         }
-        Some(Flow { terms, c, p })
+        self.terms = terms;
+        true
     }
 
     /// The state at `σ`.
@@ -1953,7 +1969,14 @@ impl Flow {
             }
         }
         let points = &mut points[..count];
-        points.sort_unstable_by(f64::total_cmp);
+        // At most seven, the first four already in order: an insertion sort.
+        for i in 1..points.len() {
+            let mut j = i;
+            while j > 0 && points[j - 1].total_cmp(&points[j]).is_gt() {
+                points.swap(j - 1, j);
+                j -= 1;
+            }
+        }
         let mut from = 0.0;
         for &sigma in points.iter() {
             if from >= before {
@@ -2045,9 +2068,11 @@ impl Nonlinear {
             };
             let span = h - at;
             let here = if at == 0.0 { u0 } else { road(t0 + at) };
-            let Some(flow) = Flow::new(self, &region, &run.x, here, road_rate, span) else {
+            let flow = &mut *seen.flow;
+            if !flow.fill(self, &region, &run.x, here, road_rate, span) {
                 break;
-            };
+            }
+            let flow = &*flow;
             let mut first: Option<(usize, f64)> = None;
             for &e in region.bounded() {
                 let bounds = region.groups[e];
