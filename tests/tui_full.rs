@@ -168,8 +168,13 @@ fn the_study_views_say_they_run_the_half_car_while_the_full_vehicle_is_on() {
         // The sweep runs the full vehicle itself.
         h.press('2');
         let text = h.text();
-        assert!(!text.contains("half-car"), "{text}");
+        assert!(
+            !text.contains("half-car here") && !text.contains("half-car in this view"),
+            "{text}"
+        );
         assert!(text.contains("· full"), "the sweep's title says so: {text}");
+        // The peaks pane beside it is the selected vehicle's half-car run, and says so.
+        assert!(text.contains("· half-car"), "{text}");
         for tab in ['3', '4', '5'] {
             h.press(tab);
             let text = h.text();

@@ -191,7 +191,14 @@ fn render_screen(frame: &mut Frame, app: &App, areas: &Areas) {
         if full {
             fullcar::render_peaks(frame, app, peaks_area);
         } else {
-            peaks::render(frame, &app.simulation, theme, app.units, peaks_area);
+            peaks::render(
+                frame,
+                &app.simulation,
+                theme,
+                app.units,
+                app.fullcar.full,
+                peaks_area,
+            );
         }
         match app.tab {
             Tab::Simulation if full => fullcar::render(frame, app, right),

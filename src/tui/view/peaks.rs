@@ -18,12 +18,14 @@ use crate::tui::theme::Theme;
 use crate::tui::view::vehicle_style;
 use crate::tui::view::{pane, short_names};
 
-/// Draws the peaks of the responses on screen.
+/// Draws the peaks of the responses on screen; `half_car` marks them as the half-car's in the
+/// title (the full vehicle is on, over a view whose pane shows the half-car's run).
 pub fn render(
     frame: &mut Frame,
     simulation: &Simulation,
     theme: &Theme,
     units: crate::config::Units,
+    half_car: bool,
     area: Rect,
 ) {
     let Some((scenario, response)) = simulation.selected() else {
@@ -41,9 +43,11 @@ pub fn render(
     let warnings = simulation.selected_assessment().map_or_else(Vec::new, |a| {
         safety_lines(a, usize::from(area.width.saturating_sub(2)))
     });
+    // The half-car's mark before the name, where a narrow pane does not cut it.
     let title = format!(
-        "{} {} at {}",
+        "{} {}{} at {}",
         badge(warnings.len()),
+        if half_car { "half-car " } else { "" },
         crate::format::printable(&scenario.vehicle.name),
         units.speed(scenario.speed_kmh())
     );
