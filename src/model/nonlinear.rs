@@ -83,6 +83,7 @@ use crate::model::vehicle::{Axle, GRAVITY_MPS2, StaticLoads, Vehicle};
 
 pub(crate) mod corner;
 pub(crate) mod dopri;
+pub(crate) mod illinois;
 
 /// Mechanical states `[z_s, θ, z_uf, z_ur, ż_s, θ̇, ż_uf, ż_ur]`.
 const N: usize = 8;
@@ -1135,7 +1136,7 @@ impl Nonlinear {
             // −tol/2, found by the Illinois variant of regula falsi (superlinear, and never
             // leaving the bracket), down to a margin within [−tol, −tol/2) or a bracket of
             // 2⁻⁴⁵ of the step.
-            let mut lo = beyond - 0.25;
+            let lo = beyond - 0.25;
             if best.is_some_and(|(_, s)| s <= lo) {
                 continue;
             }
@@ -1147,41 +1148,16 @@ impl Nonlinear {
                 };
                 margin(&args, e) + 0.5 * CROSSING_TOLERANCE
             };
-            let mut hi = beyond;
-            let (mut g_lo, mut g_hi) = (g(lo), g(hi));
-            let mut g_hi_true = g_hi;
-            if g_lo < 0.0 {
+            let (g_lo, g_hi) = (g(lo), g(beyond));
+            let hi = if g_lo < 0.0 {
                 // Already past within the tolerance at the probe: the crossing is there.
-                hi = lo;
+                lo
             } else {
-                let mut side = 0;
-                for _ in 0..LOCATE_ITERATIONS {
-                    if g_hi_true >= -0.5 * CROSSING_TOLERANCE || hi - lo <= LOCATE_BRACKET {
-                        break;
-                    }
-                    let mut sigma = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-                    if !(sigma > lo && sigma < hi) {
-                        sigma = 0.5 * (lo + hi);
-                    }
-                    let gs = g(sigma);
-                    if gs < 0.0 {
-                        hi = sigma;
-                        g_hi = gs;
-                        g_hi_true = gs;
-                        if side == -1 {
-                            g_lo *= 0.5;
-                        }
-                        side = -1;
-                    } else {
-                        lo = sigma;
-                        g_lo = gs;
-                        if side == 1 {
-                            g_hi *= 0.5;
-                        }
-                        side = 1;
-                    }
-                }
-            }
+                illinois::narrow(g, lo, beyond, g_lo, g_hi, LOCATE_ITERATIONS, |b| {
+                    b.g_hi_true >= -0.5 * CROSSING_TOLERANCE || b.hi - b.lo <= LOCATE_BRACKET
+                })
+                .hi
+            };
             if best.is_none_or(|(_, s)| hi < s) {
                 best = Some((e, hi));
             }
@@ -1993,39 +1969,16 @@ impl Flow {
             };
             // g > 0 short of the crossing, < 0 past it by more than half the tolerance.
             let g = |s: f64| 0.5 * tol - side * (self.arg(e, s) - bound);
-            let (mut a, mut b) = (from, sigma);
-            let (mut g_a, mut g_b) = (g(a), g(b));
+            let (a, b) = (from, sigma);
+            let (g_a, g_b) = (g(a), g(b));
             if g_a < 0.0 {
                 // Already past by more than half the tolerance (not by the whole): there.
                 return Some(a);
             }
-            let mut side_kept = 0;
-            for _ in 0..LOCATE_ITERATIONS {
-                if g_b >= -0.5 * tol || b - a <= LOCATE_BRACKET * span {
-                    break;
-                }
-                let mut s = (a * g_b - b * g_a) / (g_b - g_a);
-                if !(s > a && s < b) {
-                    s = 0.5 * (a + b);
-                }
-                let gs = g(s);
-                if gs < 0.0 {
-                    b = s;
-                    g_b = gs;
-                    if side_kept == -1 {
-                        g_a *= 0.5;
-                    }
-                    side_kept = -1;
-                } else {
-                    a = s;
-                    g_a = gs;
-                    if side_kept == 1 {
-                        g_b *= 0.5;
-                    }
-                    side_kept = 1;
-                }
-            }
-            return Some(b);
+            let bracket = illinois::narrow(g, a, b, g_a, g_b, LOCATE_ITERATIONS, |k| {
+                k.g_hi >= -0.5 * tol || k.hi - k.lo <= LOCATE_BRACKET * span
+            });
+            return Some(bracket.hi);
         }
         None
     }

@@ -61,6 +61,7 @@ use crate::model::nonlinear::corner::{
     self, BUMP, CROSSING_TOLERANCE, CornerElements, DAMPER, GAUSS_HERMITE, REBOUND, SPRING, TYRE,
     hermite_within,
 };
+use crate::model::nonlinear::illinois;
 use crate::model::suspension::{AxleSuspension, Damper, Stop, Suspension, TableCurve};
 use crate::model::vehicle::{Axle, AxleSide, GRAVITY_MPS2, Vehicle};
 
@@ -1015,45 +1016,20 @@ impl FullNonlinear {
             else {
                 continue;
             };
-            let mut lo = beyond - 0.25;
+            let lo = beyond - 0.25;
             if best.is_some_and(|(_, s)| s <= lo) {
                 continue;
             }
             let g = |sigma: f64| margin(&at(sigma), e) + 0.5 * CROSSING_TOLERANCE;
-            let mut hi = beyond;
-            let (mut g_lo, mut g_hi) = (g(lo), g(hi));
-            let mut g_hi_true = g_hi;
-            if g_lo < 0.0 {
-                hi = lo;
+            let (g_lo, g_hi) = (g(lo), g(beyond));
+            let hi = if g_lo < 0.0 {
+                lo
             } else {
-                let mut side = 0;
-                for _ in 0..LOCATE_ITERATIONS {
-                    if g_hi_true >= -0.5 * CROSSING_TOLERANCE || hi - lo <= LOCATE_BRACKET {
-                        break;
-                    }
-                    let mut sigma = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
-                    if !(sigma > lo && sigma < hi) {
-                        sigma = 0.5 * (lo + hi);
-                    }
-                    let gs = g(sigma);
-                    if gs < 0.0 {
-                        hi = sigma;
-                        g_hi = gs;
-                        g_hi_true = gs;
-                        if side == -1 {
-                            g_lo *= 0.5;
-                        }
-                        side = -1;
-                    } else {
-                        lo = sigma;
-                        g_lo = gs;
-                        if side == 1 {
-                            g_hi *= 0.5;
-                        }
-                        side = 1;
-                    }
-                }
-            }
+                illinois::narrow(g, lo, beyond, g_lo, g_hi, LOCATE_ITERATIONS, |b| {
+                    b.g_hi_true >= -0.5 * CROSSING_TOLERANCE || b.hi - b.lo <= LOCATE_BRACKET
+                })
+                .hi
+            };
             if best.is_none_or(|(_, s)| hi < s) {
                 best = Some((e, hi));
             }
