@@ -4,8 +4,13 @@
 use bumpsim::{Assessment, Bump, ProfileMode, Response, Scenario, Simulator, presets};
 use proptest::prelude::*;
 
-/// Relative agreement of everything but the comfort measures.
+/// Relative agreement of everything but the comfort measures and the samples.
 const EXACT: f64 = 1e-12;
+/// The samples' agreement, relative to their series' peak: the tail's 1 ms steps and the fine
+/// run's sub-steps round differently, most where the peak is small beside the road (the
+/// worst of 2 800 scenarios of the four vehicles, 0.3–2 m × 2–14 cm at 15–120 km/h, was
+/// 1.19e-12: E over 0.3 m × 2.5 cm at 120 km/h; the property test once found 1.13e-12).
+const SAMPLE: f64 = 2e-12;
 /// The comfort measures weight the tail at the output rate; over the scenarios of
 /// `comfort_moves_little` they move by at most this share (docs/performance.md).
 const COMFORT: f64 = 0.01;
@@ -83,7 +88,12 @@ fn compare(scenario: &Scenario) -> f64 {
             "time of sample {k}"
         );
         for ((a, b), scale) in su.iter().zip(&st).zip(scales) {
-            close(b[k], a[fine], scale, "sample");
+            assert!(
+                (b[k] - a[fine]).abs() <= SAMPLE * scale.max(1e-300),
+                "sample: {} against {}",
+                b[k],
+                a[fine]
+            );
         }
     }
     assert!(*t.t_s.last().unwrap() >= *u.t_s.last().unwrap());
