@@ -1240,6 +1240,41 @@ fn one_sided_stop_strikes_agree_with_an_independent_fine_step_rk4() {
     }
 }
 
+/// The full vehicle's region steps are kept per thread by content: a run that finds them in
+/// the cache is the run that computes them, bit for bit, and a second vehicle with other
+/// rates is not handed the first one's steps.
+#[test]
+fn the_cached_region_steps_change_no_bit_of_a_run() {
+    use bumpsim::model::fullcar::nonlinear::clear_region_cache;
+    let module = Bump::Circular {
+        length_m: 0.9,
+        height_m: 0.1,
+    };
+    let mut full = FullScenario::new(with_stops(scenario("D", module.clone(), 30.0)));
+    full.lateral = Lateral::OneSided { side: Side::Left };
+    let mut other = FullScenario::new(with_stops(scenario("C", module, 30.0)));
+    other.lateral = Lateral::OneSided { side: Side::Left };
+    clear_region_cache();
+    let cold = simulate_full(&full).unwrap();
+    let cold_other = simulate_full(&other).unwrap();
+    let warm = simulate_full(&full).unwrap();
+    let warm_other = simulate_full(&other).unwrap();
+    clear_region_cache();
+    let other_alone = simulate_full(&other).unwrap();
+    for (a, b) in [
+        (&cold, &warm),
+        (&cold_other, &warm_other),
+        (&other_alone, &warm_other),
+    ] {
+        assert_eq!(a, b);
+    }
+    assert_ne!(cold.compression_m, cold_other.compression_m);
+    assert!(
+        cold.forces.as_ref().unwrap().steps > 1000,
+        "the run steps sample by sample"
+    );
+}
+
 /// Each wheel reports its stops' force, contact time and energy, and the verdict counts a
 /// strike by force, wheel by wheel: the one-sided module strikes the left stops only, and a
 /// stop touched below its strike force is no strike although the travel is passed.

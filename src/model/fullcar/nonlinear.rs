@@ -42,6 +42,7 @@
 //! element linear and no stop reached each interval is the exact step, so the run equals the
 //! linear full vehicle to rounding (a test asks 1e-9 of each peak).
 
+use std::cell::RefCell;
 use std::collections::HashMap;
 use std::rc::Rc;
 
@@ -225,20 +226,89 @@ struct Run {
     touching: [[Option<f64>; 2]; 4],
     /// Finished contacts: wheel, stop (0 bump, 1 rebound), when.
     touched: Vec<(usize, usize, Span)>,
+    /// The elements' arguments and rates at `x` where the last exact step ended there (the
+    /// next one starts from them); `None` once anything else has moved the run.
+    ends: Option<([f64; ELEMENTS], [f64; ELEMENTS])>,
 }
 
 /// One region's exact step and what checking it needs.
 struct Region {
-    step: RegionStep,
+    step: Rc<RegionStep>,
     a: StateMatrix,
     b: RegionInput,
     lines: [(f64, f64); ELEMENTS],
     segments: [(f64, f64); ELEMENTS],
     groups: [(f64, f64); ELEMENTS],
+    /// The elements whose segment has a finite bound, the first `bounded_count`: only they
+    /// can leave their segment (a constant spring or a bilateral linear tyre cannot).
+    bounded: [usize; ELEMENTS],
+    bounded_count: usize,
+    /// The free motion's constant: the intercepts' part of the step on the flat road,
+    /// `Γ₀·e₅` and `Γ₁·e₅`, added in that order (as the general step adds them).
+    flat: [[f64; N]; 2],
 }
 
-/// The regions a run has met, by their segments (the step is the run's sample step).
-type Regions = HashMap<[usize; ELEMENTS], Option<Rc<Region>>>;
+impl Region {
+    fn bounded(&self) -> &[usize] {
+        &self.bounded[..self.bounded_count]
+    }
+}
+
+/// The regions a run has met, by their segments (the step is the run's sample step), and the
+/// one it is in: most samples stay in the region of the sample before, found without hashing.
+#[derive(Default)]
+struct Regions {
+    seen: HashMap<[usize; ELEMENTS], Option<Rc<Region>>>,
+    current: Option<([usize; ELEMENTS], Option<Rc<Region>>)>,
+}
+
+/// Entries in this thread's cache of region steps before it is emptied.
+const REGION_CACHE_CAPACITY: usize = 512;
+
+/// The cache key: the region's system matrix, its input matrix and the step, bit for bit.
+type RegionKey = [u64; N * N + N * REGION_INPUTS + 1];
+
+thread_local! {
+    /// Region steps by content, as the half-car keeps them: a sweep, a study or the interface
+    /// re-running one vehicle at one time step meets the same regions every run, and each
+    /// costs a matrix exponential of order [`REGION_AUGMENTED`].
+    static REGION_STEPS: RefCell<HashMap<RegionKey, Option<Rc<RegionStep>>>> =
+        RefCell::new(HashMap::new());
+}
+
+/// Forgets this thread's cached region steps of the full vehicle (a benchmark of a first run
+/// calls it before each run).
+pub fn clear_region_cache() {
+    REGION_STEPS.with(|cache| cache.borrow_mut().clear());
+}
+
+/// The region step of `ẋ = A·x + B·v` over `h`, from this thread's cache or computed (and
+/// kept); `None` where its exponential is not finite.
+fn cached_step(a: &StateMatrix, b: &RegionInput, h: f64) -> Option<Rc<RegionStep>> {
+    let mut key: RegionKey = [0; N * N + N * REGION_INPUTS + 1];
+    for (k, v) in key.iter_mut().zip(
+        a.iter()
+            .chain(b.iter())
+            .map(|v| v.to_bits())
+            .chain([h.to_bits()]),
+    ) {
+        *k = v;
+    }
+    REGION_STEPS.with(|cache| {
+        let mut cache = cache.borrow_mut();
+        if let Some(step) = cache.get(&key) {
+            return step.clone();
+        }
+        if cache.len() >= REGION_CACHE_CAPACITY {
+            cache.clear();
+        }
+        let step = RegionStep::checked::<REGION_AUGMENTED>(a, b, h)
+            .ok()
+            .map(Rc::new);
+        cache.insert(key, step.clone());
+        step
+    })
+}
 
 impl FullNonlinear {
     /// The model of a (valid) vehicle, its `[suspension]` section (or the defaults) on every
@@ -448,11 +518,12 @@ impl FullNonlinear {
             switches: 0,
             touching: [[None; 2]; 4],
             touched: Vec::new(),
+            ends: None,
         };
         for &t in &t_s[..start] {
             self.push_sample(&run, outputs, record, t);
         }
-        let mut regions = Regions::new();
+        let mut regions = Regions::default();
         for k in start..n {
             self.push_sample(&run, outputs, record, t_s[k]);
             if k + 1 == n {
@@ -463,7 +534,7 @@ impl FullNonlinear {
             } else {
                 (roads.map(|r| r[k]), roads.map(|r| r[k + 1]))
             };
-            if self.exact_interval(&mut run, &mut regions, dt, t_s[k], t_s[k + 1], u0, u1)? {
+            if self.exact_interval(&mut run, &mut regions, dt, t_s[k], t_s[k + 1], u0, u1) {
                 continue;
             }
             self.interval(&mut run, t_s[k], t_s[k + 1], u0, u1, events, record)?;
@@ -600,35 +671,53 @@ impl FullNonlinear {
         locked: &[usize; ELEMENTS],
         h: f64,
     ) -> Option<Rc<Region>> {
-        if let Some(found) = regions.get(locked) {
+        if let Some((current, region)) = &regions.current
+            && current == locked
+        {
+            return region.clone();
+        }
+        if let Some(found) = regions.seen.get(locked) {
+            regions.current = Some((*locked, found.clone()));
             return found.clone();
         }
         let made = if self.linear_region(locked) {
             let (a, b) = self.region_system(locked);
-            RegionStep::checked::<REGION_AUGMENTED>(&a, &b, h)
-                .ok()
-                .map(|step| {
-                    Rc::new(Region {
-                        step,
-                        a,
-                        b,
-                        lines: std::array::from_fn(|e| {
-                            self.wheels[e / PER]
-                                .line(e % PER, locked[e])
-                                .unwrap_or((0.0, 0.0))
-                        }),
-                        segments: std::array::from_fn(|e| {
-                            self.wheels[e / PER].bounds(e % PER, locked[e])
-                        }),
-                        groups: std::array::from_fn(|e| {
-                            self.wheels[e / PER].group(e % PER, locked[e]).1
-                        }),
-                    })
+            cached_step(&a, &b, h).map(|step| {
+                let segments: [(f64, f64); ELEMENTS] =
+                    std::array::from_fn(|e| self.wheels[e / PER].bounds(e % PER, locked[e]));
+                let mut bounded = [0; ELEMENTS];
+                let mut bounded_count = 0;
+                for (e, &(lo, hi)) in segments.iter().enumerate() {
+                    if lo.is_finite() || hi.is_finite() {
+                        bounded[bounded_count] = e;
+                        bounded_count += 1;
+                    }
+                }
+                let flat = [&step.gamma0, &step.gamma1]
+                    .map(|gamma| std::array::from_fn(|r| gamma[(r, REGION_INPUTS - 1)]));
+                Rc::new(Region {
+                    step,
+                    a,
+                    b,
+                    lines: std::array::from_fn(|e| {
+                        self.wheels[e / PER]
+                            .line(e % PER, locked[e])
+                            .unwrap_or((0.0, 0.0))
+                    }),
+                    segments,
+                    groups: std::array::from_fn(|e| {
+                        self.wheels[e / PER].group(e % PER, locked[e]).1
+                    }),
+                    bounded,
+                    bounded_count,
+                    flat,
                 })
+            })
         } else {
             None
         };
-        regions.insert(*locked, made.clone());
+        regions.seen.insert(*locked, made.clone());
+        regions.current = Some((*locked, made.clone()));
         made
     }
 
@@ -653,6 +742,8 @@ impl FullNonlinear {
     /// Steps over one sample interval exactly when the run is in a linear region and stays in
     /// it (every element's argument at the end and on its cubic Hermite interpolant within its
     /// region's formula, up to the crossing tolerance); false, the run untouched, otherwise.
+    /// Compiled for AVX2 where the CPU has it (the same rounding either way: no fused
+    /// multiply–add is formed, every sum runs in the same order).
     #[allow(clippy::too_many_arguments)]
     fn exact_interval(
         &self,
@@ -663,34 +754,82 @@ impl FullNonlinear {
         t1: f64,
         u0: Road,
         u1: Road,
-    ) -> Result<bool> {
+    ) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            #[allow(clippy::too_many_arguments)]
+            fn avx2(
+                model: &FullNonlinear,
+                run: &mut Run,
+                regions: &mut Regions,
+                dt: f64,
+                t0: f64,
+                t1: f64,
+                u0: Road,
+                u1: Road,
+            ) -> bool {
+                model.exact_interval_inline(run, regions, dt, t0, t1, u0, u1)
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU supports AVX2, as checked on the line above.
+                return unsafe { avx2(self, run, regions, dt, t0, t1, u0, u1) };
+            }
+        }
+        self.exact_interval_inline(run, regions, dt, t0, t1, u0, u1)
+    }
+
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn exact_interval_inline(
+        &self,
+        run: &mut Run,
+        regions: &mut Regions,
+        dt: f64,
+        t0: f64,
+        t1: f64,
+        u0: Road,
+        u1: Road,
+    ) -> bool {
         let mut h = t1 - t0;
         if (h - dt).abs() <= 1e-9 * dt {
             h = dt;
         } else {
-            return Ok(false);
+            return false;
         }
         let Some(region) = self.region(regions, &run.locked, h) else {
-            return Ok(false);
+            return false;
         };
+        // On the flat road only the intercepts drive the step: `Γ₀·e₅` and `Γ₁·e₅` are added
+        // as the general step adds them (its other inputs are zeros), so the sums are the same.
+        let flat = u0 == [0.0; 4] && u1 == [0.0; 4];
         let v0 = [u0[0], u0[1], u0[2], u0[3], 1.0];
         let v1 = [u1[0], u1[1], u1[2], u1[3], 1.0];
         let mut x1 = run.x;
         {
             let mut next = [0.0; N];
             accumulate(&mut next, region.step.phi.as_slice(), &run.x[..N]);
-            accumulate(&mut next, region.step.gamma0.as_slice(), &v0);
-            accumulate(&mut next, region.step.gamma1.as_slice(), &v1);
+            if flat {
+                for (n, (g0, g1)) in next
+                    .iter_mut()
+                    .zip(region.flat[0].iter().zip(&region.flat[1]))
+                {
+                    *n = *n + g0 + g1;
+                }
+            } else {
+                accumulate(&mut next, region.step.gamma0.as_slice(), &v0);
+                accumulate(&mut next, region.step.gamma1.as_slice(), &v1);
+            }
             x1[..N].copy_from_slice(&next);
         }
         let args1 = self.arguments(&x1, u1);
         let mut locked = run.locked;
         let mut changes = 0;
-        for e in 0..ELEMENTS {
+        for &e in region.bounded() {
             let arg = args1[e];
             let (lo, hi) = region.groups[e];
             if arg < lo - CROSSING_TOLERANCE || arg > hi + CROSSING_TOLERANCE {
-                return Ok(false);
+                return false;
             }
             let (lo, hi) = region.segments[e];
             if arg < lo || arg >= hi {
@@ -702,13 +841,21 @@ impl FullNonlinear {
                 }
             }
         }
+        // The accelerations: rows DOF.. of `A·x₁ + B·v₁` (the rows above are the velocities).
         let mut d1 = [0.0; DIM];
         d1[..DOF].copy_from_slice(&x1[DOF..N]);
         {
-            let mut acc = [0.0; N];
-            accumulate(&mut acc, region.a.as_slice(), &x1[..N]);
-            accumulate(&mut acc, region.b.as_slice(), &v1);
-            d1[DOF..N].copy_from_slice(&acc[DOF..N]);
+            let mut acc = [0.0; DOF];
+            let lower = |acc: &mut [f64; DOF], matrix: &[f64], x: &[f64]| {
+                for (column, &xc) in matrix.chunks_exact(N).zip(x) {
+                    for (a, &m) in acc.iter_mut().zip(&column[DOF..]) {
+                        *a += m * xc;
+                    }
+                }
+            };
+            lower(&mut acc, region.a.as_slice(), &x1[..N]);
+            lower(&mut acc, region.b.as_slice(), &v1);
+            d1[DOF..N].copy_from_slice(&acc);
         }
         let bars = self.bar_push(&args1);
         let mut forces = [WheelState::default(); 4];
@@ -732,11 +879,23 @@ impl FullNonlinear {
             };
             d1[N + i * Q_WHEEL + 4] = damper * v;
         }
-        let args0 = self.arguments(&run.x, u0);
         let road_rate: Road = std::array::from_fn(|i| (u1[i] - u0[i]) / h);
-        let rates0 = self.rates(&run.x, &run.k1, road_rate);
+        // The arguments and rates at the start: the last exact step's end where the run has
+        // not moved since (the tyres' rates then read this interval's road).
+        let (args0, rates0) = match run.ends {
+            Some((args, mut rates)) => {
+                for i in 0..4 {
+                    rates[i * PER + TYRE] = road_rate[i] - run.x[DOF + 3 + i];
+                }
+                (args, rates)
+            }
+            None => (
+                self.arguments(&run.x, u0),
+                self.rates(&run.x, &run.k1, road_rate),
+            ),
+        };
         let rates1 = self.rates(&x1, &d1, road_rate);
-        for e in 0..ELEMENTS {
+        for &e in region.bounded() {
             let bounds = region.groups[e];
             if (bounds.0.is_finite() || bounds.1.is_finite())
                 && !hermite_within(
@@ -748,7 +907,7 @@ impl FullNonlinear {
                     CROSSING_TOLERANCE,
                 )
             {
-                return Ok(false);
+                return false;
             }
         }
         for i in 0..4 {
@@ -770,7 +929,8 @@ impl FullNonlinear {
         run.t = t1;
         run.steps += 1;
         run.switches += changes;
-        Ok(true)
+        run.ends = Some((args1, rates1));
+        true
     }
 
     /// Advances over one sample interval with the Dormand–Prince pair, the road linear from
@@ -1040,6 +1200,7 @@ impl FullNonlinear {
 
 fn accept(run: &mut Run, trial: &Trial, h: f64) {
     run.x = trial.x;
+    run.ends = None;
     run.k1 = trial.k[6];
     run.forces = trial.forces;
     run.t += h;
