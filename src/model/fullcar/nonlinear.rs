@@ -243,6 +243,9 @@ struct Region {
     /// can leave their segment (a constant spring or a bilateral linear tyre cannot).
     bounded: [usize; ELEMENTS],
     bounded_count: usize,
+    /// Per element its group's bounds widened by the crossing tolerance, `±∞` where the
+    /// group has none (the exact step's quick test).
+    widened: [(f64, f64); ELEMENTS],
     /// The free motion's constant: the intercepts' part of the step on the flat road,
     /// `Γ₀·e₅` and `Γ₁·e₅`, added in that order (as the general step adds them).
     flat: [[f64; N]; 2],
@@ -693,6 +696,15 @@ impl FullNonlinear {
                         bounded_count += 1;
                     }
                 }
+                let groups: [(f64, f64); ELEMENTS] =
+                    std::array::from_fn(|e| self.wheels[e / PER].group(e % PER, locked[e]).1);
+                let widened = groups.map(|(lo, hi)| {
+                    if lo.is_finite() || hi.is_finite() {
+                        (lo - CROSSING_TOLERANCE, hi + CROSSING_TOLERANCE)
+                    } else {
+                        (f64::NEG_INFINITY, f64::INFINITY)
+                    }
+                });
                 let flat = [&step.gamma0, &step.gamma1]
                     .map(|gamma| std::array::from_fn(|r| gamma[(r, REGION_INPUTS - 1)]));
                 Rc::new(Region {
@@ -705,11 +717,10 @@ impl FullNonlinear {
                             .unwrap_or((0.0, 0.0))
                     }),
                     segments,
-                    groups: std::array::from_fn(|e| {
-                        self.wheels[e / PER].group(e % PER, locked[e]).1
-                    }),
+                    groups,
                     bounded,
                     bounded_count,
+                    widened,
                     flat,
                 })
             })
@@ -823,24 +834,6 @@ impl FullNonlinear {
             x1[..N].copy_from_slice(&next);
         }
         let args1 = self.arguments(&x1, u1);
-        let mut locked = run.locked;
-        let mut changes = 0;
-        for &e in region.bounded() {
-            let arg = args1[e];
-            let (lo, hi) = region.groups[e];
-            if arg < lo - CROSSING_TOLERANCE || arg > hi + CROSSING_TOLERANCE {
-                return false;
-            }
-            let (lo, hi) = region.segments[e];
-            if arg < lo || arg >= hi {
-                let w = &self.wheels[e / PER];
-                let segment = w.segment(e % PER, arg);
-                if w.group(e % PER, segment).0 == w.group(e % PER, locked[e]).0 {
-                    locked[e] = segment;
-                    changes += 1;
-                }
-            }
-        }
         // The accelerations: rows DOF.. of `A·x₁ + B·v₁` (the rows above are the velocities).
         let mut d1 = [0.0; DIM];
         d1[..DOF].copy_from_slice(&x1[DOF..N]);
@@ -895,19 +888,55 @@ impl FullNonlinear {
             ),
         };
         let rates1 = self.rates(&x1, &d1, road_rate);
+        // Every element inside its group at the end and on the cubic Hermite interpolant:
+        // first the interpolant's quick test for all elements at once, without branches
+        // ([`hermite_within`]'s, on the widened bounds; an unbounded group passes, a NaN
+        // fails), and only where it fails the test element by element.
+        let mut quick = true;
+        for e in 0..ELEMENTS {
+            let (lo, hi) = region.widened[e];
+            let (a0, a1) = (args0[e], args1[e]);
+            let slack = 4.0 / 27.0 * ((h * rates0[e]).abs() + (h * rates1[e]).abs());
+            quick &=
+                (a0 - slack >= lo) & (a1 - slack >= lo) & (a0 + slack <= hi) & (a1 + slack <= hi);
+        }
+        if !quick {
+            for &e in region.bounded() {
+                let arg = args1[e];
+                let (lo, hi) = region.groups[e];
+                if arg < lo - CROSSING_TOLERANCE || arg > hi + CROSSING_TOLERANCE {
+                    return false;
+                }
+            }
+            for &e in region.bounded() {
+                let bounds = region.groups[e];
+                if (bounds.0.is_finite() || bounds.1.is_finite())
+                    && !hermite_within(
+                        args0[e],
+                        args1[e],
+                        h * rates0[e],
+                        h * rates1[e],
+                        bounds,
+                        CROSSING_TOLERANCE,
+                    )
+                {
+                    return false;
+                }
+            }
+        }
+        // A breakpoint between equal formulas passed: the element moves to that segment.
+        let mut locked = run.locked;
+        let mut changes = 0;
         for &e in region.bounded() {
-            let bounds = region.groups[e];
-            if (bounds.0.is_finite() || bounds.1.is_finite())
-                && !hermite_within(
-                    args0[e],
-                    args1[e],
-                    h * rates0[e],
-                    h * rates1[e],
-                    bounds,
-                    CROSSING_TOLERANCE,
-                )
-            {
-                return false;
+            let arg = args1[e];
+            let (lo, hi) = region.segments[e];
+            if arg < lo || arg >= hi {
+                let w = &self.wheels[e / PER];
+                let segment = w.segment(e % PER, arg);
+                if w.group(e % PER, segment).0 == w.group(e % PER, locked[e]).0 {
+                    locked[e] = segment;
+                    changes += 1;
+                }
             }
         }
         for i in 0..4 {
