@@ -140,6 +140,26 @@ fn other_bumps(c: &mut Criterion) {
     c.bench_function("simulate/plain_10x90_D_30kmh_cached", |b| {
         b.iter(|| simulator.simulate(black_box(&plain)).unwrap())
     });
+    // A shape without a closed-form envelope (the circular segment has one): the filter's
+    // search, beside the same case without enveloping.
+    let cosine = Scenario {
+        bump: Bump::Cosine {
+            length_m: 0.9,
+            height_m: 0.1,
+        },
+        ..enveloped.clone()
+    };
+    simulator.simulate(&cosine).unwrap();
+    c.bench_function("simulate/enveloped_cosine_10x90_D_30kmh_cached", |b| {
+        b.iter(|| simulator.simulate(black_box(&cosine)).unwrap())
+    });
+    let plain_cosine = Scenario {
+        enveloping: false,
+        ..cosine.clone()
+    };
+    c.bench_function("simulate/plain_cosine_10x90_D_30kmh_cached", |b| {
+        b.iter(|| simulator.simulate(black_box(&plain_cosine)).unwrap())
+    });
     // A short bump at speed: the step is halved three times (0.125 ms, 25 000 samples).
     let short = Scenario::new(
         presets::vehicle("C").unwrap(),

@@ -94,6 +94,32 @@ impl CircularSegment {
         (self.height_m - d * d / (r + root)).max(0.0)
     }
 
+    /// The rolling rigid circle of radius `r` over this segment, in closed form: the centre's
+    /// height above its height on the flat road, the centre above `x` (x = 0 at the segment's
+    /// start). The contact height `h(ξ) + √(r² − (ξ − x)²)` is concave on the arc (a sum of
+    /// two concave arcs), so its largest value there is where the arc's normal passes through
+    /// the centre, at `ξ* = L/2 + (x − L/2)·R/(R + r)`, with the centre on the circle of radius
+    /// `R + r` about the arc's centre, at least `r` above the road. `ξ*` is off the arc only
+    /// when the centre is off the segment, where the arc's best is at an edge (height 0) and
+    /// the flat road directly below holds the wheel at `r`. So the height is that arc's above
+    /// `r`, or 0. The arc's height is written as `H + r − d²/((R + r) + √((R + r)² − d²))`
+    /// (d = x − L/2), as [`CircularSegment::height_at`] avoids the difference of two nearly
+    /// equal numbers.
+    pub fn enveloped_height_at(&self, x: f64, r: f64) -> f64 {
+        if x.is_nan() {
+            return x;
+        }
+        let length = self.length_m;
+        let d = x - length / 2.0;
+        let big = self.radius_m + r;
+        let foot = length / 2.0 + d * (self.radius_m / big);
+        if !(0.0..=length).contains(&foot) {
+            return 0.0;
+        }
+        let root = (big * big - d * d).max(0.0).sqrt();
+        (self.height_m + r - d * d / (big + root)).max(r) - r
+    }
+
     /// Steepest slope, at the edges: `tan α = (L/2)/(R − H)` (infinite for a semicircle; the
     /// reports show it as [`VERTICAL_SLOPE`](crate::model::road::limits::VERTICAL_SLOPE), see
     /// [`Geometry::max_slope`](crate::model::road::bump::Geometry::max_slope)).
@@ -181,5 +207,9 @@ impl RoadProfile for CircularSegment {
 
     fn corners_m(&self) -> Vec<f64> {
         vec![0.0, self.length_m]
+    }
+
+    fn enveloped_height_m(&self, s: f64, radius_m: f64) -> Option<f64> {
+        Some(self.enveloped_height_at(s, radius_m))
     }
 }

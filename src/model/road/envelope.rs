@@ -103,7 +103,18 @@ impl EnvelopedProfile {
     /// each is searched by Brent's method. The neighbouring pieces of the envelope are searched
     /// too when their grid contact comes within the grid's resolution of the best, so that a
     /// contact jumping from one part of the profile to another is not misread.
+    ///
+    /// A shape with a closed form ([`RoadProfile::enveloped_height_m`], the circular segment)
+    /// gives its height directly.
     pub fn height_at(&self, x: f64) -> f64 {
+        match self.raw.enveloped_height_m(x, self.radius_m) {
+            Some(height) => height,
+            None => self.height_at_searched(x),
+        }
+    }
+
+    /// [`EnvelopedProfile::height_at`] by the envelope's search, whatever the shape.
+    fn height_at_searched(&self, x: f64) -> f64 {
         let r = self.radius_m;
         let raw = self.raw.as_ref();
         let centre = |xi: f64| {
@@ -523,6 +534,50 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The circular segment's closed form is the envelope's search, over segments from a
+    /// shallow hump to the semicircle, tyres from 5 cm to 1 m, and centres from a radius
+    /// before the segment to a radius after it (the edges and the arc's ends included).
+    #[test]
+    fn the_circular_segments_closed_form_is_the_searched_envelope() {
+        let mut compared = 0;
+        for (length, height) in [
+            (0.3, 0.1),
+            (0.9, 0.1),
+            (4.0, 0.06),
+            (3.7, 0.1),
+            (0.5, 0.25),
+            (1.2, 0.02),
+        ] {
+            let segment = CircularSegment::new(length, height).unwrap();
+            for r in [0.05, 0.3, 0.6, 1.0] {
+                let enveloped = EnvelopedProfile::new(Box::new(segment), r).unwrap();
+                let big = segment.radius_m + r;
+                // Where the arc's foot point reaches the edges.
+                let reach = length / 2.0 * big / segment.radius_m;
+                let mut xs: Vec<f64> = (0..=2000)
+                    .map(|i| -r + (length + 2.0 * r) * i as f64 / 2000.0)
+                    .collect();
+                xs.extend([0.0, length, length / 2.0 - reach, length / 2.0 + reach]);
+                for x in xs {
+                    let (closed, searched) =
+                        (enveloped.height_at(x), enveloped.height_at_searched(x));
+                    assert!(
+                        (closed - searched).abs() <= 1e-12,
+                        "{length} x {height} m, r = {r}, x = {x}: {closed} against {searched}"
+                    );
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 40_000);
+        assert!(
+            EnvelopedProfile::new(Box::new(CircularSegment::new(0.9, 0.1).unwrap()), 0.3)
+                .unwrap()
+                .height_at(f64::NAN)
+                .is_nan()
+        );
     }
 
     /// A profile that counts its evaluations.

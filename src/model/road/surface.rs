@@ -37,6 +37,13 @@ pub trait RoadProfile: Debug + Send + Sync {
     fn corners_m(&self) -> Vec<f64> {
         Vec::new()
     }
+    /// The rolling rigid circle's effective height ([`EnvelopedProfile`](crate::model::road::envelope::EnvelopedProfile))
+    /// with the centre of a tyre of radius `radius_m` above `s`, in closed form where the
+    /// shape has one; `None` (the default) leaves it to the enveloping filter's search.
+    fn enveloped_height_m(&self, s: f64, radius_m: f64) -> Option<f64> {
+        let _ = (s, radius_m);
+        None
+    }
 }
 
 /// A straight segment of a profile: where it starts along the profile and how long it is (m).
