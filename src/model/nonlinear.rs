@@ -478,17 +478,6 @@ pub struct NonlinearWork {
     pub integrator_steps: usize,
 }
 
-/// How a sample interval is to be stepped, as the exact step found it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Exact {
-    /// Stepped exactly within its region.
-    Stepped,
-    /// The region is linear, but an element leaves it within the interval.
-    Leaves,
-    /// The region is not linear (a stop pushes, a power law) or has no exponential.
-    NotLinear,
-}
-
 impl Nonlinear {
     /// The model of a vehicle (assumed valid, its section too) with a tyre model.
     pub fn new(vehicle: &Vehicle, contact: TyreContact) -> Nonlinear {
@@ -1046,7 +1035,7 @@ use crate::model::nonlinear::dopri::{
     A21, A31, A32, A41, A42, A43, A51, A52, A53, A54, A61, A62, A63, A64, A65, A71, A73, A74, A75,
     A76, C2, C3, C4, C5, D1, D3, D4, D5, D6, D7, E1, E3, E4, E5, E6, E7, combine,
 };
-use crate::model::nonlinear::flow::{GAUSS3, MAX_FLOW_CROSSINGS};
+use crate::model::nonlinear::flow::{Exact, GAUSS3, MAX_FLOW_CROSSINGS};
 
 impl Nonlinear {
     fn trial(&self, run: &Run, h: f64, road: &impl Fn(f64) -> Road) -> Trial {

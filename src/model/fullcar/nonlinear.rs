@@ -27,12 +27,16 @@
 //! in its region and no stop pushes, a sample interval is stepped exactly with that region's
 //! first-order-hold exponential (the linear full vehicle's step with the region's rates and an
 //! input carrying the lines' intercepts), kept when every element's argument stays in its
-//! region at the end and on its cubic Hermite interpolant; otherwise the interval goes to an
-//! embedded Dormand–Prince 5(4) pair under error control (relative tolerance
-//! [`RELATIVE_TOLERANCE`]) with *region locking*: within a step each element keeps the formula
-//! of the region it started in, a region left during the step is located on the continuous
-//! extension (regula falsi, Illinois), the step is retaken to just past it and the element
-//! switches. So the error estimate is honest across every table breakpoint, damper reversal and
+//! region at the end and on its cubic Hermite interpolant. Where an element leaves its linear
+//! region within the interval (a damper reversing or passing its knee, a table's breakpoint, a
+//! stop's first touch, a lift-off), the crossing is located on the region's exact flow (its
+//! Taylor series, `nonlinear/flow.rs`, shared with the half-car), the run moves there exactly
+//! and goes on in the new region. Only where a stop pushes (or a region has no finite
+//! exponential) does the interval go to an embedded Dormand–Prince 5(4) pair under error
+//! control (relative tolerance [`RELATIVE_TOLERANCE`]) with *region locking*: within a step
+//! each element keeps the formula of the region it started in, a region left during the step
+//! is located on the continuous extension (regula falsi, Illinois), the step is retaken to
+//! just past it and the element switches. So the error estimate is honest across every table breakpoint, damper reversal and
 //! knee, stop touch and release, and lift-off; no step crosses a sample time and the road is
 //! read linearly between samples, as in the linear model. Energies are extra quadrature states.
 //!
@@ -62,6 +66,7 @@ use crate::model::nonlinear::corner::{
     self, BUMP, CROSSING_TOLERANCE, CornerElements, DAMPER, GAUSS_HERMITE, REBOUND, SPRING, TYRE,
     hermite_within,
 };
+use crate::model::nonlinear::flow::{Exact, Flow, GAUSS3, MAX_FLOW_CROSSINGS};
 use crate::model::nonlinear::illinois;
 use crate::model::suspension::{AxleSuspension, Damper, Stop, Suspension, TableCurve};
 use crate::model::vehicle::{Axle, AxleSide, GRAVITY_MPS2, Vehicle};
@@ -263,6 +268,8 @@ impl Region {
 struct Regions {
     seen: HashMap<[usize; ELEMENTS], Option<Rc<Region>>>,
     current: Option<([usize; ELEMENTS], Option<Rc<Region>>)>,
+    /// The exact flow's series, filled where an element leaves its region in an interval.
+    flow: Box<Flow<N, ELEMENTS>>,
 }
 
 /// Entries in this thread's cache of region steps before it is emptied.
@@ -537,10 +544,20 @@ impl FullNonlinear {
             } else {
                 (roads.map(|r| r[k]), roads.map(|r| r[k + 1]))
             };
-            if self.exact_interval(&mut run, &mut regions, dt, t_s[k], t_s[k + 1], u0, u1) {
-                continue;
+            let (t0, t1) = (t_s[k], t_s[k + 1]);
+            match self.exact_interval(&mut run, &mut regions, dt, t0, t1, u0, u1) {
+                Exact::Stepped => {}
+                Exact::Leaves => self.flow_interval(
+                    &mut run,
+                    &mut regions,
+                    dt,
+                    (t0, t1),
+                    (u0, u1),
+                    events,
+                    record,
+                )?,
+                Exact::NotLinear => self.interval(&mut run, t0, t1, u0, u1, events, record)?,
             }
-            self.interval(&mut run, t_s[k], t_s[k + 1], u0, u1, events, record)?;
         }
         let end = t_s.last().copied().unwrap_or(0.0);
         for &(wheel, which, span) in &run.touched {
@@ -752,7 +769,8 @@ impl FullNonlinear {
 
     /// Steps over one sample interval exactly when the run is in a linear region and stays in
     /// it (every element's argument at the end and on its cubic Hermite interpolant within its
-    /// region's formula, up to the crossing tolerance); false, the run untouched, otherwise.
+    /// region's formula, up to the crossing tolerance); otherwise the run is untouched and the
+    /// outcome says whether the region is linear (an element leaves it: [`Exact::Leaves`]).
     /// Compiled for AVX2 where the CPU has it (the same rounding either way: no fused
     /// multiply–add is formed, every sum runs in the same order).
     #[allow(clippy::too_many_arguments)]
@@ -765,7 +783,7 @@ impl FullNonlinear {
         t1: f64,
         u0: Road,
         u1: Road,
-    ) -> bool {
+    ) -> Exact {
         #[cfg(target_arch = "x86_64")]
         {
             #[target_feature(enable = "avx2")]
@@ -779,7 +797,7 @@ impl FullNonlinear {
                 t1: f64,
                 u0: Road,
                 u1: Road,
-            ) -> bool {
+            ) -> Exact {
                 model.exact_interval_inline(run, regions, dt, t0, t1, u0, u1)
             }
             if std::arch::is_x86_feature_detected!("avx2") {
@@ -801,15 +819,15 @@ impl FullNonlinear {
         t1: f64,
         u0: Road,
         u1: Road,
-    ) -> bool {
+    ) -> Exact {
         let mut h = t1 - t0;
         if (h - dt).abs() <= 1e-9 * dt {
             h = dt;
         } else {
-            return false;
+            return Exact::NotLinear;
         }
         let Some(region) = self.region(regions, &run.locked, h) else {
-            return false;
+            return Exact::NotLinear;
         };
         // On the flat road only the intercepts drive the step: `Γ₀·e₅` and `Γ₁·e₅` are added
         // as the general step adds them (its other inputs are zeros), so the sums are the same.
@@ -905,7 +923,7 @@ impl FullNonlinear {
                 let arg = args1[e];
                 let (lo, hi) = region.groups[e];
                 if arg < lo - CROSSING_TOLERANCE || arg > hi + CROSSING_TOLERANCE {
-                    return false;
+                    return Exact::Leaves;
                 }
             }
             for &e in region.bounded() {
@@ -920,7 +938,7 @@ impl FullNonlinear {
                         CROSSING_TOLERANCE,
                     )
                 {
-                    return false;
+                    return Exact::Leaves;
                 }
             }
         }
@@ -959,11 +977,128 @@ impl FullNonlinear {
         run.steps += 1;
         run.switches += changes;
         run.ends = Some((args1, rates1));
-        true
+        Exact::Stepped
     }
 
-    /// Advances over one sample interval with the Dormand–Prince pair, the road linear from
-    /// `u0` to `u1`.
+    /// Steps a sample interval in which an element leaves its linear region on the region's
+    /// exact flow, as the half-car does ([`Flow`]): the earliest crossing of any element is
+    /// located on the flow, the run moves there exactly, the element switches region and the
+    /// interval goes on on the new region's flow; where the new region is not linear (a stop
+    /// touched) the rest goes to the Dormand–Prince pair from the touch on. The dampers'
+    /// energy on each piece is the 3-point Gauss–Legendre quadrature of `F·ċ` on the flow.
+    #[allow(clippy::too_many_arguments)]
+    fn flow_interval(
+        &self,
+        run: &mut Run,
+        regions: &mut Regions,
+        dt: f64,
+        (t0, t1): (f64, f64),
+        (u0, u1): (Road, Road),
+        events: &mut Vec<CornerEvent>,
+        record: &mut FullSuspensionForces,
+    ) -> Result<()> {
+        let mut h = t1 - t0;
+        if (h - dt).abs() <= 1e-9 * dt {
+            h = dt;
+        }
+        let road_rate: Road = std::array::from_fn(|i| (u1[i] - u0[i]) / (t1 - t0));
+        let road = |t: f64| -> Road {
+            let tau = t - t0;
+            std::array::from_fn(|i| u0[i] + road_rate[i] * tau)
+        };
+        // Time from the interval's start, where the run stands.
+        let mut at = 0.0;
+        run.ends = None;
+        for _ in 0..=MAX_FLOW_CROSSINGS {
+            let Some(region) = self.region(regions, &run.locked, h) else {
+                break;
+            };
+            let span = h - at;
+            let here = if at == 0.0 { u0 } else { road(t0 + at) };
+            let flow = &mut *regions.flow;
+            if !flow.fill(self, &region, &run.x, here, road_rate, span) {
+                break;
+            }
+            let flow = &*flow;
+            let mut first: Option<(usize, f64)> = None;
+            for &e in region.bounded() {
+                let bounds = region.groups[e];
+                if !(bounds.0.is_finite() || bounds.1.is_finite()) {
+                    continue;
+                }
+                let before = first.map_or(f64::INFINITY, |(_, s)| s);
+                if let Some(sigma) = flow.first_exit(e, bounds, span, before)
+                    && sigma < before
+                {
+                    first = Some((e, sigma));
+                }
+            }
+            let sigma = first.map_or(span, |(_, s)| s);
+            // Move along the flow to the crossing (or the interval's end).
+            let x = flow.at(sigma);
+            for i in 0..4 {
+                let e = i * PER + DAMPER;
+                let (k, c) = region.lines[e];
+                let energy: f64 = GAUSS3
+                    .iter()
+                    .map(|&(node, w)| {
+                        let v = flow.arg(e, node * sigma);
+                        w * (k * v + c) * v
+                    })
+                    .sum();
+                run.x[N + i * Q_WHEEL + 4] += sigma * energy;
+            }
+            run.x[..N].copy_from_slice(&x);
+            let Some((element, _)) = first else {
+                self.resegment(run, u1, usize::MAX);
+                let (k1, forces) = self.derivative(&run.x, u1, &run.locked);
+                run.k1 = k1;
+                run.forces = forces;
+                run.t = t1;
+                run.steps += 1;
+                return Ok(());
+            };
+            at += sigma;
+            let t = t0 + at;
+            run.t = t;
+            let there = road(t);
+            self.resegment(run, there, element);
+            self.switch(run, element, there, events, t);
+            let (k1, forces) = self.derivative(&run.x, there, &run.locked);
+            run.k1 = k1;
+            run.forces = forces;
+            run.switches += 1;
+            for (w, f) in record.wheels.iter_mut().zip(&run.forces) {
+                note_peaks(w, f, t);
+            }
+        }
+        // The rest of the interval in a region that is not linear (or too fast for the series).
+        self.interval(run, t0, t1, u0, u1, events, record)
+    }
+
+    /// Moves every element but `except` whose argument has passed into another segment of
+    /// its group of equal formulas (a breakpoint between equal lines) into that segment.
+    fn resegment(&self, run: &mut Run, road: Road, except: usize) {
+        let args = self.arguments(&run.x, road);
+        for (e, &arg) in args.iter().enumerate() {
+            if e == except {
+                continue;
+            }
+            let w = &self.wheels[e / PER];
+            let (lo, hi) = w.bounds(e % PER, run.locked[e]);
+            if arg < lo || arg >= hi {
+                let segment = w.segment(e % PER, arg);
+                if w.group(e % PER, segment).0 == w.group(e % PER, run.locked[e]).0 {
+                    run.locked[e] = segment;
+                    run.switches += 1;
+                }
+            }
+        }
+    }
+
+    /// Advances over one sample interval with the Dormand–Prince pair, from where the run
+    /// stands (the interval's start, or a crossing located on the exact flow) to its end, the
+    /// road linear from `u0` at `t0` to `u1` at `t1`.
     #[allow(clippy::too_many_arguments)]
     fn interval(
         &self,
@@ -981,7 +1116,6 @@ impl FullNonlinear {
             let tau = t - t0;
             std::array::from_fn(|i| u0[i] + rate[i] * tau)
         };
-        run.t = t0;
         let mut steps = 0;
         while t1 - run.t > 1e-12 * span {
             steps += 1;
@@ -1224,6 +1358,48 @@ impl FullNonlinear {
             }
         }
         best
+    }
+}
+
+impl Flow<N, ELEMENTS> {
+    /// Sets this to the flow of `region` from `x0` with the road under the wheels at `road`,
+    /// rising at `road_rate`, over `span` ([`Flow::fill_states`]), and each element's argument
+    /// series from it with the wheels' positions, travels and the road (as
+    /// [`FullNonlinear::arguments`] forms them); false where the series does not converge.
+    fn fill(
+        &mut self,
+        model: &FullNonlinear,
+        region: &Region,
+        x0: &[f64],
+        road: Road,
+        road_rate: Road,
+        span: f64,
+    ) -> bool {
+        let v0 = [road[0], road[1], road[2], road[3], 1.0];
+        let dv = [road_rate[0], road_rate[1], road_rate[2], road_rate[3], 0.0];
+        if !self.fill_states(region.a.as_slice(), region.b.as_slice(), x0, &v0, &dv, span) {
+            return false;
+        }
+        let (c, terms) = (&self.c, self.terms);
+        let p = &mut self.p;
+        for (i, w) in model.wheels.iter().enumerate() {
+            let (px, py) = model.positions[i];
+            let base = i * PER;
+            for (k, ck) in c.iter().enumerate().take(terms) {
+                let s = ck[3 + i] - ck[0] + px * ck[1] - py * ck[2];
+                let v = ck[DOF + 3 + i] - ck[DOF] + px * ck[DOF + 1] - py * ck[DOF + 2];
+                p[base + SPRING][k] = s;
+                p[base + DAMPER][k] = v;
+                p[base + BUMP][k] = s;
+                p[base + REBOUND][k] = -s;
+                p[base + TYRE][k] = -ck[3 + i];
+            }
+            p[base + BUMP][0] -= w.bump_travel_m();
+            p[base + REBOUND][0] -= w.rebound_travel_m();
+            p[base + TYRE][0] += road[i];
+            p[base + TYRE][1] += road_rate[i];
+        }
+        true
     }
 }
 

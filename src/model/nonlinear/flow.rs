@@ -24,6 +24,17 @@ pub(crate) const GAUSS3: [(f64, f64); 3] = [
     (0.5 + 0.387_298_334_620_741_7, 5.0 / 18.0),
 ];
 
+/// How a sample interval is to be stepped, as the exact step found it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Exact {
+    /// Stepped exactly within its region.
+    Stepped,
+    /// The region is linear, but an element leaves it within the interval.
+    Leaves,
+    /// The region is not linear (a stop pushes, a power law) or has no exponential.
+    NotLinear,
+}
+
 /// The exact motion of a linear region from a state over (the rest of) a sample interval,
 /// as its Taylor series in the time `σ` from that state: with the road linear in time,
 /// `v(σ) = v₀ + v̇·σ` (the road heights under the wheels and the constant 1 of the intercepts), the flow of
