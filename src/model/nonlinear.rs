@@ -1035,7 +1035,7 @@ use crate::model::nonlinear::dopri::{
     A21, A31, A32, A41, A42, A43, A51, A52, A53, A54, A61, A62, A63, A64, A65, A71, A73, A74, A75,
     A76, C2, C3, C4, C5, D1, D3, D4, D5, D6, D7, E1, E3, E4, E5, E6, E7, combine,
 };
-use crate::model::nonlinear::flow::{Exact, GAUSS3, MAX_FLOW_CROSSINGS};
+use crate::model::nonlinear::flow::{Exact, MAX_FLOW_CROSSINGS};
 
 impl Nonlinear {
     fn trial(&self, run: &Run, h: f64, road: &impl Fn(f64) -> Road) -> Trial {
@@ -1810,33 +1810,13 @@ impl Nonlinear {
                 break;
             }
             let flow = &*flow;
-            let mut first: Option<(usize, f64)> = None;
-            for &e in region.bounded() {
-                let bounds = region.groups[e];
-                if !(bounds.0.is_finite() || bounds.1.is_finite()) {
-                    continue;
-                }
-                let before = first.map_or(f64::INFINITY, |(_, s)| s);
-                if let Some(sigma) = flow.first_exit(e, bounds, span, before)
-                    && sigma < before
-                {
-                    first = Some((e, sigma));
-                }
-            }
+            let first = flow.first_crossing(region.bounded(), &region.groups, span);
             let sigma = first.map_or(span, |(_, s)| s);
             // Move along the flow to the crossing (or the interval's end).
             let x = flow.at(sigma);
             for i in 0..2 {
                 let e = i * PER_AXLE + Kind::Damper as usize;
-                let (k, c) = region.lines[e];
-                let energy: f64 = GAUSS3
-                    .iter()
-                    .map(|&(node, w)| {
-                        let v = flow.arg(e, node * sigma);
-                        w * (k * v + c) * v
-                    })
-                    .sum();
-                run.x[N + i * Q_AXLE + 4] += sigma * energy;
+                run.x[N + i * Q_AXLE + 4] += flow.damper_energy(e, region.lines[e], sigma);
             }
             run.x[..N].copy_from_slice(&x);
             let Some((element, _)) = first else {

@@ -66,7 +66,7 @@ use crate::model::nonlinear::corner::{
     self, BUMP, CROSSING_TOLERANCE, CornerElements, DAMPER, GAUSS_HERMITE, REBOUND, SPRING, TYRE,
     hermite_within,
 };
-use crate::model::nonlinear::flow::{Exact, Flow, GAUSS3, MAX_FLOW_CROSSINGS};
+use crate::model::nonlinear::flow::{Exact, Flow, MAX_FLOW_CROSSINGS};
 use crate::model::nonlinear::illinois;
 use crate::model::suspension::{AxleSuspension, Damper, Stop, Suspension, TableCurve};
 use crate::model::vehicle::{Axle, AxleSide, GRAVITY_MPS2, Vehicle};
@@ -1020,33 +1020,13 @@ impl FullNonlinear {
                 break;
             }
             let flow = &*flow;
-            let mut first: Option<(usize, f64)> = None;
-            for &e in region.bounded() {
-                let bounds = region.groups[e];
-                if !(bounds.0.is_finite() || bounds.1.is_finite()) {
-                    continue;
-                }
-                let before = first.map_or(f64::INFINITY, |(_, s)| s);
-                if let Some(sigma) = flow.first_exit(e, bounds, span, before)
-                    && sigma < before
-                {
-                    first = Some((e, sigma));
-                }
-            }
+            let first = flow.first_crossing(region.bounded(), &region.groups, span);
             let sigma = first.map_or(span, |(_, s)| s);
             // Move along the flow to the crossing (or the interval's end).
             let x = flow.at(sigma);
             for i in 0..4 {
                 let e = i * PER + DAMPER;
-                let (k, c) = region.lines[e];
-                let energy: f64 = GAUSS3
-                    .iter()
-                    .map(|&(node, w)| {
-                        let v = flow.arg(e, node * sigma);
-                        w * (k * v + c) * v
-                    })
-                    .sum();
-                run.x[N + i * Q_WHEEL + 4] += sigma * energy;
+                run.x[N + i * Q_WHEEL + 4] += flow.damper_energy(e, region.lines[e], sigma);
             }
             run.x[..N].copy_from_slice(&x);
             let Some((element, _)) = first else {

@@ -18,7 +18,7 @@ const FLOW_CONVERGED: f64 = 1e-18;
 pub(crate) const MAX_FLOW_CROSSINGS: usize = 8;
 
 /// The 3-point Gauss–Legendre rule on `[0, 1]`: `(node, weight)`.
-pub(crate) const GAUSS3: [(f64, f64); 3] = [
+const GAUSS3: [(f64, f64); 3] = [
     (0.5 - 0.387_298_334_620_741_7, 5.0 / 18.0),
     (0.5, 8.0 / 18.0),
     (0.5 + 0.387_298_334_620_741_7, 5.0 / 18.0),
@@ -129,6 +129,45 @@ impl<const N: usize, const E: usize> Flow<N, E> {
         }
         self.terms = terms;
         true
+    }
+
+    /// The earliest exit on this flow within `span` of any of the `bounded` elements from
+    /// its group's bounds `groups[e]` (an element whose group has none is skipped): the
+    /// element and the time from the flow's start ([`Flow::first_exit`]).
+    pub(crate) fn first_crossing(
+        &self,
+        bounded: &[usize],
+        groups: &[(f64, f64); E],
+        span: f64,
+    ) -> Option<(usize, f64)> {
+        let mut first: Option<(usize, f64)> = None;
+        for &e in bounded {
+            let bounds = groups[e];
+            if !(bounds.0.is_finite() || bounds.1.is_finite()) {
+                continue;
+            }
+            let before = first.map_or(f64::INFINITY, |(_, s)| s);
+            if let Some(sigma) = self.first_exit(e, bounds, span, before)
+                && sigma < before
+            {
+                first = Some((e, sigma));
+            }
+        }
+        first
+    }
+
+    /// The energy a damper (element `e`, its force `k·v + c` on its argument, the velocity
+    /// `v`) takes out over `[0, σ]` of this flow: the 3-point Gauss–Legendre quadrature of
+    /// `F·v`.
+    pub(crate) fn damper_energy(&self, e: usize, (k, c): (f64, f64), sigma: f64) -> f64 {
+        let power: f64 = GAUSS3
+            .iter()
+            .map(|&(node, w)| {
+                let v = self.arg(e, node * sigma);
+                w * (k * v + c) * v
+            })
+            .sum();
+        sigma * power
     }
 
     /// The state at `σ`.
