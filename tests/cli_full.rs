@@ -632,3 +632,48 @@ fn the_nonlinear_suspension_runs_on_four_wheels_in_every_command() {
         assert!(!report.is_null(), "{all:?}");
     }
 }
+
+/// The run's summary line gives the roll's time only where there is a roll to time: over a
+/// full-width bump the roll is zero up to rounding (the non-linear run's is 1e-16 deg), and the
+/// time of that rounding is not printed.
+#[test]
+fn the_run_summary_times_the_roll_only_where_the_body_rolls() {
+    let summary = |args: &[&str]| -> String {
+        let out = stdout_of(args);
+        out.lines()
+            .find(|l| l.starts_with("max |vertical acceleration|"))
+            .unwrap_or_else(|| panic!("no summary line in:\n{out}"))
+            .to_string()
+    };
+    for suspension in ["linear", "nonlinear"] {
+        let line = summary(&[
+            "run",
+            "--model",
+            "full",
+            "--vehicle",
+            "C",
+            "--suspension",
+            suspension,
+        ]);
+        assert!(
+            line.contains("max |roll| 0.000 deg; max |roll rate|"),
+            "{suspension}: {line}"
+        );
+    }
+    let line = summary(&[
+        "run",
+        "--model",
+        "full",
+        "--vehicle",
+        "D",
+        "--one-sided",
+        "left",
+        "--length",
+        "0.9",
+        "--height",
+        "0.1",
+        "--speed",
+        "30",
+    ]);
+    assert!(line.contains("max |roll| 1.211 deg at 0.252 s;"), "{line}");
+}

@@ -259,14 +259,20 @@ pub fn table(full: &FullScenario, response: &FullResponse, assessment: &FullAsse
         crate::format::trim_float(full.offset_m),
     );
     let p = &r.peaks;
+    // Over a full-width bump the roll is zero up to rounding: the time of its largest
+    // rounding error says nothing, so a roll that prints as 0.000 goes without one.
+    let roll = &response.peaks.roll_deg;
+    let roll_text = if roll.value.abs() < 5e-4 {
+        format!("{:.3} deg", roll.value)
+    } else {
+        format!("{:.3} deg at {:.3} s", roll.value, roll.time_s)
+    };
     let _ = writeln!(
         out,
-        "max |vertical acceleration| {:.3} m/s² at {:.3} s; max |pitch| {:.3} deg; max |roll| {:.3} deg at {:.3} s; max |roll rate| {:.2} deg/s",
+        "max |vertical acceleration| {:.3} m/s² at {:.3} s; max |pitch| {:.3} deg; max |roll| {roll_text}; max |roll rate| {:.2} deg/s",
         p.vertical_acceleration.value,
         p.vertical_acceleration.time_s,
         p.pitch.value,
-        response.peaks.roll_deg.value,
-        response.peaks.roll_deg.time_s,
         response.peaks.roll_rate_deg_per_s.value,
     );
     let _ = writeln!(
