@@ -15,6 +15,15 @@ pub struct Peak {
     pub time_s: f64,
 }
 
+impl Peak {
+    /// Takes `value` at `time_s` where it is larger than the peak so far (the first on ties).
+    pub(crate) fn raise(&mut self, value: f64, time_s: f64) {
+        if value > self.value {
+            *self = Peak { value, time_s };
+        }
+    }
+}
+
 /// The four maxima of the paper's Table 2.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct Peaks {

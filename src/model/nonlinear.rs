@@ -77,7 +77,6 @@ use crate::model::contact::{ContactChange, ContactEvent, TyreContact, Wheel};
 use crate::model::discretization::{FREE_BLOCK, FohStep, accumulate};
 use crate::model::forces::{AxleForces, Span, SuspensionForces};
 use crate::model::halfcar::{StateMatrix, TRACKED};
-use crate::model::metrics::Peak;
 use crate::model::suspension::{self, AxleSuspension, STOP_REFERENCE_M, Stop, Suspension, Table};
 use crate::model::vehicle::{Axle, GRAVITY_MPS2, StaticLoads, Vehicle};
 
@@ -420,19 +419,26 @@ pub struct Nonlinear {
     pitch_inertia_kgm2: f64,
 }
 
-/// Forces of one axle at one instant.
+/// Forces of one axle (in the full vehicle, of one wheel) at one instant.
 #[derive(Debug, Clone, Copy, Default)]
-struct AxleState {
-    /// Suspension force pushing body and wheel apart (N).
-    push: f64,
+pub(crate) struct AxleState {
+    /// Suspension force pushing body and wheel apart (N; in the full vehicle the anti-roll
+    /// bar's share included).
+    pub(crate) push: f64,
     /// Tyre load change from static (N).
-    tyre: f64,
-    bump: f64,
-    rebound: f64,
-    damper: f64,
-    velocity: f64,
-    bump_deflection: f64,
-    rebound_deflection: f64,
+    pub(crate) tyre: f64,
+    /// The bump stop's force (N).
+    pub(crate) bump: f64,
+    /// The rebound stop's force (N).
+    pub(crate) rebound: f64,
+    /// The damper's force (N, positive in compression).
+    pub(crate) damper: f64,
+    /// The compression's rate (m/s).
+    pub(crate) velocity: f64,
+    /// How far the compression is past the bump stop's travel (m; negative short of it).
+    pub(crate) bump_deflection: f64,
+    /// How far the extension is past the rebound stop's travel (m).
+    pub(crate) rebound_deflection: f64,
 }
 
 /// The road under both wheels (m).
@@ -866,7 +872,9 @@ impl Nonlinear {
                 h = max_h;
             }
             let trial = self.trial(run, h, road);
-            let err = error_norm(&run.x, &trial);
+            let err = error_norm((&run.x, &trial.x, &trial.err), N, RELATIVE_TOLERANCE, |i| {
+                ABSOLUTE_TOLERANCE[i / 4]
+            });
             if !err.is_finite() || err > 1.0 {
                 let factor = if err.is_finite() {
                     (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
@@ -1033,7 +1041,7 @@ struct Trial {
 
 use crate::model::nonlinear::dopri::{
     A21, A31, A32, A41, A42, A43, A51, A52, A53, A54, A61, A62, A63, A64, A65, A71, A73, A74, A75,
-    A76, C2, C3, C4, C5, D1, D3, D4, D5, D6, D7, E1, E3, E4, E5, E6, E7, combine,
+    A76, C2, C3, C4, C5, Dense, E1, E3, E4, E5, E6, E7, combine, error_norm,
 };
 use crate::model::nonlinear::flow::{Exact, MAX_FLOW_CROSSINGS};
 
@@ -1096,7 +1104,7 @@ impl Nonlinear {
         h: f64,
         road: &impl Fn(f64) -> Road,
     ) -> Option<(usize, f64)> {
-        let dense = Dense::new(&run.x, trial, h);
+        let dense = Dense::<N>::new(&run.x, &trial.x, &trial.k, h);
         let margin = |args: &[f64; ELEMENTS], e: usize| {
             let (lo, hi) = self.curve(e).bounds(run.locked[e]);
             (args[e] - lo).min(hi - args[e])
@@ -2228,93 +2236,34 @@ impl Nonlinear {
                 (self.axles[i].bump_travel_m, self.axles[i].rebound_travel_m);
             for w in 0..good {
                 let t = t[w];
-                raise(&mut axle.bump_stop.peak_force, 0.0, t);
-                raise(&mut axle.rebound_stop.peak_force, 0.0, t);
-                raise(&mut axle.bump_stop.peak_deflection, s[i][w] - travel_b, t);
-                raise(
-                    &mut axle.rebound_stop.peak_deflection,
-                    -s[i][w] - travel_r,
-                    t,
-                );
+                axle.bump_stop.peak_force.raise(0.0, t);
+                axle.rebound_stop.peak_force.raise(0.0, t);
+                axle.bump_stop.peak_deflection.raise(s[i][w] - travel_b, t);
+                axle.rebound_stop
+                    .peak_deflection
+                    .raise(-s[i][w] - travel_r, t);
                 let f = damper[w];
                 if f >= 0.0 {
-                    raise(&mut axle.damper.peak_compression_force, f, t);
+                    axle.damper.peak_compression_force.raise(f, t);
                 } else {
-                    raise(&mut axle.damper.peak_rebound_force, -f, t);
+                    axle.damper.peak_rebound_force.raise(-f, t);
                 }
             }
         }
     }
 }
 
-/// The continuous extension of a Dormand–Prince step (order 4).
-struct Dense {
-    r: [[f64; N]; 5],
-}
-
-impl Dense {
-    fn new(x0: &Vector, trial: &Trial, h: f64) -> Dense {
-        let k = &trial.k;
-        let mut r = [[0.0; N]; 5];
-        for i in 0..N {
-            let diff = trial.x[i] - x0[i];
-            let b = h * k[0][i] - diff;
-            r[0][i] = x0[i];
-            r[1][i] = diff;
-            r[2][i] = b;
-            r[3][i] = diff - h * k[6][i] - b;
-            r[4][i] = h
-                * (D1 * k[0][i]
-                    + D3 * k[2][i]
-                    + D4 * k[3][i]
-                    + D5 * k[4][i]
-                    + D6 * k[5][i]
-                    + D7 * k[6][i]);
-        }
-        Dense { r }
-    }
-
-    fn at(&self, sigma: f64) -> Vector {
-        let s1 = 1.0 - sigma;
-        let mut x = [0.0; DIM];
-        for (i, xi) in x.iter_mut().take(N).enumerate() {
-            let r = |j: usize| self.r[j][i];
-            *xi = r(0) + sigma * (r(1) + s1 * (r(2) + sigma * (r(3) + s1 * r(4))));
-        }
-        x
-    }
-}
-
-/// The error of a step against the tolerances (accepted at most 1), over the motion's states.
-fn error_norm(x0: &Vector, trial: &Trial) -> f64 {
-    let mut sum = 0.0;
-    for i in 0..N {
-        let atol = ABSOLUTE_TOLERANCE[i / 4];
-        let scale = atol + RELATIVE_TOLERANCE * x0[i].abs().max(trial.x[i].abs());
-        let e = trial.err[i] / scale;
-        sum += e * e;
-    }
-    (sum / N as f64).sqrt()
-}
-
-fn raise(peak: &mut Peak, value: f64, t: f64) {
-    if value > peak.value {
-        *peak = Peak { value, time_s: t };
-    }
-}
-
-fn note_peaks(axle: &mut AxleForces, f: &AxleState, t: f64) {
-    raise(&mut axle.bump_stop.peak_force, f.bump, t);
-    raise(&mut axle.rebound_stop.peak_force, f.rebound, t);
-    raise(&mut axle.bump_stop.peak_deflection, f.bump_deflection, t);
-    raise(
-        &mut axle.rebound_stop.peak_deflection,
-        f.rebound_deflection,
-        t,
-    );
+/// Raises the stops' and the damper's peaks of `axle` with its forces `f` at `t`.
+pub(crate) fn note_peaks(axle: &mut AxleForces, f: &AxleState, t: f64) {
+    axle.bump_stop.peak_force.raise(f.bump, t);
+    axle.rebound_stop.peak_force.raise(f.rebound, t);
+    axle.bump_stop.peak_deflection.raise(f.bump_deflection, t);
+    axle.rebound_stop
+        .peak_deflection
+        .raise(f.rebound_deflection, t);
     if f.damper >= 0.0 {
-        raise(&mut axle.damper.peak_compression_force, f.damper, t);
+        axle.damper.peak_compression_force.raise(f.damper, t);
     } else {
-        raise(&mut axle.damper.peak_rebound_force, -f.damper, t);
+        axle.damper.peak_rebound_force.raise(-f.damper, t);
     }
 }

@@ -61,13 +61,13 @@ use crate::model::fullcar::contact::CornerEvent;
 use crate::model::fullcar::model::{
     Corner, DOF, STATES, StateMatrix, TRACKED, static_wheel_loads, wheel_positions,
 };
-use crate::model::metrics::Peak;
 use crate::model::nonlinear::corner::{
     self, BUMP, CROSSING_TOLERANCE, CornerElements, DAMPER, GAUSS_HERMITE, REBOUND, SPRING, TYRE,
     hermite_within,
 };
 use crate::model::nonlinear::flow::{Exact, Flow, MAX_FLOW_CROSSINGS};
 use crate::model::nonlinear::illinois;
+use crate::model::nonlinear::{AxleState as WheelState, note_peaks};
 use crate::model::suspension::{AxleSuspension, Damper, Stop, Suspension, TableCurve};
 use crate::model::vehicle::{Axle, AxleSide, GRAVITY_MPS2, Vehicle};
 
@@ -187,21 +187,6 @@ fn half_axle(axle: &Axle) -> Axle {
         tyre_stiffness_n_per_m: 0.5 * axle.tyre_stiffness_n_per_m,
         ..*axle
     }
-}
-
-/// Forces of one wheel at one instant.
-#[derive(Debug, Clone, Copy, Default)]
-struct WheelState {
-    /// Suspension force pushing body and wheel apart, the bar's share included (N).
-    push: f64,
-    /// Tyre load change from static (N).
-    tyre: f64,
-    bump: f64,
-    rebound: f64,
-    damper: f64,
-    velocity: f64,
-    bump_deflection: f64,
-    rebound_deflection: f64,
 }
 
 /// The full vehicle with the non-linear suspension, ready to run.
@@ -1137,7 +1122,9 @@ impl FullNonlinear {
                 h = max_h;
             }
             let trial = self.trial(run, h, road);
-            let err = error_norm(&run.x, &trial);
+            let err = error_norm((&run.x, &trial.x, &trial.err), N, RELATIVE_TOLERANCE, |i| {
+                ABSOLUTE_TOLERANCE[i / DOF]
+            });
             if !err.is_finite() || err > 1.0 {
                 let factor = if err.is_finite() {
                     (0.9 * err.powf(-0.2)).clamp(0.1, 0.9)
@@ -1289,7 +1276,7 @@ impl FullNonlinear {
         h: f64,
         road: &impl Fn(f64) -> Road,
     ) -> Option<(usize, f64)> {
-        let dense = Dense::new(&run.x, trial, h);
+        let dense = Dense::<N>::new(&run.x, &trial.x, &trial.k, h);
         let margin = |args: &[f64; ELEMENTS], e: usize| {
             let (lo, hi) = self.wheels[e / PER].bounds(e % PER, run.locked[e]);
             (args[e] - lo).min(hi - args[e])
@@ -1392,24 +1379,6 @@ fn accept(run: &mut Run, trial: &Trial, h: f64) {
     run.steps += 1;
 }
 
-fn raise(peak: &mut Peak, value: f64, t: f64) {
-    if value > peak.value {
-        *peak = Peak { value, time_s: t };
-    }
-}
-
-fn note_peaks(w: &mut AxleForces, f: &WheelState, t: f64) {
-    raise(&mut w.bump_stop.peak_force, f.bump, t);
-    raise(&mut w.rebound_stop.peak_force, f.rebound, t);
-    raise(&mut w.bump_stop.peak_deflection, f.bump_deflection, t);
-    raise(&mut w.rebound_stop.peak_deflection, f.rebound_deflection, t);
-    if f.damper >= 0.0 {
-        raise(&mut w.damper.peak_compression_force, f.damper, t);
-    } else {
-        raise(&mut w.damper.peak_rebound_force, -f.damper, t);
-    }
-}
-
 /// One Dormand–Prince step, not yet accepted.
 struct Trial {
     x: Vector,
@@ -1420,55 +1389,5 @@ struct Trial {
 
 use crate::model::nonlinear::dopri::{
     A21, A31, A32, A41, A42, A43, A51, A52, A53, A54, A61, A62, A63, A64, A65, A71, A73, A74, A75,
-    A76, C2, C3, C4, C5, D1, D3, D4, D5, D6, D7, E1, E3, E4, E5, E6, E7, combine,
+    A76, C2, C3, C4, C5, Dense, E1, E3, E4, E5, E6, E7, combine, error_norm,
 };
-
-/// The continuous extension of a Dormand–Prince step (order 4), over the mechanical states.
-struct Dense {
-    r: [[f64; N]; 5],
-}
-
-impl Dense {
-    fn new(x0: &Vector, trial: &Trial, h: f64) -> Dense {
-        let k = &trial.k;
-        let mut r = [[0.0; N]; 5];
-        for i in 0..N {
-            let diff = trial.x[i] - x0[i];
-            let b = h * k[0][i] - diff;
-            r[0][i] = x0[i];
-            r[1][i] = diff;
-            r[2][i] = b;
-            r[3][i] = diff - h * k[6][i] - b;
-            r[4][i] = h
-                * (D1 * k[0][i]
-                    + D3 * k[2][i]
-                    + D4 * k[3][i]
-                    + D5 * k[4][i]
-                    + D6 * k[5][i]
-                    + D7 * k[6][i]);
-        }
-        Dense { r }
-    }
-
-    fn at(&self, sigma: f64) -> Vector {
-        let s1 = 1.0 - sigma;
-        let mut x = [0.0; DIM];
-        for (i, xi) in x.iter_mut().take(N).enumerate() {
-            let r = |j: usize| self.r[j][i];
-            *xi = r(0) + sigma * (r(1) + s1 * (r(2) + sigma * (r(3) + s1 * r(4))));
-        }
-        x
-    }
-}
-
-/// The error of a step against the tolerances (accepted at most 1), over the motion's states.
-fn error_norm(x0: &Vector, trial: &Trial) -> f64 {
-    let mut sum = 0.0;
-    for i in 0..N {
-        let atol = ABSOLUTE_TOLERANCE[i / DOF];
-        let scale = atol + RELATIVE_TOLERANCE * x0[i].abs().max(trial.x[i].abs());
-        let e = trial.err[i] / scale;
-        sum += e * e;
-    }
-    (sum / N as f64).sqrt()
-}

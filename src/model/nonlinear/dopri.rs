@@ -55,3 +55,66 @@ pub(crate) fn combine<const D: usize>(
     }
     y
 }
+
+/// The continuous extension of a Dormand–Prince step (order 4) over the first `N` of a
+/// model's states (its motion; the energies' quadrature states are not read inside a step).
+pub(crate) struct Dense<const N: usize> {
+    r: [[f64; N]; 5],
+}
+
+impl<const N: usize> Dense<N> {
+    /// The extension of the step from `x0` to `x1` over `h` with the stages `k`.
+    pub(crate) fn new<const D: usize>(
+        x0: &[f64; D],
+        x1: &[f64; D],
+        k: &[[f64; D]; 7],
+        h: f64,
+    ) -> Dense<N> {
+        let mut r = [[0.0; N]; 5];
+        for i in 0..N {
+            let diff = x1[i] - x0[i];
+            let b = h * k[0][i] - diff;
+            r[0][i] = x0[i];
+            r[1][i] = diff;
+            r[2][i] = b;
+            r[3][i] = diff - h * k[6][i] - b;
+            r[4][i] = h
+                * (D1 * k[0][i]
+                    + D3 * k[2][i]
+                    + D4 * k[3][i]
+                    + D5 * k[4][i]
+                    + D6 * k[5][i]
+                    + D7 * k[6][i]);
+        }
+        Dense { r }
+    }
+
+    /// The state at `σ` of the step (`σ` from 0 to 1): the first `N` entries, the rest 0.
+    pub(crate) fn at<const D: usize>(&self, sigma: f64) -> [f64; D] {
+        let s1 = 1.0 - sigma;
+        let mut x = [0.0; D];
+        for (i, xi) in x.iter_mut().take(N).enumerate() {
+            let r = |j: usize| self.r[j][i];
+            *xi = r(0) + sigma * (r(1) + s1 * (r(2) + sigma * (r(3) + s1 * r(4))));
+        }
+        x
+    }
+}
+
+/// The error `err` of a step from `x0` to `x1` against the tolerances over the first `n`
+/// states (accepted at most 1): the root mean square of each error over
+/// `atol(i) + relative·max(|x0ᵢ|, |x1ᵢ|)`.
+pub(crate) fn error_norm<const D: usize>(
+    (x0, x1, err): (&[f64; D], &[f64; D], &[f64; D]),
+    n: usize,
+    relative: f64,
+    atol: impl Fn(usize) -> f64,
+) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..n {
+        let scale = atol(i) + relative * x0[i].abs().max(x1[i].abs());
+        let e = err[i] / scale;
+        sum += e * e;
+    }
+    (sum / n as f64).sqrt()
+}
