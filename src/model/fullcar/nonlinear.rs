@@ -1220,51 +1220,9 @@ impl FullNonlinear {
     }
 
     fn trial(&self, run: &Run, h: f64, road: &impl Fn(f64) -> Road) -> Trial {
-        let (x, t, locked) = (&run.x, run.t, &run.locked);
-        let f = |y: &Vector, tt: f64| self.derivative(y, road(tt), locked);
-        let k1 = run.k1;
-        let (k2, _) = f(&combine(x, h, &[(A21, &k1)]), t + C2 * h);
-        let (k3, _) = f(&combine(x, h, &[(A31, &k1), (A32, &k2)]), t + C3 * h);
-        let (k4, _) = f(
-            &combine(x, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
-            t + C4 * h,
-        );
-        let (k5, _) = f(
-            &combine(x, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
-            t + C5 * h,
-        );
-        let (k6, _) = f(
-            &combine(
-                x,
-                h,
-                &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
-            ),
-            t + h,
-        );
-        let y = combine(
-            x,
-            h,
-            &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
-        );
-        let (k7, forces) = f(&y, t + h);
-        let err = combine(
-            &[0.0; DIM],
-            h,
-            &[
-                (E1, &k1),
-                (E3, &k3),
-                (E4, &k4),
-                (E5, &k5),
-                (E6, &k6),
-                (E7, &k7),
-            ],
-        );
-        Trial {
-            x: y,
-            err,
-            k: [k1, k2, k3, k4, k5, k6, k7],
-            forces,
-        }
+        dopri::trial(&run.x, run.k1, run.t, h, |y: &Vector, tt: f64| {
+            self.derivative(y, road(tt), &run.locked)
+        })
     }
 
     /// The earliest element to leave its region during the step, and the share of the step
@@ -1380,14 +1338,6 @@ fn accept(run: &mut Run, trial: &Trial, h: f64) {
 }
 
 /// One Dormand–Prince step, not yet accepted.
-struct Trial {
-    x: Vector,
-    err: Vector,
-    k: [Vector; 7],
-    forces: [WheelState; 4],
-}
+type Trial = dopri::Trial<DIM, [WheelState; 4]>;
 
-use crate::model::nonlinear::dopri::{
-    A21, A31, A32, A41, A42, A43, A51, A52, A53, A54, A61, A62, A63, A64, A65, A71, A73, A74, A75,
-    A76, C2, C3, C4, C5, Dense, E1, E3, E4, E5, E6, E7, combine, error_norm,
-};
+use crate::model::nonlinear::dopri::{self, Dense, error_norm};

@@ -56,6 +56,69 @@ pub(crate) fn combine<const D: usize>(
     y
 }
 
+/// One Dormand–Prince step of `h` from `x` at `t`, not yet accepted: its stages (the first
+/// `k1`, the derivative at `x`, given), the fifth-order result and its error estimate, and
+/// what the derivative `f` returned besides the derivative at the result (the forces there).
+pub(crate) struct Trial<const D: usize, S> {
+    pub(crate) x: [f64; D],
+    pub(crate) err: [f64; D],
+    pub(crate) k: [[f64; D]; 7],
+    pub(crate) forces: S,
+}
+
+/// Takes the step ([`Trial`]); `f(y, t)` is the model's derivative at `y` and `t` with its
+/// forces.
+pub(crate) fn trial<const D: usize, S>(
+    x: &[f64; D],
+    k1: [f64; D],
+    t: f64,
+    h: f64,
+    f: impl Fn(&[f64; D], f64) -> ([f64; D], S),
+) -> Trial<D, S> {
+    let (k2, _) = f(&combine(x, h, &[(A21, &k1)]), t + C2 * h);
+    let (k3, _) = f(&combine(x, h, &[(A31, &k1), (A32, &k2)]), t + C3 * h);
+    let (k4, _) = f(
+        &combine(x, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
+        t + C4 * h,
+    );
+    let (k5, _) = f(
+        &combine(x, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+        t + C5 * h,
+    );
+    let (k6, _) = f(
+        &combine(
+            x,
+            h,
+            &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        ),
+        t + h,
+    );
+    let y = combine(
+        x,
+        h,
+        &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+    );
+    let (k7, forces) = f(&y, t + h);
+    let err = combine(
+        &[0.0; D],
+        h,
+        &[
+            (E1, &k1),
+            (E3, &k3),
+            (E4, &k4),
+            (E5, &k5),
+            (E6, &k6),
+            (E7, &k7),
+        ],
+    );
+    Trial {
+        x: y,
+        err,
+        k: [k1, k2, k3, k4, k5, k6, k7],
+        forces,
+    }
+}
+
 /// The continuous extension of a Dormand–Prince step (order 4) over the first `N` of a
 /// model's states (its motion; the energies' quadrature states are not read inside a step).
 pub(crate) struct Dense<const N: usize> {
