@@ -1054,63 +1054,23 @@ impl Nonlinear {
         road: &impl Fn(f64) -> Road,
     ) -> Option<(usize, f64)> {
         let dense = Dense::<N>::new(&run.x, &trial.x, &trial.k, h);
-        let margin = |args: &[f64; ELEMENTS], e: usize| {
-            let (lo, hi) = self.curve(e).bounds(run.locked[e]);
-            (args[e] - lo).min(hi - args[e])
-        };
-        let at = |sigma: f64| {
-            let x = if sigma == 1.0 {
-                trial.x
-            } else {
-                dense.at(sigma)
-            };
-            self.arguments(&x, road(run.t + sigma * h))
-        };
-        let probes = [
-            (0.25, at(0.25)),
-            (0.5, at(0.5)),
-            (0.75, at(0.75)),
-            (1.0, at(1.0)),
-        ];
-        let mut best: Option<(usize, f64)> = None;
-        for e in 0..ELEMENTS {
-            let Some(&(beyond, _)) = probes
-                .iter()
-                .find(|(_, args)| margin(args, e) < -CROSSING_TOLERANCE)
-            else {
-                continue;
-            };
-            // From the last probe still inside; the crossing is where the margin passes
-            // −tol/2, found by the Illinois variant of regula falsi (superlinear, and never
-            // leaving the bracket), down to a margin within [−tol, −tol/2) or a bracket of
-            // 2⁻⁴⁵ of the step.
-            let lo = beyond - 0.25;
-            if best.is_some_and(|(_, s)| s <= lo) {
-                continue;
-            }
-            let g = |sigma: f64| {
-                let args = if sigma == 0.0 {
-                    self.arguments(&run.x, road(run.t))
+        dopri::first_crossing(
+            |sigma: f64| {
+                if sigma == 0.0 {
+                    return self.arguments(&run.x, road(run.t));
+                }
+                let x = if sigma == 1.0 {
+                    trial.x
                 } else {
-                    at(sigma)
+                    dense.at(sigma)
                 };
-                margin(&args, e) + 0.5 * CROSSING_TOLERANCE
-            };
-            let (g_lo, g_hi) = (g(lo), g(beyond));
-            let hi = if g_lo < 0.0 {
-                // Already past within the tolerance at the probe: the crossing is there.
-                lo
-            } else {
-                illinois::narrow(g, lo, beyond, g_lo, g_hi, LOCATE_ITERATIONS, |b| {
-                    b.g_hi_true >= -0.5 * CROSSING_TOLERANCE || b.hi - b.lo <= LOCATE_BRACKET
-                })
-                .hi
-            };
-            if best.is_none_or(|(_, s)| hi < s) {
-                best = Some((e, hi));
-            }
-        }
-        best
+                self.arguments(&x, road(run.t + sigma * h))
+            },
+            |args: &[f64; ELEMENTS], e: usize| {
+                let (lo, hi) = self.curve(e).bounds(run.locked[e]);
+                (args[e] - lo).min(hi - args[e])
+            },
+        )
     }
 }
 

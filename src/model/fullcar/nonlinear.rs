@@ -66,7 +66,6 @@ use crate::model::nonlinear::corner::{
     hermite_within,
 };
 use crate::model::nonlinear::flow::{Exact, Flow, MAX_FLOW_CROSSINGS};
-use crate::model::nonlinear::illinois;
 use crate::model::nonlinear::{AxleState as WheelState, note_peaks};
 use crate::model::suspension::{AxleSuspension, Damper, Stop, Suspension, TableCurve};
 use crate::model::vehicle::{Axle, AxleSide, GRAVITY_MPS2, Vehicle};
@@ -88,10 +87,6 @@ type Road = [f64; 4];
 pub const RELATIVE_TOLERANCE: f64 = 1e-10;
 /// Absolute tolerance on displacements (m, rad) and on velocities (m/s, rad/s).
 const ABSOLUTE_TOLERANCE: [f64; 2] = [1e-12, 1e-11];
-/// Most iterations locating a crossing.
-const LOCATE_ITERATIONS: usize = 60;
-/// The smallest bracket of a located crossing, as a share of the step.
-const LOCATE_BRACKET: f64 = 1.0 / (1u64 << 45) as f64;
 /// Most steps (accepted or not) in one sample interval.
 const MAX_STEPS_PER_SAMPLE: usize = 10_000;
 /// Most steps in a run: this many per sample on average plus [`STEP_ALLOWANCE`] (as the
@@ -1235,54 +1230,23 @@ impl FullNonlinear {
         road: &impl Fn(f64) -> Road,
     ) -> Option<(usize, f64)> {
         let dense = Dense::<N>::new(&run.x, &trial.x, &trial.k, h);
-        let margin = |args: &[f64; ELEMENTS], e: usize| {
-            let (lo, hi) = self.wheels[e / PER].bounds(e % PER, run.locked[e]);
-            (args[e] - lo).min(hi - args[e])
-        };
-        let at = |sigma: f64| {
-            if sigma == 0.0 {
-                return self.arguments(&run.x, road(run.t));
-            }
-            let x = if sigma == 1.0 {
-                trial.x
-            } else {
-                dense.at(sigma)
-            };
-            self.arguments(&x, road(run.t + sigma * h))
-        };
-        let probes = [
-            (0.25, at(0.25)),
-            (0.5, at(0.5)),
-            (0.75, at(0.75)),
-            (1.0, at(1.0)),
-        ];
-        let mut best: Option<(usize, f64)> = None;
-        for e in 0..ELEMENTS {
-            let Some(&(beyond, _)) = probes
-                .iter()
-                .find(|(_, args)| margin(args, e) < -CROSSING_TOLERANCE)
-            else {
-                continue;
-            };
-            let lo = beyond - 0.25;
-            if best.is_some_and(|(_, s)| s <= lo) {
-                continue;
-            }
-            let g = |sigma: f64| margin(&at(sigma), e) + 0.5 * CROSSING_TOLERANCE;
-            let (g_lo, g_hi) = (g(lo), g(beyond));
-            let hi = if g_lo < 0.0 {
-                lo
-            } else {
-                illinois::narrow(g, lo, beyond, g_lo, g_hi, LOCATE_ITERATIONS, |b| {
-                    b.g_hi_true >= -0.5 * CROSSING_TOLERANCE || b.hi - b.lo <= LOCATE_BRACKET
-                })
-                .hi
-            };
-            if best.is_none_or(|(_, s)| hi < s) {
-                best = Some((e, hi));
-            }
-        }
-        best
+        dopri::first_crossing(
+            |sigma: f64| {
+                if sigma == 0.0 {
+                    return self.arguments(&run.x, road(run.t));
+                }
+                let x = if sigma == 1.0 {
+                    trial.x
+                } else {
+                    dense.at(sigma)
+                };
+                self.arguments(&x, road(run.t + sigma * h))
+            },
+            |args: &[f64; ELEMENTS], e: usize| {
+                let (lo, hi) = self.wheels[e / PER].bounds(e % PER, run.locked[e]);
+                (args[e] - lo).min(hi - args[e])
+            },
+        )
     }
 }
 

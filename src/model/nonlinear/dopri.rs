@@ -1,5 +1,10 @@
 //! The Dormand–Prince 5(4) pair shared by the half-car's and the full vehicle's non-linear
-//! runs: its tableau, error weights and dense-output weights, and the stage combination.
+//! runs: its tableau, error weights and dense-output weights, the stage combination, the
+//! step, its continuous extension and error norm, and the search for the first element to
+//! leave its region within a step.
+
+use crate::model::nonlinear::illinois;
+use crate::model::nonlinear::{CROSSING_TOLERANCE, LOCATE_BRACKET, LOCATE_ITERATIONS};
 
 // Dormand–Prince 5(4) (Hairer, Nørsett & Wanner, Solving ODEs I, §II.5 and its dopri5 code).
 pub(crate) const C2: f64 = 1.0 / 5.0;
@@ -180,4 +185,47 @@ pub(crate) fn error_norm<const D: usize>(
         sum += e * e;
     }
     (sum / n as f64).sqrt()
+}
+
+/// The earliest element to leave its region during a step, and the share of the step just
+/// past where it does: `arguments(σ)` gives every element's argument at the share `σ` of the
+/// step (`σ = 0` its start, on the continuous extension between), `margin(args, e)` how far
+/// element `e` is inside the region it keeps during the step (negative outside). The
+/// arguments are probed at the quarters; from the last probe still inside, the crossing is
+/// where the margin passes −tol/2, found by the Illinois variant of regula falsi
+/// (superlinear, and never leaving the bracket), down to a margin within [−tol, −tol/2) or a
+/// bracket of 2⁻⁴⁵ of the step.
+pub(crate) fn first_crossing<const E: usize>(
+    arguments: impl Fn(f64) -> [f64; E],
+    margin: impl Fn(&[f64; E], usize) -> f64,
+) -> Option<(usize, f64)> {
+    let probes = [0.25, 0.5, 0.75, 1.0].map(|sigma| (sigma, arguments(sigma)));
+    let mut best: Option<(usize, f64)> = None;
+    for e in 0..E {
+        let Some(&(beyond, _)) = probes
+            .iter()
+            .find(|(_, args)| margin(args, e) < -CROSSING_TOLERANCE)
+        else {
+            continue;
+        };
+        let lo = beyond - 0.25;
+        if best.is_some_and(|(_, s)| s <= lo) {
+            continue;
+        }
+        let g = |sigma: f64| margin(&arguments(sigma), e) + 0.5 * CROSSING_TOLERANCE;
+        let (g_lo, g_hi) = (g(lo), g(beyond));
+        let hi = if g_lo < 0.0 {
+            // Already past within the tolerance at the probe: the crossing is there.
+            lo
+        } else {
+            illinois::narrow(g, lo, beyond, g_lo, g_hi, LOCATE_ITERATIONS, |b| {
+                b.g_hi_true >= -0.5 * CROSSING_TOLERANCE || b.hi - b.lo <= LOCATE_BRACKET
+            })
+            .hi
+        };
+        if best.is_none_or(|(_, s)| hi < s) {
+            best = Some((e, hi));
+        }
+    }
+    best
 }
