@@ -757,7 +757,7 @@ mod cli {
 // ---------------------------------------------------------------------------------------------
 // The non-linear suspension on every wheel.
 
-use bumpsim::model::suspension::{AxleSuspension, Damper, Stop, Suspension, SuspensionModel};
+use bumpsim::model::suspension::SuspensionModel;
 
 /// Every series the full vehicle tracks, with its name.
 fn full_series(r: &bumpsim::FullResponse) -> Vec<(&'static str, &[f64])> {
@@ -882,42 +882,8 @@ fn the_nonlinear_full_vehicle_with_linear_elements_and_no_stop_is_the_linear_one
     }
 }
 
-/// Asymmetric damper with a knee, a progressive damped bump stop and a linear rebound stop,
-/// whole-axle values (the half-car's test section of `tests/suspension.rs`).
-fn stops_section() -> Suspension {
-    let axle = AxleSuspension {
-        damper: Some(Damper {
-            compression_ns_per_m: Some(1200.0),
-            rebound_ns_per_m: Some(3600.0),
-            knee_mps: Some(0.15),
-            compression_high_ns_per_m: Some(500.0),
-            rebound_high_ns_per_m: Some(1500.0),
-            table: None,
-        }),
-        bump_stop: Some(Stop {
-            stiffness_n_per_m: Some(300_000.0),
-            exponent: 2.5,
-            table: None,
-            damping_s_per_m: 0.8,
-        }),
-        rebound_stop: Some(Stop {
-            stiffness_n_per_m: Some(500_000.0),
-            exponent: 1.0,
-            table: None,
-            damping_s_per_m: 0.0,
-        }),
-        ..AxleSuspension::default()
-    };
-    Suspension {
-        model: SuspensionModel::Nonlinear,
-        source: String::new(),
-        front: axle.clone(),
-        rear: axle,
-    }
-}
-
 fn with_stops(mut s: Scenario) -> Scenario {
-    s.vehicle.suspension = Some(stops_section());
+    s.vehicle.suspension = Some(common::nonlinear_section());
     s.suspension = SuspensionModel::Nonlinear;
     s
 }
@@ -1038,7 +1004,7 @@ fn equal_wheels_with_the_nonlinear_suspension_reproduce_the_nonlinear_half_car()
 }
 
 /// The non-linear full vehicle written out independently from the forces (each wheel half of
-/// [`stops_section`]'s axle forces, the bars linear), for a fine-step RK4.
+/// [`common::nonlinear_section`]'s axle forces, the bars linear), for a fine-step RK4.
 fn nonlinear_accelerations(
     v: &Vehicle,
     unilateral: bool,

@@ -1,6 +1,8 @@
 //! The non-linear suspension: equal to the paper's linear model when it is linear, and equal to
 //! an independent fine-step RK4 when the stops are struck.
 
+mod common;
+
 use bumpsim::model::suspension::SuspensionModel;
 use bumpsim::{Bump, ProfileMode, Scenario, TyreContact, presets, simulate};
 
@@ -59,42 +61,8 @@ fn with_every_element_linear_and_no_stop_reached_it_equals_the_linear_model() {
     }
 }
 
-use bumpsim::model::suspension::{AxleSuspension, Damper, Stop, Suspension};
+use bumpsim::model::suspension::{AxleSuspension, Damper, Suspension};
 use bumpsim::{StaticLoads, Vehicle};
-
-/// A damper with asymmetric coefficients and a knee, a progressive damped bump stop and a
-/// linear stiff rebound stop: every kind of kink the integrator handles.
-fn nonlinear_section() -> Suspension {
-    let axle = AxleSuspension {
-        damper: Some(Damper {
-            compression_ns_per_m: Some(1200.0),
-            rebound_ns_per_m: Some(3600.0),
-            knee_mps: Some(0.15),
-            compression_high_ns_per_m: Some(500.0),
-            rebound_high_ns_per_m: Some(1500.0),
-            table: None,
-        }),
-        bump_stop: Some(Stop {
-            stiffness_n_per_m: Some(300_000.0),
-            exponent: 2.5,
-            table: None,
-            damping_s_per_m: 0.8,
-        }),
-        rebound_stop: Some(Stop {
-            stiffness_n_per_m: Some(500_000.0),
-            exponent: 1.0,
-            table: None,
-            damping_s_per_m: 0.0,
-        }),
-        ..AxleSuspension::default()
-    };
-    Suspension {
-        model: SuspensionModel::Nonlinear,
-        source: String::new(),
-        front: axle.clone(),
-        rear: axle,
-    }
-}
 
 /// The same model written out independently: forces from the section above, state
 /// `[z_s, θ, z_uf, z_ur, ż_s, θ̇, ż_uf, ż_ur]`.
@@ -205,7 +173,7 @@ fn reference_run(s: &Scenario, r: &bumpsim::Response, substeps: usize) -> [Vec<f
 fn with_the_stops_struck_it_agrees_with_an_independent_fine_step_rk4() {
     for (kmh, contact) in [(30.0, TyreContact::Linear), (50.0, TyreContact::Unilateral)] {
         let mut s = scenario("D", 0.9, 0.1, kmh);
-        s.vehicle.suspension = Some(nonlinear_section());
+        s.vehicle.suspension = Some(common::nonlinear_section());
         s.suspension = SuspensionModel::Nonlinear;
         s.tyre_contact = contact;
         let r = simulate(&s).unwrap();
@@ -270,7 +238,7 @@ fn the_presets_carry_an_optional_section_and_stay_linear_by_default() {
 #[test]
 fn an_elastic_stop_gives_back_what_it_took_and_worn_dampers_strike_harder() {
     let mut s = scenario("D", 0.9, 0.1, 30.0);
-    let mut section = nonlinear_section();
+    let mut section = common::nonlinear_section();
     for axle in [&mut section.front, &mut section.rear] {
         axle.bump_stop.as_mut().unwrap().damping_s_per_m = 0.0;
     }
@@ -370,7 +338,7 @@ fn tables_that_reproduce_the_linear_elements_give_the_linear_model() {
 #[test]
 fn a_stop_touched_on_the_flat_road_after_the_bump_is_located() {
     let mut s = scenario("D", 0.9, 0.1, 30.0);
-    s.vehicle.suspension = Some(nonlinear_section());
+    s.vehicle.suspension = Some(common::nonlinear_section());
     s.suspension = SuspensionModel::Nonlinear;
     let free = simulate(&s).unwrap();
     let flat_from = free
@@ -593,7 +561,7 @@ fn reference_crossing(
 #[test]
 fn crossings_located_on_the_exact_flow_agree_with_a_fine_step_reference() {
     let mut s = scenario("D", 0.9, 0.1, 30.0);
-    s.vehicle.suspension = Some(nonlinear_section());
+    s.vehicle.suspension = Some(common::nonlinear_section());
     s.suspension = SuspensionModel::Nonlinear;
     let (r, record, work) = counted(&s);
     assert!(work.flow_crossings > 0);
@@ -610,7 +578,7 @@ fn crossings_located_on_the_exact_flow_agree_with_a_fine_step_reference() {
     );
 
     let mut s = scenario("D", 0.9, 0.1, 50.0);
-    s.vehicle.suspension = Some(nonlinear_section());
+    s.vehicle.suspension = Some(common::nonlinear_section());
     s.suspension = SuspensionModel::Nonlinear;
     s.tyre_contact = TyreContact::Unilateral;
     let (r, _, _) = counted(&s);

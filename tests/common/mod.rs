@@ -1,4 +1,5 @@
-//! Helpers shared by the command-line tests: run the binary, read its output, check a refusal.
+//! Helpers shared by the tests: run the binary, read its output, check a refusal; the
+//! non-linear suspension section the integrator tests drive.
 // Each test crate uses the helpers it needs.
 #![allow(dead_code)]
 
@@ -70,5 +71,42 @@ pub fn assert_rejected(args: &[&str], expected: &[&str]) {
             stderr.contains(fragment),
             "{args:?}: `{fragment}` missing from {stderr}"
         );
+    }
+}
+
+/// An asymmetric damper with a knee, a progressive damped bump stop and a stiff linear rebound
+/// stop, whole-axle values on both axles: every kind of kink the non-linear integrator
+/// handles (the half-car's tests in `tests/suspension.rs`, the full vehicle's in
+/// `tests/fullcar.rs`).
+pub fn nonlinear_section() -> bumpsim::model::suspension::Suspension {
+    use bumpsim::model::suspension::{AxleSuspension, Damper, Stop, Suspension, SuspensionModel};
+    let axle = AxleSuspension {
+        damper: Some(Damper {
+            compression_ns_per_m: Some(1200.0),
+            rebound_ns_per_m: Some(3600.0),
+            knee_mps: Some(0.15),
+            compression_high_ns_per_m: Some(500.0),
+            rebound_high_ns_per_m: Some(1500.0),
+            table: None,
+        }),
+        bump_stop: Some(Stop {
+            stiffness_n_per_m: Some(300_000.0),
+            exponent: 2.5,
+            table: None,
+            damping_s_per_m: 0.8,
+        }),
+        rebound_stop: Some(Stop {
+            stiffness_n_per_m: Some(500_000.0),
+            exponent: 1.0,
+            table: None,
+            damping_s_per_m: 0.0,
+        }),
+        ..AxleSuspension::default()
+    };
+    Suspension {
+        model: SuspensionModel::Nonlinear,
+        source: String::new(),
+        front: axle.clone(),
+        rear: axle,
     }
 }
