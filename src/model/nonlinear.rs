@@ -1294,20 +1294,7 @@ fn hermite_extrema_within(a0: f64, a1: f64, m0: f64, m1: f64, lo: f64, hi: f64) 
     let p = |t: f64| a0 + t * (m0 + t * (c2 + t * c3));
     // p'(τ) = m0 + 2·c2·τ + 3·c3·τ².
     let (qa, qb, qc) = (3.0 * c3, 2.0 * c2, m0);
-    let mut roots = [f64::NAN; 2];
-    if qa.abs() <= 1e-14 * (qb.abs() + qc.abs()) {
-        if qb != 0.0 {
-            roots[0] = -qc / qb;
-        }
-    } else {
-        let disc = qb * qb - 4.0 * qa * qc;
-        if disc >= 0.0 {
-            let sq = disc.sqrt();
-            let q = -0.5 * (qb + qb.signum() * sq);
-            roots = [q / qa, if q != 0.0 { qc / q } else { f64::NAN }];
-        }
-    }
-    roots
+    flow::quadratic_roots((qa, qb, qc), qa.abs() <= 1e-14 * (qb.abs() + qc.abs()))
         .iter()
         .filter(|t| **t > 0.0 && **t < 1.0)
         .all(|&t| inside(p(t)))

@@ -232,19 +232,10 @@ impl<const N: usize, const E: usize> Flow<N, E> {
         points[..3].copy_from_slice(&[0.25 * span, 0.5 * span, 0.75 * span]);
         let mut count = 4;
         let (qa, qb, qc) = (3.0 * p.get(3).copied().unwrap_or(0.0), 2.0 * p[2], p[1]);
-        let mut roots = [f64::NAN; 2];
-        if qa.abs() * span <= 1e-14 * (qb.abs() + qc.abs() / span) {
-            if qb != 0.0 {
-                roots[0] = -qc / qb;
-            }
-        } else {
-            let disc = qb * qb - 4.0 * qa * qc;
-            if disc >= 0.0 {
-                let sq = disc.sqrt();
-                let q = -0.5 * (qb + qb.signum() * sq);
-                roots = [q / qa, if q != 0.0 { qc / q } else { f64::NAN }];
-            }
-        }
+        let roots = quadratic_roots(
+            (qa, qb, qc),
+            qa.abs() * span <= 1e-14 * (qb.abs() + qc.abs() / span),
+        );
         for mut r in roots {
             if !(r > -0.5 * span && r < 1.5 * span) {
                 continue;
@@ -299,4 +290,24 @@ impl<const N: usize, const E: usize> Flow<N, E> {
         }
         None
     }
+}
+
+/// The real roots of `qa·τ² + qb·τ + qc` (NaN where there is none), by the form that loses
+/// no digits to cancellation; with `linear` (the caller finds `qa` negligible over its span)
+/// the root of `qb·τ + qc`.
+pub(crate) fn quadratic_roots((qa, qb, qc): (f64, f64, f64), linear: bool) -> [f64; 2] {
+    let mut roots = [f64::NAN; 2];
+    if linear {
+        if qb != 0.0 {
+            roots[0] = -qc / qb;
+        }
+    } else {
+        let disc = qb * qb - 4.0 * qa * qc;
+        if disc >= 0.0 {
+            let sq = disc.sqrt();
+            let q = -0.5 * (qb + qb.signum() * sq);
+            roots = [q / qa, if q != 0.0 { qc / q } else { f64::NAN }];
+        }
+    }
+    roots
 }
