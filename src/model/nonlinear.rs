@@ -1034,7 +1034,7 @@ fn note_all_peaks(record: &mut SuspensionForces, forces: &[AxleState; 2], t: f64
 /// One Dormand–Prince step, not yet accepted.
 type Trial = dopri::Trial<DIM, [AxleState; 2]>;
 
-use crate::model::nonlinear::dopri::{Dense, error_norm};
+use crate::model::nonlinear::dopri::error_norm;
 use crate::model::nonlinear::flow::{Exact, MAX_FLOW_CROSSINGS};
 
 impl Nonlinear {
@@ -1053,19 +1053,10 @@ impl Nonlinear {
         h: f64,
         road: &impl Fn(f64) -> Road,
     ) -> Option<(usize, f64)> {
-        let dense = Dense::<N>::new(&run.x, &trial.x, &trial.k, h);
-        dopri::first_crossing(
-            |sigma: f64| {
-                if sigma == 0.0 {
-                    return self.arguments(&run.x, road(run.t));
-                }
-                let x = if sigma == 1.0 {
-                    trial.x
-                } else {
-                    dense.at(sigma)
-                };
-                self.arguments(&x, road(run.t + sigma * h))
-            },
+        dopri::first_crossing_in_step::<N, DIM, ELEMENTS, _>(
+            (&run.x, run.t, h),
+            trial,
+            |x: &Vector, t: f64| self.arguments(x, road(t)),
             |args: &[f64; ELEMENTS], e: usize| {
                 let (lo, hi) = self.curve(e).bounds(run.locked[e]);
                 (args[e] - lo).min(hi - args[e])

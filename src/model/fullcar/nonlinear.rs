@@ -36,8 +36,8 @@
 //! control (relative tolerance [`RELATIVE_TOLERANCE`]) with *region locking*: within a step
 //! each element keeps the formula of the region it started in, a region left during the step
 //! is located on the continuous extension (regula falsi, Illinois), the step is retaken to
-//! just past it and the element switches. So the error estimate is honest across every table breakpoint, damper reversal and
-//! knee, stop touch and release, and lift-off; no step crosses a sample time and the road is
+//! just past it and the element switches. So the error estimate is honest across every table
+//! breakpoint, damper reversal and knee, stop touch and release, and lift-off; no step crosses a sample time and the road is
 //! read linearly between samples, as in the linear model. Energies are extra quadrature states.
 //!
 //! Why this and not one fixed-step method: a stop's power law is not piecewise linear, so the
@@ -222,7 +222,6 @@ struct Region {
     a: StateMatrix,
     b: RegionInput,
     lines: [(f64, f64); ELEMENTS],
-    segments: [(f64, f64); ELEMENTS],
     groups: [(f64, f64); ELEMENTS],
     /// The elements whose segment has a finite bound, the first `bounded_count`: only they
     /// can leave their segment (a constant spring or a bilateral linear tyre cannot).
@@ -713,7 +712,6 @@ impl FullNonlinear {
                             .line(e % PER, locked[e])
                             .unwrap_or((0.0, 0.0))
                     }),
-                    segments,
                     groups,
                     bounded,
                     bounded_count,
@@ -924,19 +922,8 @@ impl FullNonlinear {
         }
         // A breakpoint between equal formulas passed: the element moves to that segment.
         let mut locked = run.locked;
-        let mut changes = 0;
-        for &e in region.bounded() {
-            let arg = args1[e];
-            let (lo, hi) = region.segments[e];
-            if arg < lo || arg >= hi {
-                let w = &self.wheels[e / PER];
-                let segment = w.segment(e % PER, arg);
-                if w.group(e % PER, segment).0 == w.group(e % PER, locked[e]).0 {
-                    locked[e] = segment;
-                    changes += 1;
-                }
-            }
-        }
+        let changes =
+            self.move_within_groups(&mut locked, &args1, region.bounded().iter().copied());
         for i in 0..4 {
             let e = i * PER + DAMPER;
             let (k, c) = region.lines[e];
@@ -1040,20 +1027,35 @@ impl FullNonlinear {
     /// its group of equal formulas (a breakpoint between equal lines) into that segment.
     fn resegment(&self, run: &mut Run, road: Road, except: usize) {
         let args = self.arguments(&run.x, road);
-        for (e, &arg) in args.iter().enumerate() {
-            if e == except {
-                continue;
-            }
-            let w = &self.wheels[e / PER];
-            let (lo, hi) = w.bounds(e % PER, run.locked[e]);
+        run.switches += self.move_within_groups(
+            &mut run.locked,
+            &args,
+            (0..ELEMENTS).filter(|&e| e != except),
+        );
+    }
+
+    /// Moves each of `elements` whose argument in `args` has left its segment in `locked` into
+    /// the segment it is in, where that has the same formula (a breakpoint between equal
+    /// lines); how many moved.
+    fn move_within_groups(
+        &self,
+        locked: &mut [usize; ELEMENTS],
+        args: &[f64; ELEMENTS],
+        elements: impl Iterator<Item = usize>,
+    ) -> usize {
+        let mut moved = 0;
+        for e in elements {
+            let (w, kind, arg) = (&self.wheels[e / PER], e % PER, args[e]);
+            let (lo, hi) = w.bounds(kind, locked[e]);
             if arg < lo || arg >= hi {
-                let segment = w.segment(e % PER, arg);
-                if w.group(e % PER, segment).0 == w.group(e % PER, run.locked[e]).0 {
-                    run.locked[e] = segment;
-                    run.switches += 1;
+                let segment = w.segment(kind, arg);
+                if w.group(kind, segment).0 == w.group(kind, locked[e]).0 {
+                    locked[e] = segment;
+                    moved += 1;
                 }
             }
         }
+        moved
     }
 
     /// Advances over one sample interval with the Dormand–Prince pair, from where the run
@@ -1229,19 +1231,10 @@ impl FullNonlinear {
         h: f64,
         road: &impl Fn(f64) -> Road,
     ) -> Option<(usize, f64)> {
-        let dense = Dense::<N>::new(&run.x, &trial.x, &trial.k, h);
-        dopri::first_crossing(
-            |sigma: f64| {
-                if sigma == 0.0 {
-                    return self.arguments(&run.x, road(run.t));
-                }
-                let x = if sigma == 1.0 {
-                    trial.x
-                } else {
-                    dense.at(sigma)
-                };
-                self.arguments(&x, road(run.t + sigma * h))
-            },
+        dopri::first_crossing_in_step::<N, DIM, ELEMENTS, _>(
+            (&run.x, run.t, h),
+            trial,
+            |x: &Vector, t: f64| self.arguments(x, road(t)),
             |args: &[f64; ELEMENTS], e: usize| {
                 let (lo, hi) = self.wheels[e / PER].bounds(e % PER, run.locked[e]);
                 (args[e] - lo).min(hi - args[e])
@@ -1304,4 +1297,4 @@ fn accept(run: &mut Run, trial: &Trial, h: f64) {
 /// One Dormand–Prince step, not yet accepted.
 type Trial = dopri::Trial<DIM, [WheelState; 4]>;
 
-use crate::model::nonlinear::dopri::{self, Dense, error_norm};
+use crate::model::nonlinear::dopri::{self, error_norm};

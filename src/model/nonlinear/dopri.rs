@@ -229,3 +229,29 @@ pub(crate) fn first_crossing<const E: usize>(
     }
     best
 }
+
+/// [`first_crossing`] within the step `trial` of `h` from `x0` at `t`: the arguments read at
+/// the step's start, its end, and on its continuous extension ([`Dense`], over the first `N`
+/// states) between, `arguments(x, time)` forming them from a state and its time.
+pub(crate) fn first_crossing_in_step<const N: usize, const D: usize, const E: usize, S>(
+    (x0, t, h): (&[f64; D], f64, f64),
+    trial: &Trial<D, S>,
+    arguments: impl Fn(&[f64; D], f64) -> [f64; E],
+    margin: impl Fn(&[f64; E], usize) -> f64,
+) -> Option<(usize, f64)> {
+    let dense = Dense::<N>::new(x0, &trial.x, &trial.k, h);
+    first_crossing(
+        |sigma: f64| {
+            if sigma == 0.0 {
+                return arguments(x0, t);
+            }
+            let x = if sigma == 1.0 {
+                trial.x
+            } else {
+                dense.at(sigma)
+            };
+            arguments(&x, t + sigma * h)
+        },
+        margin,
+    )
+}
