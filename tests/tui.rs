@@ -2,89 +2,19 @@
 //! frames are deterministic, rendered into a `TestBackend` and compared with committed
 //! snapshots (`tests/snapshots/`).
 
+mod common;
+
 use std::time::Duration;
 
 use bumpsim::Simulator;
-use bumpsim::tui::app::{App, Options, Status};
+use bumpsim::tui::app::{Options, Status};
 use bumpsim::tui::view;
-use bumpsim::tui::worker::{self, Job, JobResult, Outcome};
+use bumpsim::tui::worker::{self, Job, JobResult};
+use common::tui::Harness;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
-use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
+use ratatui::crossterm::event::{KeyCode, KeyModifiers};
 use ratatui::style::Modifier;
-
-struct Harness {
-    app: App,
-    simulator: Simulator,
-    terminal: Terminal<TestBackend>,
-    compute: worker::Compute,
-}
-
-impl Harness {
-    fn new(width: u16, height: u16) -> Harness {
-        Harness::with_options(width, height, Options::default())
-    }
-
-    fn with_options(width: u16, height: u16, options: Options) -> Harness {
-        let mut harness = Harness {
-            app: App::new(options),
-            simulator: Simulator::new(),
-            terminal: Terminal::new(TestBackend::new(width, height)).unwrap(),
-            compute: worker::compute,
-        };
-        let request = harness.app.request();
-        harness.run(request);
-        harness
-    }
-
-    /// Computes a request at once, as the worker would, with a fixed duration so that the
-    /// status line is the same on every machine.
-    fn run(&mut self, request: Option<worker::Request>) {
-        if let Some(request) = request {
-            let outcome =
-                worker::run_request(&mut self.simulator, self.compute, &request, &mut |_, _| {
-                    true
-                })
-                .expect("nothing stops a synchronous run");
-            self.app.apply(Outcome {
-                elapsed: Duration::from_micros(250),
-                ..outcome
-            });
-        }
-    }
-
-    fn press_with(&mut self, code: KeyCode, modifiers: KeyModifiers) {
-        let request = self.app.handle_key(KeyEvent {
-            code,
-            modifiers,
-            kind: KeyEventKind::Press,
-            state: KeyEventState::NONE,
-        });
-        self.run(request);
-    }
-
-    fn press(&mut self, code: KeyCode) {
-        self.press_with(code, KeyModifiers::NONE);
-    }
-
-    fn type_text(&mut self, text: &str) {
-        for c in text.chars() {
-            self.press(KeyCode::Char(c));
-        }
-    }
-
-    fn frame(&mut self) -> &TestBackend {
-        let app = &self.app;
-        self.terminal
-            .draw(|frame| view::render(frame, app))
-            .unwrap();
-        self.terminal.backend()
-    }
-
-    fn text(&mut self) -> String {
-        self.frame().to_string()
-    }
-}
 
 #[test]
 fn default_screen_80x24() {

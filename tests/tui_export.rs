@@ -3,66 +3,39 @@
 
 mod common;
 
-use std::time::Duration;
+use bumpsim::tui::app::Options;
+use bumpsim::tui::worker;
+use common::tui::Harness;
 
-use bumpsim::Simulator;
-use bumpsim::tui::app::{App, Options};
-use bumpsim::tui::worker::{self, Outcome};
-use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
-
+/// The app with its exports going to a temporary directory.
 struct Driven {
-    app: App,
-    simulator: Simulator,
+    h: Harness,
     dir: tempfile::TempDir,
 }
 
 impl Driven {
     fn new() -> Driven {
         let dir = tempfile::tempdir().unwrap();
-        let mut driven = Driven {
-            app: App::new(Options {
+        let h = Harness::with_options(
+            80,
+            24,
+            Options {
                 export_dir: Some(dir.path().to_path_buf()),
                 ..Options::default()
-            }),
-            simulator: Simulator::new(),
-            dir,
-        };
-        let request = driven.app.request();
-        driven.run(request);
-        driven
-    }
-
-    fn run(&mut self, request: Option<worker::Request>) {
-        if let Some(request) = request {
-            let outcome = worker::run_request(
-                &mut self.simulator,
-                worker::compute,
-                &request,
-                &mut |_, _| true,
-            )
-            .unwrap();
-            self.app.apply(Outcome {
-                elapsed: Duration::from_micros(250),
-                ..outcome
-            });
-        }
+            },
+        );
+        Driven { h, dir }
     }
 
     fn press(&mut self, c: char) {
-        let request = self.app.handle_key(KeyEvent {
-            code: KeyCode::Char(c),
-            modifiers: KeyModifiers::NONE,
-            kind: KeyEventKind::Press,
-            state: KeyEventState::NONE,
-        });
-        self.run(request);
+        self.h.key(c);
     }
 
     /// Presses `o`; returns the stem of the files written.
     fn export(&mut self) -> String {
         let before: Vec<_> = self.names();
         self.press('o');
-        let notice = self.app.notice.clone().unwrap();
+        let notice = self.h.app.notice.clone().unwrap();
         assert!(!notice.is_error, "{}", notice.text);
         let txt = self
             .names()
@@ -125,7 +98,7 @@ fn the_simulation_views_command_line_computes_its_csv() {
     assert_eq!(column_peaks(&cli, 1), column_peaks(&csv, 1));
     assert_eq!(cli, csv);
     // The peaks the TUI shows are those of the command line.
-    let peaks = d.app.simulation.selected().unwrap().1.peaks;
+    let peaks = d.h.app.simulation.selected().unwrap().1.peaks;
     let json = common::json_of(
         &d.words(&stem)
             .iter()
@@ -176,12 +149,11 @@ fn a_preset_with_the_unilateral_tyre_and_a_typed_range_export_commands_that_comp
     use bumpsim::model::studies::sweep::SweepRange;
     let mut d = Driven::new();
     let preset = bumpsim::bumps::resolve_bump("es-crossing-30").unwrap();
-    d.app.inputs.values.bump = preset.bump.clone();
-    d.app.inputs.values.preset = Some(preset.name.clone());
-    d.app.inputs.values.tyre_contact = TyreContact::Unilateral;
-    d.app.inputs.values.speed_kmh = 30.0;
-    let request = d.app.request();
-    d.run(request);
+    d.h.app.inputs.values.bump = preset.bump.clone();
+    d.h.app.inputs.values.preset = Some(preset.name.clone());
+    d.h.app.inputs.values.tyre_contact = TyreContact::Unilateral;
+    d.h.app.inputs.values.speed_kmh = 30.0;
+    d.h.refresh();
     let stem = d.export();
     let line = d.read(&format!("{stem}.txt"));
     assert!(line.contains("--bump es-crossing-30"), "{line}");
@@ -190,13 +162,12 @@ fn a_preset_with_the_unilateral_tyre_and_a_typed_range_export_commands_that_comp
     assert_eq!(d.run_command(&stem, &["--format", "csv"]), csv);
     // The sweep over a typed range of speeds.
     d.press('2');
-    d.app.sweep.ranges[0] = Some(SweepRange {
+    d.h.app.sweep.ranges[0] = Some(SweepRange {
         start: 20.0,
         stop: 60.0,
         step: 5.0,
     });
-    let request = d.app.request();
-    d.run(request);
+    d.h.refresh();
     let stem = d.export();
     let line = d.read(&format!("{stem}.txt"));
     assert!(line.contains("--speed 20:60:5"), "{line}");
@@ -266,7 +237,7 @@ fn the_full_vehicle_sweep_view_is_the_full_vehicle_sweep_command() {
             ..
         },
         worker::AnalysisResult::Sweep(series, _, Some(wheels)),
-    )) = &d.app.studies.shown
+    )) = &d.h.app.studies.shown
     else {
         panic!("a full-vehicle sweep on screen");
     };

@@ -2,72 +2,15 @@
 //! TRL PR32 bus cushion, crossed centred; which wheels meet the cushion follows from the track
 //! widths and is shown, and every number is the library's (`bumpsim run --model full`).
 
-use std::time::Duration;
+mod common;
 
-use bumpsim::Simulator;
-use bumpsim::tui::app::{App, Options};
-use bumpsim::tui::view;
-use bumpsim::tui::worker::{self, Outcome};
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
-use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
-
-struct Harness {
-    app: App,
-    simulator: Simulator,
-    terminal: Terminal<TestBackend>,
-}
+use common::tui::Harness;
 
 impl Harness {
-    fn new(width: u16, height: u16) -> Harness {
-        let mut h = Harness {
-            app: App::new(Options::default()),
-            simulator: Simulator::new(),
-            terminal: Terminal::new(TestBackend::new(width, height)).unwrap(),
-        };
-        let request = h.app.request();
-        h.run(request);
-        h
-    }
-
-    fn run(&mut self, request: Option<worker::Request>) {
-        if let Some(request) = request {
-            let outcome = worker::run_request(
-                &mut self.simulator,
-                worker::compute,
-                &request,
-                &mut |_, _| true,
-            )
-            .expect("nothing stops a synchronous run");
-            self.app.apply(Outcome {
-                elapsed: Duration::from_micros(250),
-                ..outcome
-            });
-        }
-    }
-
-    fn press(&mut self, c: char) {
-        let request = self.app.handle_key(KeyEvent {
-            code: KeyCode::Char(c),
-            modifiers: KeyModifiers::NONE,
-            kind: KeyEventKind::Press,
-            state: KeyEventState::NONE,
-        });
-        self.run(request);
-    }
-
-    fn text(&mut self) -> String {
-        let app = &self.app;
-        self.terminal
-            .draw(|frame| view::render(frame, app))
-            .unwrap();
-        self.terminal.backend().to_string()
-    }
-
     /// `B`, then the fire engine unmarked: the bus and the car over the cushion.
     fn bus_and_car(width: u16, height: u16) -> Harness {
         let mut h = Harness::new(width, height);
-        h.press('B');
+        h.key('B');
         let fire = h
             .app
             .vehicles
@@ -76,8 +19,7 @@ impl Harness {
             .position(|e| e.vehicle.name == "fire-engine")
             .expect("the fleet is in the vehicle list");
         h.app.vehicles.marked[fire] = false;
-        let request = h.app.request();
-        h.run(request);
+        h.refresh();
         h
     }
 }
@@ -141,17 +83,17 @@ fn the_screen_shows_the_librarys_numbers() {
 fn m_switches_the_model_and_the_wheel_and_offset_keys_follow() {
     let mut h = Harness::new(100, 30);
     assert!(h.text().contains("R 33.363 m") || !h.app.fullcar.full);
-    h.press('M');
+    h.key('M');
     assert!(h.app.fullcar.full);
     let text = h.text();
     assert!(text.contains("full · full width · off 0 m"), "{text}");
     assert!(text.contains("FL compression (mm)"), "{text}");
-    h.press('w');
+    h.key('w');
     assert!(h.text().contains("FR compression (mm)"));
-    h.press('(');
+    h.key('(');
     assert!(h.text().contains("off 0.1 m"));
     assert_eq!(h.app.fullcar.offset_m, 0.1);
-    h.press('M');
+    h.key('M');
     assert!(!h.app.fullcar.full);
     assert!(!h.text().contains("FR compression"));
 }
@@ -163,10 +105,10 @@ fn m_switches_the_model_and_the_wheel_and_offset_keys_follow() {
 fn the_study_views_say_they_run_the_half_car_while_the_full_vehicle_is_on() {
     for (width, height) in [(80, 24), (100, 30)] {
         let mut h = Harness::new(width, height);
-        h.press('B');
+        h.key('B');
         assert!(!h.text().contains("half-car here"));
         // The sweep runs the full vehicle itself.
-        h.press('2');
+        h.key('2');
         let text = h.text();
         assert!(
             !text.contains("half-car here") && !text.contains("half-car in this view"),
@@ -176,14 +118,14 @@ fn the_study_views_say_they_run_the_half_car_while_the_full_vehicle_is_on() {
         // The peaks pane beside it is the selected vehicle's half-car run, and says so.
         assert!(text.contains("· half-car"), "{text}");
         for tab in ['3', '4', '5'] {
-            h.press(tab);
+            h.key(tab);
             let text = h.text();
             assert!(
                 text.contains("half-car here") || text.contains("half-car in this view"),
                 "tab {tab} at {width}x{height}:\n{text}"
             );
         }
-        h.press('M');
+        h.key('M');
         assert!(!h.text().contains("half-car"), "{}", h.text());
     }
 }
@@ -196,7 +138,7 @@ fn a_steps_the_acceleration_chart_through_the_seats() {
     let mut h = Harness::bus_and_car(100, 30);
     assert!(h.text().contains("vertical acceleration (m/s²)"));
     // The bus (its seats) is on screen; the selected vehicle is car C, which has none.
-    h.press('a');
+    h.key('a');
     assert_eq!(h.app.fullcar.seat.as_deref(), Some("driver"));
     let text = h.text();
     assert!(text.contains("driver: acceleration (m/s²)"), "{text}");
@@ -205,16 +147,16 @@ fn a_steps_the_acceleration_chart_through_the_seats() {
         "the notice names the vehicle left off: {text}"
     );
     insta::assert_snapshot!("pr32_bus_and_car_driver_seat_100x30", text);
-    h.press('a');
+    h.key('a');
     assert_eq!(h.app.fullcar.seat.as_deref(), Some("standing, centre"));
-    h.press('a');
+    h.key('a');
     assert_eq!(h.app.fullcar.seat.as_deref(), Some("rear bench"));
-    h.press('a');
+    h.key('a');
     assert_eq!(h.app.fullcar.seat, None);
     assert!(h.text().contains("vertical acceleration (m/s²)"));
     // The half-car has no occupant points: refused, nothing changes.
-    h.press('M');
-    h.press('a');
+    h.key('M');
+    h.key('a');
     assert_eq!(h.app.fullcar.seat, None);
     assert!(h.text().contains("press M"));
 }

@@ -2,89 +2,12 @@
 //! compression charts and the stop and damper figures in the peaks pane, driven by key events
 //! with the real simulator run synchronously and snapshotted (`tests/snapshots/`).
 
-use std::time::Duration;
+mod common;
 
-use bumpsim::Simulator;
 use bumpsim::model::suspension::SuspensionModel;
-use bumpsim::tui::app::{App, Field, Options};
-use bumpsim::tui::view;
-use bumpsim::tui::worker::{self, Outcome};
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
-use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyEventState, KeyModifiers};
-
-struct Harness {
-    app: App,
-    simulator: Simulator,
-    terminal: Terminal<TestBackend>,
-}
-
-impl Harness {
-    fn new(width: u16, height: u16) -> Harness {
-        let mut harness = Harness {
-            app: App::new(Options::default()),
-            simulator: Simulator::new(),
-            terminal: Terminal::new(TestBackend::new(width, height)).unwrap(),
-        };
-        let request = harness.app.request();
-        harness.run(request);
-        harness
-    }
-
-    /// Computes a request at once, as the worker would, with a fixed duration so that the
-    /// status line is the same on every machine.
-    fn run(&mut self, request: Option<worker::Request>) {
-        if let Some(request) = request {
-            let outcome = worker::run_request(
-                &mut self.simulator,
-                worker::compute,
-                &request,
-                &mut |_, _| true,
-            )
-            .expect("nothing stops a synchronous run");
-            self.app.apply(Outcome {
-                elapsed: Duration::from_micros(250),
-                ..outcome
-            });
-        }
-    }
-
-    fn press(&mut self, code: KeyCode) {
-        let request = self.app.handle_key(KeyEvent {
-            code,
-            modifiers: KeyModifiers::NONE,
-            kind: KeyEventKind::Press,
-            state: KeyEventState::NONE,
-        });
-        self.run(request);
-    }
-
-    fn set(&mut self, field: Field, value: &str) {
-        while self.app.inputs.field != field {
-            self.press(KeyCode::Down);
-        }
-        self.press(KeyCode::Enter);
-        for _ in 0..10 {
-            self.press(KeyCode::Backspace);
-        }
-        for c in value.chars() {
-            self.press(KeyCode::Char(c));
-        }
-        self.press(KeyCode::Enter);
-    }
-
-    fn frame(&mut self) -> &TestBackend {
-        let app = &self.app;
-        self.terminal
-            .draw(|frame| view::render(frame, app))
-            .unwrap();
-        self.terminal.backend()
-    }
-
-    fn text(&mut self) -> String {
-        self.frame().to_string()
-    }
-}
+use bumpsim::tui::app::Field;
+use common::tui::Harness;
+use ratatui::crossterm::event::KeyCode;
 
 /// D over the paper's 10 × 90 cm module at 30 km/h (Table 3), the non-linear suspension on.
 fn d_on_the_module_with_stops(h: &mut Harness) {

@@ -1,7 +1,10 @@
 //! Helpers shared by the tests: run the binary, read its output, check a refusal; the
-//! non-linear suspension section the integrator tests drive.
+//! non-linear suspension section the integrator tests drive; the terminal UI's harness
+//! ([`tui::Harness`]).
 // Each test crate uses the helpers it needs.
 #![allow(dead_code)]
+
+pub mod tui;
 
 use assert_cmd::Command;
 use serde_json::Value;
