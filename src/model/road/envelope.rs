@@ -345,11 +345,15 @@ fn crossing(xi: f64, hi: f64, xj: f64, hj: f64, r: f64) -> f64 {
 }
 
 /// The largest value of `f` on `[a, b]` by Brent's method (golden sections and parabolic
-/// steps), to 1e-9 m (the height then within about 1e-17 m of its maximum): `f` is smooth there, so a handful of evaluations suffice where
-/// golden sections alone take about forty.
+/// steps), to 1e-8 m: `f` is smooth there, so a handful of evaluations suffice where golden
+/// sections alone take about forty. An interior maximum is then missed by at most
+/// `|f''|·δ²/2`, below 1e-13 m even for the sharpest arc of the tests (a semicircle's edge
+/// under a 5 cm tyre, `|f''|` near 800 /m); a maximum at a corner or a grid point is its own
+/// grid contact, taken exactly. (At 1e-9 m the search took 12.7 evaluations per height instead
+/// of 7.7 for no difference above 1e-12 m.)
 fn brent_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     const GOLDEN: f64 = 0.381_966_011_250_105_1;
-    const TOLERANCE: f64 = 1e-9;
+    const TOLERANCE: f64 = 1e-8;
     let mut x = a + GOLDEN * (b - a);
     let (mut w, mut v) = (x, x);
     let mut fx = -f(x);
@@ -615,7 +619,7 @@ mod tests {
         }
         let evaluations = count.load(Ordering::Relaxed);
         assert!(
-            evaluations <= ENVELOPE_GRID + 3 + 20 * samples,
+            evaluations <= ENVELOPE_GRID + 3 + 9 * samples,
             "{evaluations} evaluations for {samples} heights"
         );
     }
