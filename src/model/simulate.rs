@@ -19,6 +19,7 @@ use crate::model::halfcar::{HalfCar, State};
 use crate::model::metrics::{self, Peaks};
 use crate::model::nonlinear::Nonlinear;
 use crate::model::response::{CoarseTail, Response, RoadCorners};
+use crate::model::road::bump::{Bump, ProfileMode};
 use crate::model::road::surface::RoadProfile;
 use crate::model::scenario::{DEFAULT_TIME_STEP_S, LEAD_IN_M, Scenario};
 use crate::model::suspension::SuspensionModel;
@@ -39,6 +40,20 @@ pub struct Simulator {
     coarse_axis: (f64, Vec<f64>),
     /// The Wk filter at the output rate, for the tails of two-rate runs.
     pub(crate) coarse_weighting: Option<WkFilter>,
+    /// The road profile of the last run and what it was built from, so that runs over the same
+    /// bump (a sweep over speed or vehicles, the interface's edits of anything but the bump)
+    /// build it once: for an enveloped profile that is its envelope (a thousand evaluations
+    /// of the raw profile and the upper envelope of as many tyre circles).
+    road: Option<(RoadKey, Arc<dyn RoadProfile>)>,
+}
+
+/// What a scenario's road profile is built from: the bump, its mode, and the tyre radius when
+/// the road is seen through the tyre.
+#[derive(Debug, Clone, PartialEq)]
+struct RoadKey {
+    bump: Bump,
+    mode: ProfileMode,
+    enveloping_radius_m: Option<f64>,
 }
 
 type CacheKey = ([u64; crate::model::vehicle::PARAMETERS.len()], u64);
@@ -51,6 +66,28 @@ impl Simulator {
     /// An empty simulator.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// [`Scenario::road_profile`], kept for the next run over the same bump.
+    fn road_profile(&mut self, scenario: &Scenario) -> Result<Arc<dyn RoadProfile>> {
+        let enveloping_radius_m = scenario
+            .enveloping
+            .then_some(scenario.vehicle.tyre_radius_m);
+        if let Some((key, profile)) = &self.road
+            && key.bump == scenario.bump
+            && key.mode == scenario.profile
+            && key.enveloping_radius_m == enveloping_radius_m
+        {
+            return Ok(profile.clone());
+        }
+        let profile: Arc<dyn RoadProfile> = Arc::from(scenario.road_profile()?);
+        let key = RoadKey {
+            bump: scenario.bump.clone(),
+            mode: scenario.profile,
+            enveloping_radius_m,
+        };
+        self.road = Some((key, profile.clone()));
+        Ok(profile)
     }
 
     /// The discretization for a vehicle and time step, computed once per pair.
@@ -143,7 +180,7 @@ impl Simulator {
         two_rate: bool,
     ) -> Result<()> {
         scenario.vehicle.validate()?;
-        let profile = scenario.road_profile()?;
+        let profile = self.road_profile(scenario)?;
         let timing = scenario.timing(profile.as_ref())?;
         let dt = timing.time_step_s;
         let discretization = self.discretization(&scenario.vehicle, dt)?;
@@ -559,7 +596,63 @@ pub fn simulate(scenario: &Scenario) -> Result<Response> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::road::bump::{Bump, ProfileMode};
+
+    /// A simulator that kept the road profile of an earlier run gives every run exactly what a
+    /// fresh one gives, and builds the profile again when the bump, its mode or the tyre
+    /// seeing it changes.
+    #[test]
+    fn the_kept_road_profile_is_the_scenarios_own() {
+        let cosine = Bump::Cosine {
+            length_m: 0.9,
+            height_m: 0.1,
+        };
+        let mut enveloped = Scenario::new(
+            crate::presets::vehicle("D").unwrap(),
+            cosine.clone(),
+            ProfileMode::Exact,
+            30.0,
+        );
+        enveloped.enveloping = true;
+        let mut bigger_tyre = enveloped.clone();
+        bigger_tyre.vehicle.tyre_radius_m = 0.45;
+        let plain = Scenario {
+            enveloping: false,
+            ..enveloped.clone()
+        };
+        let other_bump = Scenario {
+            bump: Bump::PAPER_EXAMPLE,
+            ..enveloped.clone()
+        };
+        let faster = Scenario::new(
+            crate::presets::vehicle("C").unwrap(),
+            cosine,
+            ProfileMode::Exact,
+            45.0,
+        );
+        let faster = Scenario {
+            enveloping: true,
+            ..faster
+        };
+        let mut kept = Simulator::new();
+        for scenario in [
+            &enveloped,
+            &enveloped,
+            &bigger_tyre,
+            &plain,
+            &other_bump,
+            &enveloped,
+            &faster,
+        ] {
+            let fresh = Simulator::new().simulate(scenario).unwrap();
+            assert_eq!(kept.simulate(scenario).unwrap(), fresh);
+        }
+        let key = &kept.road.as_ref().unwrap().0;
+        assert_eq!(key.enveloping_radius_m, Some(faster.vehicle.tyre_radius_m));
+        assert_ne!(
+            enveloped.vehicle.tyre_radius_m, bigger_tyre.vehicle.tyre_radius_m,
+            "the tyre change is a change"
+        );
+    }
 
     #[test]
     fn the_scan_finds_the_peaks_the_metrics_find_and_refuses_what_is_not_finite() {

@@ -205,6 +205,10 @@ const ENVELOPE_GRID: usize = 1024;
 struct Envelope {
     xi: Vec<f64>,
     h: Vec<f64>,
+    /// The raw heights a probe's distance ([`PROBE_M`]) before and after each grid point,
+    /// where [`Envelope::best`] asks on which side of it the contact rises: they do not
+    /// depend on the tyre's centre, so each is evaluated once per profile, not once per height.
+    probes: Vec<[f64; 2]>,
     owners: Vec<usize>,
     starts: Vec<f64>,
     radius_m: f64,
@@ -228,6 +232,10 @@ impl Envelope {
         xi.sort_by(f64::total_cmp);
         xi.dedup();
         let h: Vec<f64> = xi.iter().map(|&x| raw.height_m(x)).collect();
+        let probes: Vec<[f64; 2]> = xi
+            .iter()
+            .map(|&x| [raw.height_m(x - PROBE_M), raw.height_m(x + PROBE_M)])
+            .collect();
         let widest = xi.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
         // The contact height h(ξ) + √(r² − u²) changes along ξ by at most the profile's slope
         // plus the circle's, which a window narrower than r bounds; at the full radius it is
@@ -263,6 +271,7 @@ impl Envelope {
         Envelope {
             xi,
             h,
+            probes,
             owners,
             starts,
             radius_m: r,
@@ -293,8 +302,23 @@ impl Envelope {
                 *best = best.max(here);
                 for (side, (a, b)) in sides.into_iter().enumerate() {
                     let (a, b) = (xi[a].max(lo), xi[b].min(hi));
-                    let probe = if side == 0 { b - PROBE_M } else { a + PROBE_M };
-                    if a < b && probe > a && probe < b && centre(probe) > here {
+                    let (end, probe) = if side == 0 {
+                        (b, b - PROBE_M)
+                    } else {
+                        (a, a + PROBE_M)
+                    };
+                    // The contact at the probe: from the kept raw height where the interval
+                    // ends at the grid point (not cut by the window), the same sum as
+                    // `centre(probe)`.
+                    let rise = |probe: f64| {
+                        if end == xi[i] {
+                            let (r, u) = (self.radius_m, probe - x);
+                            self.probes[i][side] + (r * r - u * u).max(0.0).sqrt()
+                        } else {
+                            centre(probe)
+                        }
+                    };
+                    if a < b && probe > a && probe < b && rise(probe) > here {
                         *best = best.max(brent_max(centre, a, b));
                     }
                 }
@@ -619,7 +643,7 @@ mod tests {
         }
         let evaluations = count.load(Ordering::Relaxed);
         assert!(
-            evaluations <= ENVELOPE_GRID + 3 + 9 * samples,
+            evaluations <= 3 * (ENVELOPE_GRID + 3) + 7 * samples,
             "{evaluations} evaluations for {samples} heights"
         );
     }
