@@ -300,8 +300,8 @@ impl Envelope {
                 // is smooth on each side, so the best contact is on a side where it rises.
                 let here = self.grid_contact(i, x);
                 *best = best.max(here);
-                for (side, (a, b)) in sides.into_iter().enumerate() {
-                    let (a, b) = (xi[a].max(lo), xi[b].min(hi));
+                for (side, (ia, ib)) in sides.into_iter().enumerate() {
+                    let (a, b) = (xi[ia].max(lo), xi[ib].min(hi));
                     let (end, probe) = if side == 0 {
                         (b, b - PROBE_M)
                     } else {
@@ -318,8 +318,23 @@ impl Envelope {
                             centre(probe)
                         }
                     };
-                    if a < b && probe > a && probe < b && rise(probe) > here {
-                        *best = best.max(brent_max(centre, a, b));
+                    if !(a < b && probe > a && probe < b) {
+                        continue;
+                    }
+                    let rising = rise(probe);
+                    if rising > here {
+                        // Three points of the contact on the interval are known: the probe,
+                        // the grid point and the far end (its grid contact when it is a grid
+                        // point inside the window), so Brent's method starts with a
+                        // parabolic step instead of golden sections.
+                        let (j, far) = if side == 0 { (ia, a) } else { (ib, b) };
+                        let far_contact = (xi[j] == far).then(|| self.grid_contact(j, x));
+                        let seeds = Seeds {
+                            x: (probe, rising),
+                            w: (end, here),
+                            v: far_contact.map_or((end, here), |c| (far, c)),
+                        };
+                        *best = best.max(brent_from(centre, a, b, Some(seeds)));
                     }
                 }
             } else {
@@ -375,14 +390,47 @@ fn crossing(xi: f64, hi: f64, xj: f64, hj: f64, r: f64) -> f64 {
 /// under a 5 cm tyre, `|f''|` near 800 /m); a maximum at a corner or a grid point is its own
 /// grid contact, taken exactly. (At 1e-9 m the search took 12.7 evaluations per height instead
 /// of 7.7 for no difference above 1e-12 m.)
-fn brent_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+fn brent_max(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
+    brent_from(f, a, b, None)
+}
+
+/// Three points of `f` already known when a search starts (abscissa, value), all in the
+/// bracket; the search takes the best of them as its `x`, the next as `w`.
+#[derive(Debug, Clone, Copy)]
+struct Seeds {
+    x: (f64, f64),
+    w: (f64, f64),
+    v: (f64, f64),
+}
+
+/// [`brent_max`], starting from `seeds` where given: its first step is then the parabola
+/// through them, not a golden section.
+fn brent_from(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64, seeds: Option<Seeds>) -> f64 {
     const GOLDEN: f64 = 0.381_966_011_250_105_1;
     const TOLERANCE: f64 = 1e-8;
-    let mut x = a + GOLDEN * (b - a);
-    let (mut w, mut v) = (x, x);
-    let mut fx = -f(x);
-    let (mut fw, mut fv) = (fx, fx);
-    let (mut d, mut e): (f64, f64) = (0.0, 0.0);
+    let (mut x, mut fx, mut w, mut fw, mut v, mut fv, mut e);
+    match seeds {
+        Some(Seeds {
+            x: sx,
+            w: sw,
+            v: sv,
+        }) => {
+            // Best first, as the method keeps them.
+            let mut known = [sx, sw, sv];
+            known.sort_by(|p, q| q.1.total_cmp(&p.1));
+            let [sx, sw, sv] = known;
+            (x, fx, w, fw, v, fv) = (sx.0, -sx.1, sw.0, -sw.1, sv.0, -sv.1);
+            // A step before last as wide as the bracket lets the first parabola be taken.
+            e = b - a;
+        }
+        None => {
+            x = a + GOLDEN * (b - a);
+            fx = -f(x);
+            (w, fw, v, fv) = (x, fx, x, fx);
+            e = 0.0;
+        }
+    }
+    let mut d: f64 = 0.0;
     for _ in 0..100 {
         let middle = 0.5 * (a + b);
         let tol1 = TOLERANCE + 1e-15 * x.abs();
@@ -643,7 +691,7 @@ mod tests {
         }
         let evaluations = count.load(Ordering::Relaxed);
         assert!(
-            evaluations <= 3 * (ENVELOPE_GRID + 3) + 7 * samples,
+            evaluations <= 3 * (ENVELOPE_GRID + 3) + 6 * samples,
             "{evaluations} evaluations for {samples} heights"
         );
     }
