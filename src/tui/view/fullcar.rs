@@ -17,7 +17,9 @@ use crate::model::fullcar::{Corner, FullScenario};
 use crate::model::studies::full::{FullRunOutcome, ROLL_NOISE_DEG};
 use crate::tui::app::App;
 use crate::tui::theme::Theme;
-use crate::tui::view::plot::{NiceAxis, decimate, graph_width, line, time_chart, y_ticks};
+use crate::tui::view::plot::{
+    NiceAxis, decimate, draw_chart, graph_width, line, time_chart, y_ticks,
+};
 use crate::tui::view::{pane, vehicle_marker, vehicle_style};
 use crate::tui::worker::{Analysis, AnalysisResult};
 
@@ -285,16 +287,14 @@ fn chart(
             curve,
         )
     }));
-    frame.render_widget(
-        time_chart(
-            theme,
-            pane(theme, titled.as_deref().unwrap_or(title), false),
-            datasets,
-            &x,
-            &y,
-        ),
-        area,
+    let chart = time_chart(
+        theme,
+        pane(theme, titled.as_deref().unwrap_or(title), false),
+        datasets,
+        &x,
+        &y,
     );
+    draw_chart(frame, theme, chart, area, &x, &y);
 }
 
 /// How the bump lies across the road for this run, in a few words.

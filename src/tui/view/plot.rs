@@ -103,6 +103,19 @@ impl NiceAxis {
             .collect()
     }
 
+    /// The axis widget with blank labels as wide as the real ones: the chart keeps their room
+    /// and [`draw_chart`] writes them on the rows of their values.
+    pub fn reserved_axis(&self, theme: &Theme) -> Axis<'static> {
+        Axis::default()
+            .bounds(self.bounds())
+            .labels(
+                self.labels()
+                    .into_iter()
+                    .map(|l| Span::raw(" ".repeat(l.chars().count()))),
+            )
+            .style(theme.dim)
+    }
+
     /// The axis widget.
     pub fn axis(&self, theme: &Theme, title: Option<String>) -> Axis<'static> {
         let axis = Axis::default()
@@ -116,9 +129,12 @@ impl NiceAxis {
     }
 }
 
-/// Most ticks the vertical axis of a chart `area` high has room for (a label a row).
+/// Most ticks the vertical axis of a chart `area` high has room for (a label a row): the
+/// graph's rows, which are the area's less its two borders, the horizontal axis and that
+/// axis's labels. One more and two labels share a row, the later drawn over the earlier
+/// (`-10` under `-5` read `-50`).
 pub fn y_ticks(area: Rect) -> usize {
-    usize::from(area.height.saturating_sub(3)).clamp(2, 7)
+    usize::from(area.height.saturating_sub(4)).clamp(2, 7)
 }
 
 /// The width of the graph in a chart `area` wide: its borders, the vertical axis and its
@@ -127,8 +143,115 @@ pub fn graph_width(area: Rect) -> u16 {
     area.width.saturating_sub(8)
 }
 
+/// Where a bordered chart in `area` with axes `x` and `y` draws its curves (ratatui's chart
+/// layout, for axes with labels and the horizontal axis' labels aligned left).
+pub fn plot_rect(area: Rect, x: &NiceAxis, y: &NiceAxis) -> Rect {
+    let inner = Rect::new(
+        area.x.saturating_add(1),
+        area.y.saturating_add(1),
+        area.width.saturating_sub(2),
+        area.height.saturating_sub(2),
+    );
+    if inner.width == 0 || inner.height == 0 {
+        return Rect::new(inner.x, inner.y, 0, 0);
+    }
+    let mut bottom = inner.bottom() - 1;
+    // The horizontal axis' labels, then the axis, each take the bottom row when there is one.
+    if bottom > inner.top() {
+        bottom -= 1;
+    }
+    let widest_y = y
+        .labels()
+        .iter()
+        .map(|l| l.chars().count())
+        .max()
+        .unwrap_or(0) as u16;
+    // The first label of the time axis starts under the vertical axis, its last character
+    // in the axis' column.
+    let first_x = x
+        .labels()
+        .first()
+        .map_or(0, |l| l.chars().count() as u16)
+        .saturating_sub(1);
+    let mut left = inner.left() + widest_y.max(first_x).min(inner.width / 3);
+    if bottom > inner.top() {
+        bottom -= 1;
+    }
+    if left + 1 < inner.right() {
+        left += 1;
+    }
+    Rect::new(
+        left,
+        inner.top(),
+        inner.right().saturating_sub(left),
+        bottom - inner.top() + 1,
+    )
+}
+
+/// How many rows of dots a cell holds for `marker` (the chart's vertical resolution per row).
+fn dots_per_row(marker: Marker) -> u16 {
+    match marker {
+        Marker::Braille | Marker::Octant => 4,
+        Marker::Sextant => 3,
+        Marker::HalfBlock | Marker::Quadrant => 2,
+        _ => 1,
+    }
+}
+
+/// The row of a chart's plot (`plot`, from [`plot_rect`]) where a curve drawn with `marker` over
+/// the vertical axis `y` passes through the value `v`: the row of the dot ratatui's canvas
+/// paints for it (`round((hi − v)·(rows·dots − 1)/(hi − lo))`, then the dot's cell).
+fn row_of(plot: Rect, y: &NiceAxis, marker: Marker, v: f64) -> Option<u16> {
+    let dots = dots_per_row(marker);
+    let resolution = f64::from(plot.height) * f64::from(dots);
+    let span = y.hi - y.lo;
+    if plot.height == 0 || span.is_nan() || span <= 0.0 || !(y.lo..=y.hi).contains(&v) {
+        return None;
+    }
+    let dot = ((y.hi - v) * (resolution - 1.0) / span).round() as u16;
+    Some(plot.top() + (dot / dots).min(plot.height - 1))
+}
+
+/// Renders `chart` (its vertical axis [`NiceAxis::reserved_axis`] of `y`) into `area` and
+/// writes `y`'s labels where the chart draws their values. Ratatui spaces a vertical axis'
+/// labels evenly over the rows (label `i` of `n` on row `i·(rows − 1)/(n − 1)`, rounded down),
+/// which on a chart of a few rows puts a label up to a row away from its value, and two labels
+/// on one row when there are more labels than rows; each label here is on the row of the dot
+/// the curve's marker paints for its value.
+pub fn draw_chart(
+    frame: &mut Frame,
+    theme: &Theme,
+    chart: Chart<'_>,
+    area: Rect,
+    x: &NiceAxis,
+    y: &NiceAxis,
+) {
+    frame.render_widget(chart, area);
+    let plot = plot_rect(area, x, y);
+    let left = area.x.saturating_add(1);
+    let width = plot.left().saturating_sub(left).saturating_sub(1);
+    if width == 0 {
+        return;
+    }
+    let mut taken: Vec<u16> = Vec::new();
+    for (value, label) in y.ticks().into_iter().zip(y.labels()) {
+        let Some(row) = row_of(plot, y, theme.marker, value) else {
+            continue;
+        };
+        // Never two labels on one row (a chart of fewer rows than ticks keeps the first).
+        if taken.contains(&row) {
+            continue;
+        }
+        taken.push(row);
+        frame.render_widget(
+            Paragraph::new(Span::styled(label, theme.dim)),
+            Rect::new(left, row, width, 1),
+        );
+    }
+}
+
 /// A chart against time over `x` with the vertical axis `y`, without a legend of its own (see
-/// [`render_legend`]).
+/// [`render_legend`]); render it with [`draw_chart`], which writes the vertical axis' labels.
 pub fn time_chart<'a>(
     theme: &Theme,
     block: ratatui::widgets::Block<'a>,
@@ -140,7 +263,7 @@ pub fn time_chart<'a>(
         .block(block)
         .legend_position(None)
         .x_axis(x.axis(theme, Some("t (s)".to_string())))
-        .y_axis(y.axis(theme, None))
+        .y_axis(y.reserved_axis(theme))
         .style(Style::default())
 }
 
@@ -370,6 +493,58 @@ mod tests {
         ] {
             let points = chart_points(&response, signal, 80);
             assert!(finite(&points) && !points.is_empty());
+        }
+    }
+
+    /// Every label of the vertical axis is on the row where a horizontal line at its value is
+    /// drawn, for charts from 4 to 12 rows of graph, in braille and in the ASCII fallback.
+    #[test]
+    fn each_vertical_label_is_on_the_row_of_its_value() {
+        use ratatui::Terminal;
+        use ratatui::backend::TestBackend;
+        use ratatui::widgets::Borders;
+        for ascii in [false, true] {
+            let theme = Theme::new(true, ascii);
+            for height in 8..=16u16 {
+                let area = Rect::new(0, 0, 40, height);
+                let x = NiceAxis::fitting(0.0, 3.0, graph_width(area));
+                let y = NiceAxis::new(-2.38, 2.18, y_ticks(area));
+                for (value, label) in y.ticks().into_iter().zip(y.labels()) {
+                    let data = [(0.0, value), (3.0, value)];
+                    let chart = time_chart(
+                        &theme,
+                        Block::default().borders(Borders::ALL),
+                        vec![line(theme.marker, Style::default(), &data)],
+                        &x,
+                        &y,
+                    );
+                    let mut terminal = Terminal::new(TestBackend::new(40, height)).unwrap();
+                    terminal
+                        .draw(|frame| draw_chart(frame, &theme, chart, area, &x, &y))
+                        .unwrap();
+                    let buffer = terminal.backend().buffer().clone();
+                    let plot = plot_rect(area, &x, &y);
+                    let row_text = |row: u16| -> String {
+                        (area.x + 1..plot.left() - 1)
+                            .map(|c| buffer[(c, row)].symbol().to_string())
+                            .collect()
+                    };
+                    let drawn: Vec<u16> = (plot.top()..plot.bottom())
+                        .filter(|&row| {
+                            // The middle of the line, clear of the axis and its title.
+                            let c = plot.left() + plot.width / 2;
+                            buffer[(c, row)].symbol() != " "
+                        })
+                        .collect();
+                    assert_eq!(drawn.len(), 1, "{height} rows, {label}: {drawn:?}");
+                    assert_eq!(
+                        row_text(drawn[0]).trim(),
+                        label,
+                        "{height} rows, ascii {ascii}: the line at {value} is on row {}",
+                        drawn[0]
+                    );
+                }
+            }
         }
     }
 

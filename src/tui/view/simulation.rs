@@ -13,8 +13,8 @@ use crate::model::response::Response;
 use crate::tui::app::{Simulation, Vehicles};
 use crate::tui::theme::Theme;
 use crate::tui::view::plot::{
-    LegendEntry, NiceAxis, decimate, finite_range, graph_width, line, marker_symbol, render_legend,
-    time_chart, y_ticks,
+    LegendEntry, NiceAxis, decimate, draw_chart, finite_range, graph_width, line, marker_symbol,
+    plot_rect, render_legend, time_chart, y_ticks,
 };
 use crate::tui::view::{pane, short_names, vehicle_marker, vehicle_style};
 
@@ -195,51 +195,6 @@ fn chart_axes(simulation: &Simulation, area: Rect, signal: Signal) -> Option<(Ni
         }
         _ => SignalChart::new(simulation, area, signal).map(|c| (c.x, c.y)),
     }
-}
-
-/// Where a bordered chart in `area` with axes `x` and `y` draws its curves (ratatui's chart
-/// layout, for axes with labels and the horizontal axis' labels aligned left).
-pub fn plot_rect(area: Rect, x: &NiceAxis, y: &NiceAxis) -> Rect {
-    let inner = Rect::new(
-        area.x.saturating_add(1),
-        area.y.saturating_add(1),
-        area.width.saturating_sub(2),
-        area.height.saturating_sub(2),
-    );
-    if inner.width == 0 || inner.height == 0 {
-        return Rect::new(inner.x, inner.y, 0, 0);
-    }
-    let mut bottom = inner.bottom() - 1;
-    // The horizontal axis' labels, then the axis, each take the bottom row when there is one.
-    if bottom > inner.top() {
-        bottom -= 1;
-    }
-    let widest_y = y
-        .labels()
-        .iter()
-        .map(|l| l.chars().count())
-        .max()
-        .unwrap_or(0) as u16;
-    // The first label of the time axis starts under the vertical axis, its last character
-    // in the axis' column.
-    let first_x = x
-        .labels()
-        .first()
-        .map_or(0, |l| l.chars().count() as u16)
-        .saturating_sub(1);
-    let mut left = inner.left() + widest_y.max(first_x).min(inner.width / 3);
-    if bottom > inner.top() {
-        bottom -= 1;
-    }
-    if left + 1 < inner.right() {
-        left += 1;
-    }
-    Rect::new(
-        left,
-        inner.top(),
-        inner.right().saturating_sub(left),
-        bottom - inner.top() + 1,
-    )
 }
 
 /// The time at column `column` of a chart's plot: the time the chart draws in that column
@@ -492,7 +447,7 @@ fn render_load_chart(
         datasets.push(line(CURSOR, theme.key, cursor));
     }
     let chart = time_chart(theme, block, datasets, &x, &y);
-    frame.render_widget(chart, area);
+    draw_chart(frame, theme, chart, area, &x, &y);
     render_legend(frame, theme, area, &legend, 3);
 }
 
@@ -767,6 +722,6 @@ fn render_chart(
         datasets.push(line(CURSOR, theme.key, cursor));
     }
     let chart = time_chart(theme, block, datasets, &x, &y);
-    frame.render_widget(chart, area);
+    draw_chart(frame, theme, chart, area, &x, &y);
     render_legend(frame, theme, area, &legend, 2);
 }

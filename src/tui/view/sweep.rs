@@ -14,7 +14,7 @@ use crate::model::studies::sweep::{FirstCrossings, SweepRange, SweepVariable};
 use crate::tui::app::{Studies, Sweep, Vehicles};
 use crate::tui::theme::Theme;
 use crate::tui::view::plot::{
-    LegendEntry, NiceAxis, graph_width, line, marker_symbol, render_legend, y_ticks,
+    LegendEntry, NiceAxis, draw_chart, graph_width, line, marker_symbol, render_legend, y_ticks,
 };
 use crate::tui::view::{
     editor_spans, pane, short_names, vehicle_marker, vehicle_style, wrap_words,
@@ -328,8 +328,8 @@ pub fn render(
             theme,
             Some(format!("{} ({})", variable.name(), variable.unit())),
         ))
-        .y_axis(y.axis(theme, None))
+        .y_axis(y.reserved_axis(theme))
         .style(Style::default());
-    frame.render_widget(chart, area);
+    draw_chart(frame, theme, chart, area, &x, &y);
     render_legend(frame, theme, area, &legend, 2);
 }

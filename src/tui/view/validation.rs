@@ -13,8 +13,8 @@ use crate::tui::app::{Studies, Validation};
 use crate::tui::theme::Theme;
 use crate::tui::view::pane;
 use crate::tui::view::plot::{
-    LegendEntry, NiceAxis, decimate, graph_width, line, marker_symbol, render_legend, shown_until,
-    time_chart, y_ticks,
+    LegendEntry, NiceAxis, decimate, draw_chart, graph_width, line, marker_symbol, render_legend,
+    shown_until, time_chart, y_ticks,
 };
 use crate::tui::worker::{Analysis, AnalysisResult};
 
@@ -201,7 +201,7 @@ fn render_chart(
         line(theme.marker, theme.signals[0], &curve),
     ];
     let chart = time_chart(theme, block, datasets, &x, &y);
-    frame.render_widget(chart, area);
+    draw_chart(frame, theme, chart, area, &x, &y);
     let legend = [
         LegendEntry {
             symbol: marker_symbol(theme.other_marker),
