@@ -557,20 +557,9 @@ fn a_flat_top_with_enveloping_shows_the_bump_and_the_tyre_profile() {
 fn d_on_the_90cm_module(h: &mut Harness) {
     h.press(KeyCode::Down); // D
     h.press(KeyCode::Tab);
-    for (field, value) in [
-        (bumpsim::InputKey::LengthM, "90cm"),
-        (bumpsim::InputKey::HeightM, "10cm"),
-    ] {
-        while h.app.inputs.field != bumpsim::tui::app::Field::Dimension(field) {
-            h.press(KeyCode::Down);
-        }
-        h.press(KeyCode::Enter);
-        for _ in 0..10 {
-            h.press(KeyCode::Backspace);
-        }
-        h.type_text(value);
-        h.press(KeyCode::Enter);
-    }
+    use bumpsim::tui::app::Field::Dimension;
+    h.set(Dimension(bumpsim::InputKey::LengthM), "90cm");
+    h.set(Dimension(bumpsim::InputKey::HeightM), "10cm");
     assert_eq!(
         (
             h.app.inputs.values.bump.length_m(),
