@@ -646,12 +646,13 @@ mod tests {
             let fresh = Simulator::new().simulate(scenario).unwrap();
             assert_eq!(kept.simulate(scenario).unwrap(), fresh);
         }
+        // Car C over the same bump through a tyre of D's radius reuses D's envelope.
+        assert_eq!(
+            faster.vehicle.tyre_radius_m,
+            enveloped.vehicle.tyre_radius_m
+        );
         let key = &kept.road.as_ref().unwrap().0;
         assert_eq!(key.enveloping_radius_m, Some(faster.vehicle.tyre_radius_m));
-        assert_ne!(
-            enveloped.vehicle.tyre_radius_m, bigger_tyre.vehicle.tyre_radius_m,
-            "the tyre change is a change"
-        );
     }
 
     #[test]

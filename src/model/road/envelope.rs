@@ -307,21 +307,18 @@ impl Envelope {
                     } else {
                         (a, a + PROBE_M)
                     };
-                    // The contact at the probe: from the kept raw height where the interval
-                    // ends at the grid point (not cut by the window), the same sum as
-                    // `centre(probe)`.
-                    let rise = |probe: f64| {
-                        if end == xi[i] {
-                            let (r, u) = (self.radius_m, probe - x);
-                            self.probes[i][side] + (r * r - u * u).max(0.0).sqrt()
-                        } else {
-                            centre(probe)
-                        }
-                    };
                     if !(a < b && probe > a && probe < b) {
                         continue;
                     }
-                    let rising = rise(probe);
+                    // The contact at the probe: from the kept raw height where the interval
+                    // ends at the grid point (not cut by the window), the same sum as
+                    // `centre(probe)`.
+                    let rising = if end == xi[i] {
+                        let (r, u) = (self.radius_m, probe - x);
+                        self.probes[i][side] + (r * r - u * u).max(0.0).sqrt()
+                    } else {
+                        centre(probe)
+                    };
                     if rising > here {
                         // Three points of the contact on the interval are known: the probe,
                         // the grid point and the far end (its grid contact when it is a grid
@@ -388,8 +385,9 @@ fn crossing(xi: f64, hi: f64, xj: f64, hj: f64, r: f64) -> f64 {
 /// sections alone take about forty. An interior maximum is then missed by at most
 /// `|f''|·δ²/2`, below 1e-13 m even for the sharpest arc of the tests (a semicircle's edge
 /// under a 5 cm tyre, `|f''|` near 800 /m); a maximum at a corner or a grid point is its own
-/// grid contact, taken exactly. (At 1e-9 m the search took 12.7 evaluations per height instead
-/// of 7.7 for no difference above 1e-12 m.)
+/// grid contact, taken exactly. (At 1e-9 m a height took 12.7 evaluations of the profile, at
+/// 1e-8 m 7.7, for no difference above 1e-12 m; the kept probes and the seeds of
+/// [`brent_from`] brought it to 4.8.)
 fn brent_max(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
     brent_from(f, a, b, None)
 }

@@ -131,8 +131,8 @@ impl NiceAxis {
 
 /// Most ticks the vertical axis of a chart `area` high has room for (a label a row): the
 /// graph's rows, which are the area's less its two borders, the horizontal axis and that
-/// axis's labels. One more and two labels share a row, the later drawn over the earlier
-/// (`-10` under `-5` read `-50`).
+/// axis's labels. With one more, two ticks fall on one row (ratatui drew the later label over
+/// the earlier: `-5` over `-10` read `-50`; [`draw_chart`] keeps the first).
 pub fn y_ticks(area: Rect) -> usize {
     usize::from(area.height.saturating_sub(4)).clamp(2, 7)
 }
