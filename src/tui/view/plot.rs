@@ -205,9 +205,17 @@ fn row_of(plot: Rect, y: &NiceAxis, marker: Marker, v: f64) -> Option<u16> {
     let dots = dots_per_row(marker);
     let resolution = f64::from(plot.height) * f64::from(dots);
     let span = y.hi - y.lo;
-    if plot.height == 0 || span.is_nan() || span <= 0.0 || !(y.lo..=y.hi).contains(&v) {
+    // A tick summed as `lo + i·step` may pass a bound by a rounding (0.4000000000000001 on
+    // an axis to 0.4): it is still that bound's tick.
+    let slack = 1e-9 * span;
+    if plot.height == 0
+        || span.is_nan()
+        || span <= 0.0
+        || !(y.lo - slack..=y.hi + slack).contains(&v)
+    {
         return None;
     }
+    let v = v.clamp(y.lo, y.hi);
     let dot = ((y.hi - v) * (resolution - 1.0) / span).round() as u16;
     Some(plot.top() + (dot / dots).min(plot.height - 1))
 }
@@ -505,12 +513,17 @@ mod tests {
         use ratatui::widgets::Borders;
         for ascii in [false, true] {
             let theme = Theme::new(true, ascii);
-            for height in 8..=16u16 {
+            // The second range's last tick, summed as −0.2 + 6·0.1, passes its bound 0.4 by
+            // a rounding.
+            for (height, (lo, hi)) in (8..=16u16)
+                .map(|h| (h, (-2.38, 2.18)))
+                .chain([(11, (-0.15, 0.35))])
+            {
                 let area = Rect::new(0, 0, 40, height);
                 let x = NiceAxis::fitting(0.0, 3.0, graph_width(area));
-                let y = NiceAxis::new(-2.38, 2.18, y_ticks(area));
+                let y = NiceAxis::new(lo, hi, y_ticks(area));
                 for (value, label) in y.ticks().into_iter().zip(y.labels()) {
-                    let data = [(0.0, value), (3.0, value)];
+                    let data = [(0.0, value.min(y.hi)), (3.0, value.min(y.hi))];
                     let chart = time_chart(
                         &theme,
                         Block::default().borders(Borders::ALL),
